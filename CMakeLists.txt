@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(dsmcl VERSION 0.1.0 LANGUAGES C CXX)
+
+# One library per top-level folder; target_link_libraries below each folder is
+# the dependency graph of DESIGN.md (world <- localization, cameras <- sim <- scenarios <- tools).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+# Asserts catch programmer errors and stay on in RelWithDebInfo (STYLE.md).
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+
+option(DSMCL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DSMCL_BUILD_TESTS "Build unit tests, scenario tests and benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Same numbers bit for bit: no fused multiply-add contraction, no -march=native.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(DSMCL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d ml)
+find_package(box2d 2.4 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+if(TARGET yaml-cpp::yaml-cpp)
+  set(DSMCL_YAML yaml-cpp::yaml-cpp)
+else()
+  set(DSMCL_YAML yaml-cpp)
+endif()
+
+add_subdirectory(world)
+foreach(dir localization cameras sim scenarios tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(DSMCL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

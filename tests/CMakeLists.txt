@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers (matchers such as PoseNear).
+add_library(test_common INTERFACE)
+target_include_directories(test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_compile_definitions(test_common INTERFACE
+  DSMCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSMCL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+# One test folder per library, each added when it exists.
+foreach(dir world localization cameras sim scenarios tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,47 @@
+#include "world/ray_cast.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "world/generators.h"
+
+using world::OccupancyGrid;
+
+TEST(RayCast, RobotFacingAWallFourMetresAwayReadsFour) {
+  world::WorldGeometry w;
+  w.boxes.push_back({{0.5, 0.0}, {1.0, 4.0}, 0.0, 2.0, {}});  // face at x = 0
+  const OccupancyGrid g = world::rasterize(w, {0.05, 5.0, false});
+  const auto r = world::cast_ray(g, {-4.0, 0.0}, 0.0, 8.0);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(*r, 4.0, 1e-6);
+}
+
+TEST(RayCast, FiveByFiveByHand) {
+  OccupancyGrid g(5, 5, 1.0, {0, 0}, OccupancyGrid::kFree);
+  for (int r = 0; r < 5; ++r) g.set(4, r, OccupancyGrid::kOccupied);  // east column
+  EXPECT_NEAR(*world::cast_ray(g, {0.5, 0.5}, 0.0, 10.0), 3.5, 1e-12);
+  // 45 degrees from (0.5, 0.5): enters column 4 at x = 4, travelled 3.5 * sqrt(2).
+  EXPECT_NEAR(*world::cast_ray(g, {0.5, 0.5}, M_PI / 4, 10.0), 3.5 * std::sqrt(2.0), 1e-9);
+  EXPECT_FALSE(world::cast_ray(g, {0.5, 0.5}, M_PI, 10.0).has_value());  // leaves the grid
+  EXPECT_FALSE(world::cast_ray(g, {0.5, 0.5}, 0.0, 3.0).has_value());    // beyond max range
+  EXPECT_DOUBLE_EQ(*world::cast_ray(g, {4.5, 2.5}, 0.0, 10.0), 0.0);     // starts inside
+  EXPECT_NEAR(*world::cast_ray(g, {2.5, 4.5}, -M_PI / 2 + M_PI / 2, 10.0), 1.5, 1e-12);
+}
+
+TEST(RayCast, AxisAlignedRaysDoNotDivideByZero) {
+  OccupancyGrid g(5, 5, 1.0, {0, 0}, OccupancyGrid::kFree);
+  g.set(2, 4, OccupancyGrid::kOccupied);
+  EXPECT_NEAR(*world::cast_ray(g, {2.5, 0.5}, M_PI / 2, 10.0), 3.5, 1e-12);
+}
+
+TEST(RayCast, InsideTheCorridorBothWaysAgree) {
+  world::CorridorParams p;
+  p.length = 10.0;
+  p.width = 2.0;
+  const OccupancyGrid g = world::rasterize(world::make_corridor(p));
+  // Walls 0.1 thick centred on y = +-1: inner faces at +-0.95.
+  EXPECT_NEAR(*world::cast_ray(g, {0.0, 0.0}, M_PI / 2, 8.0), 0.95, 0.05 + 1e-9);
+  EXPECT_NEAR(*world::cast_ray(g, {0.0, 0.0}, -M_PI / 2, 8.0), 0.95, 0.05 + 1e-9);
+  EXPECT_NEAR(*world::cast_ray(g, {0.0, 0.0}, 0.0, 8.0), 4.95, 0.05 + 1e-9);
+}

@@ -1,0 +1,94 @@
+#include "world/yaml_reader.h"
+
+#include <gtest/gtest.h>
+
+#include "world/input_error.h"
+
+using world::InputError;
+using world::YamlNode;
+
+namespace {
+// Runs f, expects an InputError, returns it.
+template <class F>
+InputError error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return InputError("", 0, "", "");
+}
+}  // namespace
+
+TEST(YamlNode, ReadsTypedValuesWithDefaults) {
+  const YamlNode n = YamlNode::load_string("a: 1.5\nb: 3\nc: true\nd: hello\np: [1, 2]\n", "t.yaml");
+  EXPECT_DOUBLE_EQ(n["a"].as_double(), 1.5);
+  EXPECT_EQ(n["b"].as_int(), 3);
+  EXPECT_TRUE(n["c"].as_bool());
+  EXPECT_EQ(n["d"].as_string(), "hello");
+  EXPECT_EQ(n["p"].as_vec2(), Eigen::Vector2d(1, 2));
+  EXPECT_DOUBLE_EQ(n.get_double("missing", 7.0), 7.0);
+  EXPECT_EQ(n.keys(), (std::vector<std::string>{"a", "b", "c", "d", "p"}));
+}
+
+TEST(YamlNode, DuplicateKeyNamesKeyAndLine) {
+  const InputError e = error_of([] { YamlNode::load_string("a: 1\nb:\n  x: 1\n  x: 2\n", "dup.yaml"); });
+  EXPECT_EQ(e.file(), "dup.yaml");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_EQ(e.key(), "b.x");
+  EXPECT_NE(std::string(e.what()).find("duplicate"), std::string::npos);
+}
+
+TEST(YamlNode, UnknownKeyListsAllowedKeys) {
+  const YamlNode n = YamlNode::load_string("robot:\n  speed: 1\n  sped: 2\n", "u.yaml");
+  const InputError e = error_of([&] { n["robot"].allow_only({"speed"}); });
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "robot.sped");
+  EXPECT_NE(std::string(e.what()).find("expected one of: speed"), std::string::npos);
+}
+
+TEST(YamlNode, WrongTypeNamesKey) {
+  const YamlNode n = YamlNode::load_string("robot:\n  speed: fast\n", "w.yaml");
+  const InputError e = error_of([&] { n["robot"]["speed"].as_double(); });
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.key(), "robot.speed");
+  EXPECT_EQ(std::string(e.what()), "w.yaml:2: 'robot.speed': expected a number, got 'fast'");
+}
+
+TEST(YamlNode, RejectsTrailingGarbageInNumbers) {
+  const YamlNode n = YamlNode::load_string("a: 1.5m\nb: 2.5\nc: nan\n", "g.yaml");
+  EXPECT_THROW(n["a"].as_double(), InputError);
+  EXPECT_THROW(n["b"].as_int(), InputError);
+  EXPECT_THROW(n["c"].as_double(), InputError);
+}
+
+TEST(YamlNode, MissingKeyAndMissingFile) {
+  const YamlNode n = YamlNode::load_string("a: {b: 1}\n", "m.yaml");
+  EXPECT_EQ(error_of([&] { n["a"]["c"]; }).key(), "a.c");
+  const InputError e = error_of([] { YamlNode::load_file("/nonexistent/x.yaml"); });
+  EXPECT_EQ(e.file(), "/nonexistent/x.yaml");
+  EXPECT_EQ(e.line(), 0);
+}
+
+TEST(YamlNode, SyntaxErrorHasLine) {
+  const InputError e = error_of([] { YamlNode::load_string("a: 1\nb: [1, 2\n", "s.yaml"); });
+  EXPECT_GE(e.line(), 2);
+  EXPECT_NE(std::string(e.what()).find("syntax"), std::string::npos);
+}
+
+TEST(YamlNode, RangeHelpers) {
+  const YamlNode n = YamlNode::load_string("a: -1\nb: 0\nc: 5\n", "r.yaml");
+  EXPECT_THROW(world::positive(n["a"]), InputError);
+  EXPECT_THROW(world::positive(n["b"]), InputError);
+  EXPECT_DOUBLE_EQ(world::non_negative(n["b"]), 0.0);
+  EXPECT_THROW(world::in_range(n["c"], 0, 1), InputError);
+  EXPECT_DOUBLE_EQ(world::in_range(n["c"], 0, 5), 5.0);
+}
+
+TEST(YamlNode, ResolvesPathsRelativeToTheFile) {
+  const YamlNode n = YamlNode::load_string("a: 1\n", "/data/maps/x.yaml");
+  EXPECT_EQ(n.resolve_path("y.pgm"), "/data/maps/y.pgm");
+  EXPECT_EQ(n.resolve_path("../z.pgm"), "/data/z.pgm");
+  EXPECT_EQ(n.resolve_path("/abs.pgm"), "/abs.pgm");
+}

@@ -1,0 +1,9 @@
+# The dsmcl command. CLI11 is slow to compile (DEPENDENCIES.md), so it lives
+# in main.cpp alone; each command's work is in its own file.
+add_executable(dsmcl
+  main.cpp
+  world_command.cpp
+)
+target_include_directories(dsmcl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dsmcl PRIVATE DSMCL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(dsmcl PRIVATE world CLI11::CLI11)

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Configures (once) and builds dsmcl into build/ (RelWithDebInfo, asserts on).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir="${DSMCL_BUILD_DIR:-build}"
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+fi
+cmake --build "$build_dir" -j "$(nproc)"

@@ -1,0 +1,58 @@
+// `dsmcl world`: load or generate a world, rasterize it, draw it.
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "commands.h"
+#include "world/atomic_file.h"
+#include "world/generator_config.h"
+#include "world/input_error.h"
+#include "world/map_canvas.h"
+#include "world/map_server.h"
+#include "world/yaml_reader.h"
+
+namespace tools {
+
+int run_world_command(const WorldCommandOptions& o) {
+  if (o.world_file.empty() == o.generator.empty())
+    throw world::InputError("dsmcl world", 0, "", "give exactly one of --world FILE or --generator NAME");
+  if (o.resolution <= 0.0) throw world::InputError("dsmcl world", 0, "--resolution", "expected a number > 0");
+  if (o.pixels_per_metre <= 0.0) throw world::InputError("dsmcl world", 0, "--ppm", "expected a number > 0");
+
+  std::optional<world::WorldGeometry> geometry;
+  world::OccupancyGrid grid;
+  if (!o.generator.empty()) {
+    std::string text;
+    for (const auto& kv : o.params) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw world::InputError("dsmcl world", 0, "--param", "expected key=value, got '" + kv + "'");
+      text += kv.substr(0, eq) + ": " + kv.substr(eq + 1) + "\n";
+    }
+    const world::YamlNode params = world::YamlNode::load_string(text.empty() ? "{}" : text, "--param");
+    const world::YamlNode where = world::YamlNode::load_string("{}", "--generator");
+    geometry = world::generate_world(o.generator, &params, where);
+  } else {
+    const world::YamlNode root = world::YamlNode::load_file(o.world_file);
+    if (root.is_map() && root.has("image")) {
+      grid = world::load_map_server(o.world_file);
+    } else {
+      geometry = world::parse_world(root);
+    }
+  }
+  if (geometry) grid = world::rasterize(*geometry, {o.resolution, 0.5, true});
+
+  world::MapCanvas canvas(grid, o.pixels_per_metre);
+  if (geometry) canvas.draw_footprints(geometry->footprints());
+  canvas.draw_scale_bar();
+  world::write_image_atomically(o.out_png, canvas.image());
+  if (!o.save_map.empty()) world::save_map_server(grid, o.save_map);
+  if (!o.save_world.empty() && geometry) world::save_world(*geometry, o.save_world);
+  std::cout << "world: " << grid.width() << " x " << grid.height() << " cells at " << grid.resolution()
+            << " m, " << grid.count(world::OccupancyGrid::kFree) << " free; wrote " << o.out_png << "\n";
+  return 0;
+}
+
+}  // namespace tools

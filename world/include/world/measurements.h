@@ -1,0 +1,62 @@
+#pragma once
+// The measurement vocabulary shared by every source (simulator, log players),
+// the camera pipeline, the localizers and the recorder. Timestamps are seconds
+// (double) on one clock per run; DESIGN.md "Time".
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "world/pose2.h"
+
+namespace world {
+
+// Odometry as a pose in the odometry frame: consumers use the motion between
+// two consecutive readings (Probabilistic Robotics 5.4), never the absolute value.
+struct OdometryReading {
+  double stamp = 0.0;
+  Pose2 pose;
+};
+
+struct LaserScan {
+  double stamp = 0.0;
+  std::vector<float> ranges;     // metres; a reading >= range_max means "no return"
+  double angle_min = 0.0;        // radians, beam 0, in the sensor frame
+  double angle_increment = 0.0;  // radians between consecutive beams
+  double range_min = 0.0;        // metres
+  double range_max = 0.0;        // metres
+  Pose2 sensor_pose;             // laser in the robot (base) frame
+
+  double beam_angle(std::size_t i) const { return angle_min + angle_increment * static_cast<double>(i); }
+};
+
+struct CameraFrame {
+  double stamp = 0.0;
+  std::string camera_id;
+  cv::Mat image;  // BGR, 8 bits per channel, OpenCV convention (u right, v down)
+};
+
+// A camera's belief that the robot is at `position` on the floor.
+struct Detection {
+  double stamp = 0.0;
+  std::string camera_id;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();      // metres, world frame
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // m^2
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();          // marker centre (u, v)
+};
+
+// The reference pose (simulator truth, or a log's corrected pose).
+struct GroundTruth {
+  double stamp = 0.0;
+  Pose2 pose;
+};
+
+using Measurement = std::variant<OdometryReading, LaserScan, CameraFrame, Detection, GroundTruth>;
+
+inline double stamp_of(const Measurement& m) {
+  return std::visit([](const auto& v) { return v.stamp; }, m);
+}
+
+}  // namespace world
