@@ -43,9 +43,12 @@ else()
   set(DSMCL_YAML yaml-cpp)
 endif()
 
+# DSMCL_COMPONENTS limits the build to some folders (a developer working on
+# one library need not build another's work in progress); default: all.
+set(DSMCL_COMPONENTS "localization;cameras;sim;scenarios;tools" CACHE STRING "Folders to build besides world")
 add_subdirectory(world)
 foreach(dir localization cameras sim scenarios tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(${dir} IN_LIST DSMCL_COMPONENTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()

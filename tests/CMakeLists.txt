@@ -9,10 +9,14 @@ target_compile_definitions(test_common INTERFACE
 
 # One test folder per library, each added when it exists.
 foreach(dir world localization cameras sim scenarios tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if((dir STREQUAL "world" OR dir IN_LIST DSMCL_COMPONENTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
+# Benchmarks: each folder's bench sources are listed in tests/bench/<folder>.cmake.
+find_package(benchmark REQUIRED)
+foreach(dir localization cameras sim scenarios)
+  if(dir IN_LIST DSMCL_COMPONENTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/${dir}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/bench/${dir}.cmake)
+  endif()
+endforeach()

@@ -53,7 +53,17 @@ struct GroundTruth {
   Pose2 pose;
 };
 
-using Measurement = std::variant<OdometryReading, LaserScan, CameraFrame, Detection, GroundTruth>;
+// Something that happened in the run (kidnap, camera_off, camera_on, calibrated,
+// obstacle_start, ...): recorded in events.csv, ignored by the localizers.
+struct Event {
+  double stamp = 0.0;
+  std::string kind;    // events.csv `kind`
+  std::string source;  // events.csv `source`: a camera id, "robot", an obstacle name
+  double x = 0.0, y = 0.0;  // metres, where the event has a position (NaN otherwise)
+  std::string detail;
+};
+
+using Measurement = std::variant<OdometryReading, LaserScan, CameraFrame, Detection, GroundTruth, Event>;
 
 inline double stamp_of(const Measurement& m) {
   return std::visit([](const auto& v) { return v.stamp; }, m);
