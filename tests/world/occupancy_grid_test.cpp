@@ -59,3 +59,18 @@ TEST(Rasterize, OpenWorldStaysFree) {
   EXPECT_TRUE(g.is_free({0.8, 0.8}));
   EXPECT_EQ(g.count(OccupancyGrid::kUnknown), 0u);
 }
+
+TEST(GeometryFromGrid, RoundTripsThroughRasterize) {
+  OccupancyGrid g(6, 4, 0.5, {1.0, -1.0}, OccupancyGrid::kFree);
+  for (int r = 0; r < 4; ++r) g.set(0, r, OccupancyGrid::kOccupied);  // a wall: one box
+  g.set(3, 1, OccupancyGrid::kOccupied), g.set(4, 1, OccupancyGrid::kOccupied);
+  g.set(3, 2, OccupancyGrid::kOccupied);
+  const world::WorldGeometry w = world::geometry_from_grid(g);
+  EXPECT_EQ(w.boxes.size(), 3u);
+  const OccupancyGrid back = world::rasterize(w, {0.5, 0.0, false});
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 6; ++c) {
+      const Eigen::Vector2d p = g.cell_center(c, r);
+      EXPECT_EQ(back.is_occupied(p), g.at(c, r) == OccupancyGrid::kOccupied) << c << "," << r;
+    }
+}

@@ -110,7 +110,7 @@ void MapCanvas::draw_scale_bar() {
   cv::putText(image_, text, a + cv::Point(0, -8), cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
 }
 
-void MapCanvas::draw_legend(const std::vector<std::pair<std::string, cv::Scalar>>& entries) {
+void MapCanvas::draw_legend(const std::vector<std::pair<std::string, cv::Scalar>>& entries, int top_px) {
   if (entries.empty()) return;
   int width = 0;
   for (const auto& e : entries) {
@@ -118,7 +118,7 @@ void MapCanvas::draw_legend(const std::vector<std::pair<std::string, cv::Scalar>
     width = std::max(width, cv::getTextSize(e.first, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &base).width);
   }
   const int row = 18, w = width + 36, h = row * static_cast<int>(entries.size()) + 8;
-  const cv::Point tl(image_.cols - w - 8, 8);
+  const cv::Point tl(image_.cols - w - 8, top_px);
   cv::rectangle(image_, tl, tl + cv::Point(w, h), {255, 255, 255}, cv::FILLED);
   cv::rectangle(image_, tl, tl + cv::Point(w, h), {80, 80, 80}, 1);
   for (std::size_t i = 0; i < entries.size(); ++i) {

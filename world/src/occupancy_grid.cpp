@@ -111,4 +111,46 @@ OccupancyGrid rasterize(const WorldGeometry& world, const RasterizeOptions& o) {
   return g;
 }
 
+WorldGeometry geometry_from_grid(const OccupancyGrid& g, double height) {
+  struct Run {
+    int c0, c1, r0, r1;  // inclusive cell range
+  };
+  std::vector<Run> open, done;
+  for (int r = 0; r < g.height(); ++r) {
+    std::vector<Run> row;
+    for (int c = 0; c < g.width();) {
+      if (g.at(c, r) != OccupancyGrid::kOccupied) {
+        ++c;
+        continue;
+      }
+      int e = c;
+      while (e + 1 < g.width() && g.at(e + 1, r) == OccupancyGrid::kOccupied) ++e;
+      row.push_back({c, e, r, r});
+      c = e + 1;
+    }
+    // Extend a run from the row below when it has the same extent.
+    std::vector<Run> next;
+    std::size_t k = 0;
+    for (auto& run : row) {
+      while (k < open.size() && open[k].c0 < run.c0) done.push_back(open[k++]);
+      if (k < open.size() && open[k].c0 == run.c0 && open[k].c1 == run.c1) {
+        run.r0 = open[k++].r0;
+      }
+      next.push_back(run);
+    }
+    while (k < open.size()) done.push_back(open[k++]);
+    open = std::move(next);
+  }
+  done.insert(done.end(), open.begin(), open.end());
+  WorldGeometry w;
+  w.name = "map";
+  const double res = g.resolution();
+  for (const auto& run : done) {
+    const Eigen::Vector2d lo = g.origin() + Eigen::Vector2d(run.c0, run.r0) * res;
+    const Eigen::Vector2d hi = g.origin() + Eigen::Vector2d(run.c1 + 1, run.r1 + 1) * res;
+    w.boxes.push_back({0.5 * (lo + hi), hi - lo, 0.0, height, {225, 222, 215}});
+  }
+  return w;
+}
+
 }  // namespace world

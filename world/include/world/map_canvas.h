@@ -40,8 +40,8 @@ class MapCanvas {
                        double sigma = 2.0, int thickness = 2);
   // A scale bar in the bottom-left corner with a round length.
   void draw_scale_bar();
-  // Coloured entries in the top-right corner on a white panel.
-  void draw_legend(const std::vector<std::pair<std::string, cv::Scalar>>& entries);
+  // Coloured entries in the top-right corner on a white panel, `top_px` from the top.
+  void draw_legend(const std::vector<std::pair<std::string, cv::Scalar>>& entries, int top_px = 8);
   void draw_text(const std::string& text, cv::Point at, double size = 0.5, const cv::Scalar& bgr = {0, 0, 0});
 
  private:

@@ -68,4 +68,9 @@ struct RasterizeOptions {
 // edge passes through its interior (so walls thinner than a cell survive).
 OccupancyGrid rasterize(const WorldGeometry& world, const RasterizeOptions& options = {});
 
+// The inverse, for maps without geometry (map_server maps): occupied cells as
+// axis-aligned boxes of `height` metres, runs merged along rows and then
+// across rows of equal extent, so a wall becomes a few boxes, not thousands.
+WorldGeometry geometry_from_grid(const OccupancyGrid& grid, double height = 2.0);
+
 }  // namespace world
