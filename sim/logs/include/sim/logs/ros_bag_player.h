@@ -1,0 +1,72 @@
+#pragma once
+// The ROS 1 bag player: sensor_msgs/LaserScan on one topic, odometry from a
+// nav_msgs/Odometry topic or from /tf (odom -> base_link), and the laser's
+// mounting pose from /tf (base_link -> the scans' frame) when the bag has it,
+// replayed as world:: measurements ordered by their header stamps.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/logs/ros_bag.h"
+#include "sim/source.h"
+#include "world/yaml_reader.h"
+
+namespace sim {
+
+enum class RosOdometrySource {
+  kAuto,           // the odometry topic when it has messages, /tf otherwise
+  kOdometryTopic,  // nav_msgs/Odometry on odometry_topic
+  kTf,             // odom_frame -> base_frame transforms on /tf
+};
+
+struct RosBagOptions {
+  std::string scan_topic = "/base_scan";
+  RosOdometrySource odometry = RosOdometrySource::kAuto;
+  std::string odometry_topic = "/odom";
+  // tf frame names, matched with or without tf 1's leading '/'.
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+};
+
+// Strict YAML: keys scan_topic, odometry (auto | topic | tf), odometry_topic,
+// odom_frame, base_frame.
+RosBagOptions load_ros_bag_options(const world::YamlNode& node);
+
+struct RosBagStats {
+  std::size_t scans = 0;              // LaserScan messages on scan_topic
+  std::size_t odometry = 0;           // odometry readings emitted
+  std::size_t tf_messages = 0;        // messages on /tf and /tf_static
+  bool laser_offset_from_tf = false;  // false: the laser sits at base_frame's origin
+  std::size_t record_time_steps_back = 0;  // messages received before the one before them
+  std::size_t reordered = 0;               // measurements whose header stamp is older than one before it in the file
+  RosBagChunkCounts chunks;
+};
+
+class RosBagPlayer : public MeasurementSource {
+ public:
+  // Reads and decodes the whole bag now. Throws world::InputError for a bad
+  // bag, a scan topic with no LaserScan messages, a message that does not
+  // decode, or no odometry from the chosen source.
+  explicit RosBagPlayer(const std::string& path, const RosBagOptions& options = {});
+
+  std::optional<world::Measurement> next() override;
+  std::string description() const override;
+
+  const RosBagStats& stats() const { return stats_; }
+  // The laser in the robot (base) frame, also in every LaserScan's sensor_pose.
+  const world::Pose2& laser_offset() const { return laser_offset_; }
+  // Every measurement in stream order (what next() returns one by one).
+  const std::vector<world::Measurement>& measurements() const { return stream_; }
+  void rewind() { cursor_ = 0; }
+
+ private:
+  std::string path_, scan_topic_;
+  RosBagStats stats_;
+  world::Pose2 laser_offset_;
+  std::vector<world::Measurement> stream_;
+  std::size_t cursor_ = 0;
+};
+
+}  // namespace sim

@@ -1,0 +1,150 @@
+#include "sim/logs/ros_bag_player.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "sim/logs/ros_messages.h"
+#include "world/input_error.h"
+
+namespace sim {
+namespace {
+
+bool is_tf_topic(const std::string& topic) { return topic == "/tf" || topic == "/tf_static"; }
+
+bool is_tf_type(const std::string& type) { return type == "tf/tfMessage" || type == "tf2_msgs/TFMessage"; }
+
+world::Pose2 planar_pose(const Eigen::Vector3d& t, const Eigen::Vector4d& q) {
+  return {t.x(), t.y(), yaw_of_quaternion(q)};
+}
+
+// A LaserScan as world::LaserScan: readings outside [range_min, range_max]
+// or not finite are "no return", stored as range_max.
+world::LaserScan to_world_scan(const RosLaserScan& s) {
+  world::LaserScan out;
+  out.stamp = s.header.stamp;
+  out.angle_min = s.angle_min;
+  out.angle_increment = s.angle_increment;
+  out.range_min = s.range_min;
+  out.range_max = s.range_max;
+  out.ranges.reserve(s.ranges.size());
+  for (float r : s.ranges) out.ranges.push_back(r >= s.range_min && r <= s.range_max ? r : s.range_max);
+  return out;
+}
+
+// Odometry sorts before a scan with the same stamp (the filter moves, then
+// weighs: the paper's Table 1).
+int rank(const world::Measurement& m) { return std::holds_alternative<world::LaserScan>(m) ? 1 : 0; }
+
+}  // namespace
+
+RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : path_(path), scan_topic_(o.scan_topic) {
+  const RosBag bag = RosBag::read_file(path);
+  stats_.chunks = bag.chunks();
+  const std::string odom_frame = strip_frame_slash(o.odom_frame);
+  const std::string base_frame = strip_frame_slash(o.base_frame);
+
+  bool odometry_topic_used = o.odometry == RosOdometrySource::kOdometryTopic;
+  if (o.odometry == RosOdometrySource::kAuto) {
+    for (const RosBagMessage& m : bag.messages())
+      if (bag.connection_of(m).topic == o.odometry_topic) odometry_topic_used = true;
+  }
+
+  std::vector<world::Measurement> in_file_order;
+  std::optional<world::Pose2> offset;
+  std::string scan_frame;
+  double last_record_time = -1.0;
+  std::size_t index = 0;
+  for (const RosBagMessage& m : bag.messages()) {
+    const RosBagConnection& c = bag.connection_of(m);
+    const std::string where = "message " + std::to_string(index++) + " on " + c.topic;
+    if (m.record_time < last_record_time) ++stats_.record_time_steps_back;
+    last_record_time = m.record_time;
+    if (c.topic == o.scan_topic) {
+      if (c.type != "sensor_msgs/LaserScan")
+        throw world::InputError(path, 0, o.scan_topic, "a sensor_msgs/LaserScan topic, got " + c.type);
+      const RosLaserScan scan = decode_laser_scan(m.data, path, where);
+      scan_frame = strip_frame_slash(scan.header.frame_id);
+      in_file_order.push_back(to_world_scan(scan));
+      ++stats_.scans;
+    } else if (is_tf_topic(c.topic) && is_tf_type(c.type)) {
+      ++stats_.tf_messages;
+      for (const RosTransform& t : decode_tf_message(m.data, path, where)) {
+        const std::string parent = strip_frame_slash(t.header.frame_id);
+        const std::string child = strip_frame_slash(t.child_frame_id);
+        if (!odometry_topic_used && parent == odom_frame && child == base_frame)
+          in_file_order.push_back(world::OdometryReading{t.header.stamp, planar_pose(t.translation, t.rotation)});
+      }
+    } else if (odometry_topic_used && c.topic == o.odometry_topic) {
+      if (c.type != "nav_msgs/Odometry")
+        throw world::InputError(path, 0, o.odometry_topic, "a nav_msgs/Odometry topic, got " + c.type);
+      const RosOdometry od = decode_odometry(m.data, path, where);
+      in_file_order.push_back(world::OdometryReading{od.header.stamp, planar_pose(od.position, od.orientation)});
+    }
+  }
+  if (stats_.scans == 0)
+    throw world::InputError(path, 0, o.scan_topic, "sensor_msgs/LaserScan messages on this topic, found none");
+
+  // The laser offset: the first base_frame -> scan frame transform anywhere
+  // in the bag (the scans' frame is known only once a scan is read).
+  for (const RosBagMessage& m : bag.messages()) {
+    const RosBagConnection& c = bag.connection_of(m);
+    if (!is_tf_topic(c.topic) || !is_tf_type(c.type)) continue;
+    for (const RosTransform& t : decode_tf_message(m.data, path, c.topic)) {
+      if (strip_frame_slash(t.header.frame_id) == base_frame && strip_frame_slash(t.child_frame_id) == scan_frame) {
+        offset = planar_pose(t.translation, t.rotation);
+        break;
+      }
+    }
+    if (offset) break;
+  }
+  stats_.laser_offset_from_tf = offset.has_value();
+  laser_offset_ = offset.value_or(world::Pose2());
+
+  double newest = -1.0;
+  for (world::Measurement& m : in_file_order) {
+    if (auto* s = std::get_if<world::LaserScan>(&m)) s->sensor_pose = laser_offset_;
+    if (std::holds_alternative<world::OdometryReading>(m)) ++stats_.odometry;
+    const double t = world::stamp_of(m);
+    if (t < newest) ++stats_.reordered;
+    newest = std::max(newest, t);
+  }
+  if (stats_.odometry == 0)
+    throw world::InputError(path, 0, odometry_topic_used ? o.odometry_topic : "/tf",
+                            odometry_topic_used ? "nav_msgs/Odometry messages, found none"
+                                                : "transforms " + odom_frame + " -> " + base_frame + ", found none");
+  // Time order by header stamps; file order breaks ties (README "Time").
+  std::stable_sort(in_file_order.begin(), in_file_order.end(), [](const auto& a, const auto& b) {
+    const double ta = world::stamp_of(a), tb = world::stamp_of(b);
+    return ta < tb || (ta == tb && rank(a) < rank(b));
+  });
+  stream_ = std::move(in_file_order);
+}
+
+std::optional<world::Measurement> RosBagPlayer::next() {
+  if (cursor_ >= stream_.size()) return std::nullopt;
+  return stream_[cursor_++];
+}
+
+std::string RosBagPlayer::description() const {
+  return "rosbag: " + std::filesystem::path(path_).filename().string() + " (" + scan_topic_ + ")";
+}
+
+RosBagOptions load_ros_bag_options(const world::YamlNode& node) {
+  node.expect_map();
+  node.allow_only({"scan_topic", "odometry", "odometry_topic", "odom_frame", "base_frame"});
+  RosBagOptions o;
+  o.scan_topic = node.get_string("scan_topic", o.scan_topic);
+  if (auto n = node.child("odometry")) {
+    const std::string v = n->as_string();
+    if (v == "auto") o.odometry = RosOdometrySource::kAuto;
+    else if (v == "topic") o.odometry = RosOdometrySource::kOdometryTopic;
+    else if (v == "tf") o.odometry = RosOdometrySource::kTf;
+    else n->fail("expected one of auto | topic | tf");
+  }
+  o.odometry_topic = node.get_string("odometry_topic", o.odometry_topic);
+  o.odom_frame = node.get_string("odom_frame", o.odom_frame);
+  o.base_frame = node.get_string("base_frame", o.base_frame);
+  return o;
+}
+
+}  // namespace sim

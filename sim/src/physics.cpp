@@ -1,0 +1,144 @@
+#include "physics.h"
+
+#include <box2d/box2d.h>
+
+#include <cassert>
+#include <cmath>
+
+#include "sim/convex_pieces.h"
+#include "world/geometry.h"
+
+namespace sim {
+namespace {
+
+b2Vec2 to_b2(const Eigen::Vector2d& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+
+// Closest hit, skipping the robot. Returning the fraction clips the rest of
+// the query to it, so farther fixtures are never tested (Box2D's "closest" mode).
+class ClosestHit : public b2RayCastCallback {
+ public:
+  explicit ClosestHit(const b2Body* ignored) : ignored_(ignored) {}
+  float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
+    if (fixture->GetBody() == ignored_) return -1.0f;  // filter out, continue
+    hit = true;
+    closest_fraction = fraction;
+    return fraction;
+  }
+  bool hit = false;
+  float closest_fraction = 1.0f;
+
+ private:
+  const b2Body* ignored_;
+};
+
+}  // namespace
+
+Physics::Physics(const world::WorldGeometry& world, const RobotConfig& robot,
+                 const std::vector<ObstacleConfig>& obstacles, double step_s)
+    : world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))), step_s_(static_cast<float>(step_s)) {
+  b2BodyDef static_def;
+  static_def.type = b2_staticBody;
+  b2Body* walls = world_->CreateBody(&static_def);
+  for (const auto& footprint : world.footprints())
+    for (const auto& piece : convex_pieces(footprint.vertices, b2_maxPolygonVertices)) {
+      // Box2D welds vertices closer than half a linear slop and, left with a
+      // degenerate hull, silently makes a 2 x 2 m box: weld and check first.
+      std::vector<Eigen::Vector2d> welded;
+      for (const auto& v : piece) {
+        bool unique = true;
+        for (const auto& w : welded) unique = unique && (v - w).norm() > b2_linearSlop;
+        if (unique) welded.push_back(v);
+      }
+      if (welded.size() < 3 || std::abs(world::signed_area(welded)) < 1e-6) continue;
+      std::vector<b2Vec2> points;
+      for (const auto& v : welded) points.push_back(to_b2(v));
+      b2PolygonShape shape;
+      shape.Set(points.data(), static_cast<int32>(points.size()));
+      walls->CreateFixture(&shape, 0.0f);
+      ++static_pieces_;
+    }
+
+  b2BodyDef robot_def;
+  robot_def.type = b2_dynamicBody;
+  robot_def.position = {static_cast<float>(robot.start.x), static_cast<float>(robot.start.y)};
+  robot_def.angle = static_cast<float>(robot.start.theta);
+  robot_def.allowSleep = false;
+  robot_def.bullet = true;  // no tunnelling through a moving obstacle either
+  robot_ = world_->CreateBody(&robot_def);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(robot.footprint_radius);
+  b2FixtureDef robot_fixture;
+  robot_fixture.shape = &disc;
+  robot_fixture.density = static_cast<float>(robot.mass / (M_PI * robot.footprint_radius * robot.footprint_radius));
+  robot_fixture.friction = 0.3f;
+  robot_->CreateFixture(&robot_fixture);
+
+  for (const auto& o : obstacles) {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    def.position = to_b2(o.waypoints.front());
+    def.angle = o.shape == ObstacleConfig::Shape::kBox ? static_cast<float>(o.yaw) : 0.0f;
+    def.allowSleep = false;
+    b2Body* body = world_->CreateBody(&def);
+    if (o.shape == ObstacleConfig::Shape::kCircle) {
+      b2CircleShape c;
+      c.m_radius = static_cast<float>(o.radius);
+      body->CreateFixture(&c, 1.0f);
+    } else {
+      b2PolygonShape box;
+      box.SetAsBox(static_cast<float>(0.5 * o.size.x()), static_cast<float>(0.5 * o.size.y()));
+      body->CreateFixture(&box, 1.0f);
+    }
+    obstacles_.push_back(body);
+  }
+}
+
+Physics::~Physics() = default;
+
+void Physics::set_robot_velocity(double forward, double angular) {
+  const float heading = robot_->GetAngle();
+  robot_->SetLinearVelocity({static_cast<float>(forward) * std::cos(heading), static_cast<float>(forward) * std::sin(heading)});
+  robot_->SetAngularVelocity(static_cast<float>(angular));
+}
+
+void Physics::set_obstacle_velocity(std::size_t index, const Eigen::Vector2d& velocity) {
+  obstacles_.at(index)->SetLinearVelocity(to_b2(velocity));
+}
+
+void Physics::step() {
+  world_->Step(step_s_, 8, 3);
+  // Box2D lets the body angle grow without bound; in float, small turns would
+  // be rounded away after many laps (at 1000 rad one ulp is 6e-5 rad), so wrap it.
+  const float angle = robot_->GetAngle();
+  if (std::abs(angle) > b2_pi)
+    robot_->SetTransform(robot_->GetPosition(), static_cast<float>(world::normalize_angle(angle)));
+}
+
+world::Pose2 Physics::robot_pose() const {
+  const b2Vec2 p = robot_->GetPosition();
+  return {p.x, p.y, robot_->GetAngle()};
+}
+
+void Physics::teleport_robot(const world::Pose2& pose) {
+  robot_->SetTransform({static_cast<float>(pose.x), static_cast<float>(pose.y)}, static_cast<float>(pose.theta));
+  robot_->SetLinearVelocity({0.0f, 0.0f});
+  robot_->SetAngularVelocity(0.0f);
+}
+
+Eigen::Vector2d Physics::obstacle_position(std::size_t index) const {
+  const b2Vec2 p = obstacles_.at(index)->GetPosition();
+  return {p.x, p.y};
+}
+
+std::optional<double> Physics::cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                                        double max_range) const {
+  assert(max_range > 0.0);
+  ++rays_cast_;
+  ClosestHit hit(robot_);
+  const Eigen::Vector2d end = origin + max_range * direction;
+  world_->RayCast(&hit, to_b2(origin), to_b2(end));
+  if (!hit.hit) return std::nullopt;
+  return static_cast<double>(hit.closest_fraction) * max_range;
+}
+
+}  // namespace sim

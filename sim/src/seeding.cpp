@@ -1,0 +1,38 @@
+#include "sim/seeding.h"
+
+#include <cmath>
+
+namespace sim {
+
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= bytes[i];
+    hash *= 1099511628211ULL;
+  }
+  return hash;
+}
+
+std::uint64_t derive_seed(std::uint64_t scenario_seed, const std::string& component_name) {
+  // splitmix64 (Steele, Lea, Flood 2014): neighbouring seeds give unrelated streams.
+  std::uint64_t z = scenario_seed ^ fnv1a(component_name.data(), component_name.size());
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+double standard_normal(std::mt19937_64& rng) {
+  // Marsaglia's polar method: no cosine, which the laser pays for per beam.
+  double u, v, s;
+  do {
+    u = 2.0 * uniform01(rng) - 1.0;
+    v = 2.0 * uniform01(rng) - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  return u * std::sqrt(-2.0 * std::log(s) / s);
+}
+
+}  // namespace sim

@@ -1,0 +1,15 @@
+add_executable(sim_tests
+  seeding_test.cpp
+  laser_noise_test.cpp
+  odometry_noise_test.cpp
+  controllers_test.cpp
+  convex_pieces_test.cpp
+  obstacle_path_test.cpp
+  config_test.cpp
+  simulator_motion_test.cpp
+  simulator_sensors_test.cpp
+  simulator_stream_test.cpp
+  determinism_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE sim test_common GTest::gtest_main GTest::gmock)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,20 @@
+# The real-log players (sim/logs) and `dsmcl map` (tools/map_command.cpp,
+# compiled in here: tools/ is a program, not a library).
+add_executable(sim_logs_tests
+  carmen_log_test.cpp
+  intel_log_test.cpp
+  camera_detections_test.cpp
+  ros_bag_test.cpp
+  lgfloor_bag_test.cpp
+  map_command_test.cpp
+  robustness_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/map_command.cpp
+)
+target_include_directories(sim_logs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../tools)
+find_package(BZip2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+# bz2 and lz4 here too: the tests compress handmade chunks.
+target_link_libraries(sim_logs_tests PRIVATE sim world test_common BZip2::BZip2 PkgConfig::LZ4
+  GTest::gtest_main GTest::gmock)
+gtest_discover_tests(sim_logs_tests DISCOVERY_TIMEOUT 60)
