@@ -3,7 +3,10 @@
 add_executable(dsmcl
   main.cpp
   world_command.cpp
+  run_command.cpp
+  map_command.cpp
+  replay_command.cpp
 )
 target_include_directories(dsmcl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dsmcl PRIVATE DSMCL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(dsmcl PRIVATE world CLI11::CLI11)
+target_link_libraries(dsmcl PRIVATE world sim scenarios CLI11::CLI11)

@@ -2,6 +2,8 @@
 // The dsmcl sub-commands. Each returns the process exit code and throws
 // world::InputError for bad input (main turns it into one line and exit 2).
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,5 +20,41 @@ struct WorldCommandOptions {
   double pixels_per_metre = 40.0;
 };
 int run_world_command(const WorldCommandOptions& options);
+
+struct RunCommandOptions {
+  std::string scenario;
+  std::string out_dir;                 // default runs/<name>_seed<seed>
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;       // --set key.path=value
+  bool overwrite = false;
+  bool frames = false;
+  bool quiet = false;
+};
+int run_run_command(const RunCommandOptions& options);
+
+struct RenderCommandOptions {
+  std::string scenario;
+  std::string at;  // "T1,T2,..."
+  std::string out_dir;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+  bool overwrite = false;
+};
+int run_render_command(const RenderCommandOptions& options);
+
+struct ReplayCommandOptions {
+  std::string log;        // CARMEN log or ROS 1 bag (.bag)
+  std::string map;        // map_server YAML
+  std::string localizer;  // YAML: the keys of one scenario localizers entry (optional)
+  std::string init = "global";  // global | first | x,y,theta
+  std::string out_dir;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;         // overrides of the localizer's keys
+  std::vector<std::string> log_options;  // the player's options, key=value
+  double snapshot_interval = 0.0;        // seconds of log time; 0: none
+  bool overwrite = false;
+  bool quiet = false;
+};
+int run_replay_command(const ReplayCommandOptions& options);
 
 }  // namespace tools

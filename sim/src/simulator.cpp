@@ -45,10 +45,18 @@ long Simulator::steps_for_period(double period_s) const {
   return std::max(1L, std::lround(period_s * config_.physics_hz));
 }
 
-void Simulator::add_frame_sensor(std::unique_ptr<FrameSensor> sensor) {
+void Simulator::add_frame_sensor(std::unique_ptr<FrameSensor> sensor, bool on) {
   assert(sensor != nullptr && sensor->period_s() > 0.0);
+  if (!on) cameras_off_.insert(sensor->id());
   const long period = steps_for_period(sensor->period_s());
   frame_sources_.push_back({std::move(sensor), period});
+}
+
+void Simulator::add_detection_sensor(std::unique_ptr<DetectionSensor> sensor, bool on) {
+  assert(sensor != nullptr && sensor->period_s() > 0.0);
+  if (!on) cameras_off_.insert(sensor->id());
+  const long period = steps_for_period(sensor->period_s());
+  detection_sources_.push_back({std::move(sensor), period});
 }
 
 std::string Simulator::description() const {
@@ -148,19 +156,28 @@ void Simulator::emit_step() {
   std::vector<const FrameSource*> frames_due;
   for (const auto& f : frame_sources_)
     if (step_ % f.period_steps == 0 && cameras_off_.count(f.sensor->id()) == 0) frames_due.push_back(&f);
+  std::vector<const DetectionSource*> detections_due;
+  for (const auto& d : detection_sources_)
+    if (step_ % d.period_steps == 0 && cameras_off_.count(d.sensor->id()) == 0) detections_due.push_back(&d);
 
   if (odometry_due) {
     update_odometry_reading();
     pending_.push_back(world::OdometryReading{now, odometry_pose_});
   }
-  if (odometry_due || laser_due || !frames_due.empty()) pending_.push_back(world::GroundTruth{now, true_pose_});
+  const bool cameras_due = !frames_due.empty() || !detections_due.empty();
+  if (odometry_due || laser_due || cameras_due) pending_.push_back(world::GroundTruth{now, true_pose_});
   if (laser_due) pending_.push_back(scan());
-  if (!frames_due.empty()) {
+  if (cameras_due) {
     const SceneState s = scene();
     for (const FrameSource* f : frames_due)
       if (auto frame = f->sensor->capture(s)) {
         frame->stamp = now;
         pending_.push_back(std::move(*frame));
+      }
+    for (const DetectionSource* d : detections_due)
+      if (auto detection = d->sensor->detect(s)) {
+        detection->stamp = now;
+        pending_.push_back(std::move(*detection));
       }
   }
 }

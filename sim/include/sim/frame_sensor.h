@@ -1,8 +1,8 @@
 #pragma once
 // The hook for virtual cameras (cameras issue): a sensor that produces a
-// frame at its own rate from the current scene. sim only knows this
-// interface; the cameras library implements it (an OSMesa render of the
-// scene) and the scenario runner hands instances to Simulator::add_frame_sensor.
+// frame at its own rate from the current scene. The simulator only knows
+// this interface; sim/camera_sensors.h implements it with cameras/'s OSMesa
+// renderer, and the scenario runner adds those (sim::add_cameras).
 
 #include <optional>
 #include <string>
@@ -42,6 +42,17 @@ class FrameSensor {
   // The frame for this scene, stamped scene.stamp; nothing when the sensor
   // has no frame to give (dropped frame). Not called while the camera is off.
   virtual std::optional<world::CameraFrame> capture(const SceneState& scene) = 0;
+};
+
+// A camera that reports detections directly, with no frame (the analytic
+// fast path, `detector: analytic`): switched and scheduled like a FrameSensor.
+class DetectionSensor {
+ public:
+  virtual ~DetectionSensor() = default;
+  virtual std::string id() const = 0;
+  virtual double period_s() const = 0;
+  // The detection for this scene, stamped scene.stamp; nothing when the robot is not seen.
+  virtual std::optional<world::Detection> detect(const SceneState& scene) = 0;
 };
 
 }  // namespace sim

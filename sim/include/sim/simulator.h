@@ -12,6 +12,7 @@
 //   GroundTruth   once, when anything below or above is emitted at this stamp
 //   LaserScan     every round(physics_hz / laser.rate) steps (if enabled)
 //   CameraFrame   from each frame sensor that is on, every round(period * physics_hz) steps
+//   Detection     from each detection sensor that is on, likewise
 // A measurement describes the state after the step that ended at its stamp
 // (and after that stamp's events).
 
@@ -44,8 +45,11 @@ class Simulator : public MeasurementSource {
   ~Simulator() override;
 
   // Frames from this sensor enter the stream at its own period from the next
-  // step on; camera_off / camera_on events with its id switch it.
-  void add_frame_sensor(std::unique_ptr<FrameSensor> sensor);
+  // step on; camera_off / camera_on events with its id switch it. With
+  // `on` false it starts switched off (until a camera_on event).
+  void add_frame_sensor(std::unique_ptr<FrameSensor> sensor, bool on = true);
+  // The same for a sensor that emits detections instead of frames.
+  void add_detection_sensor(std::unique_ptr<DetectionSensor> sensor, bool on = true);
 
   std::optional<world::Measurement> next() override;
   std::string description() const override;
@@ -65,6 +69,10 @@ class Simulator : public MeasurementSource {
  private:
   struct FrameSource {
     std::unique_ptr<FrameSensor> sensor;
+    long period_steps = 1;
+  };
+  struct DetectionSource {
+    std::unique_ptr<DetectionSensor> sensor;
     long period_steps = 1;
   };
 
@@ -88,6 +96,7 @@ class Simulator : public MeasurementSource {
   std::vector<double> obstacle_walked_;  // metres along each path
   std::vector<bool> obstacle_moving_;
   std::vector<FrameSource> frame_sources_;
+  std::vector<DetectionSource> detection_sources_;
   std::set<std::string> cameras_off_;
   std::size_t next_event_ = 0;
   std::deque<world::Measurement> pending_;

@@ -1,0 +1,20 @@
+# The particle filter; depends on world only (never on sim/ or cameras/).
+add_library(localization
+  src/config.cpp
+  src/particles.cpp
+  src/motion/odometry_model.cpp
+  src/sensor/laser_beams.cpp
+  src/sensor/likelihood_field.cpp
+  src/sensor/ray_table.cpp
+  src/sensor/beam_model.cpp
+  src/resampling.cpp
+  src/kld.cpp
+  src/estimate.cpp
+  src/thread_pool.cpp
+  src/mcl.cpp
+)
+# The likelihood field's index loop is written to vectorize (SSE2, no
+# -march): exact integer and float work, no reassociation, same results.
+set_source_files_properties(src/sensor/likelihood_field.cpp PROPERTIES COMPILE_OPTIONS "-ftree-loop-vectorize;-fvect-cost-model=dynamic")
+target_include_directories(localization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(localization PUBLIC world Threads::Threads)

@@ -1,0 +1,84 @@
+#pragma once
+// Every parameter of the particle filter, with defaults chosen for real logs
+// (amcl's likelihood_field_prob tuning), and the strict YAML loader next to
+// it. Keys are documented in localization/README.md.
+
+#include <cstdint>
+#include <string>
+
+#include "localization/motion/odometry_model.h"
+#include "localization/sensor/beam_model.h"
+#include "localization/sensor/likelihood_field.h"
+
+namespace world {
+class YamlNode;
+}
+
+namespace localization {
+
+struct KldParams {
+  bool enabled = true;          // adapt the particle count between min and max
+  double error = 0.05;          // epsilon: bound on the KL divergence between sample set and posterior
+  double quantile = 2.33;       // z: upper standard normal quantile of the bound's confidence (2.33 = 99%)
+  double bin_size_xy = 0.5;     // metres, histogram bin along x and y
+  double bin_size_theta = 0.1745329251994;  // radians (10 degrees), histogram bin along theta
+};
+
+struct RecoveryParams {
+  // Augmented MCL (Probabilistic Robotics 8.3.5, Table 8.3); 0 disables.
+  double alpha_slow = 0.001;  // smoothing rate of the long-term average likelihood, per update
+  double alpha_fast = 0.1;    // smoothing rate of the short-term average likelihood, per update
+  // A fixed share of uniform random samples at every resampling (the paper's
+  // "a few random samples"); 0 disables.
+  double random_fraction = 0.0;
+};
+
+struct MclConfig {
+  std::size_t min_particles = 500;    // KLD lower bound (with KLD off the count stays at max_particles)
+  std::size_t max_particles = 20000;  // KLD upper bound; the count after initialization
+  double update_min_d = 0.15;  // metres of odometric travel before the next filter update
+  double update_min_a = 0.15;  // radians of odometric turn before the next filter update
+  std::string laser_model = "likelihood_field";  // "likelihood_field" | "beam"
+  // Likelihood tempering: when a scan's full likelihood would leave an
+  // effective sample size below tempering_min_ess_fraction * count, its
+  // log-likelihoods are scaled by the largest factor in (0, 1] that keeps
+  // that size (0 disables). Beams are not independent and 60 of them make a
+  // likelihood far narrower than a global particle cloud can sample; without
+  // this, global localization locks onto the few particles that happen to
+  // fit best. Office test, 20 seeds, 20 000 particles: 5 converge without
+  // tempering, 14 at 0.05, 20 at 0.5 (and 38 of seeds 20-59).
+  double tempering_min_ess_fraction = 0.5;
+  // ...but only while the filter is not tracking one hypothesis: its heaviest
+  // cluster holds under 90% of the weight, or that cluster's position spread
+  // sqrt(var x + var y) is at least this (metres; 0 tempers always). While
+  // tracking with poor odometry, tempering threw away evidence the filter
+  // needed: Intel lab log, position RMSE 0.29 m tempered always, 0.07 m not.
+  double tempering_min_spread = 1.0;
+  // Every scan's log-likelihood is multiplied by this (in (0, 1]): the beams
+  // of one scan are correlated (and successive scans overlap), so their
+  // product overstates the evidence. 1 keeps the full product.
+  double laser_likelihood_exponent = 1.0;
+  OdometryMotionParams motion;
+  LikelihoodFieldParams likelihood_field;
+  BeamModelParams beam;
+  // Resample only when the effective sample size falls below
+  // selective_resampling_fraction * count (Doucet); otherwise every update.
+  bool selective_resampling = false;
+  double selective_resampling_fraction = 0.5;
+  RecoveryParams recovery;
+  KldParams kld;
+  double cluster_bin_size_xy = 0.5;            // metres, bins joined into clusters when adjacent
+  double cluster_bin_size_theta = 0.5235987756;  // radians (30 degrees)
+  int threads = 1;  // sensor update threads (1 or more); results are identical for any count
+};
+
+// Reads one localizer's mapping; `name` and `init` may be present and are
+// ignored (the scenario runner reads them). Unknown keys, wrong types and
+// out-of-range values throw world::InputError naming file, line and key.
+MclConfig parse_mcl_config(const world::YamlNode& node);
+
+// Programmer-side check of a config built in code (asserts nothing; throws
+// std::invalid_argument naming the field).
+void validate(const MclConfig& config);
+
+}  // namespace localization

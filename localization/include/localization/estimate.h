@@ -1,0 +1,38 @@
+#pragma once
+// The pose estimate from a weighted particle set: particles are binned in
+// (x, y, theta), adjacent occupied bins form a cluster (a hypothesis, as in
+// amcl), and the estimate is the heaviest cluster's weighted mean. Headings
+// use circular statistics: the mean is the direction of the mean unit
+// vector, the variance -2 ln R with R the mean resultant length.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "world/pose2.h"
+
+namespace localization {
+
+struct ParticleSet;
+
+struct Cluster {
+  world::Pose2 mean;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // (x, y, theta): m^2, m*rad, rad^2
+  double weight = 0.0;                                    // share of the total weight, (0, 1]
+};
+
+struct Estimate {
+  world::Pose2 pose;                                      // the heaviest cluster's mean
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // the heaviest cluster's covariance
+  std::vector<Cluster> clusters;                          // heaviest first
+};
+
+// Weighted mean and covariance of the particles `indices` (all when empty)
+// with linear weights `weights`; weight is their sum.
+Cluster weighted_statistics(const ParticleSet& particles, const std::vector<double>& weights,
+                            const std::vector<std::size_t>& indices);
+
+// Clusters of bins of size bin_xy (m) x bin_theta (rad), 26-connected with
+// heading wrap-around; an empty set gives an empty estimate.
+Estimate estimate_from_particles(const ParticleSet& particles, double bin_xy, double bin_theta);
+
+}  // namespace localization

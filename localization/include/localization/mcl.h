@@ -1,0 +1,115 @@
+#pragma once
+// Monte Carlo localization from laser and odometry (Probabilistic Robotics
+// 8.3; the paper's Table 1), with KLD-sampling, augmented-MCL recovery and a
+// generic weighting hook for other sensors (the camera detections).
+//
+// Order per filter update (on_laser, once the robot has moved enough):
+// resample the weights of the previous update (and of any hook calls since),
+// move every particle by the odometry since the last update, weigh by the
+// scan. So the weights seen between updates carry all the evidence.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "localization/config.h"
+#include "localization/estimate.h"
+#include "localization/particles.h"
+#include "world/measurements.h"
+#include "world/occupancy_grid.h"
+
+namespace localization {
+
+class BeamModel;
+class LikelihoodFieldModel;
+class ThreadPool;
+
+class Mcl {
+ public:
+  // Throws std::invalid_argument for an invalid config or a map without free cells.
+  Mcl(MclConfig config, std::shared_ptr<const world::OccupancyGrid> map, std::uint64_t seed);
+  ~Mcl();
+  Mcl(Mcl&&) noexcept;
+  Mcl& operator=(Mcl&&) noexcept;
+
+  // max_particles poses uniform over the map's free cells, uniform headings.
+  void initialize_global();
+  // max_particles poses from a Gaussian (x, y, theta; m^2, rad^2) around `mean`.
+  void initialize_gaussian(const world::Pose2& mean, const Eigen::Matrix3d& covariance);
+
+  // Keeps the latest odometry; the motion is applied at the next update.
+  void on_odometry(const world::OdometryReading& odom);
+  // Runs a filter update when this is the first scan since initialization or
+  // the odometry moved by update_min_d or turned by update_min_a; returns
+  // whether it did. Initializes globally first if never initialized.
+  bool on_laser(const world::LaserScan& scan);
+  // Multiplies every weight by exp(log_likelihood(pose)), then normalises;
+  // `pose` is the particle moved by the odometry since the last update (the
+  // robot's pose now, as for estimate()).
+  // A result of -inf or NaN for every particle is a collapse: the call is
+  // ignored and the next resampling draws uniform samples instead.
+  void apply_log_likelihood(const std::function<double(const world::Pose2&)>& log_likelihood);
+
+  // The heaviest cluster's mean and covariance, and all clusters. Poses are
+  // moved by the odometry received since the last update, so the estimate
+  // follows the robot between updates.
+  Estimate estimate() const;
+  std::size_t size() const { return particles_.size(); }
+  double effective_sample_size() const { return particles_.effective_sample_size(); }
+  // Particles as of the last update (not moved by later odometry).
+  const std::vector<double>& xs() const { return particles_.x; }
+  const std::vector<double>& ys() const { return particles_.y; }
+  const std::vector<double>& thetas() const { return particles_.theta; }
+  std::vector<double> weights() const { return particles_.weights(); }
+  const ParticleSet& particles() const { return particles_; }
+  // The paper's error: sum of w_i * |p_i - reference| (metres) over all
+  // particles, each moved by the odometry since the last update.
+  double mean_sample_distance(const Eigen::Vector2d& reference) const;
+
+  const MclConfig& config() const { return config_; }
+  std::size_t update_count() const { return updates_; }
+  std::size_t collapse_count() const { return collapses_; }
+  // Probability that the next resampling replaces a sample by a uniform one.
+  double random_sample_probability() const;
+  // The factor the last scan's log-likelihoods were scaled by (1: none).
+  double last_tempering() const { return last_tempering_; }
+
+ private:
+  void sensor_update(const world::LaserScan& scan);
+  // Adds per-particle log-likelihoods; returns the log of the average
+  // likelihood (the marginal), -inf on collapse (weights untouched).
+  double reweigh(const std::vector<double>& log_likelihoods);
+  // The heaviest cluster holds >= 90% of the weight and is compact
+  // (tempering_min_spread): no tempering then.
+  bool tracking_one_hypothesis() const;
+  void resample();
+  void uniform_pose(double& x, double& y, double& theta);
+  world::Pose2 odometry_since_update() const;
+
+  MclConfig config_;
+  std::shared_ptr<const world::OccupancyGrid> map_;
+  std::mt19937_64 rng_;
+  ParticleSet particles_;
+  std::vector<double> log_likelihoods_;  // scratch, one per particle
+  std::vector<std::size_t> free_cells_;  // row-major indices of the map's free cells
+  std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<LikelihoodFieldModel> likelihood_field_;
+  std::unique_ptr<BeamModel> beam_;
+
+  bool initialized_ = false;
+  bool update_pending_ = true;   // the next scan updates regardless of motion
+  bool weights_changed_ = false; // evidence since the last resampling
+  bool have_odometry_ = false;
+  world::Pose2 odometry_latest_, odometry_at_update_;
+  // Augmented MCL state: logs of the slow and fast averages of the per-beam likelihood.
+  double log_w_slow_ = 0.0, log_w_fast_ = 0.0;
+  bool recovery_started_ = false;
+  bool collapsed_ = false;
+  std::size_t updates_ = 0, collapses_ = 0;
+  double last_tempering_ = 1.0;
+};
+
+}  // namespace localization

@@ -1,0 +1,69 @@
+#pragma once
+// The beam model of the paper's Fig. 1 (Probabilistic Robotics 6.3, Table
+// 6.1): per beam a mixture of a Gaussian around the expected range, an
+// exponential for short readings (unmodelled obstacles), a point mass at the
+// maximum range and a uniform part; the product over beams, in log space.
+// Expected ranges come from a RayTable; log p(z | z*) from a table quantised
+// in steps of max(1 cm, max_range / 1000).
+
+#include <memory>
+#include <vector>
+
+#include "localization/sensor/ray_table.h"
+#include "world/measurements.h"
+#include "world/occupancy_grid.h"
+
+namespace localization {
+
+struct ParticleSet;
+class ThreadPool;
+
+struct BeamModelParams {
+  double hit_weight = 0.85;     // z_hit, Gaussian around the expected range
+  double short_weight = 0.05;   // z_short, exponential for readings shorter than expected
+  double max_weight = 0.05;     // z_max, point mass at the maximum range
+  double random_weight = 0.05;  // z_rand, uniform over [0, max_range)
+  double hit_stddev = 0.2;      // sigma_hit, metres
+  double short_decay = 0.1;     // lambda_short, 1/metres
+  int max_beams = 60;           // beams used per scan, evenly spaced (0: all)
+  double max_range = 0.0;       // metres; 0 uses the scan's range_max
+  int table_angles = 360;       // directions of the expected-range table (lowered to fit the budget)
+  double table_max_megabytes = 200.0;  // memory budget of the expected-range table, MiB (2^20 bytes)
+};
+
+class BeamModel {
+ public:
+  BeamModel(const BeamModelParams& params, std::shared_ptr<const world::OccupancyGrid> grid, ThreadPool* pool);
+
+  // Selects the beams of `scan`; (re)builds the tables when the maximum range changes.
+  void set_scan(const world::LaserScan& scan);
+  std::size_t beam_count() const { return ranges_.size(); }
+
+  double log_likelihood(double x, double y, double theta) const;
+  void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out) const;
+
+  // The mixture's p(z | z*) at full precision (no quantisation), for tests.
+  double probability(double measured, double expected) const;
+  // Expected range of the selected beam `beam` for a robot at (x, y, theta).
+  double expected_range(double x, double y, double theta, std::size_t beam) const;
+  const RayTable* table() const { return table_.get(); }
+
+ private:
+  void build_tables(double max_range);
+
+  BeamModelParams params_;
+  std::shared_ptr<const world::OccupancyGrid> grid_;
+  ThreadPool* pool_;
+  std::unique_ptr<RayTable> table_;
+  double max_range_ = -1.0;
+  double quantum_ = 0.01;  // metres per bin of the log-probability table
+  int bins_ = 0;
+  std::vector<float> log_p_;  // [measured bin][expected bin]
+  // Selected beams: measured-range bin, direction in the robot frame, and
+  // the sensor's offset in the robot frame.
+  std::vector<int> ranges_;
+  std::vector<double> angles_;
+  double sensor_x_ = 0.0, sensor_y_ = 0.0;
+};
+
+}  // namespace localization

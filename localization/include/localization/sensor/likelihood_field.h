@@ -1,0 +1,69 @@
+#pragma once
+// The likelihood field laser model (Probabilistic Robotics 6.4, Table 6.3) as
+// amcl's likelihood_field_prob: the product over beams of
+//   p = z_hit * exp(-d^2 / (2 sigma_hit^2)) + z_rand / max_range,
+// summed in log space. Max-range readings carry no end point and are skipped.
+// The per-cell distance is precomputed as one byte (max_obstacle_distance /
+// 255 steps, under 1 cm) and log p read from a 256-entry table: a 30 m x 30 m
+// map at 5 cm fits in 400 KB, so scattered particles stay in cache.
+//
+// d is the distance from the end point's cell to the nearest obstacle
+// SURFACE, on both sides of it: half a cell for the free cells and the
+// occupied cells along a wall face, growing into open space and into the
+// wall alike. amcl measures to occupied cell centres (d = 0 anywhere inside a
+// wall), which rewards end points pushed into walls: with 2 cm range noise
+// that biased our estimates by 5 cm towards what the laser sees.
+
+#include <cstdint>
+#include <vector>
+
+#include "world/distance_field.h"
+#include "world/measurements.h"
+#include "world/occupancy_grid.h"
+
+namespace localization {
+
+struct ParticleSet;
+
+struct LikelihoodFieldParams {
+  double hit_weight = 0.95;            // z_hit, weight of the Gaussian around the nearest obstacle
+  double random_weight = 0.05;         // z_rand, weight of the uniform part over [0, max_range]
+  double hit_stddev = 0.15;            // sigma_hit, metres
+  double max_obstacle_distance = 2.0;  // metres; farther end points count as this far
+  int max_beams = 60;                  // beams used per scan, evenly spaced (0: all)
+  double max_range = 0.0;              // metres; 0 uses the scan's range_max
+};
+
+class LikelihoodFieldModel {
+ public:
+  LikelihoodFieldModel(const LikelihoodFieldParams& params, const world::OccupancyGrid& grid);
+
+  // Selects the beams of `scan`; rebuilds the table when the maximum range changes.
+  void set_scan(const world::LaserScan& scan);
+  std::size_t beam_count() const { return end_x_.size(); }
+
+  // Sum over the selected beams of log p, for a robot at (x, y, theta).
+  double log_likelihood(double x, double y, double theta) const;
+  // out[i - begin] = log_likelihood of particle i, for i in [begin, end).
+  void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out) const;
+
+  // log p for an end point at distance `distance_m` from the nearest obstacle
+  // (exact; the filter reads it quantised to max_obstacle_distance / 255).
+  double log_p_at_distance(double distance_m) const;
+  // d of the cell (col, row) in metres (see above).
+  double surface_distance(int col, int row) const { return surface_distance_[static_cast<std::size_t>(row) * width_ + col]; }
+
+ private:
+  void build_table(double max_range);
+
+  LikelihoodFieldParams params_;
+  std::vector<float> surface_distance_;  // per cell, row-major as the grid
+  std::vector<std::uint8_t> distance_code_;  // per cell: round(d / max_obstacle_distance * 255); then 255 for off-map
+  float log_p_of_code_[256] = {};            // log p at each coded distance
+  double table_max_range_ = -1.0;
+  double origin_x_ = 0.0, origin_y_ = 0.0, inverse_resolution_ = 1.0;
+  int width_ = 0, height_ = 0;
+  std::vector<float> end_x_, end_y_;  // selected beams' end points, robot frame, in cells
+};
+
+}  // namespace localization

@@ -1,0 +1,90 @@
+#include "localization/sensor/beam_model.h"
+
+#include <cmath>
+
+#include "localization/particles.h"
+#include "localization/sensor/laser_beams.h"
+
+namespace localization {
+
+BeamModel::BeamModel(const BeamModelParams& params, std::shared_ptr<const world::OccupancyGrid> grid,
+                     ThreadPool* pool)
+    : params_(params), grid_(std::move(grid)), pool_(pool) {}
+
+double BeamModel::probability(double z, double expected) const {
+  const BeamModelParams& p = params_;
+  const double zmax = max_range_;
+  const double e = z - expected;
+  double pz = p.hit_weight * std::exp(-e * e / (2.0 * p.hit_stddev * p.hit_stddev)) /
+              (p.hit_stddev * std::sqrt(2.0 * M_PI));
+  if (z < expected) pz += p.short_weight * p.short_decay * std::exp(-p.short_decay * z);
+  if (z >= zmax) pz += p.max_weight;
+  if (z < zmax) pz += p.random_weight / zmax;
+  return pz;
+}
+
+void BeamModel::build_tables(double max_range) {
+  max_range_ = max_range;
+  table_ = std::make_unique<RayTable>(*grid_, max_range, params_.table_angles,
+                                      params_.table_max_megabytes * 1024.0 * 1024.0, pool_);
+  quantum_ = std::max(0.01, max_range / 1000.0);
+  bins_ = static_cast<int>(std::ceil(max_range / quantum_)) + 1;  // last bin: the maximum range itself
+  log_p_.resize(static_cast<std::size_t>(bins_) * bins_);
+  for (int m = 0; m < bins_; ++m) {
+    const double z = m == bins_ - 1 ? max_range : m * quantum_;
+    for (int x = 0; x < bins_; ++x)
+      log_p_[static_cast<std::size_t>(m) * bins_ + x] = static_cast<float>(std::log(probability(z, std::min(x * quantum_, max_range))));
+  }
+}
+
+void BeamModel::set_scan(const world::LaserScan& scan) {
+  const double max_range = effective_max_range(scan, params_.max_range);
+  if (max_range != max_range_) build_tables(max_range);
+  ranges_.clear();
+  angles_.clear();
+  for (const LaserBeam& b : select_beams(scan, params_.max_beams, max_range, true)) {
+    ranges_.push_back(b.max_range ? bins_ - 1 : std::min(bins_ - 2, static_cast<int>(std::lround(b.range / quantum_))));
+    angles_.push_back(b.angle);
+  }
+  sensor_x_ = scan.sensor_pose.x;
+  sensor_y_ = scan.sensor_pose.y;
+}
+
+double BeamModel::expected_range(double x, double y, double theta, std::size_t beam) const {
+  const double c = std::cos(theta), s = std::sin(theta);
+  const world::CellIndex cell = grid_->cell_of({x + c * sensor_x_ - s * sensor_y_, y + s * sensor_x_ + c * sensor_y_});
+  if (!grid_->in_bounds(cell.col, cell.row)) return 0.0;
+  const std::int32_t row = table_->row_of(cell.col, cell.row);
+  return row < 0 ? 0.0 : table_->range(row, table_->angle_index(theta + angles_[beam]));
+}
+
+double BeamModel::log_likelihood(double x, double y, double theta) const {
+  const double c = std::cos(theta), s = std::sin(theta);
+  const world::CellIndex cell = grid_->cell_of({x + c * sensor_x_ - s * sensor_y_, y + s * sensor_x_ + c * sensor_y_});
+  const std::int32_t row = grid_->in_bounds(cell.col, cell.row) ? table_->row_of(cell.col, cell.row) : -1;
+  const std::size_t n = ranges_.size();
+  const float* log_p = log_p_.data();
+  double sum = 0.0;
+  if (row < 0) {
+    // Inside an obstacle or off the free space: every expected range is 0.
+    for (std::size_t b = 0; b < n; ++b) sum += log_p[static_cast<std::size_t>(ranges_[b]) * bins_];
+    return sum;
+  }
+  const std::uint16_t* expected_mm = table_->row_data(row);
+  const int angles = table_->angles();
+  const double per_radian = angles / (2.0 * M_PI);
+  const double inverse_quantum_mm = 0.001 / quantum_;
+  for (std::size_t b = 0; b < n; ++b) {
+    long k = std::lround((theta + angles_[b]) * per_radian) % angles;
+    if (k < 0) k += angles;
+    const int expected_bin = static_cast<int>(expected_mm[k] * inverse_quantum_mm + 0.5);
+    sum += log_p[static_cast<std::size_t>(ranges_[b]) * bins_ + expected_bin];
+  }
+  return sum;
+}
+
+void BeamModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out) const {
+  for (std::size_t i = begin; i < end; ++i) out[i - begin] = log_likelihood(p.x[i], p.y[i], p.theta[i]);
+}
+
+}  // namespace localization

@@ -1,0 +1,116 @@
+#include "localization/sensor/likelihood_field.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "localization/particles.h"
+#include "localization/sensor/laser_beams.h"
+
+namespace localization {
+
+LikelihoodFieldModel::LikelihoodFieldModel(const LikelihoodFieldParams& params, const world::OccupancyGrid& grid)
+    : params_(params) {
+  // Distance of free cells to the nearest occupied one, and of occupied cells
+  // to the nearest non-occupied one (the grid with roles swapped); half a
+  // cell less, so both sides of a face read half a cell.
+  const double half_cell = 0.5 * grid.resolution();
+  const double cap = params.max_obstacle_distance + half_cell;
+  const world::DistanceField to_occupied(grid, cap);
+  world::OccupancyGrid swapped(grid.width(), grid.height(), grid.resolution(), grid.origin());
+  for (int r = 0; r < grid.height(); ++r)
+    for (int c = 0; c < grid.width(); ++c)
+      swapped.set(c, r, grid.at(c, r) == world::OccupancyGrid::kOccupied ? world::OccupancyGrid::kFree
+                                                                        : world::OccupancyGrid::kOccupied);
+  const world::DistanceField to_free(swapped, cap);
+  surface_distance_.resize(grid.cells().size());
+  for (std::size_t i = 0; i < surface_distance_.size(); ++i) {
+    const bool occupied = grid.cells()[i] == world::OccupancyGrid::kOccupied;
+    const double d = occupied ? to_free.data()[i] : to_occupied.data()[i];
+    surface_distance_[i] = static_cast<float>(std::clamp(d - half_cell, 0.0, params.max_obstacle_distance));
+  }
+  // One extra cell at the end stands for "off the map" (coded as far).
+  distance_code_.assign(surface_distance_.size() + 1, 255);
+  for (std::size_t i = 0; i < surface_distance_.size(); ++i)
+    distance_code_[i] = static_cast<std::uint8_t>(std::lround(surface_distance_[i] / params.max_obstacle_distance * 255.0));
+  origin_x_ = grid.origin().x();
+  origin_y_ = grid.origin().y();
+  inverse_resolution_ = 1.0 / grid.resolution();
+  width_ = grid.width();
+  height_ = grid.height();
+}
+
+double LikelihoodFieldModel::log_p_at_distance(double d) const {
+  assert(table_max_range_ > 0.0);
+  d = std::min(d, params_.max_obstacle_distance);
+  const double s = params_.hit_stddev;
+  return std::log(params_.hit_weight * std::exp(-d * d / (2.0 * s * s)) + params_.random_weight / table_max_range_);
+}
+
+void LikelihoodFieldModel::build_table(double max_range) {
+  table_max_range_ = max_range;
+  for (int code = 0; code < 256; ++code)
+    log_p_of_code_[code] = static_cast<float>(log_p_at_distance(code / 255.0 * params_.max_obstacle_distance));
+}
+
+void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
+  const double max_range = effective_max_range(scan, params_.max_range);
+  if (max_range != table_max_range_) build_table(max_range);
+  end_x_.clear();
+  end_y_.clear();
+  for (const LaserBeam& b : select_beams(scan, params_.max_beams, max_range, false)) {
+    end_x_.push_back(static_cast<float>(b.end_x * inverse_resolution_));
+    end_y_.push_back(static_cast<float>(b.end_y * inverse_resolution_));
+  }
+}
+
+double LikelihoodFieldModel::log_likelihood(double x, double y, double theta) const {
+  // Float, in cell units: exact enough for cell lookups on maps up to 4096
+  // cells a side, and 4 beams per SSE2 instruction. The index loop has no
+  // branch and no reduction, so GCC vectorizes it (this file is built with
+  // loop vectorization, see CMakeLists.txt); the sums stay scalar, in order.
+  const float c = static_cast<float>(std::cos(theta)), s = static_cast<float>(std::sin(theta));
+  const float x0 = static_cast<float>((x - origin_x_) * inverse_resolution_);
+  const float y0 = static_cast<float>((y - origin_y_) * inverse_resolution_);
+  const float w = static_cast<float>(width_), h = static_cast<float>(height_);
+  const std::int32_t outside = static_cast<std::int32_t>(distance_code_.size() - 1);  // coded 255
+  const std::size_t n = end_x_.size();
+  const float* bx = end_x_.data();
+  const float* by = end_y_.data();
+  const std::uint8_t* code = distance_code_.data();
+  double sum0 = 0.0, sum1 = 0.0, sum2 = 0.0, sum3 = 0.0;
+  constexpr std::size_t kBlock = 64;
+  std::int32_t cell[kBlock];
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t count = std::min(kBlock, n - first);
+    for (std::size_t k = 0; k < count; ++k) {
+      const float fx = x0 + c * bx[first + k] - s * by[first + k];
+      const float fy = y0 + s * bx[first + k] + c * by[first + k];
+      // The comparisons also reject NaN.
+      // Bitwise &: no branch, so the loop vectorizes.
+      const bool inside = (fx >= 0.0f) & (fy >= 0.0f) & (fx < w) & (fy < h);
+      // Clamped first so the conversion is defined for any end point.
+      const float cx = std::min(std::max(fx, 0.0f), w - 1.0f), cy = std::min(std::max(fy, 0.0f), h - 1.0f);
+      const std::int32_t index = static_cast<std::int32_t>(cy) * width_ + static_cast<std::int32_t>(cx);
+      cell[k] = inside ? index : outside;
+    }
+    // Four sums: one running sum is a chain of dependent adds (4 cycles
+    // each) that costs more than the rest of the loop.
+    std::size_t k = 0;
+    for (; k + 4 <= count; k += 4) {
+      sum0 += log_p_of_code_[code[cell[k]]];
+      sum1 += log_p_of_code_[code[cell[k + 1]]];
+      sum2 += log_p_of_code_[code[cell[k + 2]]];
+      sum3 += log_p_of_code_[code[cell[k + 3]]];
+    }
+    for (; k < count; ++k) sum0 += log_p_of_code_[code[cell[k]]];
+  }
+  return (sum0 + sum1) + (sum2 + sum3);
+}
+
+void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end,
+                                           double* out) const {
+  for (std::size_t i = begin; i < end; ++i) out[i - begin] = log_likelihood(p.x[i], p.y[i], p.theta[i]);
+}
+
+}  // namespace localization

@@ -1,0 +1,12 @@
+add_library(scenarios
+  src/overrides.cpp
+  src/metrics.cpp
+  src/recorder.cpp
+  src/snapshot.cpp
+  src/scenario.cpp
+  src/runner.cpp
+  src/camera_pipeline.cpp
+)
+target_include_directories(scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(scenarios PRIVATE DSMCL_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(scenarios PUBLIC world localization sim)

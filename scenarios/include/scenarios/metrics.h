@@ -1,0 +1,51 @@
+#pragma once
+// Per-scan metrics and the run summary computed from them (issue 4's
+// contract: converged = position error below 0.3 m from then on to the end of
+// the run or to the next kidnap; times counted from the start of the run).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "world/pose2.h"
+
+namespace scenarios {
+
+// One metrics.csv row (one localizer, one laser scan).
+struct MetricsRow {
+  double t = 0.0;  // seconds since the start of the run
+  world::Pose2 truth, estimate;
+  double error_m = 0.0;          // |estimate - truth| position
+  double error_theta_deg = 0.0;  // |heading difference|
+  double sample_error_m = 0.0;   // the paper's: mean distance of all samples from the truth
+  std::size_t particles = 0;
+  double neff = 0.0;
+};
+
+struct Recovery {
+  double kidnap_at_s = 0.0;
+  std::optional<double> recovered_at_s;  // time (from the start) it converged again
+};
+
+struct LocalizerSummary {
+  std::optional<double> converged_at_s;
+  double final_error_m = 0.0;
+  std::optional<double> rmse_after_convergence_m;
+  std::optional<double> heading_rmse_after_convergence_deg;
+  double mean_particles = 0.0;
+  std::vector<Recovery> recoveries;  // one per kidnap
+  // Filled by the runner (not by summarize): cost of the filter and the
+  // reference-free fit of the scans to the map.
+  std::optional<double> ms_per_update;         // wall ms per filter update (motion + sensor + resampling)
+  std::optional<double> ns_per_particle_beam;  // wall ns per particle per beam used
+  std::optional<double> beams_within_10cm;     // share of beams ending within 0.1 m of an obstacle, at the estimate, once confident
+};
+
+constexpr double kConvergedBelowM = 0.3;
+
+// `kidnaps_s` split the run into segments; in each, convergence is the first
+// row from which every later row of the segment is below the threshold.
+LocalizerSummary summarize(const std::vector<MetricsRow>& rows, const std::vector<double>& kidnaps_s,
+                           double threshold_m = kConvergedBelowM);
+
+}  // namespace scenarios

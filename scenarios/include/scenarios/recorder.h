@@ -1,0 +1,73 @@
+#pragma once
+// Writes the run folder (DESIGN.md "Run folder"; issue 4's contract):
+// summary.json, metrics.csv (flushed after every row, so an interrupted run
+// leaves what it had), trajectory_<localizer>.tum, events.csv, snapshots/.
+// Streams other than metrics.csv are written under "<name>.partial" and
+// renamed when the run finishes; summary.json is replaced atomically.
+
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/metrics.h"
+#include "world/measurements.h"
+
+namespace scenarios {
+
+struct RunInfo {
+  std::string scenario;     // its name
+  std::string scenario_file;
+  std::uint64_t seed = 0;
+  std::string source;       // MeasurementSource::description()
+  std::vector<std::string> localizers;
+  double start_stamp = 0.0;  // summary times are counted from here (0 in simulation; a log's first stamp)
+};
+
+class RunRecorder {
+ public:
+  // Creates `out_dir` (and snapshots/); throws std::runtime_error naming the path on failure.
+  RunRecorder(std::string out_dir, RunInfo info);
+  ~RunRecorder();
+  RunRecorder(const RunRecorder&) = delete;
+  RunRecorder& operator=(const RunRecorder&) = delete;
+
+  const std::string& out_dir() const { return out_dir_; }
+  std::string snapshot_path(const std::string& localizer, double t) const;
+  std::string frame_path(const std::string& camera, double t) const;
+
+  void set_start_stamp(double stamp) { info_.start_stamp = stamp; }
+  void add_row(std::size_t localizer, const MetricsRow& row);
+  void add_event(const world::Event& event);
+  void add_detection(const world::Detection& detection, double t);
+
+  const std::vector<MetricsRow>& rows(std::size_t localizer) const { return rows_.at(localizer); }
+  const std::vector<double>& kidnaps() const { return kidnaps_; }
+
+  // Summaries from the rows, renames the streams into place, writes summary.json (complete: true).
+  // `runner_figures` (one per localizer, may be empty) carries the runner's
+  // ms_per_update, ns_per_particle_beam and beams_within_10cm into the summaries.
+  std::vector<LocalizerSummary> finish(double sim_seconds, double wall_seconds,
+                                       const std::map<std::string, double>& extra_numbers = {},
+                                       const std::vector<LocalizerSummary>& runner_figures = {});
+
+ private:
+  void write_summary(bool complete, double sim_seconds, double wall_seconds, const std::vector<LocalizerSummary>& s,
+                     const std::map<std::string, double>& extra);
+  std::string out_dir_;
+  RunInfo info_;
+  std::ofstream metrics_, events_;
+  std::vector<std::unique_ptr<std::ofstream>> trajectories_;
+  std::vector<std::vector<MetricsRow>> rows_;
+  std::vector<double> kidnaps_;
+  std::map<std::string, int> event_counts_;
+  bool finished_ = false;
+};
+
+// Exposed for tests: JSON string escaping and a TUM line.
+std::string json_escape(const std::string& s);
+std::string tum_line(double t, const world::Pose2& pose);
+
+}  // namespace scenarios

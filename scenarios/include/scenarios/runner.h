@@ -1,0 +1,42 @@
+#pragma once
+// Runs a scenario: the simulator's measurement stream fed to every localizer
+// side by side (the identical stream), recorded into a run folder.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/metrics.h"
+#include "scenarios/scenario.h"
+#include "sim/source.h"
+
+namespace scenarios {
+
+struct RunOptions {
+  std::string out_dir;
+  bool overwrite = false;              // replace an existing run folder
+  std::vector<double> snapshot_times;  // besides the scenario's own
+  double stop_at_s = -1.0;             // < 0: the scenario's duration
+  bool write_frames = false;           // besides outputs.frames
+  bool progress = true;                // a progress line on stderr
+};
+
+struct RunResult {
+  std::string out_dir;
+  std::vector<std::string> localizers;
+  std::vector<LocalizerSummary> summaries;
+  double sim_seconds = 0.0;
+  double wall_seconds = 0.0;
+  std::size_t laser_scans = 0;
+};
+
+// Throws world::InputError when the run folder exists and is not empty (and
+// overwrite is off), before anything is written.
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+
+// The same loop on any source (a real log): the map and localizers come from
+// the scenario-like spec; used by `dsmcl replay`.
+RunResult run_source(sim::MeasurementSource& source, const Scenario& scenario, const RunOptions& options);
+
+}  // namespace scenarios

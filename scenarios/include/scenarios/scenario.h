@@ -1,0 +1,62 @@
+#pragma once
+// A scenario file: everything one run needs. The loader validates the whole
+// file before anything is run or written (unknown keys, wrong types, values
+// out of range, missing files, a start pose inside a wall) and throws
+// world::InputError naming file, line and key. Keys: scenarios/README.md.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "localization/mcl.h"
+#include "sim/camera_config.h"
+#include "sim/config.h"
+#include "world/geometry.h"
+#include "world/occupancy_grid.h"
+
+namespace scenarios {
+
+struct InitSpec {
+  enum class Mode { kGlobal, kPose };
+  Mode mode = Mode::kGlobal;
+  world::Pose2 pose;                                 // kPose: mean
+  Eigen::Vector3d sigma{0.1, 0.1, 0.05};             // kPose: std dev of x, y (m) and theta (rad)
+};
+
+struct LocalizerSpec {
+  std::string name;  // unique, [A-Za-z0-9_-]+ (it names files)
+  localization::MclConfig config;
+  InitSpec init;
+};
+
+struct OutputSpec {
+  double snapshot_interval_s = 0.0;   // 0: none at an interval
+  std::vector<double> snapshot_times; // seconds, besides the interval
+  bool frames = false;                // write camera frames
+  double pixels_per_metre = 40.0;     // snapshot scale
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  std::uint64_t seed = 0;
+  double duration_s = 0.0;
+  world::WorldGeometry geometry;
+  std::shared_ptr<const world::OccupancyGrid> map;
+  sim::SimulatorConfig sim;
+  std::vector<sim::CameraConfig> cameras;  // fixed environmental cameras (may be empty)
+  std::vector<LocalizerSpec> localizers;
+  OutputSpec outputs;
+};
+
+struct LoadOptions {
+  std::vector<std::string> overrides;  // "key.path=value"
+  std::optional<std::uint64_t> seed;   // replaces the file's seed
+};
+
+Scenario load_scenario(const std::string& path, const LoadOptions& options = {});
+
+}  // namespace scenarios

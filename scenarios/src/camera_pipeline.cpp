@@ -1,0 +1,92 @@
+#include "scenarios/camera_pipeline.h"
+
+#include <cassert>
+
+#include "cameras/floor_detection.h"
+#include "cameras/training.h"
+#include "cameras/visibility.h"
+#include "sim/camera_sensors.h"
+#include "sim/seeding.h"
+#include "sim/simulator.h"
+
+namespace scenarios {
+namespace {
+
+bool rendered(const sim::CameraConfig& c) { return c.detector == sim::CameraConfig::Detector::kRendered; }
+
+// The camera's own image noise on its training frames, so the detector
+// learns the colours it will see (drawn from the detector's engine, not the
+// camera's, so training does not shift the run's frame noise).
+void add_image_noise(std::vector<cameras::LabelledFrame>& frames, double stddev, cv::RNG& rng) {
+  if (stddev <= 0.0) return;
+  for (auto& f : frames) {
+    cv::Mat noise(f.image.size(), CV_16SC3);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, stddev);
+    cv::add(f.image, noise, f.image, cv::noArray(), CV_8U);
+  }
+}
+
+}  // namespace
+
+CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& params) {
+  const cameras::RobotAppearance robot = sim::robot_appearance(sc.sim.robot);
+  marker_height_ = robot.marker_height();
+  bool any_rendered = false;
+  for (const auto& c : sc.cameras) {
+    Camera cam{c, c.camera(), {}};
+    cam.floor = cameras::visible_floor_region(cam.camera, sc.geometry).outer;
+    index_[c.id] = cameras_.size();
+    if (!c.enabled) off_.insert(c.id);
+    any_rendered = any_rendered || rendered(c);
+    cameras_.push_back(std::move(cam));
+  }
+  if (!any_rendered) return;
+
+  cameras::RendererParams rp;
+  rp.robot = robot;
+  renderer_ = std::make_shared<cameras::SceneRenderer>(sc.geometry, rp);
+  const std::uint64_t seed = sim::derive_seed(sc.seed, "detector");
+  cv::RNG noise(seed);
+  std::vector<cameras::LabelledFrame> training;
+  for (const Camera& c : cameras_) {
+    if (!rendered(c.config)) continue;
+    std::vector<cameras::LabelledFrame> frames = cameras::render_training_frames(
+        *renderer_, sc.geometry, {c.camera}, params.training_frames_per_camera,
+        sim::derive_seed(seed, "training:" + c.config.id));
+    add_image_noise(frames, c.config.image_noise, noise);
+    training.insert(training.end(), frames.begin(), frames.end());
+  }
+  detector_ = cameras::MarkerDetector::train(training, {}, seed);
+}
+
+void CameraPipeline::attach(sim::Simulator& simulator) const {
+  std::vector<sim::CameraConfig> configs;
+  for (const Camera& c : cameras_) configs.push_back(c.config);
+  sim::add_cameras(simulator, configs, renderer_);
+}
+
+std::optional<world::Detection> CameraPipeline::detect(const world::CameraFrame& frame) const {
+  const auto it = index_.find(frame.camera_id);
+  if (it == index_.end() || !detector_) return std::nullopt;
+  const Camera& c = cameras_[it->second];
+  const auto marker = detector_->detect(frame.image);
+  if (!marker) return std::nullopt;
+  // The TRUE camera parameters: until self-calibration lands (a later issue).
+  return cameras::to_floor_detection(c.camera, *marker, marker_height_, c.config.pixel_noise_px, frame.stamp,
+                                     c.config.id);
+}
+
+void CameraPipeline::on_event(const world::Event& event) {
+  if (index_.count(event.source) == 0) return;
+  if (event.kind == "camera_off") off_.insert(event.source);
+  else if (event.kind == "camera_on") off_.erase(event.source);
+}
+
+std::vector<CameraView> CameraPipeline::views() const {
+  std::vector<CameraView> out;
+  for (const Camera& c : cameras_)
+    for (const auto& ring : c.floor) out.push_back({c.config.id, ring, off_.count(c.config.id) == 0});
+  return out;
+}
+
+}  // namespace scenarios

@@ -1,0 +1,188 @@
+#include "scenarios/recorder.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "world/atomic_file.h"
+
+namespace fs = std::filesystem;
+
+namespace scenarios {
+namespace {
+
+std::string num(double v, const char* fmt = "%.6f") {
+  if (!std::isfinite(v)) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+
+std::string json_num(const std::optional<double>& v) {
+  if (!v || !std::isfinite(*v)) return "null";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6f", *v);
+  return b;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::ofstream open_stream(const std::string& path) {
+  std::ofstream out(path, std::ios::trunc);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  return out;
+}
+
+}  // namespace
+
+std::string json_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          out += b;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out;
+}
+
+std::string tum_line(double t, const world::Pose2& p) {
+  char b[160];
+  std::snprintf(b, sizeof b, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", t, p.x, p.y, std::sin(0.5 * p.theta),
+                std::cos(0.5 * p.theta));
+  return b;
+}
+
+RunRecorder::RunRecorder(std::string out_dir, RunInfo info) : out_dir_(std::move(out_dir)), info_(std::move(info)) {
+  std::error_code ec;
+  fs::create_directories(fs::path(out_dir_) / "snapshots", ec);
+  if (ec) throw std::runtime_error(out_dir_ + ": cannot create run folder: " + ec.message());
+  metrics_ = open_stream(out_dir_ + "/metrics.csv");
+  metrics_ << "t,localizer,true_x,true_y,true_theta,est_x,est_y,est_theta,error_m,error_theta_deg,sample_error_m,"
+              "particles,neff\n";
+  metrics_.flush();
+  events_ = open_stream(out_dir_ + "/events.csv.partial");
+  events_ << "t,kind,source,x,y,detail\n";
+  for (const auto& name : info_.localizers)
+    trajectories_.push_back(
+        std::make_unique<std::ofstream>(open_stream(out_dir_ + "/trajectory_" + name + ".tum.partial")));
+  rows_.resize(info_.localizers.size());
+  write_summary(false, 0.0, 0.0, {}, {});
+}
+
+RunRecorder::~RunRecorder() = default;
+
+std::string RunRecorder::snapshot_path(const std::string& localizer, double t) const {
+  return out_dir_ + "/snapshots/" + localizer + "_" + num(t, "%08.2f") + ".png";
+}
+
+std::string RunRecorder::frame_path(const std::string& camera, double t) const {
+  return out_dir_ + "/frames/" + camera + "_" + num(t, "%08.2f") + ".png";
+}
+
+void RunRecorder::add_row(std::size_t i, const MetricsRow& r) {
+  metrics_ << num(r.t) << ',' << csv_field(info_.localizers.at(i)) << ',' << num(r.truth.x) << ',' << num(r.truth.y)
+           << ',' << num(r.truth.theta) << ',' << num(r.estimate.x) << ',' << num(r.estimate.y) << ','
+           << num(r.estimate.theta) << ',' << num(r.error_m) << ',' << num(r.error_theta_deg, "%.4f") << ','
+           << num(r.sample_error_m) << ',' << r.particles << ',' << num(r.neff, "%.2f") << '\n';
+  metrics_.flush();
+  *trajectories_.at(i) << tum_line(r.t, r.estimate);
+  rows_[i].push_back(r);
+}
+
+void RunRecorder::add_event(const world::Event& e) {
+  events_ << num(e.stamp) << ',' << csv_field(e.kind) << ',' << csv_field(e.source) << ',' << num(e.x) << ','
+          << num(e.y) << ',' << csv_field(e.detail) << '\n';
+  if (e.kind == "kidnap") kidnaps_.push_back(e.stamp);
+  ++event_counts_[e.kind];
+}
+
+void RunRecorder::add_detection(const world::Detection& d, double t) {
+  char detail[96];
+  std::snprintf(detail, sizeof detail, "u=%.2f v=%.2f sxx=%.5f syy=%.5f", d.pixel.x(), d.pixel.y(), d.covariance(0, 0),
+                d.covariance(1, 1));
+  add_event({t, "detection", d.camera_id, d.position.x(), d.position.y(), detail});
+}
+
+std::vector<LocalizerSummary> RunRecorder::finish(double sim_seconds, double wall_seconds,
+                                                  const std::map<std::string, double>& extra,
+                                                  const std::vector<LocalizerSummary>& figures) {
+  std::vector<LocalizerSummary> out;
+  std::vector<double> kidnaps = kidnaps_;
+  for (double& k : kidnaps) k -= info_.start_stamp;
+  for (auto rows : rows_) {
+    for (auto& r : rows) r.t -= info_.start_stamp;
+    out.push_back(summarize(rows, kidnaps));
+    if (out.size() <= figures.size()) {
+      const LocalizerSummary& f = figures[out.size() - 1];
+      out.back().ms_per_update = f.ms_per_update;
+      out.back().ns_per_particle_beam = f.ns_per_particle_beam;
+      out.back().beams_within_10cm = f.beams_within_10cm;
+    }
+  }
+  metrics_.flush();
+  events_.close();
+  fs::rename(out_dir_ + "/events.csv.partial", out_dir_ + "/events.csv");
+  for (std::size_t i = 0; i < trajectories_.size(); ++i) {
+    trajectories_[i]->close();
+    const std::string base = out_dir_ + "/trajectory_" + info_.localizers[i] + ".tum";
+    fs::rename(base + ".partial", base);
+  }
+  write_summary(true, sim_seconds, wall_seconds, out, extra);
+  finished_ = true;
+  return out;
+}
+
+void RunRecorder::write_summary(bool complete, double sim_s, double wall_s, const std::vector<LocalizerSummary>& s,
+                                const std::map<std::string, double>& extra) {
+  std::ostringstream j;
+  j << "{\n  \"scenario\": \"" << json_escape(info_.scenario) << "\",\n  \"scenario_file\": \""
+    << json_escape(info_.scenario_file) << "\",\n  \"seed\": " << info_.seed << ",\n  \"source\": \""
+    << json_escape(info_.source) << "\",\n  \"version\": \"" << DSMCL_VERSION_STRING << "\",\n  \"sim_seconds\": "
+    << json_num(sim_s) << ",\n  \"wall_seconds\": " << json_num(wall_s) << ",\n  \"complete\": "
+    << (complete ? "true" : "false") << ",\n  \"events\": {";
+  bool first = true;
+  for (const auto& [k, v] : event_counts_) j << (first ? "" : ", ") << "\"" << json_escape(k) << "\": " << v, first = false;
+  j << "},\n";
+  for (const auto& [k, v] : extra) j << "  \"" << json_escape(k) << "\": " << json_num(v) << ",\n";
+  j << "  \"localizers\": {";
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto& x = s[i];
+    j << (i ? "," : "") << "\n    \"" << json_escape(info_.localizers[i]) << "\": {\"converged_at_s\": "
+      << json_num(x.converged_at_s) << ", \"final_error_m\": " << json_num(x.final_error_m)
+      << ", \"rmse_after_convergence_m\": " << json_num(x.rmse_after_convergence_m)
+      << ", \"heading_rmse_after_convergence_deg\": " << json_num(x.heading_rmse_after_convergence_deg)
+      << ", \"mean_particles\": " << json_num(x.mean_particles) << ", \"ms_per_update\": " << json_num(x.ms_per_update)
+      << ", \"ns_per_particle_beam\": " << json_num(x.ns_per_particle_beam)
+      << ", \"beams_within_10cm\": " << json_num(x.beams_within_10cm) << ", \"recoveries\": [";
+    for (std::size_t k = 0; k < x.recoveries.size(); ++k) {
+      const auto& r = x.recoveries[k];
+      j << (k ? ", " : "") << "{\"kidnap_at_s\": " << json_num(r.kidnap_at_s)
+        << ", \"recovered_at_s\": " << json_num(r.recovered_at_s) << ", \"recovery_time_s\": "
+        << json_num(r.recovered_at_s ? std::optional<double>(*r.recovered_at_s - r.kidnap_at_s) : std::nullopt)
+        << "}";
+    }
+    j << "]}";
+  }
+  j << (s.empty() ? "}" : "\n  }") << "\n}\n";
+  world::write_file_atomically(out_dir_ + "/summary.json", j.str());
+}
+
+}  // namespace scenarios

@@ -1,0 +1,152 @@
+#include "scenarios/scenario.h"
+
+#include <cctype>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "scenarios/overrides.h"
+#include "world/generator_config.h"
+#include "world/input_error.h"
+#include "world/map_server.h"
+#include "world/yaml_reader.h"
+
+namespace scenarios {
+namespace {
+
+using world::YamlNode;
+
+// Top-level keys: ours, and the simulator's (sim::parse_simulator_config reads those).
+const std::vector<std::string> kTopLevelKeys{"name",      "seed",   "duration", "world",   "robot",
+                                             "laser",     "odometry", "controller", "obstacles", "events",
+                                             "physics_hz", "cameras", "localizers", "init",   "outputs"};
+
+struct LoadedWorld {
+  world::WorldGeometry geometry;
+  world::OccupancyGrid grid;
+};
+
+LoadedWorld load_world_key(const YamlNode& w) {
+  w.expect_map();
+  w.allow_only({"generator", "params", "file", "map", "resolution"});
+  const int given = w.has("generator") + w.has("file") + w.has("map");
+  if (given != 1) w.fail("expected exactly one of generator, file or map");
+  LoadedWorld out;
+  world::RasterizeOptions raster;
+  if (auto r = w.child("resolution")) raster.resolution = world::in_range(*r, 0.01, 1.0);
+  if (auto g = w.child("generator")) {
+    const auto params = w.child("params");
+    out.geometry = world::generate_world(g->as_string(), params ? &*params : nullptr, *g);
+  } else if (w.has("params")) {
+    w["params"].fail("params go with generator");
+  } else if (auto f = w.child("file")) {
+    out.geometry = world::load_world(f->resolve_path(f->as_string()));
+  }
+  if (auto m = w.child("map")) {
+    if (w.has("resolution")) w["resolution"].fail("a map_server map has its own resolution");
+    out.grid = world::load_map_server(m->resolve_path(m->as_string()));
+    out.geometry = world::geometry_from_grid(out.grid);
+  } else {
+    out.grid = world::rasterize(out.geometry, raster);
+  }
+  return out;
+}
+
+world::Pose2 parse_pose(const YamlNode& n) {
+  const std::vector<double> v = n.as_doubles();
+  if (v.size() != 3) n.fail("expected a pose [x, y, theta] in metres and radians");
+  return {v[0], v[1], v[2]};
+}
+
+InitSpec parse_init(const YamlNode& n, const world::OccupancyGrid& grid) {
+  n.expect_map();
+  n.allow_only({"mode", "pose", "sigma"});
+  InitSpec s;
+  const std::string mode = n.get_string("mode", "global");
+  if (mode == "global") {
+    s.mode = InitSpec::Mode::kGlobal;
+    if (n.has("pose") || n.has("sigma")) n.fail("pose and sigma go with mode: pose");
+  } else if (mode == "pose") {
+    s.mode = InitSpec::Mode::kPose;
+    const YamlNode pose = n["pose"];
+    s.pose = parse_pose(pose);
+    if (!grid.is_free(s.pose.translation())) pose.fail("expected a pose on free space of the map");
+    if (auto sg = n.child("sigma")) {
+      const std::vector<double> v = sg->as_doubles();
+      if (v.size() != 3 || v[0] < 0 || v[1] < 0 || v[2] < 0) sg->fail("expected [sx, sy, stheta], each >= 0");
+      s.sigma = {v[0], v[1], v[2]};
+    }
+  } else {
+    n["mode"].fail("expected global or pose");
+  }
+  return s;
+}
+
+OutputSpec parse_outputs(const YamlNode& n) {
+  n.expect_map();
+  n.allow_only({"snapshot_interval", "snapshot_times", "frames", "pixels_per_metre"});
+  OutputSpec o;
+  if (auto v = n.child("snapshot_interval")) o.snapshot_interval_s = world::non_negative(*v);
+  if (auto v = n.child("snapshot_times"))
+    for (const auto& e : v->elements()) o.snapshot_times.push_back(world::non_negative(e));
+  o.frames = n.get_bool("frames", false);
+  if (auto v = n.child("pixels_per_metre")) o.pixels_per_metre = world::in_range(*v, 1.0, 400.0);
+  return o;
+}
+
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  return true;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const LoadOptions& options) {
+  // Parse and check duplicates on the file as written, then apply overrides.
+  const YamlNode as_written = YamlNode::load_file(path);
+  // The same tree (not a clone: YAML::Clone drops the line marks); overrides write into it.
+  YAML::Node tree = as_written.raw();
+  std::vector<Override> overrides;
+  for (const auto& text : options.overrides) overrides.push_back(parse_override(text));
+  if (options.seed) overrides.push_back(parse_override("seed=" + std::to_string(*options.seed)));
+  if (!tree.IsMap()) as_written.fail("expected a scenario mapping (name, world, localizers, ...)");
+  apply_overrides(tree, overrides);
+  const YamlNode root(tree, path, "");
+  root.allow_only(kTopLevelKeys);
+
+  Scenario s;
+  s.file = path;
+  s.name = root.get_string("name", "");
+  if (!valid_name(s.name)) root["name"].fail("expected a name of letters, digits, '_' or '-'");
+  LoadedWorld w = load_world_key(root["world"]);
+  s.geometry = std::move(w.geometry);
+  s.map = std::make_shared<const world::OccupancyGrid>(std::move(w.grid));
+  s.sim = sim::parse_simulator_config(root, s.geometry);
+  s.seed = s.sim.seed;
+  s.duration_s = s.sim.duration_s;
+
+  InitSpec default_init;
+  if (auto i = root.child("init")) default_init = parse_init(*i, *s.map);
+  const YamlNode locs = root["localizers"];
+  if (!locs.is_sequence() || locs.size() == 0) locs.fail("expected a list of at least one localizer");
+  std::set<std::string> names;
+  for (const auto& l : locs.elements()) {
+    LocalizerSpec spec;
+    l.expect_map();
+    const YamlNode name = l["name"];
+    spec.name = name.as_string();
+    if (!valid_name(spec.name)) name.fail("expected a name of letters, digits, '_' or '-'");
+    if (!names.insert(spec.name).second) name.fail("duplicate localizer name '" + spec.name + "'");
+    spec.config = localization::parse_mcl_config(l);
+    spec.init = l.has("init") ? parse_init(l["init"], *s.map) : default_init;
+    s.localizers.push_back(std::move(spec));
+  }
+  if (auto c = root.child("cameras")) s.cameras = sim::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
+  sim::check_camera_events(root, s.cameras);
+  if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);
+  return s;
+}
+
+}  // namespace scenarios

@@ -1,0 +1,47 @@
+#pragma once
+// Fixed environmental cameras of a scenario (its `cameras:` list): the
+// parameter struct and its strict YAML loader. It lives in sim/ because the
+// simulator's camera sensors are built from it and sim is the lowest library
+// that knows both the world and cameras/. Every key, unit and default is
+// listed in scenarios/README.md ("cameras").
+
+#include <string>
+#include <vector>
+
+#include "cameras/camera_model.h"
+#include "world/geometry.h"
+#include "world/yaml_reader.h"
+
+namespace sim {
+
+struct CameraConfig {
+  enum class Detector {
+    kRendered,  // OSMesa frame -> marker detector, from pixels only (the default)
+    kAnalytic,  // the true marker centre projected + Gaussian pixel noise (fast, for sweeps)
+  };
+  std::string id;  // unique, [A-Za-z0-9_-]+ (names frame files; camera_off/on events refer to it)
+  cameras::CameraIntrinsics intrinsics;
+  cameras::CameraPose pose;
+  double rate_hz = 10.0;  // frames (or analytic detections) per second
+  Detector detector = Detector::kRendered;
+  // Marker centre error, pixels (1 sigma per image axis): analytic adds this
+  // much noise; both paths use it for the detection's covariance.
+  double pixel_noise_px = 0.3;
+  double image_noise = 0.0;  // rendered: Gaussian noise per pixel and channel, 8-bit levels (0: clean)
+  bool enabled = true;       // false: off from the start, until a camera_on event
+
+  cameras::PinholeCamera camera() const { return {intrinsics, pose}; }
+};
+
+// The `cameras:` list (an empty list is allowed). Checks every key strictly,
+// ids unique, rates no faster than `physics_hz`, and that each camera sees
+// some floor of `world` (a camera that sees none is an error naming it).
+std::vector<CameraConfig> parse_camera_configs(const world::YamlNode& list, const world::WorldGeometry& world,
+                                               double physics_hz);
+
+// camera_off / camera_on events in the scenario's `events:` list must name a
+// camera of `cameras` (the simulator cannot check this: it only knows the
+// sensors added to it). Throws world::InputError at the event's `camera` key.
+void check_camera_events(const world::YamlNode& scenario_root, const std::vector<CameraConfig>& cameras);
+
+}  // namespace sim

@@ -1,0 +1,94 @@
+#include "sim/camera_sensors.h"
+
+#include <algorithm>
+#include <cassert>
+
+#include "cameras/floor_detection.h"
+#include "sim/seeding.h"
+#include "sim/simulator.h"
+
+namespace sim {
+
+cameras::RobotAppearance robot_appearance(const RobotConfig& robot) {
+  cameras::RobotAppearance a;
+  a.body_radius = robot.footprint_radius;
+  return a;
+}
+
+cameras::DynamicScene dynamic_scene(const SceneState& scene) {
+  cameras::DynamicScene d;
+  d.robot = scene.robot;
+  for (const ObstacleState& o : scene.obstacles) {
+    cameras::MovingObstacle m;
+    m.shape = o.shape == ObstacleConfig::Shape::kBox ? cameras::MovingObstacle::Shape::box
+                                                      : cameras::MovingObstacle::Shape::cylinder;
+    m.pose = o.pose;
+    m.radius = o.radius;
+    m.size = o.size;
+    m.height = o.height;
+    m.color = o.color;
+    d.obstacles.push_back(m);
+  }
+  return d;
+}
+
+RenderedCamera::RenderedCamera(const CameraConfig& config, std::shared_ptr<cameras::SceneRenderer> renderer,
+                               std::uint64_t scenario_seed)
+    : config_(config),
+      camera_(config.camera()),
+      renderer_(std::move(renderer)),
+      noise_rng_(derive_seed(scenario_seed, "camera:" + config.id)) {
+  assert(renderer_ != nullptr && config_.detector == CameraConfig::Detector::kRendered);
+  if (config_.image_noise > 0.0) {
+    const int samples = config_.intrinsics.width * config_.intrinsics.height * 3;
+    noise_table_.create(1, 4 * samples, CV_16S);
+    noise_rng_.fill(noise_table_, cv::RNG::NORMAL, 0.0, config_.image_noise);
+  }
+}
+
+std::optional<world::CameraFrame> RenderedCamera::capture(const SceneState& scene) {
+  world::CameraFrame frame;
+  frame.stamp = scene.stamp;
+  frame.camera_id = config_.id;
+  frame.image = renderer_->render(camera_, dynamic_scene(scene));
+  if (!noise_table_.empty()) {
+    const int n = frame.image.rows * frame.image.cols * 3;
+    const int offset = noise_rng_.uniform(0, noise_table_.cols - n);
+    const cv::Mat noise(frame.image.rows, frame.image.cols, CV_16SC3,
+                        const_cast<std::int16_t*>(noise_table_.ptr<std::int16_t>()) + offset);
+    cv::add(frame.image, noise, frame.image, cv::noArray(), CV_8U);  // saturating
+  }
+  return frame;
+}
+
+AnalyticCamera::AnalyticCamera(const CameraConfig& config, const world::WorldGeometry& world,
+                               const cameras::RobotAppearance& robot, std::uint64_t scenario_seed)
+    : config_(config),
+      camera_(config.camera()),
+      marker_height_(robot.marker_height()),
+      detector_(world, robot, cameras::AnalyticDetectorParams{config.pixel_noise_px, 8.0, 0.8},
+                derive_seed(scenario_seed, "camera:" + config.id)) {
+  assert(config_.detector == CameraConfig::Detector::kAnalytic);
+}
+
+std::optional<world::Detection> AnalyticCamera::detect(const SceneState& scene) {
+  const auto marker = detector_.detect(camera_, scene.robot);
+  if (!marker) return std::nullopt;
+  // The true camera: calibration (a later issue) will replace it with the estimated one.
+  return cameras::to_floor_detection(camera_, *marker, marker_height_, config_.pixel_noise_px, scene.stamp,
+                                     config_.id);
+}
+
+void add_cameras(Simulator& simulator, const std::vector<CameraConfig>& cameras,
+                 const std::shared_ptr<cameras::SceneRenderer>& renderer) {
+  const cameras::RobotAppearance robot = robot_appearance(simulator.config().robot);
+  for (const CameraConfig& c : cameras) {
+    if (c.detector == CameraConfig::Detector::kRendered)
+      simulator.add_frame_sensor(std::make_unique<RenderedCamera>(c, renderer, simulator.config().seed), c.enabled);
+    else
+      simulator.add_detection_sensor(
+          std::make_unique<AnalyticCamera>(c, simulator.config().world, robot, simulator.config().seed), c.enabled);
+  }
+}
+
+}  // namespace sim

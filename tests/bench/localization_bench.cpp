@@ -1,0 +1,156 @@
+// Speed of the particle filter (issue 7, "Speed"). Reproduce with
+//   build-loc/tests/localization_bench
+// Figures: ns per particle-beam (likelihood field), expected-range lookups
+// per second (beam model), whole update time against the particle count.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <random>
+
+#include "localization/mcl.h"
+#include "localization/sensor/beam_model.h"
+#include "localization/sensor/likelihood_field.h"
+#include "localization/thread_pool.h"
+#include "office_driver.h"
+#include "world/generators.h"
+
+namespace {
+
+// A 30 m x 30 m office at 5 cm (600 x 600 cells plus margin).
+std::shared_ptr<const world::OccupancyGrid> big_office() {
+  static const auto grid = [] {
+    world::OfficeParams p;
+    p.width = 30.0;
+    p.depth = 30.0;
+    p.corridor_width = 2.5;
+    p.rooms_above = 5;
+    p.rooms_below = 6;
+    return std::make_shared<const world::OccupancyGrid>(world::rasterize(world::make_office(p)));
+  }();
+  return grid;
+}
+
+// A real 181-beam scan seen in the 30 m office (max_range metres).
+world::LaserScan big_office_scan(double max_range) {
+  localization_test::DriverOptions o;
+  o.max_range = max_range;
+  localization_test::OfficeDriver d(big_office(), {{8.0, 13.5}, {20.0, 13.5}}, 0, o, 1);
+  return d.scan();
+}
+
+// n particles uniform over the map's free cells (the global-localization case:
+// scattered memory reads).
+localization::ParticleSet scattered(const world::OccupancyGrid& g, std::size_t n) {
+  std::vector<std::size_t> free;
+  for (std::size_t i = 0; i < g.cells().size(); ++i)
+    if (g.cells()[i] == world::OccupancyGrid::kFree) free.push_back(i);
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  localization::ParticleSet p;
+  p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t c = free[pick(rng)];
+    const Eigen::Vector2d centre = g.cell_center(static_cast<int>(c % g.width()), static_cast<int>(c / g.width()));
+    p.x[i] = centre.x();
+    p.y[i] = centre.y();
+    p.theta[i] = -M_PI + 2.0 * M_PI * unit(rng);
+  }
+  p.set_uniform_weights();
+  return p;
+}
+
+constexpr std::size_t kParticles = 100000;
+
+// n particles around the scan pose (tracking): sigma 0.2 m, 0.1 rad.
+localization::ParticleSet clustered(std::size_t n) {
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  localization::ParticleSet p;
+  p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x[i] = 8.0 + 0.2 * unit(rng);
+    p.y[i] = 13.5 + 0.2 * unit(rng);
+    p.theta[i] = 0.1 * unit(rng);
+  }
+  p.set_uniform_weights();
+  return p;
+}
+
+void BM_LikelihoodField(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
+  model.set_scan(big_office_scan(30.0));  // every beam returns: 60 used
+  const localization::ParticleSet p = state.range(1) ? clustered(kParticles) : scattered(*big_office(), kParticles);
+  std::vector<double> out(kParticles);
+  localization::ThreadPool pool(threads);
+  for (auto _ : state) {
+    pool.parallel_for(kParticles, [&](std::size_t b, std::size_t e) { model.log_likelihoods(p, b, e, out.data() + b); });
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["beams"] = static_cast<double>(model.beam_count());
+  // Shown in seconds per particle-beam: "2.5n" reads 2.5 ns.
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+                                                           benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+// Args: threads, particles clustered (1: tracking, within 0.5 m) or scattered (0: global).
+BENCHMARK(BM_LikelihoodField)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_BeamModel(benchmark::State& state) {
+  localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
+  model.set_scan(big_office_scan(8.0));  // builds the ray table (not timed)
+  const localization::ParticleSet p = scattered(*big_office(), kParticles);
+  std::vector<double> out(kParticles);
+  for (auto _ : state) {
+    model.log_likelihoods(p, 0, kParticles, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["table_MB"] = static_cast<double>(model.table()->memory_bytes()) / (1024.0 * 1024.0);
+  state.counters["table_angles"] = model.table()->angles();
+  // One expected-range lookup per particle-beam.
+  state.counters["casts_per_s"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+                                                     benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_BeamModel)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RayTableBuild(benchmark::State& state) {
+  localization::ThreadPool pool(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    localization::RayTable t(*big_office(), 8.0, 360, 200.0 * 1024 * 1024, &pool);
+    benchmark::DoNotOptimize(t.angles());
+  }
+}
+BENCHMARK(BM_RayTableBuild)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Motion + likelihood-field sensor update + low-variance resampling at a
+// fixed count (KLD off), tracking in the default office.
+void BM_WholeUpdate(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  localization::MclConfig c;
+  c.kld.enabled = false;
+  c.min_particles = c.max_particles = n;
+  c.update_min_d = 0.0;
+  const auto grid = localization_test::office_grid();
+  localization::Mcl mcl(c, grid, 1);
+  localization_test::OfficeDriver driver(grid, localization_test::office_loop(), 0, {}, 2);
+  mcl.initialize_gaussian(driver.truth(), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  std::vector<world::OdometryReading> odometry;
+  std::vector<world::LaserScan> scans;
+  for (int k = 0; k < 50; ++k) {
+    driver.step();
+    odometry.push_back(driver.odometry());
+    scans.push_back(driver.scan());
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    mcl.on_odometry(odometry[k % 50]);
+    benchmark::DoNotOptimize(mcl.on_laser(scans[k % 50]));
+    ++k;
+  }
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(n));
+}
+BENCHMARK(BM_WholeUpdate)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oN)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

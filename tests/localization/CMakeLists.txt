@@ -1,0 +1,25 @@
+# The office driver shared by the filter tests and the benchmarks.
+add_library(localization_test_driver STATIC office_driver.cpp filter_runs.cpp)
+target_include_directories(localization_test_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(localization_test_driver PUBLIC localization world)
+
+add_executable(localization_tests
+  particles_test.cpp
+  odometry_model_test.cpp
+  likelihood_field_test.cpp
+  beam_model_test.cpp
+  resampling_test.cpp
+  estimate_test.cpp
+  config_test.cpp
+  thread_pool_test.cpp
+  mcl_test.cpp
+  filter_test.cpp
+)
+target_link_libraries(localization_tests PRIVATE localization_test_driver test_common GTest::gtest_main GTest::gmock)
+gtest_discover_tests(localization_tests DISCOVERY_TIMEOUT 60)
+
+# The 20-seed global-localization and kidnap tests, the beam model, the
+# Intel lab log: a few seconds each.
+add_executable(localization_slow_tests filter_slow_test.cpp intel_lab_test.cpp)
+target_link_libraries(localization_slow_tests PRIVATE localization_test_driver test_common GTest::gtest_main)
+gtest_discover_tests(localization_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)

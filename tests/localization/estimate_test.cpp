@@ -1,0 +1,73 @@
+#include "localization/estimate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "matchers.h"
+#include "localization/particles.h"
+
+namespace localization {
+namespace {
+
+using testing_util::PoseNear;
+
+void add(ParticleSet& p, double x, double y, double theta, double log_weight) {
+  p.x.push_back(x);
+  p.y.push_back(y);
+  p.theta.push_back(theta);
+  p.log_weight.push_back(log_weight);
+}
+
+TEST(Estimate, TwoBlobsHeavierWins) {
+  ParticleSet p;
+  // Blob A around (1, 1, 0) with 30% of the weight, blob B around (5, 2,
+  // 1.0) with 70%: four particles each at +-0.1 m.
+  for (double dx : {-0.1, 0.1})
+    for (double dy : {-0.1, 0.1}) {
+      add(p, 1 + dx, 1 + dy, 0.0, std::log(0.3 / 4));
+      add(p, 5 + dx, 2 + dy, 1.0, std::log(0.7 / 4));
+    }
+  const Estimate e = estimate_from_particles(p, 0.5, 0.5);
+  ASSERT_EQ(e.clusters.size(), 2u);
+  EXPECT_THAT(e.pose, PoseNear(world::Pose2(5, 2, 1.0), 1e-9));
+  EXPECT_NEAR(e.clusters[0].weight, 0.7, 1e-9);
+  EXPECT_THAT(e.clusters[1].mean, PoseNear(world::Pose2(1, 1, 0.0), 1e-9));
+  EXPECT_NEAR(e.clusters[1].weight, 0.3, 1e-9);
+  // Each blob: x and y at +-0.1 with equal weights -> variance 0.01, no correlation.
+  EXPECT_NEAR(e.covariance(0, 0), 0.01, 1e-9);
+  EXPECT_NEAR(e.covariance(1, 1), 0.01, 1e-9);
+  EXPECT_NEAR(e.covariance(0, 1), 0.0, 1e-9);
+  EXPECT_NEAR(e.covariance(2, 2), 0.0, 1e-9);
+}
+
+TEST(Estimate, CircularMeanAcrossPlusMinusPi) {
+  ParticleSet p;
+  // Headings pi - 0.1 and -pi + 0.1: the mean is pi (not 0), the spread 0.1.
+  add(p, 0, 0, M_PI - 0.1, std::log(0.5));
+  add(p, 0, 0, -M_PI + 0.1, std::log(0.5));
+  const Estimate e = estimate_from_particles(p, 0.5, 0.5);
+  ASSERT_EQ(e.clusters.size(), 1u);  // neighbouring heading bins across the wrap
+  EXPECT_NEAR(std::abs(e.pose.theta), M_PI, 1e-9);
+  // Mean resultant length cos(0.1): variance -2 ln cos(0.1) ~ 0.01003.
+  EXPECT_NEAR(e.covariance(2, 2), -2.0 * std::log(std::cos(0.1)), 1e-9);
+}
+
+TEST(Estimate, WrappedNormalHeadingVariance) {
+  ParticleSet p;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0.0, 0.2);
+  for (int i = 0; i < 20000; ++i) add(p, 0, 0, world::normalize_angle(M_PI + n(rng)), 0.0);
+  p.normalize();
+  const Cluster c = weighted_statistics(p, p.weights(), {});
+  EXPECT_NEAR(std::abs(c.mean.theta), M_PI, 0.01);
+  EXPECT_NEAR(c.covariance(2, 2), 0.04, 0.002);
+}
+
+TEST(Estimate, EmptySetGivesNoClusters) {
+  EXPECT_TRUE(estimate_from_particles(ParticleSet{}, 0.5, 0.5).clusters.empty());
+}
+
+}  // namespace
+}  // namespace localization

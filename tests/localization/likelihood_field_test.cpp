@@ -1,0 +1,115 @@
+#include "localization/sensor/likelihood_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "localization/particles.h"
+#include "localization/sensor/laser_beams.h"
+
+namespace localization {
+namespace {
+
+// 5 x 5 cells of 1 m from the origin; column 4 (x in [4, 5]) is a wall.
+world::OccupancyGrid wall_grid() {
+  world::OccupancyGrid g(5, 5, 1.0, Eigen::Vector2d(0, 0));
+  for (int r = 0; r < 5; ++r) g.set(4, r, world::OccupancyGrid::kOccupied);
+  return g;
+}
+
+LikelihoodFieldParams params() {
+  LikelihoodFieldParams p;
+  p.hit_weight = 0.9;
+  p.random_weight = 0.1;
+  p.hit_stddev = 0.5;
+  p.max_obstacle_distance = 2.0;
+  p.max_beams = 0;
+  return p;
+}
+
+world::LaserScan scan(std::vector<float> ranges, double angle_min, double increment) {
+  world::LaserScan s;
+  s.ranges = std::move(ranges);
+  s.angle_min = angle_min;
+  s.angle_increment = increment;
+  s.range_min = 0.1;
+  s.range_max = 10.0;
+  return s;
+}
+
+TEST(LikelihoodField, SurfaceDistanceOnBothSidesOfTheWall) {
+  const LikelihoodFieldModel m(params(), wall_grid());
+  EXPECT_NEAR(m.surface_distance(3, 2), 0.5, 1e-6);  // free cell at the face
+  EXPECT_NEAR(m.surface_distance(4, 2), 0.5, 1e-6);  // wall cell at the face
+  EXPECT_NEAR(m.surface_distance(2, 2), 1.5, 1e-6);
+  EXPECT_NEAR(m.surface_distance(0, 0), 2.0, 1e-6);  // 3.5 m, capped at max_obstacle_distance
+}
+
+TEST(LikelihoodField, OneBeamByHand) {
+  LikelihoodFieldModel m(params(), wall_grid());
+  // From (0.5, 2.5) facing +x, a 3.4 m reading ends at (3.9, 2.5): cell
+  // (3, 2), half a metre from the wall face.
+  m.set_scan(scan({3.4f}, 0.0, 0.0));
+  ASSERT_EQ(m.beam_count(), 1u);
+  const double expected = std::log(0.9 * std::exp(-0.25 / (2 * 0.25)) + 0.1 / 10.0);
+  // The filter reads distances in steps of 2 m / 255: within 4 mm of 0.5 m.
+  EXPECT_NEAR(m.log_likelihood(0.5, 2.5, 0.0), expected, 0.005);
+  EXPECT_NEAR(m.log_p_at_distance(0.5), expected, 1e-12);
+}
+
+TEST(LikelihoodField, MaxRangeAndInvalidReadingsAreSkipped) {
+  LikelihoodFieldModel m(params(), wall_grid());
+  m.set_scan(scan({3.4f, 10.0f, std::nanf(""), 0.05f}, 0.0, 0.0));
+  EXPECT_EQ(m.beam_count(), 1u);
+}
+
+TEST(LikelihoodField, EndPointsOffTheMapCountAsFarFromObstacles) {
+  LikelihoodFieldModel m(params(), wall_grid());
+  m.set_scan(scan({1.0f}, M_PI, 0.0));  // ends at (-0.5, 2.5)
+  EXPECT_NEAR(m.log_likelihood(0.5, 2.5, 0.0), m.log_p_at_distance(2.0), 1e-6);
+}
+
+TEST(LikelihoodField, ProductOfBeamsIsTheSumOfLogs) {
+  LikelihoodFieldModel m(params(), wall_grid());
+  // Beams at 0 and pi/2 from (0.5, 0.5): end points (3.9, 0.5), cell (3, 0),
+  // d = 0.5; and (0.5, 3.9), cell (0, 3), d = 2 (capped).
+  m.set_scan(scan({3.4f, 3.4f}, 0.0, M_PI / 2));
+  EXPECT_NEAR(m.log_likelihood(0.5, 0.5, 0.0), m.log_p_at_distance(0.5) + m.log_p_at_distance(2.0), 0.005);
+  ParticleSet p;
+  p.resize(2);
+  p.x = {0.5, 0.5};
+  p.y = {0.5, 0.5};
+  p.theta = {0.0, 0.0};
+  double out[2];
+  m.log_likelihoods(p, 0, 2, out);
+  EXPECT_EQ(out[0], m.log_likelihood(0.5, 0.5, 0.0));
+  EXPECT_EQ(out[1], out[0]);
+}
+
+TEST(LaserBeams, SubsamplesEvenlyKeepingFirstAndLast) {
+  world::LaserScan s = scan(std::vector<float>(181, 2.0f), -M_PI / 2, M_PI / 180);
+  const std::vector<LaserBeam> b = select_beams(s, 60, 10.0, false);
+  ASSERT_EQ(b.size(), 60u);
+  EXPECT_NEAR(b.front().angle, -M_PI / 2, 1e-12);
+  EXPECT_NEAR(b.back().angle, M_PI / 2, 1e-12);
+}
+
+TEST(LaserBeams, EndPointsIncludeTheSensorPose) {
+  world::LaserScan s = scan({2.0f}, 0.0, 0.0);
+  s.sensor_pose = world::Pose2(0.1, 0.0, M_PI / 2);
+  const std::vector<LaserBeam> b = select_beams(s, 0, 10.0, false);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0].end_x, 0.1, 1e-12);
+  EXPECT_NEAR(b[0].end_y, 2.0, 1e-12);
+}
+
+TEST(LaserBeams, MaxRangeReadingsKeptForTheBeamModel) {
+  const std::vector<LaserBeam> b = select_beams(scan({12.0f, 3.0f}, 0.0, 0.1), 0, 10.0, true);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_TRUE(b[0].max_range);
+  EXPECT_EQ(b[0].range, 10.0);
+  EXPECT_FALSE(b[1].max_range);
+}
+
+}  // namespace
+}  // namespace localization

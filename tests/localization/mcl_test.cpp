@@ -1,0 +1,181 @@
+#include "localization/mcl.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "matchers.h"
+#include "office_driver.h"
+
+namespace localization {
+namespace {
+
+using localization_test::office_grid;
+using testing_util::PoseNear;
+
+MclConfig small_config() {
+  MclConfig c;
+  c.min_particles = 200;
+  c.max_particles = 2000;
+  return c;
+}
+
+// A scan seen from `pose` in the office, noiseless.
+world::LaserScan office_scan(const world::Pose2& pose) {
+  localization_test::DriverOptions o;
+  o.range_stddev = 0.0;
+  localization_test::OfficeDriver d(office_grid(), {pose.translation(), pose.translation() + Eigen::Vector2d(std::cos(pose.theta), std::sin(pose.theta))}, 0, o, 1);
+  return d.scan();
+}
+
+world::OdometryReading odom(double x, double y, double theta) { return {0.0, world::Pose2(x, y, theta)}; }
+
+TEST(Mcl, GlobalInitializationOnlyOnFreeCells) {
+  Mcl mcl(small_config(), office_grid(), 1);
+  mcl.initialize_global();
+  ASSERT_EQ(mcl.size(), 2000u);
+  for (std::size_t i = 0; i < mcl.size(); ++i)
+    ASSERT_TRUE(office_grid()->is_free({mcl.xs()[i], mcl.ys()[i]})) << mcl.xs()[i] << ", " << mcl.ys()[i];
+  EXPECT_NEAR(mcl.effective_sample_size(), 2000.0, 1e-6);
+}
+
+TEST(Mcl, GaussianInitializationMoments) {
+  Mcl mcl(small_config(), office_grid(), 2);
+  Eigen::Matrix3d cov = Eigen::Vector3d(0.04, 0.01, 0.0).asDiagonal();
+  mcl.initialize_gaussian(world::Pose2(3, 5, 1.0), cov);
+  double sx = 0, sxx = 0, sy = 0, syy = 0;
+  for (std::size_t i = 0; i < mcl.size(); ++i) {
+    sx += mcl.xs()[i], sxx += mcl.xs()[i] * mcl.xs()[i];
+    sy += mcl.ys()[i], syy += mcl.ys()[i] * mcl.ys()[i];
+    ASSERT_NEAR(mcl.thetas()[i], 1.0, 1e-12);  // zero heading variance allowed
+  }
+  const double n = mcl.size();
+  EXPECT_NEAR(sx / n, 3.0, 0.015);
+  EXPECT_NEAR(std::sqrt(sxx / n - sx * sx / n / n), 0.2, 0.01);
+  EXPECT_NEAR(sy / n, 5.0, 0.008);
+  EXPECT_NEAR(std::sqrt(syy / n - sy * sy / n / n), 0.1, 0.005);
+}
+
+TEST(Mcl, UpdatesOnFirstScanThenOnlyAfterEnoughMotion) {
+  MclConfig c = small_config();
+  c.update_min_d = 0.2;
+  c.update_min_a = 0.3;
+  Mcl mcl(c, office_grid(), 3);
+  const world::Pose2 start(7, 2, 0);
+  mcl.initialize_gaussian(start, Eigen::Matrix3d::Identity() * 1e-4);
+  mcl.on_odometry(odom(0, 0, 0));
+  EXPECT_TRUE(mcl.on_laser(office_scan(start)));
+  mcl.on_odometry(odom(0.1, 0, 0));
+  EXPECT_FALSE(mcl.on_laser(office_scan(start)));
+  mcl.on_odometry(odom(0.1, 0, 0.31));
+  EXPECT_TRUE(mcl.on_laser(office_scan(start)));
+  mcl.on_odometry(odom(0.31, 0, 0.31));
+  EXPECT_TRUE(mcl.on_laser(office_scan(start)));
+  EXPECT_EQ(mcl.update_count(), 3u);
+}
+
+TEST(Mcl, TemperedWhileGlobalNotWhileTracking) {
+  const world::Pose2 start(7, 2, 0.2);
+  Mcl global(small_config(), office_grid(), 9);
+  global.initialize_global();
+  ASSERT_TRUE(global.on_laser(office_scan(start)));
+  EXPECT_LT(global.last_tempering(), 0.5);  // 2000 uniform particles, 60 beams
+  Mcl tracking(small_config(), office_grid(), 9);
+  tracking.initialize_gaussian(start, Eigen::Vector3d(0.01, 0.01, 0.003).asDiagonal());
+  ASSERT_TRUE(tracking.on_laser(office_scan(start)));
+  EXPECT_EQ(tracking.last_tempering(), 1.0);
+}
+
+TEST(Mcl, EstimateFollowsOdometryBetweenUpdates) {
+  MclConfig c = small_config();
+  Mcl mcl(c, office_grid(), 4);
+  mcl.initialize_gaussian(world::Pose2(7, 2, M_PI / 2), Eigen::Matrix3d::Zero());
+  mcl.on_odometry(odom(10, 10, 0));
+  // 5 cm forward in the odometry frame: below update_min_d, not applied to
+  // the particles, but the estimate moves 5 cm along the robot's heading.
+  mcl.on_odometry(odom(10.05, 10, 0));
+  EXPECT_THAT(mcl.estimate().pose, PoseNear(world::Pose2(7, 2.05, M_PI / 2), 1e-9));
+  EXPECT_NEAR(mcl.xs()[0], 7.0, 1e-12);
+  EXPECT_NEAR(mcl.mean_sample_distance({7, 5.05}), 3.0, 1e-9);
+}
+
+TEST(Mcl, HookMultipliesWeights) {
+  Mcl mcl(small_config(), office_grid(), 5);
+  mcl.initialize_global();
+  // Rules out the west half; the rest keeps equal weights.
+  mcl.apply_log_likelihood([](const world::Pose2& p) { return p.x < 10.0 ? -INFINITY : -3.0; });
+  const std::vector<double> w = mcl.weights();
+  double east = 0;
+  std::size_t east_count = 0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (mcl.xs()[i] < 10.0) {
+      EXPECT_EQ(w[i], 0.0);
+    } else {
+      east += w[i];
+      ++east_count;
+    }
+  }
+  EXPECT_NEAR(east, 1.0, 1e-9);
+  EXPECT_NEAR(mcl.effective_sample_size(), static_cast<double>(east_count), 1e-6);
+  EXPECT_EQ(mcl.collapse_count(), 0u);
+}
+
+TEST(Mcl, HookSeesPosesMovedByTheLatestOdometry) {
+  Mcl mcl(small_config(), office_grid(), 10);
+  mcl.initialize_gaussian(world::Pose2(7, 2, M_PI / 2), Eigen::Matrix3d::Zero());
+  mcl.on_odometry(odom(0, 0, 0));
+  mcl.on_odometry(odom(0.05, 0, 0));  // below update_min_d
+  world::Pose2 seen;
+  mcl.apply_log_likelihood([&](const world::Pose2& p) {
+    seen = p;
+    return 0.0;
+  });
+  EXPECT_THAT(seen, PoseNear(world::Pose2(7, 2.05, M_PI / 2), 1e-9));
+}
+
+TEST(Mcl, CollapseIsDetectedAndRecoveredByUniformSamples) {
+  Mcl mcl(small_config(), office_grid(), 6);
+  const world::Pose2 start(7, 2, 0);
+  mcl.initialize_gaussian(start, Eigen::Matrix3d::Identity() * 1e-4);
+  mcl.apply_log_likelihood([](const world::Pose2&) { return NAN; });
+  EXPECT_EQ(mcl.collapse_count(), 1u);
+  EXPECT_NEAR(mcl.effective_sample_size(), 2000.0, 1e-6);  // weights untouched
+  EXPECT_EQ(mcl.random_sample_probability(), 1.0);
+  mcl.on_odometry(odom(0, 0, 0));
+  ASSERT_TRUE(mcl.on_laser(office_scan(start)));
+  // The resampling drew uniform samples: they spread over the office.
+  double min_x = 1e9, max_x = -1e9;
+  for (double x : mcl.xs()) min_x = std::min(min_x, x), max_x = std::max(max_x, x);
+  EXPECT_LT(min_x, 3.0);
+  EXPECT_GT(max_x, 15.0);
+}
+
+TEST(Mcl, SameSeedSameParticlesBitForBit) {
+  auto run = [](std::uint64_t seed, int threads) {
+    MclConfig c = small_config();
+    c.threads = threads;
+    Mcl mcl(c, office_grid(), seed);
+    mcl.initialize_global();
+    mcl.on_odometry(odom(0, 0, 0));
+    for (int k = 0; k < 4; ++k) {
+      mcl.on_odometry(odom(0.2 * (k + 1), 0, 0));
+      mcl.on_laser(office_scan(world::Pose2(7 + 0.2 * k, 2, 0)));
+    }
+    return std::vector<double>(mcl.xs().begin(), mcl.xs().end());
+  };
+  const std::vector<double> a = run(7, 1);
+  EXPECT_EQ(a, run(7, 1));
+  EXPECT_EQ(a, run(7, 2));  // the parallel sensor update changes nothing
+  EXPECT_NE(a, run(8, 1));
+}
+
+TEST(Mcl, InvalidConfigAndMapRejected) {
+  MclConfig c = small_config();
+  c.laser_model = "sonar";
+  EXPECT_THROW(Mcl(c, office_grid(), 1), std::invalid_argument);
+  auto full = std::make_shared<world::OccupancyGrid>(4, 4, 0.1, Eigen::Vector2d(0, 0), world::OccupancyGrid::kOccupied);
+  EXPECT_THROW(Mcl(small_config(), full, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace localization

@@ -1,0 +1,70 @@
+#include "localization/resampling.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "localization/kld.h"
+
+namespace localization {
+namespace {
+
+TEST(LowVariance, CountsAreFloorOrCeilOfWeightTimesCount) {
+  const std::vector<double> w{0.5, 0.25, 0.15, 0.1};
+  for (double offset : {0.3, 0.999}) {
+    const std::vector<std::size_t> d = low_variance_indices(w, 20, offset);
+    ASSERT_EQ(d.size(), 20u);
+    std::vector<int> count(4, 0);
+    for (std::size_t i : d) ++count[i];
+    // 0.5*20 = 10, 0.25*20 = 5, 0.15*20 = 3, 0.1*20 = 2: exact multiples.
+    EXPECT_EQ(count[0], 10);
+    EXPECT_EQ(count[1], 5);
+    EXPECT_EQ(count[2], 3);
+    EXPECT_EQ(count[3], 2);
+  }
+}
+
+TEST(LowVariance, FractionalShares) {
+  // 1/3 each over 4 draws: every particle twice at most, once at least.
+  const std::vector<std::size_t> d = low_variance_indices({1.0, 1.0, 1.0}, 4, 0.5);
+  std::vector<int> count(3, 0);
+  for (std::size_t i : d) ++count[i];
+  for (int c : count) {
+    EXPECT_GE(c, 1);
+    EXPECT_LE(c, 2);
+  }
+  EXPECT_TRUE(std::is_sorted(d.begin(), d.end()));
+}
+
+TEST(LowVariance, ZeroWeightsNeverDrawn) {
+  const std::vector<std::size_t> d = low_variance_indices({0.0, 1.0, 0.0}, 7, 0.0);
+  for (std::size_t i : d) EXPECT_EQ(i, 1u);
+}
+
+TEST(SelectiveResampling, BelowTheFractionOnly) {
+  EXPECT_TRUE(needs_resampling(40.0, 100, 0.5));
+  EXPECT_FALSE(needs_resampling(60.0, 100, 0.5));
+}
+
+TEST(Kld, BoundByHand) {
+  // k = 2: (1 / 0.1) * (1 - 2/9 + sqrt(2/9) * 2.33)^3 = 66.039...
+  EXPECT_NEAR(kld_sample_bound(2, 0.05, 2.33), 66.0394, 1e-3);
+  // k = 11: (10 / 0.1) * (1 - 2/90 + sqrt(2/90) * 2.33)^3 = 232.68...
+  EXPECT_NEAR(kld_sample_bound(11, 0.05, 2.33), 232.680, 1e-3);
+  EXPECT_EQ(kld_sample_bound(1, 0.05, 2.33), 1.0);
+}
+
+TEST(Kld, BinCounterCountsDistinctBins) {
+  BinCounter b(0.5, 0.1);
+  b.add(0.1, 0.1, 0.01);
+  b.add(0.4, 0.2, 0.05);   // same bin
+  b.add(0.6, 0.1, 0.01);   // next x bin
+  b.add(-0.1, 0.1, 0.01);  // negative x bin
+  b.add(0.1, 0.1, -0.05);  // negative theta bin
+  EXPECT_EQ(b.count(), 4u);
+  b.clear();
+  EXPECT_EQ(b.count(), 0u);
+}
+
+}  // namespace
+}  // namespace localization

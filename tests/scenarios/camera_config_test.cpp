@@ -1,0 +1,145 @@
+// The scenario's `cameras:` list (sim/camera_config.h via load_scenario):
+// defaults, the two pose forms and the two intrinsics forms, and every kind
+// of bad input naming its key and line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "scenarios/scenario.h"
+#include "world/input_error.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A 10 m x 2 m corridor centred on the origin (floor y in -1..1).
+std::string scenario_with(const std::string& cameras, const std::string& extra = "") {
+  return "name: t\nworld: {generator: corridor, params: {length: 10, width: 2}}\nrobot: {start: [0, 0, 0]}\n"
+         "localizers:\n  - {name: a}\n" +
+         extra + "cameras:\n" + cameras;
+}
+
+// On the south wall, 2.4 m up, looking across the corridor.
+const std::string kGood = "  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0]}\n";
+
+fs::path write(const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "dsmcl_camera_config_test";
+  fs::create_directories(dir);
+  const fs::path p = dir / "s.yaml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+scenarios::Scenario load(const std::string& text) { return scenarios::load_scenario(write(text).string()); }
+
+world::InputError error_of(const std::string& text) {
+  try {
+    load(text);
+  } catch (const world::InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected an InputError for:\n" << text;
+  return world::InputError("", 0, "", "");
+}
+
+}  // namespace
+
+TEST(CameraConfig, LookAtWithDefaults) {
+  const auto s = load(scenario_with(kGood));
+  ASSERT_EQ(s.cameras.size(), 1u);
+  const sim::CameraConfig& c = s.cameras[0];
+  EXPECT_EQ(c.id, "hall");
+  EXPECT_DOUBLE_EQ(c.rate_hz, 10.0);
+  EXPECT_EQ(c.detector, sim::CameraConfig::Detector::kRendered);
+  EXPECT_DOUBLE_EQ(c.pixel_noise_px, 0.3);
+  EXPECT_DOUBLE_EQ(c.image_noise, 0.0);
+  EXPECT_TRUE(c.enabled);
+  // 640 x 480, 90 degrees: fx = 320 / tan(45 deg) = 320, centre (319.5, 239.5).
+  EXPECT_EQ(c.intrinsics.width, 640);
+  EXPECT_EQ(c.intrinsics.height, 480);
+  EXPECT_NEAR(c.intrinsics.fx, 320.0, 1e-9);
+  EXPECT_NEAR(c.intrinsics.cy, 239.5, 1e-9);
+  EXPECT_TRUE((c.pose.position - Eigen::Vector3d(0, -0.9, 2.4)).norm() < 1e-12);
+  // The look-at point projects to the image centre.
+  const auto centre = c.camera().project({0.0, 0.5, 0.0});
+  ASSERT_TRUE(centre.has_value());
+  EXPECT_NEAR(centre->x(), 319.5, 1e-9);
+  EXPECT_NEAR(centre->y(), 239.5, 1e-9);
+}
+
+TEST(CameraConfig, AnglesFocalLengthsAndOptions) {
+  const auto s = load(scenario_with(
+      "  - {id: a, position: [-3, -0.9, 2.4], yaw_deg: 90, pitch_deg: 60, width: 320, height: 240,\n"
+      "     fx: 200, fy: 210, cx: 150, k1: -0.1, k2: 0.02, rate: 5, detector: analytic, pixel_noise: 0.5,\n"
+      "     enabled: false}\n" +
+      kGood));
+  ASSERT_EQ(s.cameras.size(), 2u);
+  const sim::CameraConfig& c = s.cameras[0];
+  EXPECT_DOUBLE_EQ(c.intrinsics.fx, 200.0);
+  EXPECT_DOUBLE_EQ(c.intrinsics.fy, 210.0);
+  EXPECT_DOUBLE_EQ(c.intrinsics.cx, 150.0);
+  EXPECT_DOUBLE_EQ(c.intrinsics.cy, 119.5);  // default: the image centre
+  EXPECT_DOUBLE_EQ(c.intrinsics.k1, -0.1);
+  EXPECT_DOUBLE_EQ(c.rate_hz, 5.0);
+  EXPECT_EQ(c.detector, sim::CameraConfig::Detector::kAnalytic);
+  EXPECT_DOUBLE_EQ(c.pixel_noise_px, 0.5);
+  EXPECT_FALSE(c.enabled);
+  // Yaw 90 deg, 60 deg down: the optical axis is (0, cos 60, -sin 60).
+  const Eigen::Vector3d axis = c.pose.world_from_camera.col(2);
+  EXPECT_NEAR(axis.x(), 0.0, 1e-12);
+  EXPECT_NEAR(axis.y(), 0.5, 1e-12);
+  EXPECT_NEAR(axis.z(), -std::sqrt(3.0) / 2.0, 1e-12);
+}
+
+TEST(CameraConfig, EmptyListMeansNoCameras) {
+  EXPECT_TRUE(load(scenario_with("  []\n")).cameras.empty());
+}
+
+TEST(CameraConfig, BadInputNamesTheKey) {
+  struct Case {
+    std::string cameras, extra, key, says;
+  };
+  const std::vector<Case> cases{
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], zoom: 2}\n", "", "cameras[0].zoom", ""},
+      {"  - {position: [0, -0.9, 2.4], look_at: [0, 0.5, 0]}\n", "", "cameras[0].id", ""},
+      {"  - {id: 'a b', position: [0, -0.9, 2.4], look_at: [0, 0.5, 0]}\n", "", "cameras[0].id", "letters"},
+      {kGood + kGood, "", "cameras[1].id", "duplicate camera id 'hall'"},
+      {"  - {id: hall, position: [0, -0.9], look_at: [0, 0.5, 0]}\n", "", "cameras[0].position", "[x, y, z]"},
+      {"  - {id: hall, position: [0, -0.9, 2.4]}\n", "", "cameras[0]", "look_at"},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], yaw_deg: 90}\n", "", "cameras[0]", "not both"},
+      {"  - {id: hall, position: [0, -0.9, 2.4], yaw_deg: 90}\n", "", "cameras[0].pitch_deg", ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], hfov_deg: 180}\n", "", "cameras[0].hfov_deg",
+       ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], hfov_deg: 60, fx: 300, fy: 300}\n", "",
+       "cameras[0].hfov_deg", "not both"},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], fx: 300}\n", "", "cameras[0].fy", ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], width: 8}\n", "", "cameras[0].width",
+       "16..4096"},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], k1: 3}\n", "", "cameras[0].k1", ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], rate: 0}\n", "", "cameras[0].rate", ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], rate: 200}\n", "", "cameras[0].rate", ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], rate: fast}\n", "", "cameras[0].rate", ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], detector: neural}\n", "",
+       "cameras[0].detector", "rendered or analytic"},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], pixel_noise: -1}\n", "",
+       "cameras[0].pixel_noise", ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], detector: analytic, image_noise: 2}\n", "",
+       "cameras[0].image_noise", "rendered"},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], enabled: maybe}\n", "", "cameras[0].enabled",
+       ""},
+      // Looking up at the (absent) ceiling: no floor in view.
+      {"  - {id: sky, position: [0, -0.9, 2.4], look_at: [0, 0.5, 5]}\n", "", "cameras[0]", "camera 'sky' sees no floor"},
+      {"  {id: hall}\n", "", "cameras", ""},
+      {kGood, "events:\n  - {time: 1, kind: camera_off, camera: hal}\n", "events[0].camera",
+       "expected the id of a camera in cameras (hall), got 'hal'"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.cameras + c.extra);
+    const world::InputError e = error_of(scenario_with(c.cameras, c.extra));
+    EXPECT_EQ(e.key(), c.key) << e.what();
+    EXPECT_GT(e.line(), 0) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,60 @@
+#include "scenarios/recorder.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::stringstream ss;
+  ss << std::ifstream(p).rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+TEST(Recorder, WritesTheRunFolderContract) {
+  const fs::path dir = fs::temp_directory_path() / "dsmcl_recorder_test";
+  fs::remove_all(dir);
+  scenarios::RunRecorder rec(dir.string(), {"demo", "demo.yaml", 7, "test source", {"a", "b"}, 0.0});
+  // While running: summary says incomplete, metrics has its header, streams are partial.
+  EXPECT_NE(slurp(dir / "summary.json").find("\"complete\": false"), std::string::npos);
+  scenarios::MetricsRow r;
+  r.t = 0.1;
+  r.truth = {1, 2, 0.5};
+  r.estimate = {1.1, 2, 0.5};
+  r.error_m = 0.1;
+  r.particles = 10;
+  r.neff = 9.5;
+  rec.add_row(0, r);
+  rec.add_row(1, r);
+  EXPECT_NE(slurp(dir / "metrics.csv").find("0.100000,a,1.000000,2.000000,0.500000,1.100000"), std::string::npos);
+  rec.add_event({0.2, "kidnap", "robot", 3.0, 4.0, "to (3, 4)"});
+  rec.add_detection(world::Detection{0.3, "cam1", {5, 6}, Eigen::Matrix2d::Identity() * 0.01, {320, 240}}, 0.3);
+  EXPECT_TRUE(fs::exists(dir / "events.csv.partial"));
+  rec.finish(1.0, 0.5);
+
+  const std::string metrics = slurp(dir / "metrics.csv");
+  EXPECT_EQ(metrics.substr(0, metrics.find('\n')),
+            "t,localizer,true_x,true_y,true_theta,est_x,est_y,est_theta,error_m,error_theta_deg,sample_error_m,particles,neff");
+  const std::string events = slurp(dir / "events.csv");
+  EXPECT_EQ(events.substr(0, events.find('\n')), "t,kind,source,x,y,detail");
+  EXPECT_NE(events.find("0.200000,kidnap,robot,3.000000,4.000000,\"to (3, 4)\""), std::string::npos);
+  EXPECT_NE(events.find("detection,cam1,5.000000,6.000000"), std::string::npos);
+  EXPECT_EQ(slurp(dir / "trajectory_a.tum"), scenarios::tum_line(0.1, {1.1, 2, 0.5}));
+  const std::string summary = slurp(dir / "summary.json");
+  EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
+  EXPECT_NE(summary.find("\"seed\": 7"), std::string::npos);
+  EXPECT_NE(summary.find("\"a\": {\"converged_at_s\": 0.100000"), std::string::npos);
+  EXPECT_NE(summary.find("\"kidnap_at_s\": 0.200000"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "events.csv.partial"));
+}
+
+TEST(Recorder, TumLineIsAUnitQuaternionAboutZ) {
+  EXPECT_EQ(scenarios::tum_line(1.5, {1, 2, M_PI / 2}), "1.500000 1.000000 2.000000 0 0 0 0.707106781 0.707106781\n");
+}
+
+TEST(Recorder, JsonEscape) { EXPECT_EQ(scenarios::json_escape("a\"b\\c\n"), "a\\\"b\\\\c\\n"); }

@@ -1,0 +1,114 @@
+#include "scenarios/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "world/input_error.h"
+
+namespace fs = std::filesystem;
+using scenarios::load_scenario;
+
+namespace {
+
+const char* kMinimal =
+    "name: t\nworld: {generator: corridor, params: {length: 10, width: 2}}\nrobot: {start: [0, 0, 0]}\n"
+    "localizers:\n  - {name: a}\n";
+
+fs::path write_scenario(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "dsmcl_loader_test";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+world::InputError error_of(const std::string& text, const scenarios::LoadOptions& o = {}) {
+  const fs::path p = write_scenario("bad.yaml", text);
+  try {
+    load_scenario(p.string(), o);
+  } catch (const world::InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected an InputError for:\n" << text;
+  return world::InputError("", 0, "", "");
+}
+
+}  // namespace
+
+TEST(ScenarioLoader, EveryShippedScenarioLoads) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(DSMCL_SOURCE_DIR) / "scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const auto s = load_scenario(e.path().string());
+    EXPECT_FALSE(s.localizers.empty());
+    EXPECT_GT(s.duration_s, 0.0);
+    EXPECT_GT(s.map->count(world::OccupancyGrid::kFree), 0u);
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+}
+
+TEST(ScenarioLoader, MinimalScenarioGetsDefaults) {
+  const auto s = load_scenario(write_scenario("min.yaml", kMinimal).string());
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_DOUBLE_EQ(s.duration_s, 60.0);
+  ASSERT_EQ(s.localizers.size(), 1u);
+  EXPECT_EQ(s.localizers[0].init.mode, scenarios::InitSpec::Mode::kGlobal);
+  EXPECT_DOUBLE_EQ(s.map->resolution(), 0.05);
+}
+
+TEST(ScenarioLoader, OverridesAndSeed) {
+  scenarios::LoadOptions o;
+  o.overrides = {"duration=12.5", "localizers.0.max_particles=3210", "world.resolution=0.1"};
+  o.seed = 99;
+  const auto s = load_scenario(write_scenario("ov.yaml", kMinimal).string(), o);
+  EXPECT_DOUBLE_EQ(s.duration_s, 12.5);
+  EXPECT_EQ(s.localizers[0].config.max_particles, 3210u);
+  EXPECT_DOUBLE_EQ(s.map->resolution(), 0.1);
+  EXPECT_EQ(s.seed, 99u);
+  // An override is validated like the file.
+  o.overrides = {"localizers.0.max_partcles=5"};
+  EXPECT_NE(std::string(error_of(kMinimal, o).what()).find("max_partcles"), std::string::npos);
+}
+
+TEST(ScenarioLoader, ErrorsNameFileLineAndKey) {
+  auto e = error_of(std::string(kMinimal) + "colour: red\n");
+  EXPECT_EQ(e.key(), "colour");
+  EXPECT_EQ(e.line(), 6);
+  e = error_of(std::string(kMinimal) + "name: again\n");
+  EXPECT_NE(std::string(e.what()).find("duplicate"), std::string::npos);
+  e = error_of("name: t\nworld: {generator: corridor}\nrobot: {start: [0, 0, 0]}\nlocalizers: []\n");
+  EXPECT_EQ(e.key(), "localizers");
+  e = error_of("name: t\nworld: {generator: corridor}\nrobot: {start: [0, 0, 0]}\n"
+               "localizers:\n  - {name: a}\n  - {name: a}\n");
+  EXPECT_EQ(e.key(), "localizers[1].name");
+  e = error_of("name: t\nworld: {file: missing_world.yaml}\nrobot: {start: [0, 0, 0]}\nlocalizers: [{name: a}]\n");
+  EXPECT_NE(std::string(e.what()).find("missing_world.yaml"), std::string::npos);
+  e = error_of("name: t\nworld: {generator: corridor, params: {length: 10, width: 2}}\nrobot: {start: [5.0, 0, 0]}\n"
+               "localizers: [{name: a}]\n");
+  EXPECT_EQ(e.key(), "robot.start");  // inside the end wall
+  e = error_of("name: t\nworld: {generator: corridor}\nrobot: {start: [0, 0, 0]}\nlocalizers: [{name: a}]\n"
+               "init: {mode: pose, pose: [40, 0, 0]}\n");
+  EXPECT_EQ(e.key(), "init.pose");
+  e = error_of("name: t\nworld: {generator: corridor, map: x.yaml}\nrobot: {start: [0, 0, 0]}\nlocalizers: [{name: a}]\n");
+  EXPECT_EQ(e.key(), "world");
+  e = error_of("name: 't/x'\nworld: {generator: corridor}\nrobot: {start: [0, 0, 0]}\nlocalizers: [{name: a}]\n");
+  EXPECT_EQ(e.key(), "name");
+  e = error_of("name: t\nworld: {generator: corridor}\nrobot: {start: [0, 0, 0]}\nlocalizers: [{name: a, max_particles: lots}]\n");
+  EXPECT_EQ(e.key(), "localizers[0].max_particles");
+}
+
+TEST(ScenarioLoader, MapServerWorld) {
+  const std::string map = std::string(DSMCL_SHARED_DIR) + "/data/real/uob_lgfloor/lgfloor.yaml";
+  if (!fs::exists(map)) GTEST_SKIP() << "no shared data";
+  const auto s = load_scenario(
+      write_scenario("map.yaml", "name: uob\nworld: {map: " + map +
+                                     "}\nrobot: {start: [13.0, 13.0, 0]}\nlocalizers: [{name: a}]\n")
+          .string());
+  EXPECT_DOUBLE_EQ(s.map->resolution(), 0.05);
+  EXPECT_FALSE(s.geometry.boxes.empty());
+}

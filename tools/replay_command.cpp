@@ -1,0 +1,139 @@
+// `dsmcl replay`: the localizers of the simulator runs, unchanged, on a real
+// log (CARMEN text log or ROS 1 bag) against a map_server map.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "scenarios/overrides.h"
+#include "scenarios/runner.h"
+#include "sim/logs/carmen_log.h"
+#include "sim/logs/ros_bag_player.h"
+#include "world/input_error.h"
+#include "world/map_server.h"
+#include "world/yaml_reader.h"
+
+namespace fs = std::filesystem;
+
+namespace tools {
+namespace {
+
+// "key=value" options as a YAML mapping, for the players' strict loaders.
+world::YamlNode options_node(const std::vector<std::string>& kvs) {
+  std::string text;
+  for (const auto& kv : kvs) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw world::InputError("--log-option", 0, kv, "expected key=value");
+    text += kv.substr(0, eq) + ": " + kv.substr(eq + 1) + "\n";
+  }
+  return world::YamlNode::load_string(text.empty() ? "{}" : text, "--log-option");
+}
+
+std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
+                                                 const std::vector<world::Measurement>** stream) {
+  const world::YamlNode opts = options_node(o.log_options);
+  if (fs::path(o.log).extension() == ".bag") {
+    auto p = std::make_unique<sim::RosBagPlayer>(o.log, sim::load_ros_bag_options(opts));
+    *stream = &p->measurements();
+    return p;
+  }
+  auto p = std::make_unique<sim::CarmenLogPlayer>(o.log, sim::load_carmen_log_options(opts));
+  *stream = &p->measurements();
+  return p;
+}
+
+scenarios::InitSpec parse_init(const std::string& text, const std::vector<world::Measurement>& stream) {
+  scenarios::InitSpec init;
+  if (text == "global") return init;
+  init.mode = scenarios::InitSpec::Mode::kPose;
+  if (text == "first") {
+    for (const auto& m : stream)
+      if (auto* gt = std::get_if<world::GroundTruth>(&m)) {
+        init.pose = gt->pose;
+        return init;
+      }
+    throw world::InputError("--init", 0, "first", "the log has no reference poses (use global or x,y,theta)");
+  }
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) v.clear();
+    } catch (const std::logic_error&) {
+      v.clear();
+      break;
+    }
+  }
+  if (v.size() != 3) throw world::InputError("--init", 0, text, "expected global, first or x,y,theta");
+  init.pose = {v[0], v[1], v[2]};
+  return init;
+}
+
+std::string opt_text(const std::optional<double>& v, const char* fmt) {
+  if (!v) return "-";
+  char b[48];
+  std::snprintf(b, sizeof b, fmt, *v);
+  return b;
+}
+
+}  // namespace
+
+int run_replay_command(const ReplayCommandOptions& o) {
+  scenarios::Scenario s;
+  s.file = o.log;
+  s.name = fs::path(o.log).stem().string();
+  s.seed = o.seed.value_or(1);
+  s.map = std::make_shared<const world::OccupancyGrid>(world::load_map_server(o.map));
+
+  // The localizer: one entry of a scenario's localizers list, with --set overrides.
+  YAML::Node tree = o.localizer.empty() ? YAML::Node(YAML::NodeType::Map) : world::YamlNode::load_file(o.localizer).raw();
+  std::vector<scenarios::Override> overrides;
+  for (const auto& kv : o.sets) overrides.push_back(scenarios::parse_override(kv));
+  scenarios::apply_overrides(tree, overrides);
+  const world::YamlNode node(tree, o.localizer.empty() ? "--localizer" : o.localizer, "");
+  node.expect_map();
+  scenarios::LocalizerSpec spec;
+  spec.name = node.get_string("name", "mcl");
+  spec.config = localization::parse_mcl_config(node);
+
+  const std::vector<world::Measurement>* stream = nullptr;
+  std::unique_ptr<sim::MeasurementSource> source = open_log(o, &stream);
+  if (stream->empty()) throw world::InputError(o.log, 0, "", "the log holds no measurements");
+  spec.init = parse_init(o.init, *stream);
+  if (spec.init.mode == scenarios::InitSpec::Mode::kPose && !s.map->is_free(spec.init.pose.translation()))
+    throw world::InputError("--init", 0, o.init, "the start pose is not on free space of the map");
+  s.localizers.push_back(spec);
+  s.duration_s = world::stamp_of(stream->back()) - world::stamp_of(stream->front());
+  s.outputs.snapshot_interval_s = o.snapshot_interval;
+
+  scenarios::RunOptions ro;
+  ro.out_dir = o.out_dir;
+  ro.overwrite = o.overwrite;
+  ro.progress = !o.quiet;
+  std::printf("dsmcl replay: %s on %s (%zu measurements, %.0f s) -> %s\n", source->description().c_str(),
+              o.map.c_str(), stream->size(), s.duration_s, o.out_dir.c_str());
+  std::fflush(stdout);
+  const scenarios::RunResult r = scenarios::run_source(*source, s, ro);
+  const auto& x = r.summaries.at(0);
+  std::printf("%-12s converged at %s, final error %s, RMSE after convergence %s, beams within 10 cm %s\n",
+              spec.name.c_str(), opt_text(x.converged_at_s, "%.1f s").c_str(),
+              opt_text(std::isfinite(x.final_error_m) ? std::optional<double>(x.final_error_m) : std::nullopt, "%.3f m").c_str(),
+              opt_text(x.rmse_after_convergence_m, "%.3f m").c_str(),
+              opt_text(x.beams_within_10cm ? std::optional<double>(100.0 * *x.beams_within_10cm) : std::nullopt, "%.1f %%")
+                  .c_str());
+  std::printf("%zu scans in %.2f wall s: %.0f scans per second; %s ms per filter update, %s ns per particle-beam, %.0f mean particles\n",
+              r.laser_scans, r.wall_seconds, r.laser_scans / std::max(r.wall_seconds, 1e-9),
+              opt_text(x.ms_per_update, "%.3f").c_str(), opt_text(x.ns_per_particle_beam, "%.2f").c_str(),
+              x.mean_particles);
+  std::printf("run folder: %s\n", r.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace tools

@@ -1,0 +1,96 @@
+// `dsmcl run` and `dsmcl render`: load a scenario, run it headless, print a summary.
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+#include "world/input_error.h"
+
+namespace tools {
+namespace {
+
+std::string default_out_dir(const scenarios::Scenario& s) {
+  return "runs/" + s.name + "_seed" + std::to_string(s.seed);
+}
+
+scenarios::Scenario load(const std::string& file, const std::vector<std::string>& sets, const std::optional<std::uint64_t>& seed) {
+  scenarios::LoadOptions lo;
+  lo.overrides = sets;
+  lo.seed = seed;
+  return scenarios::load_scenario(file, lo);
+}
+
+void print_summary(const scenarios::RunResult& r) {
+  std::printf("%-20s %14s %14s %16s %14s\n", "localizer", "converged at", "final error", "RMSE after conv.",
+              "mean particles");
+  for (std::size_t i = 0; i < r.localizers.size(); ++i) {
+    const auto& s = r.summaries[i];
+    char conv[32] = "never", rmse[32] = "-";
+    if (s.converged_at_s) std::snprintf(conv, sizeof conv, "%.1f s", *s.converged_at_s);
+    if (s.rmse_after_convergence_m) std::snprintf(rmse, sizeof rmse, "%.3f m", *s.rmse_after_convergence_m);
+    std::printf("%-20s %14s %12.3f m %16s %14.0f\n", r.localizers[i].c_str(), conv, s.final_error_m, rmse,
+                s.mean_particles);
+    for (const auto& k : s.recoveries) {
+      if (k.recovered_at_s)
+        std::printf("%-20s   kidnapped at %.1f s, recovered after %.1f s\n", "", k.kidnap_at_s,
+                    *k.recovered_at_s - k.kidnap_at_s);
+      else
+        std::printf("%-20s   kidnapped at %.1f s, not recovered\n", "", k.kidnap_at_s);
+    }
+  }
+  std::printf("%.1f simulated s in %.2f wall s: %.1f simulated seconds per wall second, %zu laser scans\n",
+              r.sim_seconds, r.wall_seconds, r.sim_seconds / std::max(r.wall_seconds, 1e-9), r.laser_scans);
+}
+
+}  // namespace
+
+int run_run_command(const RunCommandOptions& o) {
+  const scenarios::Scenario s = load(o.scenario, o.sets, o.seed);
+  scenarios::RunOptions ro;
+  ro.out_dir = o.out_dir.empty() ? default_out_dir(s) : o.out_dir;
+  ro.overwrite = o.overwrite;
+  ro.write_frames = o.frames;
+  ro.progress = !o.quiet;
+  std::printf("dsmcl run: %s (seed %llu, %.0f s simulated, %zu localizers) -> %s\n", s.name.c_str(),
+              static_cast<unsigned long long>(s.seed), s.duration_s, s.localizers.size(), ro.out_dir.c_str());
+  std::fflush(stdout);
+  const scenarios::RunResult r = scenarios::run_scenario(s, ro);
+  print_summary(r);
+  std::printf("run folder: %s (summary.json, metrics.csv, trajectory_*.tum, events.csv, snapshots/)\n",
+              r.out_dir.c_str());
+  return 0;
+}
+
+int run_render_command(const RenderCommandOptions& o) {
+  std::vector<double> times;
+  std::stringstream ss(o.at);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const double t = std::stod(item, &used);
+      if (used != item.size() || t < 0) throw std::invalid_argument(item);
+      times.push_back(t);
+    } catch (const std::logic_error&) {
+      throw world::InputError("--at", 0, "", "expected times in seconds separated by commas, got '" + item + "'");
+    }
+  }
+  if (times.empty()) throw world::InputError("--at", 0, "", "expected at least one time");
+  const scenarios::Scenario s = load(o.scenario, o.sets, o.seed);
+  scenarios::RunOptions ro;
+  ro.out_dir = o.out_dir;
+  ro.overwrite = o.overwrite;
+  ro.snapshot_times = times;
+  ro.stop_at_s = *std::max_element(times.begin(), times.end()) + 1e-6;
+  ro.write_frames = true;
+  ro.progress = false;
+  const scenarios::RunResult r = scenarios::run_scenario(s, ro);
+  std::printf("dsmcl render: snapshots at %zu times in %s/snapshots/\n", times.size(), r.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace tools
