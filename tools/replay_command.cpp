@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -33,16 +34,24 @@ world::YamlNode options_node(const std::vector<std::string>& kvs) {
   return world::YamlNode::load_string(text.empty() ? "{}" : text, "--log-option");
 }
 
+// Opens the player; `counters` gets what it had to fix in the log (stamps
+// that went backwards, corrupt lines), for summary.json.
 std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
-                                                 const std::vector<world::Measurement>** stream) {
+                                                 const std::vector<world::Measurement>** stream,
+                                                 std::map<std::string, double>& counters) {
   const world::YamlNode opts = options_node(o.log_options);
   if (fs::path(o.log).extension() == ".bag") {
     auto p = std::make_unique<sim::RosBagPlayer>(o.log, sim::load_ros_bag_options(opts));
     *stream = &p->measurements();
+    counters["log_reordered_measurements"] = static_cast<double>(p->stats().reordered);
+    counters["log_record_time_steps_back"] = static_cast<double>(p->stats().record_time_steps_back);
     return p;
   }
   auto p = std::make_unique<sim::CarmenLogPlayer>(o.log, sim::load_carmen_log_options(opts));
   *stream = &p->measurements();
+  counters["log_stamps_adjusted"] = static_cast<double>(p->stats().stamps_adjusted);
+  counters["log_scan_stamps_adjusted"] = static_cast<double>(p->stats().scan_stamps_adjusted);
+  counters["log_corrupt_lines_skipped"] = static_cast<double>(p->stats().corrupt_lines);
   return p;
 }
 
@@ -51,11 +60,22 @@ scenarios::InitSpec parse_init(const std::string& text, const std::vector<world:
   if (text == "global") return init;
   init.mode = scenarios::InitSpec::Mode::kPose;
   if (text == "first") {
-    for (const auto& m : stream)
-      if (auto* gt = std::get_if<world::GroundTruth>(&m)) {
+    // The filter starts at the first measurement and applies all odometry
+    // from there, so start it at the first reference pose moved back by the
+    // odometry before it: the Intel log drives 0.6 m before its first scan
+    // (and first reference pose), which the filter otherwise added on top.
+    const world::OdometryReading* first_odometry = nullptr;
+    const world::OdometryReading* last_odometry = nullptr;
+    for (const auto& m : stream) {
+      if (auto* od = std::get_if<world::OdometryReading>(&m)) {
+        if (!first_odometry) first_odometry = od;
+        last_odometry = od;
+      } else if (auto* gt = std::get_if<world::GroundTruth>(&m)) {
         init.pose = gt->pose;
+        if (first_odometry) init.pose = gt->pose.compose(first_odometry->pose.between(last_odometry->pose).inverse());
         return init;
       }
+    }
     throw world::InputError("--init", 0, "first", "the log has no reference poses (use global or x,y,theta)");
   }
   std::vector<double> v;
@@ -104,7 +124,8 @@ int run_replay_command(const ReplayCommandOptions& o) {
   spec.config = localization::parse_mcl_config(node);
 
   const std::vector<world::Measurement>* stream = nullptr;
-  std::unique_ptr<sim::MeasurementSource> source = open_log(o, &stream);
+  std::map<std::string, double> counters;
+  std::unique_ptr<sim::MeasurementSource> source = open_log(o, &stream, counters);
   if (stream->empty()) throw world::InputError(o.log, 0, "", "the log holds no measurements");
   spec.init = parse_init(o.init, *stream);
   if (spec.init.mode == scenarios::InitSpec::Mode::kPose && !s.map->is_free(spec.init.pose.translation()))
@@ -117,6 +138,7 @@ int run_replay_command(const ReplayCommandOptions& o) {
   ro.out_dir = o.out_dir;
   ro.overwrite = o.overwrite;
   ro.progress = !o.quiet;
+  ro.summary_numbers = counters;
   std::printf("dsmcl replay: %s on %s (%zu measurements, %.0f s) -> %s\n", source->description().c_str(),
               o.map.c_str(), stream->size(), s.duration_s, o.out_dir.c_str());
   std::fflush(stdout);

@@ -58,6 +58,7 @@ void Mcl::initialize_global() {
   weights_changed_ = false;
   recovery_started_ = false;
   collapsed_ = false;
+  injected_ = 0;
 }
 
 void Mcl::initialize_gaussian(const world::Pose2& mean, const Eigen::Matrix3d& covariance) {
@@ -82,6 +83,7 @@ void Mcl::initialize_gaussian(const world::Pose2& mean, const Eigen::Matrix3d& c
   weights_changed_ = false;
   recovery_started_ = false;
   collapsed_ = false;
+  injected_ = 0;
 }
 
 void Mcl::on_odometry(const world::OdometryReading& odom) {
@@ -145,7 +147,7 @@ void Mcl::sensor_update(const world::LaserScan& scan) {
   const double fraction = config_.tempering_min_ess_fraction;
   if (fraction > 0.0 &&
       tempered_effective_sample_size(particles_.log_weight, log_likelihoods_, 1.0) < fraction * particles_.size() &&
-      !tracking_one_hypothesis())
+      (!tracking_one_hypothesis() || injected_samples_win(joint)))
     last_tempering_ = tempering_factor(particles_.log_weight, log_likelihoods_, fraction);
   if (last_tempering_ < 1.0)
     for (double& l : log_likelihoods_) l *= last_tempering_;
@@ -165,9 +167,38 @@ void Mcl::sensor_update(const world::LaserScan& scan) {
   }
 }
 
+bool Mcl::injected_samples_win(const std::vector<double>& joint) const {
+  // One scan that hands most of the weight to fresh uniform samples is no
+  // proof that the tracked cluster is lost: on the Intel log a scan at
+  // 2262.85 s (7 of 60 beams > 0.4 m off the map at the true pose) gave one
+  // random pose 7 m away all the weight. Tempered, both keep weight and the
+  // next scans decide; after a kidnapping the weight still moves in a few.
+  if (injected_ == 0) return false;
+  const std::size_t kept = joint.size() - injected_;
+  const std::vector<double> tracked(joint.begin(), joint.begin() + static_cast<std::ptrdiff_t>(kept));
+  const std::vector<double> injected(joint.begin() + static_cast<std::ptrdiff_t>(kept), joint.end());
+  return log_sum_exp(injected) > log_sum_exp(tracked);
+}
+
 bool Mcl::tracking_one_hypothesis() const {
   constexpr double kConvergedClusterWeight = 0.9;
-  const Estimate e = estimate_from_particles(particles_, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);
+  // The uniform samples the last resampling injected are exploration, not
+  // hypotheses: counted, they switched tempering on whenever augmented MCL
+  // fired, and on the Intel log it fires on ordinary scans (the per-beam
+  // likelihood varies from room to room), flattening the weights of a
+  // well-tracked cluster for hundreds of scans.
+  const std::size_t kept = particles_.size() - injected_;
+  if (kept == 0) return false;
+  ParticleSet hypotheses;
+  hypotheses.resize(kept);
+  for (std::size_t i = 0; i < kept; ++i) {
+    hypotheses.x[i] = particles_.x[i];
+    hypotheses.y[i] = particles_.y[i];
+    hypotheses.theta[i] = particles_.theta[i];
+    hypotheses.log_weight[i] = particles_.log_weight[i];
+  }
+  if (!std::isfinite(hypotheses.normalize())) return false;
+  const Estimate e = estimate_from_particles(hypotheses, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);
   if (e.clusters.empty() || e.clusters.front().weight < kConvergedClusterWeight) return false;
   const Eigen::Matrix3d& c = e.clusters.front().covariance;
   return std::sqrt(std::max(0.0, c(0, 0) + c(1, 1))) < config_.tempering_min_spread;
@@ -214,6 +245,7 @@ void Mcl::resample() {
   weights_changed_ = false;
   const double random_probability = random_sample_probability();
   collapsed_ = false;
+  injected_ = 0;
   if (config_.selective_resampling && random_probability == 0.0 &&
       !needs_resampling(particles_.effective_sample_size(), particles_.size(), config_.selective_resampling_fraction))
     return;
@@ -250,6 +282,7 @@ void Mcl::resample() {
     next.theta[k] = particles_.theta[drawn[k]];
   }
   for (std::size_t k = drawn.size(); k < count; ++k) uniform_pose(next.x[k], next.y[k], next.theta[k]);
+  injected_ = count - drawn.size();
   next.set_uniform_weights();
   particles_ = std::move(next);
 }

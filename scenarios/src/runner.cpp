@@ -213,9 +213,9 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     if (l.particle_beams > 0) figures[i].ns_per_particle_beam = 1e9 * l.update_seconds / l.particle_beams;
     if (l.fit_rows > 0) figures[i].beams_within_10cm = l.fit_sum / l.fit_rows;
   }
-  result.summaries = rec.finish(result.sim_seconds, result.wall_seconds,
-                                {{"realtime_factor", result.sim_seconds / std::max(result.wall_seconds, 1e-9)}},
-                                figures);
+  std::map<std::string, double> numbers = opt.summary_numbers;
+  numbers["realtime_factor"] = result.sim_seconds / std::max(result.wall_seconds, 1e-9);
+  result.summaries = rec.finish(result.sim_seconds, result.wall_seconds, numbers, figures);
   return result;
 }
 

@@ -83,8 +83,12 @@ class Mcl {
   // likelihood (the marginal), -inf on collapse (weights untouched).
   double reweigh(const std::vector<double>& log_likelihoods);
   // The heaviest cluster holds >= 90% of the weight and is compact
-  // (tempering_min_spread): no tempering then.
+  // (tempering_min_spread), not counting injected uniform samples: no
+  // tempering then.
   bool tracking_one_hypothesis() const;
+  // The injected uniform samples would take most of the weight (joint: old
+  // log-weights plus this scan's log-likelihoods): tempering then too.
+  bool injected_samples_win(const std::vector<double>& joint) const;
   void resample();
   void uniform_pose(double& x, double& y, double& theta);
   world::Pose2 odometry_since_update() const;
@@ -108,6 +112,8 @@ class Mcl {
   double log_w_slow_ = 0.0, log_w_fast_ = 0.0;
   bool recovery_started_ = false;
   bool collapsed_ = false;
+  // The last resampling's uniform samples, at the end of the particle arrays.
+  std::size_t injected_ = 0;
   std::size_t updates_ = 0, collapses_ = 0;
   double last_tempering_ = 1.0;
 };

@@ -3,6 +3,7 @@
 // side by side (the identical stream), recorded into a run folder.
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct RunOptions {
   double stop_at_s = -1.0;             // < 0: the scenario's duration
   bool write_frames = false;           // besides outputs.frames
   bool progress = true;                // a progress line on stderr
+  std::map<std::string, double> summary_numbers;  // added to summary.json (a log player's counters)
 };
 
 struct RunResult {
