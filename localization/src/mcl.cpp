@@ -49,9 +49,7 @@ void Mcl::uniform_pose(double& x, double& y, double& theta) {
   theta = world::normalize_angle(-M_PI + 2.0 * M_PI * unit(rng_));
 }
 
-void Mcl::initialize_global() {
-  particles_.resize(config_.max_particles);
-  for (std::size_t i = 0; i < particles_.size(); ++i) uniform_pose(particles_.x[i], particles_.y[i], particles_.theta[i]);
+void Mcl::start_from_new_particles() {
   particles_.set_uniform_weights();
   initialized_ = true;
   update_pending_ = true;
@@ -59,6 +57,12 @@ void Mcl::initialize_global() {
   recovery_started_ = false;
   collapsed_ = false;
   injected_ = 0;
+}
+
+void Mcl::initialize_global() {
+  particles_.resize(config_.max_particles);
+  for (std::size_t i = 0; i < particles_.size(); ++i) uniform_pose(particles_.x[i], particles_.y[i], particles_.theta[i]);
+  start_from_new_particles();
 }
 
 void Mcl::initialize_gaussian(const world::Pose2& mean, const Eigen::Matrix3d& covariance) {
@@ -77,13 +81,7 @@ void Mcl::initialize_gaussian(const world::Pose2& mean, const Eigen::Matrix3d& c
     particles_.y[i] = mean.y + d.y();
     particles_.theta[i] = world::normalize_angle(mean.theta + d.z());
   }
-  particles_.set_uniform_weights();
-  initialized_ = true;
-  update_pending_ = true;
-  weights_changed_ = false;
-  recovery_started_ = false;
-  collapsed_ = false;
-  injected_ = 0;
+  start_from_new_particles();
 }
 
 void Mcl::on_odometry(const world::OdometryReading& odom) {

@@ -78,6 +78,8 @@ class Mcl {
   double last_tempering() const { return last_tempering_; }
 
  private:
+  // Uniform weights and a clean filter state after the particles were (re)drawn.
+  void start_from_new_particles();
   void sensor_update(const world::LaserScan& scan);
   // Adds per-particle log-likelihoods; returns the log of the average
   // likelihood (the marginal), -inf on collapse (weights untouched).
