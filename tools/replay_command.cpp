@@ -45,6 +45,7 @@ std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
     *stream = &p->measurements();
     counters["log_reordered_measurements"] = static_cast<double>(p->stats().reordered);
     counters["log_record_time_steps_back"] = static_cast<double>(p->stats().record_time_steps_back);
+    counters["log_odometry_interpolated"] = static_cast<double>(p->stats().odometry_interpolated);
     return p;
   }
   auto p = std::make_unique<sim::CarmenLogPlayer>(o.log, sim::load_carmen_log_options(opts));
@@ -144,12 +145,17 @@ int run_replay_command(const ReplayCommandOptions& o) {
   std::fflush(stdout);
   const scenarios::RunResult r = scenarios::run_source(*source, s, ro);
   const auto& x = r.summaries.at(0);
-  std::printf("%-12s converged at %s, final error %s, RMSE after convergence %s, beams within 10 cm %s\n",
-              spec.name.c_str(), opt_text(x.converged_at_s, "%.1f s").c_str(),
+  const auto percent = [](const std::optional<double>& v) {
+    return opt_text(v ? std::optional<double>(100.0 * *v) : std::nullopt, "%.1f %%");
+  };
+  std::printf("%-12s converged at %s, final error %s, RMSE after convergence %s\n", spec.name.c_str(),
+              opt_text(x.converged_at_s, "%.1f s").c_str(),
               opt_text(std::isfinite(x.final_error_m) ? std::optional<double>(x.final_error_m) : std::nullopt, "%.3f m").c_str(),
-              opt_text(x.rmse_after_convergence_m, "%.3f m").c_str(),
-              opt_text(x.beams_within_10cm ? std::optional<double>(100.0 * *x.beams_within_10cm) : std::nullopt, "%.1f %%")
-                  .c_str());
+              opt_text(x.rmse_after_convergence_m, "%.3f m").c_str());
+  // Without reference poses, convergence is the estimate staying confident to the end.
+  std::printf("%-12s confident from %s; beams within 10 cm: %s after that, %s over the whole run\n", spec.name.c_str(),
+              opt_text(x.confident_from_s, "%.1f s").c_str(), percent(x.beams_within_10cm).c_str(),
+              percent(x.beams_within_10cm_whole_run).c_str());
   std::printf("%zu scans in %.2f wall s: %.0f scans per second; %s ms per filter update, %s ns per particle-beam, %.0f mean particles\n",
               r.laser_scans, r.wall_seconds, r.laser_scans / std::max(r.wall_seconds, 1e-9),
               opt_text(x.ms_per_update, "%.3f").c_str(), opt_text(x.ns_per_particle_beam, "%.2f").c_str(),

@@ -12,6 +12,7 @@ add_library(world
   src/map_canvas.cpp
   src/atomic_file.cpp
   src/mapping.cpp
+  src/random.cpp
 )
 target_include_directories(world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(world PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs ${DSMCL_YAML})

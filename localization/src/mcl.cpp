@@ -11,6 +11,7 @@
 #include "localization/sensor/beam_model.h"
 #include "localization/sensor/likelihood_field.h"
 #include "localization/thread_pool.h"
+#include "world/random.h"
 
 namespace localization {
 
@@ -39,14 +40,12 @@ Mcl::Mcl(Mcl&&) noexcept = default;
 Mcl& Mcl::operator=(Mcl&&) noexcept = default;
 
 void Mcl::uniform_pose(double& x, double& y, double& theta) {
-  std::uniform_int_distribution<std::size_t> cell(0, free_cells_.size() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const std::size_t i = free_cells_[cell(rng_)];
+  const std::size_t i = free_cells_[world::uniform_index(rng_, free_cells_.size())];
   const int w = map_->width();
   const double res = map_->resolution();
-  x = map_->origin().x() + (static_cast<double>(i % w) + unit(rng_)) * res;
-  y = map_->origin().y() + (static_cast<double>(i / w) + unit(rng_)) * res;
-  theta = world::normalize_angle(-M_PI + 2.0 * M_PI * unit(rng_));
+  x = map_->origin().x() + (static_cast<double>(i % w) + world::uniform01(rng_)) * res;
+  y = map_->origin().y() + (static_cast<double>(i / w) + world::uniform01(rng_)) * res;
+  theta = world::normalize_angle(-M_PI + 2.0 * M_PI * world::uniform01(rng_));
 }
 
 void Mcl::start_from_new_particles() {
@@ -72,10 +71,10 @@ void Mcl::initialize_gaussian(const world::Pose2& mean, const Eigen::Matrix3d& c
   if (eig.info() != Eigen::Success || eig.eigenvalues().minCoeff() < -1e-12)
     throw std::invalid_argument("Mcl::initialize_gaussian: covariance is not symmetric positive semi-definite");
   const Eigen::Matrix3d root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
-  std::normal_distribution<double> unit(0.0, 1.0);
   particles_.resize(config_.max_particles);
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const Eigen::Vector3d n(unit(rng_), unit(rng_), unit(rng_));
+    const double n0 = world::standard_normal(rng_), n1 = world::standard_normal(rng_);
+    const Eigen::Vector3d n(n0, n1, world::standard_normal(rng_));  // in this order on every compiler
     const Eigen::Vector3d d = root * n;
     particles_.x[i] = mean.x + d.x();
     particles_.y[i] = mean.y + d.y();
@@ -247,8 +246,8 @@ void Mcl::resample() {
   if (config_.selective_resampling && random_probability == 0.0 &&
       !needs_resampling(particles_.effective_sample_size(), particles_.size(), config_.selective_resampling_fraction))
     return;
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double offset = unit(rng_), rounding = unit(rng_);
+  const double offset = world::uniform01(rng_);
+  const double rounding = world::uniform01(rng_);
   const std::vector<double> w = particles_.weights();
   auto random_count = [&](std::size_t n) {
     return std::min(n, static_cast<std::size_t>(std::floor(random_probability * static_cast<double>(n) + rounding)));

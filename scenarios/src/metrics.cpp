@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "world/distance_field.h"
+
 namespace scenarios {
 
 LocalizerSummary summarize(const std::vector<MetricsRow>& rows, const std::vector<double>& kidnaps_s,
@@ -44,6 +46,49 @@ LocalizerSummary summarize(const std::vector<MetricsRow>& rows, const std::vecto
     s.heading_rmse_after_convergence_deg = std::sqrt(sq_heading / n_after);
   }
   return s;
+}
+
+namespace {
+
+std::optional<double> mean_of_finite(const std::vector<double>& v, std::size_t begin) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = begin; i < v.size(); ++i)
+    if (std::isfinite(v[i])) sum += v[i], ++n;
+  if (n == 0) return std::nullopt;
+  return sum / static_cast<double>(n);
+}
+
+}  // namespace
+
+// Share of the scan's valid beams that end within 0.1 m of an obstacle of
+// the map when cast from `pose`: a fit measure that needs no reference pose.
+double beams_within_10cm(const world::DistanceField& field, const world::LaserScan& scan, const world::Pose2& pose) {
+  const world::Pose2 sensor = pose * scan.sensor_pose;
+  std::size_t valid = 0, near = 0;
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (!(r > scan.range_min && r < scan.range_max)) continue;
+    ++valid;
+    const double a = scan.beam_angle(i);
+    // The field is float: 2 cells (0.1 m) reads 0.10000000149, so compare with a margin.
+    near += field.distance(sensor.transform_point({r * std::cos(a), r * std::sin(a)})) <= 0.1 + 1e-6;
+  }
+  return valid ? static_cast<double>(near) / valid : NAN;
+}
+
+FitFigures summarize_fit(const std::vector<double>& t, const std::vector<double>& fit,
+                         const std::vector<bool>& confident) {
+  FitFigures f;
+  f.whole_run = mean_of_finite(fit, 0);
+  // Walk back from the last scan while the estimate stays confident.
+  std::size_t first = confident.size();
+  while (first > 0 && confident[first - 1]) --first;
+  if (first < confident.size()) {
+    f.confident_from_s = t[first];
+    f.after_convergence = mean_of_finite(fit, first);
+  }
+  return f;
 }
 
 }  // namespace scenarios

@@ -135,6 +135,8 @@ std::vector<LocalizerSummary> RunRecorder::finish(double sim_seconds, double wal
       out.back().ms_per_update = f.ms_per_update;
       out.back().ns_per_particle_beam = f.ns_per_particle_beam;
       out.back().beams_within_10cm = f.beams_within_10cm;
+      out.back().beams_within_10cm_whole_run = f.beams_within_10cm_whole_run;
+      out.back().confident_from_s = f.confident_from_s;
     }
   }
   metrics_.flush();
@@ -171,7 +173,9 @@ void RunRecorder::write_summary(bool complete, double sim_s, double wall_s, cons
       << ", \"heading_rmse_after_convergence_deg\": " << json_num(x.heading_rmse_after_convergence_deg)
       << ", \"mean_particles\": " << json_num(x.mean_particles) << ", \"ms_per_update\": " << json_num(x.ms_per_update)
       << ", \"ns_per_particle_beam\": " << json_num(x.ns_per_particle_beam)
-      << ", \"beams_within_10cm\": " << json_num(x.beams_within_10cm) << ", \"recoveries\": [";
+      << ", \"confident_from_s\": " << json_num(x.confident_from_s)
+      << ", \"beams_within_10cm\": " << json_num(x.beams_within_10cm)
+      << ", \"beams_within_10cm_whole_run\": " << json_num(x.beams_within_10cm_whole_run) << ", \"recoveries\": [";
     for (std::size_t k = 0; k < x.recoveries.size(); ++k) {
       const auto& r = x.recoveries[k];
       j << (k ? ", " : "") << "{\"kidnap_at_s\": " << json_num(r.kidnap_at_s)

@@ -42,24 +42,13 @@ struct LocalizerState {
   double update_seconds = 0.0;
   std::size_t updates = 0;
   double particle_beams = 0.0;
-  double fit_sum = 0.0;
-  std::size_t fit_rows = 0;
+  // Per scan: time from the start, beams within 10 cm at the estimate, confident.
+  std::vector<double> fit_t, fit;
+  std::vector<bool> confident;
 };
 
-// Share of the scan's valid beams that end within 0.1 m of an obstacle of
-// the map when cast from `pose`: a fit measure that needs no reference pose.
-double beams_within_10cm(const world::DistanceField& field, const world::LaserScan& scan, const world::Pose2& pose) {
-  const world::Pose2 sensor = pose * scan.sensor_pose;
-  std::size_t valid = 0, near = 0;
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double r = scan.ranges[i];
-    if (!(r > scan.range_min && r < scan.range_max)) continue;
-    ++valid;
-    const double a = scan.beam_angle(i);
-    near += field.distance(sensor.transform_point({r * std::cos(a), r * std::sin(a)})) <= 0.1;
-  }
-  return valid ? static_cast<double>(near) / valid : NAN;
-}
+// Position standard deviation of a confident estimate (FitFigures).
+constexpr double kConfidentStdM = 0.3;
 
 // The run loop; `cameras` (may be null) turns frames into detections and
 // supplies the cameras' views for the snapshots.
@@ -152,11 +141,11 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
                               static_cast<double>(l.beams_used > 0 ? std::min<std::size_t>(l.beams_used, n) : n);
         }
         const localization::Estimate est = l.mcl->estimate();
-        // Confident: position standard deviation below 0.3 m.
-        if (std::sqrt(est.covariance(0, 0) + est.covariance(1, 1)) < 0.3) {
-          const double fit = beams_within_10cm(fit_field, *scan, est.pose);
-          if (std::isfinite(fit)) l.fit_sum += fit, ++l.fit_rows;
-        }
+        // At every scan, so the figure can be taken after convergence and over
+        // the whole run; confident: position standard deviation below 0.3 m.
+        l.fit_t.push_back(rel);
+        l.fit.push_back(beams_within_10cm(fit_field, *scan, est.pose));
+        l.confident.push_back(std::sqrt(est.covariance(0, 0) + est.covariance(1, 1)) < kConfidentStdM);
         l.path.push_back(est.pose.translation());
         MetricsRow row;
         row.t = stamp;
@@ -211,7 +200,10 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     const auto& l = locs[i];
     if (l.updates > 0) figures[i].ms_per_update = 1e3 * l.update_seconds / l.updates;
     if (l.particle_beams > 0) figures[i].ns_per_particle_beam = 1e9 * l.update_seconds / l.particle_beams;
-    if (l.fit_rows > 0) figures[i].beams_within_10cm = l.fit_sum / l.fit_rows;
+    const FitFigures fit = summarize_fit(l.fit_t, l.fit, l.confident);
+    figures[i].beams_within_10cm = fit.after_convergence;
+    figures[i].beams_within_10cm_whole_run = fit.whole_run;
+    figures[i].confident_from_s = fit.confident_from_s;
   }
   std::map<std::string, double> numbers = opt.summary_numbers;
   numbers["realtime_factor"] = result.sim_seconds / std::max(result.wall_seconds, 1e-9);

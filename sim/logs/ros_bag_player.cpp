@@ -35,7 +35,47 @@ world::LaserScan to_world_scan(const RosLaserScan& s) {
 // weighs: the paper's Table 1).
 int rank(const world::Measurement& m) { return std::holds_alternative<world::LaserScan>(m) ? 1 : 0; }
 
+// The stamp-ordered stream with, before each scan that falls strictly
+// between two odometry readings, a reading interpolated at its stamp: the
+// filter then moves to where the robot was when the scan was taken, not up
+// to one odometry period (0.1 s, several degrees while turning) earlier.
+// Scans before the first or after the last reading get none (no extrapolation).
+std::vector<world::Measurement> with_odometry_at_scans(const std::vector<world::Measurement>& sorted,
+                                                       std::size_t& added) {
+  // next_odometry[i]: the first odometry reading at index >= i, if any.
+  std::vector<const world::OdometryReading*> next_odometry(sorted.size() + 1, nullptr);
+  for (std::size_t i = sorted.size(); i-- > 0;) {
+    const auto* od = std::get_if<world::OdometryReading>(&sorted[i]);
+    next_odometry[i] = od ? od : next_odometry[i + 1];
+  }
+  std::vector<world::Measurement> out;
+  out.reserve(2 * sorted.size());
+  const world::OdometryReading* previous = nullptr;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const world::Measurement& m = sorted[i];
+    if (const auto* od = std::get_if<world::OdometryReading>(&m)) previous = od;
+    if (const auto* scan = std::get_if<world::LaserScan>(&m)) {
+      const world::OdometryReading* next = next_odometry[i + 1];
+      if (previous && next && previous->stamp < scan->stamp && scan->stamp < next->stamp) {
+        out.emplace_back(interpolate_odometry(*previous, *next, scan->stamp));
+        ++added;
+      }
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
 }  // namespace
+
+world::OdometryReading interpolate_odometry(const world::OdometryReading& a, const world::OdometryReading& b,
+                                            double stamp) {
+  const double f = (stamp - a.stamp) / (b.stamp - a.stamp);
+  const double x = a.pose.x + f * (b.pose.x - a.pose.x);
+  const double y = a.pose.y + f * (b.pose.y - a.pose.y);
+  const double theta = a.pose.theta + f * world::angle_difference(b.pose.theta, a.pose.theta);
+  return {stamp, world::Pose2(x, y, world::normalize_angle(theta))};
+}
 
 RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : path_(path), scan_topic_(o.scan_topic) {
   const RosBag bag = RosBag::read_file(path);
@@ -117,7 +157,8 @@ RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : pa
     const double ta = world::stamp_of(a), tb = world::stamp_of(b);
     return ta < tb || (ta == tb && rank(a) < rank(b));
   });
-  stream_ = std::move(in_file_order);
+  stream_ = o.interpolate_odometry ? with_odometry_at_scans(in_file_order, stats_.odometry_interpolated)
+                                   : std::move(in_file_order);
 }
 
 std::optional<world::Measurement> RosBagPlayer::next() {
@@ -131,7 +172,7 @@ std::string RosBagPlayer::description() const {
 
 RosBagOptions load_ros_bag_options(const world::YamlNode& node) {
   node.expect_map();
-  node.allow_only({"scan_topic", "odometry", "odometry_topic", "odom_frame", "base_frame"});
+  node.allow_only({"scan_topic", "odometry", "odometry_topic", "odom_frame", "base_frame", "interpolate_odometry"});
   RosBagOptions o;
   o.scan_topic = node.get_string("scan_topic", o.scan_topic);
   if (auto n = node.child("odometry")) {
@@ -144,6 +185,7 @@ RosBagOptions load_ros_bag_options(const world::YamlNode& node) {
   o.odometry_topic = node.get_string("odometry_topic", o.odometry_topic);
   o.odom_frame = node.get_string("odom_frame", o.odom_frame);
   o.base_frame = node.get_string("base_frame", o.base_frame);
+  o.interpolate_odometry = node.get_bool("interpolate_odometry", o.interpolate_odometry);
   return o;
 }
 

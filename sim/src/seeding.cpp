@@ -1,7 +1,5 @@
 #include "sim/seeding.h"
 
-#include <cmath>
-
 namespace sim {
 
 std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash) {
@@ -20,19 +18,6 @@ std::uint64_t derive_seed(std::uint64_t scenario_seed, const std::string& compon
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
-}
-
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-double standard_normal(std::mt19937_64& rng) {
-  // Marsaglia's polar method: no cosine, which the laser pays for per beam.
-  double u, v, s;
-  do {
-    u = 2.0 * uniform01(rng) - 1.0;
-    v = 2.0 * uniform01(rng) - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  return u * std::sqrt(-2.0 * std::log(s) / s);
 }
 
 }  // namespace sim

@@ -10,25 +10,6 @@ namespace {
 
 using namespace cameras;
 
-TEST(Training, UniformAndNormalDrawsHaveTheirMoments) {
-  std::mt19937_64 rng(8);
-  const int n = 100000;
-  double su = 0.0, sn = 0.0, snn = 0.0, lo = 1.0, hi = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double u = uniform01(rng);
-    lo = std::min(lo, u), hi = std::max(hi, u);
-    su += u;
-    const double z = standard_normal(rng);
-    sn += z;
-    snn += z * z;
-  }
-  EXPECT_GE(lo, 0.0);
-  EXPECT_LT(hi, 1.0);
-  EXPECT_NEAR(su / n, 0.5, 0.003);            // standard error 0.29 / sqrt(n) = 0.0009
-  EXPECT_NEAR(sn / n, 0.0, 0.01);             // 1 / sqrt(n) = 0.003
-  EXPECT_NEAR(std::sqrt(snn / n), 1.0, 0.01);
-}
-
 TEST(Training, RobotFitsOnlyClearOfObstacles) {
   world::WorldGeometry w;
   world::Box b;

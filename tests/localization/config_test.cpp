@@ -23,7 +23,7 @@ void expect_error(const std::string& text, const std::string& key, int line) {
 
 TEST(MclConfigYaml, EmptyMappingGivesDefaults) {
   const MclConfig c = parse("{}");
-  EXPECT_EQ(c.min_particles, 500u);
+  EXPECT_EQ(c.min_particles, 2000u);
   EXPECT_EQ(c.max_particles, 20000u);
   EXPECT_EQ(c.laser_model, "likelihood_field");
   EXPECT_EQ(c.likelihood_field.max_beams, 60);

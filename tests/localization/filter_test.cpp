@@ -25,7 +25,7 @@ TEST(Filter, TrackingRmseWithin5cmAnd1Degree) {
   }
 }
 
-TEST(Filter, KldCountFallsFromMaximumToBelow2000WhileTracking) {
+TEST(Filter, KldCountFallsFromMaximumToNearItsFloorWhileTracking) {
   RunOptions o;
   o.global = true;
   o.duration = 30.0;
@@ -36,7 +36,7 @@ TEST(Filter, KldCountFallsFromMaximumToBelow2000WhileTracking) {
   ASSERT_TRUE(since.has_value());
   for (std::size_t i = 0; i < r.time.size(); ++i)
     if (r.time[i] > *since + 2.0) {
-      ASSERT_LT(r.particles[i], 2000u) << "at t = " << r.time[i];
+      ASSERT_LT(r.particles[i], 2 * config.min_particles) << "at t = " << r.time[i];
     }
 }
 

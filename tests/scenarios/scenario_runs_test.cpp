@@ -80,7 +80,7 @@ TEST(ShippedScenarios, OfficeGlobalConvergesAndKldShrinks) {
   ASSERT_FALSE(counts.empty());
   const auto spec = scenarios::load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/office_global.yaml");
   EXPECT_EQ(static_cast<std::size_t>(counts.front()), spec.localizers[0].config.max_particles);
-  EXPECT_LT(counts.back(), 2000);
+  EXPECT_LT(counts.back(), 2 * static_cast<int>(spec.localizers[0].config.min_particles));
 }
 
 TEST(ShippedScenarios, OfficeKidnapRecovers) {

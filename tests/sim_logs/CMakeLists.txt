@@ -18,3 +18,10 @@ pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 target_link_libraries(sim_logs_tests PRIVATE sim world test_common BZip2::BZip2 PkgConfig::LZ4
   GTest::gtest_main GTest::gmock)
 gtest_discover_tests(sim_logs_tests DISCOVERY_TIMEOUT 60)
+
+# The replay's reference-free fit figures (scenarios/metrics.h), when scenarios is built.
+if("scenarios" IN_LIST DSMCL_COMPONENTS)
+  add_executable(sim_logs_fit_tests fit_figures_test.cpp)
+  target_link_libraries(sim_logs_fit_tests PRIVATE scenarios world test_common GTest::gtest_main)
+  gtest_discover_tests(sim_logs_fit_tests DISCOVERY_TIMEOUT 60)
+endif()

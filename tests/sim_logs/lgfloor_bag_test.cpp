@@ -30,7 +30,9 @@ TEST(LgfloorBag, MessagesPerTopic) {
 }
 
 TEST(LgfloorBag, PlayerMatchesTheOracle) {
-  const sim::RosBagPlayer p(kBag);
+  sim::RosBagOptions raw;  // the bag's own readings only
+  raw.interpolate_odometry = false;
+  const sim::RosBagPlayer p(kBag, raw);
   EXPECT_EQ(p.stats().scans, 1640u);
   EXPECT_EQ(p.stats().tf_messages, 3263u);
   EXPECT_EQ(p.stats().odometry, 1631u);  // /odom -> /base_link transforms
@@ -64,6 +66,16 @@ TEST(LgfloorBag, PlayerMatchesTheOracle) {
   for (const auto& s : scans)
     for (float r : s.ranges) no_return += r >= s.range_max;
   EXPECT_NEAR(static_cast<double>(no_return) / scans.size(), 215.0, 1.0);
+}
+
+// By default every scan between two odometry readings gets one at its stamp:
+// on this bag all but the last scan (the odometry ends 0.06 s before it).
+TEST(LgfloorBag, OdometryIsInterpolatedAtScanStamps) {
+  const sim::RosBagPlayer p(kBag);
+  EXPECT_EQ(p.stats().odometry, 1631u);
+  EXPECT_EQ(p.stats().odometry_interpolated, 1639u);
+  EXPECT_EQ(p.measurements().size(), 1631u + 1639u + 1640u);
+  EXPECT_TRUE(std::holds_alternative<world::LaserScan>(p.measurements().back()));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "bag_writer.h"
 #include "log_test_files.h"
@@ -52,20 +53,89 @@ TEST(RosBagPlayer, ScansAndOdometryFromTfInStampOrder) {
   EXPECT_EQ(p.stats().record_time_steps_back, 1u);
   EXPECT_EQ(p.stats().reordered, 1u);
   EXPECT_THAT(p.laser_offset(), PoseNear(world::Pose2(0.135, 0, 0), 1e-12));
+  EXPECT_EQ(p.stats().odometry_interpolated, 1u);
   const auto& s = p.measurements();
-  ASSERT_EQ(s.size(), 4u);
-  // 100.0 odometry, 100.1 scan, 100.15 odometry, 100.2 scan.
+  ASSERT_EQ(s.size(), 5u);
+  // 100.0 odometry, 100.1 interpolated odometry, 100.1 scan, 100.15 odometry,
+  // 100.2 scan (after the last odometry: nothing to interpolate from).
   EXPECT_THAT(std::get<world::OdometryReading>(s[0]).pose, PoseNear(world::Pose2(1.0, 2.0, 0.5), 1e-12));
-  const auto& scan = std::get<world::LaserScan>(s[1]);
+  EXPECT_NEAR(std::get<world::OdometryReading>(s[1]).stamp, 100.1, 1e-9);
+  EXPECT_THAT(std::get<world::OdometryReading>(s[1]).pose, PoseNear(world::Pose2(1.0 + 0.5 * 0.1 / 0.15, 2.0, 0.5), 1e-6));
+  const auto& scan = std::get<world::LaserScan>(s[2]);
   EXPECT_NEAR(scan.stamp, 100.1, 1e-9);
   EXPECT_FLOAT_EQ(static_cast<float>(scan.angle_min), -1.0f);
   EXPECT_FLOAT_EQ(static_cast<float>(scan.angle_increment), 0.5f);
   // 9 m > range_max, 0.05 m < range_min and NaN are "no return" (range_max).
   EXPECT_THAT(scan.ranges, testing::ElementsAre(1.0f, 2.0f, 5.0f, 5.0f, 5.0f));
   EXPECT_THAT(scan.sensor_pose, PoseNear(world::Pose2(0.135, 0, 0), 1e-12));
-  EXPECT_NEAR(std::get<world::OdometryReading>(s[2]).stamp, 100.15, 1e-9);
-  EXPECT_TRUE(std::holds_alternative<world::LaserScan>(s[3]));
+  EXPECT_NEAR(std::get<world::OdometryReading>(s[3]).stamp, 100.15, 1e-9);
+  EXPECT_TRUE(std::holds_alternative<world::LaserScan>(s[4]));
   EXPECT_EQ(p.description(), "rosbag: t.bag (/base_scan)");
+}
+
+// A turning ramp through theta = +-pi: odometry every 0.1 s, scans in between.
+std::string odometry_ramp_bag() {
+  std::vector<Message> m;
+  for (int k = 0; k <= 3; ++k) {
+    const double t = 10.0 + 0.1 * k;
+    m.push_back({0, t + 0.01, tf_message({{t, "odom", "base_link", 1.0 * k, -0.5 * k, 2.9 + 0.2 * k}})});
+  }
+  m.push_back({1, 10.06, laser_scan(10.025, "laser", {1.0f})});  // a quarter into the first step
+  m.push_back({1, 10.16, laser_scan(10.1, "laser", {1.0f})});    // on a reading: nothing added
+  m.push_back({1, 10.19, laser_scan(10.18, "laser", {1.0f})});   // 80% into the second step: 3.1 -> 3.3 - 2 pi
+  m.push_back({1, 10.31, laser_scan(10.3, "laser", {1.0f})});    // on the last reading
+  m.push_back({1, 10.41, laser_scan(10.4, "laser", {1.0f})});    // after it: no extrapolation
+  return make_bag({kConnections[0], kConnections[1]}, {m});
+}
+
+TEST(RosBagPlayer, InterpolatesOdometryAtScanStampsAlongTheShorterArc) {
+  const logs_test::TempDir dir;
+  const std::string path = dir.write("ramp.bag", odometry_ramp_bag());
+  const sim::RosBagPlayer p(path);
+  EXPECT_EQ(p.stats().odometry, 4u);
+  EXPECT_EQ(p.stats().odometry_interpolated, 2u);
+  // The odometry reading right before each scan, or none (another scan).
+  std::vector<std::optional<world::OdometryReading>> before_scan;
+  const auto& s = p.measurements();
+  for (std::size_t i = 1; i < s.size(); ++i)
+    if (std::holds_alternative<world::LaserScan>(s[i])) {
+      const auto* od = std::get_if<world::OdometryReading>(&s[i - 1]);
+      before_scan.push_back(od ? std::optional<world::OdometryReading>(*od) : std::nullopt);
+    }
+  ASSERT_EQ(before_scan.size(), 5u);
+  ASSERT_TRUE(before_scan[0] && before_scan[1] && before_scan[2] && before_scan[3]);
+  EXPECT_NEAR(before_scan[0]->stamp, 10.025, 1e-9);
+  EXPECT_THAT(before_scan[0]->pose, PoseNear(world::Pose2(0.25, -0.125, 2.95), 1e-6));
+  EXPECT_NEAR(before_scan[1]->stamp, 10.1, 1e-9);  // the bag's own reading
+  EXPECT_THAT(before_scan[1]->pose, PoseNear(world::Pose2(1.0, -0.5, 3.1), 1e-6));
+  // 3.1 to 3.3 (read back as 3.3 - 2 pi): +0.16 rad at 80%, not -4.9 rad back through 0.
+  EXPECT_NEAR(before_scan[2]->stamp, 10.18, 1e-9);
+  EXPECT_THAT(before_scan[2]->pose, PoseNear(world::Pose2(1.8, -0.9, 3.26), 1e-6));
+  EXPECT_GE(before_scan[2]->pose.theta, -M_PI);
+  EXPECT_LT(before_scan[2]->pose.theta, M_PI);
+  EXPECT_NEAR(before_scan[3]->stamp, 10.3, 1e-9);
+  EXPECT_FALSE(before_scan[4]);  // 10.4: after the last reading, no extrapolation
+}
+
+TEST(RosBagPlayer, InterpolationCanBeTurnedOff) {
+  const logs_test::TempDir dir;
+  const std::string path = dir.write("ramp.bag", odometry_ramp_bag());
+  const sim::RosBagOptions o = sim::load_ros_bag_options(world::YamlNode::load_string("interpolate_odometry: false\n", "bag.yaml"));
+  EXPECT_FALSE(o.interpolate_odometry);
+  const sim::RosBagPlayer p(path, o);
+  EXPECT_EQ(p.stats().odometry_interpolated, 0u);
+  EXPECT_EQ(p.measurements().size(), 4u + 5u);
+  EXPECT_THROW(sim::load_ros_bag_options(world::YamlNode::load_string("interpolate_odometry: maybe\n", "bag.yaml")),
+               world::InputError);
+}
+
+TEST(InterpolateOdometry, LinearInXyShorterArcInTheta) {
+  const world::OdometryReading a{1.0, world::Pose2(0.0, 0.0, -3.0)}, b{2.0, world::Pose2(2.0, 4.0, 3.0)};
+  // -3 to 3 is -0.283 rad the short way (through -pi), not +6 through 0.
+  const world::OdometryReading m = sim::interpolate_odometry(a, b, 1.5);
+  EXPECT_NEAR(m.stamp, 1.5, 1e-12);
+  EXPECT_THAT(m.pose, PoseNear(world::Pose2(1.0, 2.0, -3.0 - 0.5 * (2 * M_PI - 6.0)), 1e-9));
+  EXPECT_THAT(sim::interpolate_odometry(a, b, 1.0).pose, PoseNear(a.pose, 1e-12));
 }
 
 TEST(RosBagPlayer, OdometryFromANavMsgsOdometryTopic) {

@@ -13,14 +13,13 @@
 #include "cameras/scene_renderer.h"
 #include "world/geometry.h"
 #include "world/pose2.h"
+#include "world/random.h"
 
 namespace cameras {
 
-// Uniform in [0, 1) from 53 bits of the engine (pinned, unlike
-// std::uniform_real_distribution, whose algorithm the standard leaves open).
-double uniform01(std::mt19937_64& rng);
-// Standard normal by Box-Muller from two uniform01 draws.
-double standard_normal(std::mt19937_64& rng);
+// The portable samplers (world/random.h), used here and by the analytic detector.
+using world::standard_normal;
+using world::uniform01;
 
 // True when a robot of `body_radius` (metres) centred at `xy` overlaps no footprint.
 bool robot_fits(const world::WorldGeometry& world, const Eigen::Vector2d& xy, double body_radius);

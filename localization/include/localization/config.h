@@ -34,7 +34,7 @@ struct RecoveryParams {
 };
 
 struct MclConfig {
-  std::size_t min_particles = 500;    // KLD lower bound (with KLD off the count stays at max_particles)
+  std::size_t min_particles = 2000;   // KLD lower bound (with KLD off the count stays at max_particles)
   std::size_t max_particles = 20000;  // KLD upper bound; the count after initialization
   double update_min_d = 0.15;  // metres of odometric travel before the next filter update
   double update_min_a = 0.15;  // radians of odometric turn before the next filter update

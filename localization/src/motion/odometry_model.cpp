@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "world/random.h"
+
 namespace localization {
 
 OdometryDelta OdometryMotionModel::decompose(const world::Pose2& previous, const world::Pose2& current) {
@@ -30,10 +32,9 @@ void OdometryMotionModel::set_motion(const OdometryDelta& delta) {
 }
 
 void OdometryMotionModel::sample(double& x, double& y, double& theta, std::mt19937_64& rng) const {
-  std::normal_distribution<double> unit(0.0, 1.0);
-  const double rot1 = delta_.rotation1 - rotation1_stddev_ * unit(rng);
-  const double trans = delta_.translation - translation_stddev_ * unit(rng);
-  const double rot2 = delta_.rotation2 - rotation2_stddev_ * unit(rng);
+  const double rot1 = delta_.rotation1 - rotation1_stddev_ * world::standard_normal(rng);
+  const double trans = delta_.translation - translation_stddev_ * world::standard_normal(rng);
+  const double rot2 = delta_.rotation2 - rotation2_stddev_ * world::standard_normal(rng);
   const double heading = theta + rot1;
   x += trans * std::cos(heading);
   y += trans * std::sin(heading);

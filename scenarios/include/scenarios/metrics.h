@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "world/distance_field.h"
+#include "world/measurements.h"
 #include "world/pose2.h"
 
 namespace scenarios {
@@ -38,8 +40,31 @@ struct LocalizerSummary {
   // reference-free fit of the scans to the map.
   std::optional<double> ms_per_update;         // wall ms per filter update (motion + sensor + resampling)
   std::optional<double> ns_per_particle_beam;  // wall ns per particle per beam used
-  std::optional<double> beams_within_10cm;     // share of beams ending within 0.1 m of an obstacle, at the estimate, once confident
+  // Share of valid beams ending within 0.1 m of an occupied cell, cast from the
+  // estimate at each scan (a fit that needs no reference pose; see FitFigures).
+  std::optional<double> beams_within_10cm;            // mean over the scans from confident_from_s on
+  std::optional<double> beams_within_10cm_whole_run;  // mean over every scan
+  std::optional<double> confident_from_s;             // reference-free convergence time
 };
+
+// Share of the scan's valid beams (range_min < r < range_max) whose end
+// point, cast from `pose` through the scan's sensor_pose, lies in a cell
+// within 0.1 m of an occupied cell centre; NaN when no beam is valid.
+double beams_within_10cm(const world::DistanceField& field, const world::LaserScan& scan, const world::Pose2& pose);
+
+// Reference-free convergence for logs without ground truth: the first scan
+// from which the estimate stays confident (position standard deviation below
+// 0.3 m) at every later scan of the run.
+struct FitFigures {
+  std::optional<double> confident_from_s;
+  std::optional<double> after_convergence;  // mean fit from confident_from_s on
+  std::optional<double> whole_run;          // mean fit over all scans
+};
+
+// `t`, `fit` (NaN: a scan with no valid beam, skipped) and `confident`: one
+// entry per scan, in time order.
+FitFigures summarize_fit(const std::vector<double>& t, const std::vector<double>& fit,
+                         const std::vector<bool>& confident);
 
 constexpr double kConvergedBelowM = 0.3;
 

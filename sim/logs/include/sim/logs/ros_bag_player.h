@@ -28,21 +28,30 @@ struct RosBagOptions {
   // tf frame names, matched with or without tf 1's leading '/'.
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
+  // Emit an odometry reading interpolated at each scan's stamp just before the
+  // scan, as amcl's tf lookup at the scan stamp does (README "ROS 1 bags").
+  bool interpolate_odometry = true;
 };
 
 // Strict YAML: keys scan_topic, odometry (auto | topic | tf), odometry_topic,
-// odom_frame, base_frame.
+// odom_frame, base_frame, interpolate_odometry (bool).
 RosBagOptions load_ros_bag_options(const world::YamlNode& node);
 
 struct RosBagStats {
   std::size_t scans = 0;              // LaserScan messages on scan_topic
-  std::size_t odometry = 0;           // odometry readings emitted
+  std::size_t odometry = 0;           // odometry readings from the bag
+  std::size_t odometry_interpolated = 0;  // readings added at scan stamps (interpolate_odometry)
   std::size_t tf_messages = 0;        // messages on /tf and /tf_static
   bool laser_offset_from_tf = false;  // false: the laser sits at base_frame's origin
   std::size_t record_time_steps_back = 0;  // messages received before the one before them
   std::size_t reordered = 0;               // measurements whose header stamp is older than one before it in the file
   RosBagChunkCounts chunks;
 };
+
+// The odometry pose at `stamp` between readings a and b (a.stamp < b.stamp):
+// linear in x and y, along the shorter arc in theta, as tf interpolates.
+world::OdometryReading interpolate_odometry(const world::OdometryReading& a, const world::OdometryReading& b,
+                                            double stamp);
 
 class RosBagPlayer : public MeasurementSource {
  public:

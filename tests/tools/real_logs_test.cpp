@@ -1,0 +1,120 @@
+// Issue 6's acceptance figures on the shipped real logs, through `dsmcl map`
+// and `dsmcl replay` exactly as a user runs them, with our defaults:
+// - Intel lab: tracking from the first reference pose with the raw odometry,
+//   median <= 6 cm, p95 <= 17 cm and never diverging, in every seed; global
+//   localization from a uniform start converges;
+// - UoB lgfloor bag: global localization converges, then >= 80% of beams end
+//   within 10 cm of a map obstacle.
+// Skipped when ../shared/data is absent.
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kData = std::string(DSMCL_SHARED_DIR) + "/data/real";
+const std::string kIntelLog = kData + "/intel_lab/intel-corrected.log";
+const std::string kUobBag = kData + "/uob_lgfloor/lgfloor2.bag";
+const std::string kUobMap = kData + "/uob_lgfloor/lgfloor.yaml";
+
+fs::path work_dir() {
+  const fs::path d = fs::temp_directory_path() / "dsmcl_real_logs_test";
+  fs::create_directories(d);
+  return d;
+}
+
+void dsmcl(const std::string& args) {
+  const std::string cmd = std::string(DSMCL_BINARY) + " " + args + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+// The error_m column of a run folder's metrics.csv, sorted.
+std::vector<double> sorted_errors(const fs::path& run) {
+  std::ifstream in(run / "metrics.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string f; std::getline(hs, f, ',');) header.push_back(f);
+  const auto column = std::find(header.begin(), header.end(), "error_m") - header.begin();
+  std::vector<double> errors;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string f;
+    for (long i = 0; i <= column; ++i) std::getline(ls, f, ',');
+    errors.push_back(std::stod(f));
+  }
+  std::sort(errors.begin(), errors.end());
+  return errors;
+}
+
+double quantile(const std::vector<double>& sorted, double q) {
+  return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1) + 0.5)];
+}
+
+YAML::Node localizer_summary(const fs::path& run) { return YAML::LoadFile((run / "summary.json").string())["localizers"]["mcl"]; }
+
+class IntelLab : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (!fs::exists(kIntelLog)) return;
+    map_ = (work_dir() / "intel.yaml").string();
+    dsmcl("map --log " + kIntelLog + " --out " + map_);
+  }
+  void SetUp() override {
+    if (!fs::exists(kIntelLog)) GTEST_SKIP() << "no " << kIntelLog;
+  }
+  static fs::path replay(const std::string& init, int seed) {
+    const fs::path out = work_dir() / ("intel_" + init + "_" + std::to_string(seed));
+    dsmcl("replay --log " + kIntelLog + " --map " + map_ + " --init " + init + " --seed " + std::to_string(seed) +
+          " --out " + out.string() + " --overwrite --quiet");
+    return out;
+  }
+  static std::string map_;
+};
+std::string IntelLab::map_;
+
+TEST_F(IntelLab, TrackingFromTheFirstPoseMeetsTheTargetsInEverySeed) {
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::vector<double> e = sorted_errors(replay("first", seed));
+    ASSERT_EQ(e.size(), 910u) << "one row per scan";
+    // Measured, seeds 1-20: median 5.0-5.4 cm, p95 12.2-14.5 cm, max 0.30 m.
+    EXPECT_LE(quantile(e, 0.5), 0.06) << "seed " << seed;
+    EXPECT_LE(quantile(e, 0.95), 0.17) << "seed " << seed;
+    EXPECT_LT(e.back(), 0.5) << "seed " << seed << " diverged";
+  }
+}
+
+TEST_F(IntelLab, GlobalLocalizationConverges) {
+  constexpr double kFirstScan = 32.9;  // s, the log's first FLASER
+  for (int seed = 1; seed <= 3; ++seed) {
+    const YAML::Node s = localizer_summary(replay("global", seed));
+    ASSERT_FALSE(s["converged_at_s"].IsNull()) << "seed " << seed;
+    // Measured, seeds 1-12: 7-18 s after the first scan.
+    EXPECT_LE(s["converged_at_s"].as<double>() - kFirstScan, 60.0) << "seed " << seed;
+    EXPECT_LE(s["rmse_after_convergence_m"].as<double>(), 0.12) << "seed " << seed;
+  }
+}
+
+TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
+  if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const fs::path out = work_dir() / ("uob_" + std::to_string(seed));
+    dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --init global --seed " + std::to_string(seed) +
+          " --out " + out.string() + " --overwrite --quiet");
+    const YAML::Node s = localizer_summary(out);
+    ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
+    // beams_within_10cm: from confident_from_s on.
+    EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.80) << "seed " << seed;
+  }
+}
+
+}  // namespace
