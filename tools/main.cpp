@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("--set", replay_opts.sets, "Override a localizer key: key.path=value (repeatable)");
   replay_cmd->add_option("--log-option", replay_opts.log_options,
                          "Log player option key=value (CARMEN: beam_angles, range_max, range_min, corrected_log, "
-                         "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame)");
+                         "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame, interpolate_odometry)");
   replay_cmd->add_option("--snapshot-interval", replay_opts.snapshot_interval, "Seconds of log time between snapshots");
   replay_cmd->add_flag("--overwrite", replay_opts.overwrite, "Replace an existing run folder");
   replay_cmd->add_flag("--quiet", replay_opts.quiet, "No progress line");

@@ -99,6 +99,14 @@ TEST(BeamModel, LogLikelihoodUsesTheExpectedRange) {
   EXPECT_NEAR(m.log_likelihood(-5.0 + 0.05, 0.05, 0.0), std::log(m.probability(4.05, 4.95)), 1e-3);
 }
 
+TEST(BeamModel, LasersReachingPastTheTableAreCutAtItsLongestRange) {
+  BeamModel m(BeamModelParams{}, wall_at_zero(), nullptr);
+  world::LaserScan s = one_beam(4.05f);
+  s.range_max = 81.83;  // the Intel log's SICK
+  ASSERT_NO_THROW(m.set_scan(s));
+  EXPECT_NEAR(m.log_likelihood(-4.05, 0.05, 0.0), std::log(m.probability(4.05, 4.05)), 1e-5);
+}
+
 TEST(BeamModel, ParticleInsideAWallExpectsZero) {
   BeamModel m(BeamModelParams{}, wall_at_zero(), nullptr);
   m.set_scan(one_beam(4.0f));

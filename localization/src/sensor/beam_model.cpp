@@ -1,5 +1,6 @@
 #include "localization/sensor/beam_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "localization/particles.h"
@@ -38,7 +39,9 @@ void BeamModel::build_tables(double max_range) {
 }
 
 void BeamModel::set_scan(const world::LaserScan& scan) {
-  const double max_range = effective_max_range(scan, params_.max_range);
+  // A longer-ranged laser (the Intel log's SICK reports up to 81.8 m) is
+  // read as if it ended at the table's longest range.
+  const double max_range = std::min(effective_max_range(scan, params_.max_range), RayTable::kLongestRange);
   if (max_range != max_range_) build_tables(max_range);
   ranges_.clear();
   angles_.clear();

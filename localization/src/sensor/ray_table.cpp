@@ -70,7 +70,7 @@ std::optional<double> cast_ray_with_field(const world::OccupancyGrid& g, const w
 RayTable::RayTable(const world::OccupancyGrid& grid, double max_range, int angles, double max_bytes,
                    ThreadPool* pool)
     : width_(grid.width()), max_range_(max_range) {
-  if (!(max_range > 0.0 && max_range <= 65.5)) throw std::invalid_argument("RayTable: max_range must be in (0, 65.5] m");
+  if (!(max_range > 0.0 && max_range <= kLongestRange)) throw std::invalid_argument("RayTable: max_range must be in (0, 65.5] m");
   std::vector<std::size_t> free_cells;
   row_of_cell_.assign(grid.cells().size(), -1);
   for (std::size_t i = 0; i < grid.cells().size(); ++i)

@@ -24,7 +24,9 @@ std::optional<double> cast_ray_with_field(const world::OccupancyGrid& grid, cons
 
 class RayTable {
  public:
-  // max_range in metres (<= 65.5); angles >= 8; max_bytes bounds the whole
+  static constexpr double kLongestRange = 65.5;  // metres: 16-bit millimetres
+
+  // max_range in metres (<= kLongestRange); angles >= 8; max_bytes bounds the whole
   // table (ranges and cell index). Throws std::invalid_argument when even 8 angles do not fit.
   RayTable(const world::OccupancyGrid& grid, double max_range, int angles, double max_bytes, ThreadPool* pool);
 
