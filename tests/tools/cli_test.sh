@@ -76,5 +76,41 @@ if [ -f "$intel" ]; then
 fi
 expect_code 2 "map missing log" "$dsmcl" map --log "$work/none.log" --out "$work/none.yaml"
 
+# dsmcl replay
+if [ -f "$intel" ]; then
+  rp="$work/replay"
+  expect_code 0 "replay Intel from the first pose" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --init first --out "$rp" --quiet
+  [ -s "$rp/summary.json" ] && [ -s "$rp/trajectory_mcl.tum" ] && ok "replay wrote the run folder" || bad "replay run folder incomplete"
+  [ "$(tail -n +2 "$rp/metrics.csv" | wc -l)" -eq 910 ] && ok "replay: one metrics row per scan" || bad "replay metrics rows"
+  # Trajectory stamps are the log's scan stamps (FLASER field 189), but for
+  # the scans whose stamp went backwards, clamped and counted in summary.json.
+  awk '$1 == "FLASER" {print $189}' "$intel" > "$work/scan_stamps.txt"
+  awk '{print $1}' "$rp/trajectory_mcl.tum" > "$work/tum_stamps.txt"
+  differing=$(paste "$work/scan_stamps.txt" "$work/tum_stamps.txt" | awk '{d = $1 - $2; if (d < -1e-5 || d > 1e-5) n++} END {print n + 0}')
+  if [ "$(wc -l < "$work/tum_stamps.txt")" -eq 910 ] && grep -q "\"log_scan_stamps_adjusted\": $differing\." "$rp/summary.json" && [ "$differing" -eq 4 ]
+  then ok "replay: trajectory stamps are the scan stamps (4 clamped, counted)"
+  else bad "replay: $differing trajectory stamps differ from the scan stamps"; fi
+  # --init first starts at the first reference pose, not 0.6 m past it (the
+  # odometry before the first scan is backed out).
+  awk -F, 'NR == 2 {exit !($9 < 0.2)}' "$rp/metrics.csv" && ok "replay --init first starts at the first pose" \
+    || bad "replay first error: $(awk -F, 'NR == 2 {print $9}' "$rp/metrics.csv")"
+  expect_code 2 "replay refuses to overwrite" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --out "$rp" --quiet
+  expect_code 2 "replay bad --init" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --init 1,2 --out "$work/rp2"
+  expect_err_has "replay bad --init names it" "1,2"
+  expect_code 2 "replay bad --set key" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --set kld.eror=1 --out "$work/rp2"
+  expect_err_has "replay bad --set names the key" "kld.eror"
+  expect_code 2 "replay bad --log-option" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --log-option beam_angle=x --out "$work/rp2"
+  expect_code 2 "replay missing map" "$dsmcl" replay --log "$intel" --map "$work/none.yaml" --out "$work/rp2"
+  expect_code 2 "replay --init first without reference poses" "$dsmcl" replay --log "$src/../shared/data/real/uob_lgfloor/lgfloor2.bag" \
+    --map "$src/../shared/data/real/uob_lgfloor/lgfloor.yaml" --init first --out "$work/rp2"
+  # A corrupt line: skipped by default (and counted), fatal on request with its line number.
+  { head -n 40 "$intel"; echo "FLASER 180 1 2 3"; tail -n +41 "$intel"; } > "$work/corrupt.log"
+  expect_code 0 "replay skips a corrupt line" "$dsmcl" replay --log "$work/corrupt.log" --map "$work/intel.yaml" --init first --out "$work/rp3" --quiet
+  grep -q '"log_corrupt_lines_skipped": 1' "$work/rp3/summary.json" && ok "replay counts the corrupt line" || bad "corrupt line not counted"
+  expect_code 2 "replay corrupt line fatal" "$dsmcl" replay --log "$work/corrupt.log" --map "$work/intel.yaml" --log-option corrupt_lines=fatal --out "$work/rp4"
+  expect_err_has "replay corrupt line names its line" "corrupt.log:41"
+  [ ! -e "$work/rp2" ] && [ ! -e "$work/rp4" ] && ok "nothing written on bad replays" || bad "replay wrote despite errors"
+fi
+
 echo "dsmcl_cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
