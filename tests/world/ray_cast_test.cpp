@@ -45,3 +45,26 @@ TEST(RayCast, InsideTheCorridorBothWaysAgree) {
   EXPECT_NEAR(*world::cast_ray(g, {0.0, 0.0}, -M_PI / 2, 8.0), 0.95, 0.05 + 1e-9);
   EXPECT_NEAR(*world::cast_ray(g, {0.0, 0.0}, 0.0, 8.0), 4.95, 0.05 + 1e-9);
 }
+
+TEST(RayCast, ClearanceJumpsGiveTheSameAnswerOnTheOffice) {
+  const OccupancyGrid g = world::rasterize(world::make_office());
+  const world::DistanceField clearance(g, 8.0);
+  int compared = 0, jumped_far = 0;
+  for (int row = 2; row < g.height(); row += 7)
+    for (int col = 3; col < g.width(); col += 11) {
+      if (!g.is_free(g.cell_center(col, row))) continue;
+      for (int a = 0; a < 72; ++a) {
+        const double angle = a * M_PI / 36.0 + 0.013;
+        const auto plain = world::cast_ray(g, g.cell_center(col, row), angle, 8.0);
+        const auto fast = world::cast_ray(g, g.cell_center(col, row), angle, 8.0, &clearance);
+        ASSERT_EQ(plain.has_value(), fast.has_value()) << col << "," << row << " angle " << angle;
+        if (plain) {
+          ASSERT_NEAR(*plain, *fast, 1e-9) << col << "," << row << " angle " << angle;  // rounding of the jump only
+          jumped_far += *plain > 3.0;
+        }
+        ++compared;
+      }
+    }
+  EXPECT_GT(compared, 5000);
+  EXPECT_GT(jumped_far, 500);  // rays long enough for the jumps to matter
+}

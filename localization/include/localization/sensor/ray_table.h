@@ -16,12 +16,6 @@ namespace localization {
 
 class ThreadPool;
 
-// world::cast_ray's answer, sped up by jumping through open space with the
-// distance field (a jump never passes an occupied cell); same cell traversal
-// near obstacles, so the same distance. `field` must be built from `grid`.
-std::optional<double> cast_ray_with_field(const world::OccupancyGrid& grid, const world::DistanceField& field,
-                                          double origin_x, double origin_y, double angle_rad, double max_range);
-
 class RayTable {
  public:
   static constexpr double kLongestRange = 65.5;  // metres: 16-bit millimetres
