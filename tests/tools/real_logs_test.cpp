@@ -123,4 +123,24 @@ TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
   }
 }
 
+// scenarios/localizers/dense_laser.yaml, the settings for such a laser in a
+// populated hall: measured 78.7-81.3% after converging at 5.0-5.7 s, seeds 1-10.
+TEST(UobLgfloor, DenseLaserLocalizerReachesTheTargetInMostSeeds) {
+  if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
+  const std::string localizer = std::string(DSMCL_SOURCE_DIR) + "/scenarios/localizers/dense_laser.yaml";
+  std::vector<double> fits;
+  for (int seed = 1; seed <= 10; ++seed) {
+    const fs::path out = work_dir() / ("uob_dense_" + std::to_string(seed));
+    dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --localizer " + localizer + " --init global --seed " +
+          std::to_string(seed) + " --out " + out.string() + " --overwrite --quiet");
+    const YAML::Node s = YAML::LoadFile((out / "summary.json").string())["localizers"]["dense_laser"];
+    ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
+    EXPECT_LE(s["confident_from_s"].as<double>(), 15.0) << "seed " << seed;
+    fits.push_back(s["beams_within_10cm"].as<double>());
+    EXPECT_GE(fits.back(), 0.77) << "seed " << seed;
+  }
+  std::sort(fits.begin(), fits.end());
+  EXPECT_GE(quantile(fits, 0.5), 0.80) << "median over seeds 1-10";
+}
+
 }  // namespace
