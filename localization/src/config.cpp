@@ -77,6 +77,9 @@ MclConfig parse_mcl_config(const world::YamlNode& node) {
   MclConfig c;
   c.min_particles = static_cast<std::size_t>(get_int_at_least(node, "min_particles", 1, static_cast<int>(c.min_particles)));
   c.max_particles = static_cast<std::size_t>(get_int_at_least(node, "max_particles", 1, static_cast<int>(c.max_particles)));
+  // A maximum below the default floor (2000 since 2026-12-15) lowers the
+  // floor with it, so configurations that set only max_particles still load.
+  if (!node.has("min_particles")) c.min_particles = std::min(c.min_particles, c.max_particles);
   if (c.max_particles < c.min_particles) {
     (node.has("max_particles") ? node["max_particles"] : node)
         .fail("expected max_particles >= min_particles (" + std::to_string(c.min_particles) + ")");

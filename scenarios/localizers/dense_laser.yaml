@@ -9,7 +9,7 @@ name: dense_laser
 likelihood_field:
   max_beams: 0        # every valid beam: about 290 per scan on lgfloor2.bag
   hit_stddev: 0.08    # sharper than the default 0.15, which the dense scan supports
-  random_weight: 0.2  # people and chairs the map lacks: about 18% of the beams
+  random_weight: 0.2  # z_rand 0.2 beside z_hit 0.95: people and chairs the map lacks (about 18% of the beams)
 recovery:
   # Augmented MCL reads a crowd passing the laser as a kidnapping and
   # scatters uniform samples; off, the filter keeps its one hypothesis.

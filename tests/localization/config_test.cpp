@@ -21,6 +21,12 @@ void expect_error(const std::string& text, const std::string& key, int line) {
   }
 }
 
+TEST(MclConfigYaml, ASmallMaximumLowersTheDefaultFloor) {
+  EXPECT_EQ(parse("max_particles: 800\n").min_particles, 800u);
+  EXPECT_EQ(parse("max_particles: 800\n").max_particles, 800u);
+  EXPECT_EQ(parse("max_particles: 5000\n").min_particles, 2000u);
+}
+
 TEST(MclConfigYaml, EmptyMappingGivesDefaults) {
   const MclConfig c = parse("{}");
   EXPECT_EQ(c.min_particles, 2000u);

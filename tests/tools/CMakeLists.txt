@@ -3,7 +3,7 @@ add_test(NAME dsmcl_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<T
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
 set_tests_properties(dsmcl_cli PROPERTIES TIMEOUT 300)
 
-# Issue 6's figures on the shipped real logs, through the dsmcl binary (~30 s).
+# Issue 6's figures on the shipped real logs, through the dsmcl binary (~50 s).
 add_executable(real_logs_tests real_logs_test.cpp)
 target_compile_definitions(real_logs_tests PRIVATE DSMCL_BINARY="$<TARGET_FILE:dsmcl>")
 target_link_libraries(real_logs_tests PRIVATE test_common ${DSMCL_YAML} GTest::gtest_main)

@@ -100,9 +100,15 @@ if [ -f "$intel" ]; then
   expect_code 2 "replay bad --set key" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --set kld.eror=1 --out "$work/rp2"
   expect_err_has "replay bad --set names the key" "kld.eror"
   expect_code 2 "replay bad --log-option" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --log-option beam_angle=x --out "$work/rp2"
+  expect_err_has "replay bad --log-option names the key" "beam_angle"
   expect_code 2 "replay missing map" "$dsmcl" replay --log "$intel" --map "$work/none.yaml" --out "$work/rp2"
-  expect_code 2 "replay --init first without reference poses" "$dsmcl" replay --log "$src/../shared/data/real/uob_lgfloor/lgfloor2.bag" \
-    --map "$src/../shared/data/real/uob_lgfloor/lgfloor.yaml" --init first --out "$work/rp2"
+  expect_err_has "replay missing map names the file" "none.yaml"
+  bag="$src/../shared/data/real/uob_lgfloor/lgfloor2.bag"
+  if [ -f "$bag" ]; then
+    expect_code 2 "replay --init first without reference poses" "$dsmcl" replay --log "$bag" \
+      --map "$src/../shared/data/real/uob_lgfloor/lgfloor.yaml" --init first --out "$work/rp2"
+    expect_err_has "replay --init first says why" "no reference poses"
+  fi
   # A corrupt line: skipped by default (and counted), fatal on request with its line number.
   { head -n 40 "$intel"; echo "FLASER 180 1 2 3"; tail -n +41 "$intel"; } > "$work/corrupt.log"
   expect_code 0 "replay skips a corrupt line" "$dsmcl" replay --log "$work/corrupt.log" --map "$work/intel.yaml" --init first --out "$work/rp3" --quiet

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -25,8 +26,9 @@ const std::string kIntelLog = kData + "/intel_lab/intel-corrected.log";
 const std::string kUobBag = kData + "/uob_lgfloor/lgfloor2.bag";
 const std::string kUobMap = kData + "/uob_lgfloor/lgfloor.yaml";
 
+// One folder per test process: ctest runs the tests of this file in parallel.
 fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / "dsmcl_real_logs_test";
+  const fs::path d = fs::temp_directory_path() / ("dsmcl_real_logs_test_" + std::to_string(getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -86,7 +88,7 @@ TEST_F(IntelLab, TrackingFromTheFirstPoseMeetsTheTargetsInEverySeed) {
   for (int seed = 1; seed <= 5; ++seed) {
     const std::vector<double> e = sorted_errors(replay("first", seed));
     ASSERT_EQ(e.size(), 910u) << "one row per scan";
-    // Measured, seeds 1-20: median 5.0-5.4 cm, p95 12.2-14.5 cm, max 0.30 m.
+    // Measured, seeds 1-20: median 5.2 cm (worst seed 5.3), p95 13.5 cm (worst 14.3), max 0.32 m.
     EXPECT_LE(quantile(e, 0.5), 0.06) << "seed " << seed;
     EXPECT_LE(quantile(e, 0.95), 0.17) << "seed " << seed;
     EXPECT_LT(e.back(), 0.5) << "seed " << seed << " diverged";
@@ -98,7 +100,7 @@ TEST_F(IntelLab, GlobalLocalizationConverges) {
   for (int seed = 1; seed <= 3; ++seed) {
     const YAML::Node s = localizer_summary(replay("global", seed));
     ASSERT_FALSE(s["converged_at_s"].IsNull()) << "seed " << seed;
-    // Measured, seeds 1-12: 7-18 s after the first scan.
+    // Measured, seeds 1-8: 9-53 s after the first scan.
     EXPECT_LE(s["converged_at_s"].as<double>() - kFirstScan, 60.0) << "seed " << seed;
     EXPECT_LE(s["rmse_after_convergence_m"].as<double>(), 0.12) << "seed " << seed;
   }
@@ -117,6 +119,7 @@ TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
           " --out " + out.string() + " --overwrite --quiet");
     const YAML::Node s = localizer_summary(out);
     ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
+    EXPECT_LE(s["confident_from_s"].as<double>(), 155.0) << "seed " << seed;  // of 163 s
     // beams_within_10cm: from confident_from_s on.
     EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.60) << "seed " << seed;
     EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), 0.55) << "seed " << seed;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "world/generators.h"
 
@@ -46,6 +47,13 @@ TEST(RayCast, InsideTheCorridorBothWaysAgree) {
   EXPECT_NEAR(*world::cast_ray(g, {0.0, 0.0}, 0.0, 8.0), 4.95, 0.05 + 1e-9);
 }
 
+TEST(RayCast, AClearanceFieldOfAnotherGridIsRefused) {
+  const OccupancyGrid g = world::rasterize(world::make_office());
+  const OccupancyGrid other(10, 10, 0.05, {0.0, 0.0});
+  const world::DistanceField wrong(other, 8.0);
+  EXPECT_THROW(world::cast_ray(g, {1.0, 5.0}, 0.0, 8.0, &wrong), std::invalid_argument);
+}
+
 TEST(RayCast, ClearanceJumpsGiveTheSameAnswerOnTheOffice) {
   const OccupancyGrid g = world::rasterize(world::make_office());
   const world::DistanceField clearance(g, 8.0);
@@ -66,5 +74,5 @@ TEST(RayCast, ClearanceJumpsGiveTheSameAnswerOnTheOffice) {
       }
     }
   EXPECT_GT(compared, 5000);
-  EXPECT_GT(jumped_far, 500);  // rays long enough for the jumps to matter
+  EXPECT_GT(jumped_far, 500);  // many rays cross open space longer than 3 m
 }

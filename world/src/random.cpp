@@ -1,7 +1,7 @@
 #include "world/random.h"
 
-#include <cassert>
 #include <cmath>
+#include <stdexcept>
 
 namespace world {
 
@@ -19,7 +19,7 @@ double standard_normal(std::mt19937_64& rng) {
 }
 
 std::size_t uniform_index(std::mt19937_64& rng, std::size_t count) {
-  assert(count > 0);
+  if (count == 0) throw std::invalid_argument("uniform_index: count must be > 0");
   const auto i = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(count));
   return i < count ? i : count - 1;  // a product that rounds up to count
 }

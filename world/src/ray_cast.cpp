@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace world {
 
@@ -12,6 +13,9 @@ std::optional<double> cast_ray(const OccupancyGrid& g, const Eigen::Vector2d& or
 
 std::optional<double> cast_ray_along(const OccupancyGrid& g, const Eigen::Vector2d& origin, double dx, double dy,
                                      double max_range, const DistanceField* clearance) {
+  if (clearance && (clearance->width() != g.width() || clearance->height() != g.height() ||
+                    clearance->resolution() != g.resolution() || clearance->origin() != g.origin()))
+    throw std::invalid_argument("cast_ray: the clearance field was not built from this grid");
   const double res = g.resolution();
   // Position in cell units.
   const double px = (origin.x() - g.origin().x()) / res, py = (origin.y() - g.origin().y()) / res;

@@ -1,8 +1,10 @@
 #pragma once
 // Samplers written out instead of <random>'s distributions: those are
 // implementation-defined, these give the same numbers with any standard
-// library (std::mt19937_64's output is fixed by the standard), so a seed
-// means the same run everywhere. Every library draws through these.
+// library (std::mt19937_64's output is fixed by the standard; the normal's
+// std::log and std::sqrt are correctly rounded in glibc, and other C
+// libraries may differ in the last bit of log), so a seed means the same run
+// everywhere. Every library draws through these.
 
 #include <cstddef>
 #include <random>
@@ -15,7 +17,8 @@ double uniform01(std::mt19937_64& rng);
 // Standard normal N(0, 1) by Marsaglia's polar method (one value per call).
 double standard_normal(std::mt19937_64& rng);
 
-// Uniform integer in [0, count), count > 0 (count < 2^53: the bias is below 2^-53 x count).
+// Uniform integer in [0, count); count 0 throws std::invalid_argument
+// (count < 2^53: the bias is below 2^-53 x count).
 std::size_t uniform_index(std::mt19937_64& rng, std::size_t count);
 
 }  // namespace world

@@ -21,6 +21,7 @@ namespace world {
 // which never passes an occupied cell; near obstacles it traverses cell by
 // cell as without, so the answer is the same to rounding (1e-9 m), only
 // faster (the beam model's expected-range table casts millions of rays).
+// A field of another grid throws std::invalid_argument.
 std::optional<double> cast_ray(const OccupancyGrid& grid, const Eigen::Vector2d& origin, double angle_rad,
                                double max_range, const DistanceField* clearance = nullptr);
 // The same along the unit direction (dx, dy), for callers that precompute it.
