@@ -86,6 +86,33 @@ TEST(Mcl, TemperedWhileGlobalNotWhileTracking) {
   EXPECT_EQ(tracking.last_tempering(), 1.0);
 }
 
+// A tracked cluster and a scan it cannot explain: when the uniform samples the
+// last resampling injected would take most of the weight, the scan is
+// tempered although one compact hypothesis is tracked (injected_samples_win);
+// when the cluster explains the scan, it is not.
+double tempering_with_injected_samples(const world::Pose2& cluster, const world::Pose2& truth) {
+  MclConfig c = small_config();
+  c.kld.enabled = false;             // 2000 particles throughout
+  c.recovery.random_fraction = 0.5;  // every resampling injects 1000 uniform samples
+  Mcl mcl(c, office_grid(), 4);
+  mcl.initialize_gaussian(cluster, Eigen::Vector3d(0.0004, 0.0004, 0.0001).asDiagonal());
+  mcl.on_odometry(odom(0.0, 0.0, 0.0));
+  EXPECT_TRUE(mcl.on_laser(office_scan(truth)));  // first scan: nothing injected yet
+  // 0.3 m ahead: resample (injecting), move, weigh.
+  mcl.on_odometry(odom(0.3, 0.0, 0.0));
+  const world::Pose2 moved = truth.compose(world::Pose2(0.3, 0.0, 0.0));
+  EXPECT_TRUE(mcl.on_laser(office_scan(moved)));
+  return mcl.last_tempering();
+}
+
+TEST(Mcl, InjectedSamplesThatWouldWinTemperTheScan) {
+  const world::Pose2 truth(7, 2, 0.2);
+  // Every end point of a cluster 40 m off the map reads "far": any injected
+  // sample on the map explains the scan better.
+  EXPECT_LT(tempering_with_injected_samples(world::Pose2(-40, -40, 0.2), truth), 1.0);
+  EXPECT_EQ(tempering_with_injected_samples(truth, truth), 1.0);
+}
+
 TEST(Mcl, EstimateFollowsOdometryBetweenUpdates) {
   MclConfig c = small_config();
   Mcl mcl(c, office_grid(), 4);
