@@ -9,6 +9,7 @@
 
 #include "scenarios/scenario.h"
 #include "world/input_error.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -25,7 +26,7 @@ std::string scenario_with(const std::string& cameras, const std::string& extra =
 const std::string kGood = "  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0]}\n";
 
 fs::path write(const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "dsmcl_camera_config_test";
+  const fs::path dir = testing_util::scratch_dir("camera_config_test");
   fs::create_directories(dir);
   const fs::path p = dir / "s.yaml";
   std::ofstream(p) << text;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -17,7 +18,7 @@ std::string slurp(const fs::path& p) {
 }  // namespace
 
 TEST(Recorder, WritesTheRunFolderContract) {
-  const fs::path dir = fs::temp_directory_path() / "dsmcl_recorder_test";
+  const fs::path dir = testing_util::scratch_dir("recorder_test") / "run";
   fs::remove_all(dir);
   scenarios::RunRecorder rec(dir.string(), {"demo", "demo.yaml", 7, "test source", {"a", "b"}, 0.0});
   // While running: summary says incomplete, metrics has its header, streams are partial.

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "world/input_error.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 using scenarios::load_scenario;
@@ -17,7 +18,7 @@ const char* kMinimal =
     "localizers:\n  - {name: a}\n";
 
 fs::path write_scenario(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "dsmcl_loader_test";
+  const fs::path dir = testing_util::scratch_dir("loader_test");
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;

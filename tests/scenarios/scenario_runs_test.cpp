@@ -10,6 +10,7 @@
 
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -25,7 +26,7 @@ RunFolder run(const std::string& name, const std::vector<std::string>& sets = {}
   lo.overrides = sets;
   const auto s = scenarios::load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/" + name + ".yaml", lo);
   scenarios::RunOptions ro;
-  ro.out_dir = (fs::temp_directory_path() / ("dsmcl_run_" + name + tag)).string();
+  ro.out_dir = (testing_util::scratch_dir("runs") / (name + tag)).string();
   ro.overwrite = true;
   ro.progress = false;
   scenarios::run_scenario(s, ro);

@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -26,12 +26,7 @@ const std::string kIntelLog = kData + "/intel_lab/intel-corrected.log";
 const std::string kUobBag = kData + "/uob_lgfloor/lgfloor2.bag";
 const std::string kUobMap = kData + "/uob_lgfloor/lgfloor.yaml";
 
-// One folder per test process: ctest runs the tests of this file in parallel.
-fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / ("dsmcl_real_logs_test_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path work_dir() { return testing_util::scratch_dir("real_logs_test"); }
 
 void dsmcl(const std::string& args) {
   const std::string cmd = std::string(DSMCL_BINARY) + " " + args + " > /dev/null";

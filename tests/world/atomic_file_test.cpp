@@ -5,11 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
 TEST(AtomicFile, ReplacesContentAndLeavesNoTemporary) {
-  const fs::path dir = fs::temp_directory_path() / "dsmcl_atomic";
+  const fs::path dir = testing_util::scratch_dir("atomic");
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "a.txt").string();

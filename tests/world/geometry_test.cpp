@@ -7,6 +7,7 @@
 
 #include "world/input_error.h"
 #include "world/yaml_reader.h"
+#include "scratch_dir.h"
 
 using world::InputError;
 using world::YamlNode;
@@ -90,7 +91,7 @@ TEST(WorldGeometry, SaveLoadRoundTrip) {
   const auto w = parse(
       "walls:\n  - {from: [0, 0], to: [4, 0.5]}\nboxes:\n  - {center: [1, 1], size: [0.5, 0.4], yaw: 0.3}\n"
       "polygons:\n  - {vertices: [[2, 2], [3, 2], [2.5, 2.8]], height: 2}\n");
-  const std::string path = (std::filesystem::temp_directory_path() / "dsmcl_world_roundtrip.yaml").string();
+  const std::string path = (testing_util::scratch_dir("world_roundtrip") / "w.yaml").string();
   world::save_world(w, path);
   const auto back = world::load_world(path);
   std::remove(path.c_str());

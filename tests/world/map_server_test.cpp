@@ -6,13 +6,14 @@
 #include <fstream>
 
 #include "world/input_error.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 using world::OccupancyGrid;
 
 namespace {
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dsmcl_" + name);
+  const fs::path d = testing_util::scratch_dir(name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
