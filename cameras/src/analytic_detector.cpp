@@ -4,7 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "cameras/training.h"
+#include "world/random.h"
 
 namespace cameras {
 
@@ -33,7 +33,7 @@ std::optional<MarkerDetection> AnalyticDetector::detect(const PinholeCamera& cam
     return std::nullopt;
   MarkerDetection d;
   // Both draws always, so one frame's visibility never shifts the next frame's noise.
-  const double du = standard_normal(rng_), dv = standard_normal(rng_);
+  const double du = world::standard_normal(rng_), dv = world::standard_normal(rng_);
   d.centre = *pixel + params_.pixel_noise_stddev * Eigen::Vector2d(du, dv);
   d.size_px = 2.0 * std::sqrt(std::abs(cv::contourArea(projected)) / M_PI);
   d.confidence = 1.0;

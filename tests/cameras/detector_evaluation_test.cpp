@@ -16,6 +16,7 @@
 #include "cameras/scene_renderer.h"
 #include "cameras/training.h"
 #include "rig.h"
+#include "world/random.h"
 
 namespace {
 
@@ -46,9 +47,9 @@ MovingObstacle distractor(const PinholeCamera& camera, const RobotAppearance& ro
   MovingObstacle o;
   o.shape = i % 2 == 0 ? MovingObstacle::Shape::cylinder : MovingObstacle::Shape::box;
   o.color = (i / 2) % 2 == 0 ? robot.marker.front_color : robot.marker.back_color;
-  o.radius = 0.1 + 0.2 * uniform01(rng);
-  o.size = {0.2 + 0.4 * uniform01(rng), 0.2 + 0.4 * uniform01(rng)};
-  o.height = 0.3 + 1.5 * uniform01(rng);
+  o.radius = 0.1 + 0.2 * world::uniform01(rng);
+  o.size = {0.2 + 0.4 * world::uniform01(rng), 0.2 + 0.4 * world::uniform01(rng)};
+  o.height = 0.3 + 1.5 * world::uniform01(rng);
   for (int attempt = 0; attempt < 50; ++attempt) {
     const auto pose = random_pose_in_view(camera, rig::office(), robot, rng);
     if (!pose) continue;

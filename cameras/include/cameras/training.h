@@ -13,13 +13,9 @@
 #include "cameras/scene_renderer.h"
 #include "world/geometry.h"
 #include "world/pose2.h"
-#include "world/random.h"
 
 namespace cameras {
 
-// The portable samplers (world/random.h), used here and by the analytic detector.
-using world::standard_normal;
-using world::uniform01;
 
 // True when a robot of `body_radius` (metres) centred at `xy` overlaps no footprint.
 bool robot_fits(const world::WorldGeometry& world, const Eigen::Vector2d& xy, double body_radius);
