@@ -76,7 +76,7 @@ RunRecorder::RunRecorder(std::string out_dir, RunInfo info) : out_dir_(std::move
   if (ec) throw std::runtime_error(out_dir_ + ": cannot create run folder: " + ec.message());
   metrics_ = open_stream(out_dir_ + "/metrics.csv");
   metrics_ << "t,localizer,true_x,true_y,true_theta,est_x,est_y,est_theta,error_m,error_theta_deg,sample_error_m,"
-              "particles,neff\n";
+              "particles,neff,position_sd_m,beams_within_10cm\n";
   metrics_.flush();
   events_ = open_stream(out_dir_ + "/events.csv.partial");
   events_ << "t,kind,source,x,y,detail\n";
@@ -101,7 +101,8 @@ void RunRecorder::add_row(std::size_t i, const MetricsRow& r) {
   metrics_ << num(r.t) << ',' << csv_field(info_.localizers.at(i)) << ',' << num(r.truth.x) << ',' << num(r.truth.y)
            << ',' << num(r.truth.theta) << ',' << num(r.estimate.x) << ',' << num(r.estimate.y) << ','
            << num(r.estimate.theta) << ',' << num(r.error_m) << ',' << num(r.error_theta_deg, "%.4f") << ','
-           << num(r.sample_error_m) << ',' << r.particles << ',' << num(r.neff, "%.2f") << '\n';
+           << num(r.sample_error_m) << ',' << r.particles << ',' << num(r.neff, "%.2f") << ',' << num(r.position_sd_m)
+           << ',' << num(r.beams_within_10cm, "%.4f") << '\n';
   metrics_.flush();
   *trajectories_.at(i) << tum_line(r.t, r.estimate);
   rows_[i].push_back(r);

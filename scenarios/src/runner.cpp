@@ -144,8 +144,10 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
         // At every scan, so the figure can be taken after convergence and over
         // the whole run; confident: position standard deviation below 0.3 m.
         l.fit_t.push_back(rel);
-        l.fit.push_back(beams_within_10cm(fit_field, *scan, est.pose));
-        l.confident.push_back(std::sqrt(est.covariance(0, 0) + est.covariance(1, 1)) < kConfidentStdM);
+        const double fit = beams_within_10cm(fit_field, *scan, est.pose);
+        const double position_sd = std::sqrt(est.covariance(0, 0) + est.covariance(1, 1));
+        l.fit.push_back(fit);
+        l.confident.push_back(position_sd < kConfidentStdM);
         l.path.push_back(est.pose.translation());
         MetricsRow row;
         row.t = stamp;
@@ -156,6 +158,8 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
         row.sample_error_m = have_truth ? l.mcl->mean_sample_distance(truth.translation()) : NAN;
         row.particles = l.mcl->size();
         row.neff = l.mcl->effective_sample_size();
+        row.position_sd_m = position_sd;
+        row.beams_within_10cm = fit;
         rec.add_row(i, row);
         if (snap) {
           SnapshotInput in;

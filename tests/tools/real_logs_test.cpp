@@ -3,8 +3,10 @@
 // - Intel lab: tracking from the first reference pose with the raw odometry,
 //   median <= 6 cm, p95 <= 17 cm and never diverging, in every seed; global
 //   localization from a uniform start converges;
-// - UoB lgfloor bag: global localization converges, and the share of beams
-//   ending within 10 cm of a map obstacle (the 80% is not reached yet).
+// - UoB lgfloor bag: global localization converges, then >= 80% of the beams
+//   end within 10 cm of a map obstacle, in every seed, with the localizer for
+//   such a laser (scenarios/localizers/dense_laser.yaml); the defaults are
+//   guarded at what they reach (60-69%).
 // Skipped when ../shared/data is absent.
 
 #include <gtest/gtest.h>
@@ -101,7 +103,7 @@ TEST_F(IntelLab, GlobalLocalizationConverges) {
   }
 }
 
-// The target, >= 80% after convergence, is NOT met with our defaults
+// The target, >= 80% after convergence, is not met with our defaults
 // (see sim/logs/README.md "Fit to the map"): people and furniture that the
 // map lacks leave about 18% of the beams off the map even at the best pose,
 // and the defaults only settle for good 135-151 s into the 163 s log. This
@@ -122,11 +124,11 @@ TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
 }
 
 // scenarios/localizers/dense_laser.yaml, the settings for such a laser in a
-// populated hall: measured 78.7-81.3% after converging at 5.0-5.7 s, seeds 1-10.
-TEST(UobLgfloor, DenseLaserLocalizerReachesTheTargetInMostSeeds) {
+// populated hall: measured 81.7-81.9% after converging at 5.0-7.2 s, in each
+// of seeds 1-80 (the ceiling is about 82%).
+TEST(UobLgfloor, DenseLaserLocalizerReachesTheTargetInEverySeed) {
   if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
   const std::string localizer = std::string(DSMCL_SOURCE_DIR) + "/scenarios/localizers/dense_laser.yaml";
-  std::vector<double> fits;
   for (int seed = 1; seed <= 10; ++seed) {
     const fs::path out = work_dir() / ("uob_dense_" + std::to_string(seed));
     dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --localizer " + localizer + " --init global --seed " +
@@ -134,11 +136,9 @@ TEST(UobLgfloor, DenseLaserLocalizerReachesTheTargetInMostSeeds) {
     const YAML::Node s = YAML::LoadFile((out / "summary.json").string())["localizers"]["dense_laser"];
     ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
     EXPECT_LE(s["confident_from_s"].as<double>(), 15.0) << "seed " << seed;
-    fits.push_back(s["beams_within_10cm"].as<double>());
-    EXPECT_GE(fits.back(), 0.77) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.80) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), 0.77) << "seed " << seed;
   }
-  std::sort(fits.begin(), fits.end());
-  EXPECT_GE(quantile(fits, 0.5), 0.80) << "median over seeds 1-10";
 }
 
 }  // namespace
