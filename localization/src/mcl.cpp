@@ -123,6 +123,7 @@ void Mcl::sensor_update(const world::LaserScan& scan) {
     beams = likelihood_field_->beam_count();
     chunk = [&](std::size_t b, std::size_t e) { likelihood_field_->log_likelihoods(particles_, b, e, out + b); };
   }
+  last_beam_count_ = beams;
   if (beams == 0) return;  // nothing to weigh by (every reading invalid or at max range)
   if (pool_)
     pool_->parallel_for(particles_.size(), chunk);

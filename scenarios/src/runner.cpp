@@ -37,7 +37,6 @@ void prepare_out_dir(const RunOptions& o) {
 struct LocalizerState {
   std::string name;
   std::unique_ptr<localization::Mcl> mcl;
-  int beams_used = 0;  // per scan, from the config (0: all)
   std::vector<Eigen::Vector2d> path;
   double update_seconds = 0.0;
   std::size_t updates = 0;
@@ -62,7 +61,6 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     LocalizerState st;
     st.name = spec.name;
     st.mcl = std::make_unique<localization::Mcl>(spec.config, sc.map, sim::derive_seed(sc.seed, "localizer:" + spec.name));
-    st.beams_used = spec.config.laser_model == "beam" ? spec.config.beam.max_beams : spec.config.likelihood_field.max_beams;
     if (spec.init.mode == InitSpec::Mode::kGlobal) {
       st.mcl->initialize_global();
     } else {
@@ -136,9 +134,9 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
         if (l.mcl->on_laser(*scan)) {
           l.update_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           ++l.updates;
-          const std::size_t n = scan->ranges.size();
-          l.particle_beams += static_cast<double>(particles_before) *
-                              static_cast<double>(l.beams_used > 0 ? std::min<std::size_t>(l.beams_used, n) : n);
+          // The beams the model weighed, not the scan's readings: invalid and
+          // max-range ones cost nothing.
+          l.particle_beams += static_cast<double>(particles_before) * static_cast<double>(l.mcl->last_beam_count());
         }
         const localization::Estimate est = l.mcl->estimate();
         // At every scan, so the figure can be taken after convergence and over

@@ -74,6 +74,26 @@ TEST(Mcl, UpdatesOnFirstScanThenOnlyAfterEnoughMotion) {
   EXPECT_EQ(mcl.update_count(), 3u);
 }
 
+// The cost figures (ns per particle-beam) divide by the beams weighed, not
+// by the scan's readings.
+TEST(Mcl, CountsTheBeamsItWeighed) {
+  MclConfig c = small_config();
+  c.likelihood_field.max_beams = 0;
+  Mcl mcl(c, office_grid(), 3);
+  const world::Pose2 start(7, 2, 0);
+  mcl.initialize_gaussian(start, Eigen::Matrix3d::Identity() * 1e-4);
+  world::LaserScan scan = office_scan(start);
+  const std::size_t n = scan.ranges.size();
+  ASSERT_GT(n, 20u);
+  for (std::size_t i = 0; i < 10; ++i) scan.ranges[i] = NAN;
+  for (std::size_t i = 10; i < 15; ++i) scan.ranges[i] = scan.range_max;  // no return: no end point
+  std::size_t valid = 0;
+  for (double r : scan.ranges) valid += r >= scan.range_min && r < scan.range_max;
+  ASSERT_TRUE(mcl.on_laser(scan));
+  EXPECT_EQ(mcl.last_beam_count(), valid);
+  EXPECT_LE(valid, n - 15);
+}
+
 TEST(Mcl, TemperedWhileGlobalNotWhileTracking) {
   const world::Pose2 start(7, 2, 0.2);
   Mcl global(small_config(), office_grid(), 9);

@@ -61,7 +61,7 @@ TEST(OfficeCameras, DetectionsInBothCamerasNearTheTruePosition) {
   // True positions by time (t rounded to milliseconds), from the first localizer's rows.
   std::map<long, Eigen::Vector2d> truth;
   for (const auto& r : csv_rows(ro.out_dir + "/metrics.csv"))
-    if (r.size() == 13 && r[1] == "likelihood_field")
+    if (r.size() >= 13 && r[1] == "likelihood_field")
       truth[std::lround(std::stod(r[0]) * 1000.0)] = {std::stod(r[2]), std::stod(r[3])};
   ASSERT_FALSE(truth.empty());
 

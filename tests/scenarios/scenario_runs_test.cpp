@@ -46,7 +46,7 @@ std::vector<int> particle_counts(const std::string& metrics, const std::string& 
     std::stringstream ls(line);
     std::string x;
     while (std::getline(ls, x, ',')) f.push_back(x);
-    if (f.size() == 13 && f[1] == localizer) out.push_back(std::stoi(f[11]));
+    if (f.size() >= 13 && f[1] == localizer) out.push_back(std::stoi(f[11]));
   }
   return out;
 }

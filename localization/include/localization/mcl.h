@@ -76,6 +76,9 @@ class Mcl {
   double random_sample_probability() const;
   // The factor the last scan's log-likelihoods were scaled by (1: none).
   double last_tempering() const { return last_tempering_; }
+  // Beams the last update weighed each particle by (valid ones of those
+  // selected; max-range readings count for the beam model only).
+  std::size_t last_beam_count() const { return last_beam_count_; }
 
  private:
   // Uniform weights and a clean filter state after the particles were (re)drawn.
@@ -118,6 +121,7 @@ class Mcl {
   std::size_t injected_ = 0;
   std::size_t updates_ = 0, collapses_ = 0;
   double last_tempering_ = 1.0;
+  std::size_t last_beam_count_ = 0;
 };
 
 }  // namespace localization
