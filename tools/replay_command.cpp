@@ -118,11 +118,23 @@ int run_replay_command(const ReplayCommandOptions& o) {
   std::vector<scenarios::Override> overrides;
   for (const auto& kv : o.sets) overrides.push_back(scenarios::parse_override(kv));
   scenarios::apply_overrides(tree, overrides);
-  const world::YamlNode node(tree, o.localizer.empty() ? "--localizer" : o.localizer, "");
-  node.expect_map();
+  // Without --localizer every key comes from --set (or is a default).
+  const std::string localizer_source = o.localizer.empty() ? "--set" : o.localizer;
+  const world::YamlNode node(tree, localizer_source, "");
   scenarios::LocalizerSpec spec;
-  spec.name = node.get_string("name", "mcl");
-  spec.config = localization::parse_mcl_config(node);
+  try {
+    node.expect_map();
+    spec.name = node.get_string("name", "mcl");
+    spec.config = localization::parse_mcl_config(node);
+  } catch (const world::InputError& e) {
+    throw scenarios::blame_override(e, overrides, localizer_source);
+  }
+
+  scenarios::RunOptions ro;
+  ro.out_dir = o.out_dir;
+  ro.overwrite = o.overwrite;
+  ro.progress = !o.quiet;
+  scenarios::check_out_dir(ro);  // before reading a log that may take seconds
 
   const std::vector<world::Measurement>* stream = nullptr;
   std::map<std::string, double> counters;
@@ -135,10 +147,6 @@ int run_replay_command(const ReplayCommandOptions& o) {
   s.duration_s = world::stamp_of(stream->back()) - world::stamp_of(stream->front());
   s.outputs.snapshot_interval_s = o.snapshot_interval;
 
-  scenarios::RunOptions ro;
-  ro.out_dir = o.out_dir;
-  ro.overwrite = o.overwrite;
-  ro.progress = !o.quiet;
   ro.summary_numbers = counters;
   std::printf("dsmcl replay: %s on %s (%zu measurements, %.0f s) -> %s\n", source->description().c_str(),
               o.map.c_str(), stream->size(), s.duration_s, o.out_dir.c_str());

@@ -83,4 +83,24 @@ void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
   }
 }
 
+std::string loader_key_path(const Override& o) {
+  std::string out;
+  for (const auto& p : o.path) out += is_index(p) ? "[" + p + "]" : (out.empty() ? "" : ".") + p;
+  return out;
+}
+
+world::InputError blame_override(const world::InputError& error, const std::vector<Override>& overrides,
+                                 const std::string& file) {
+  if (error.file() != file) return error;
+  const std::string& key = error.key();
+  for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {
+    const std::string path = loader_key_path(*o);
+    const bool at_or_below = key.compare(0, path.size(), path) == 0 &&
+                             (key.size() == path.size() || key[path.size()] == '.' || key[path.size()] == '[');
+    if (at_or_below)
+      return world::InputError("--set", 0, o->original, (key == path ? "" : "'" + key + "': ") + error.expected());
+  }
+  return error;
+}
+
 }  // namespace scenarios

@@ -20,9 +20,8 @@
 namespace fs = std::filesystem;
 
 namespace scenarios {
-namespace {
 
-void prepare_out_dir(const RunOptions& o) {
+void check_out_dir(const RunOptions& o) {
   if (o.out_dir.empty()) throw world::InputError("--out", 0, "", "expected a run folder");
   std::error_code ec;
   if (fs::exists(o.out_dir, ec) && !fs::is_empty(o.out_dir, ec)) {
@@ -30,8 +29,15 @@ void prepare_out_dir(const RunOptions& o) {
       throw world::InputError(o.out_dir, 0, "", "run folder exists and is not empty (use --overwrite or another --out)");
     if (!fs::exists(fs::path(o.out_dir) / "summary.json"))
       throw world::InputError(o.out_dir, 0, "", "folder is not empty and is not a run folder: not overwriting it");
-    fs::remove_all(o.out_dir, ec);
   }
+}
+
+namespace {
+
+void prepare_out_dir(const RunOptions& o) {
+  check_out_dir(o);
+  std::error_code ec;
+  if (fs::exists(o.out_dir, ec) && !fs::is_empty(o.out_dir, ec)) fs::remove_all(o.out_dir, ec);
 }
 
 struct LocalizerState {
@@ -130,13 +136,13 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       for (std::size_t i = 0; i < locs.size(); ++i) {
         auto& l = locs[i];
         const auto t0 = std::chrono::steady_clock::now();
-        const std::size_t particles_before = l.mcl->size();
         if (l.mcl->on_laser(*scan)) {
           l.update_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           ++l.updates;
-          // The beams the model weighed, not the scan's readings: invalid and
-          // max-range ones cost nothing.
-          l.particle_beams += static_cast<double>(particles_before) * static_cast<double>(l.mcl->last_beam_count());
+          // Particles after the update (it resamples first, and KLD may change
+          // the count) times the beams the model weighed (invalid and
+          // max-range readings cost nothing).
+          l.particle_beams += static_cast<double>(l.mcl->size()) * static_cast<double>(l.mcl->last_beam_count());
         }
         const localization::Estimate est = l.mcl->estimate();
         // At every scan, so the figure can be taken after convergence and over
@@ -150,6 +156,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
         MetricsRow row;
         row.t = stamp;
         row.truth = truth;
+        if (!have_truth) row.truth.x = row.truth.y = row.truth.theta = NAN;  // written as empty fields
         row.estimate = est.pose;
         row.error_m = have_truth ? (est.pose.translation() - truth.translation()).norm() : NAN;
         row.error_theta_deg = have_truth ? std::abs(world::angle_difference(est.pose.theta, truth.theta)) * 180.0 / M_PI : NAN;
@@ -186,9 +193,15 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
         while (next_snap < snap_times.size() && rel + 1e-9 >= snap_times[next_snap]) ++next_snap;
       if (opt.progress && rel >= next_progress) {
         std::fprintf(stderr, "\r  t = %6.1f / %.1f s", rel, end_s);
-        for (std::size_t i = 0; i < locs.size(); ++i)
-          std::fprintf(stderr, "   %s: %.2f m, %zu particles", locs[i].name.c_str(), rec.rows(i).back().error_m,
-                       locs[i].mcl->size());
+        for (std::size_t i = 0; i < locs.size(); ++i) {
+          const MetricsRow& last = rec.rows(i).back();
+          // Without a reference pose (a bag), the scan's fit to the map instead of the error.
+          if (have_truth)
+            std::fprintf(stderr, "   %s: %.2f m, %zu particles", locs[i].name.c_str(), last.error_m, locs[i].mcl->size());
+          else
+            std::fprintf(stderr, "   %s: %.0f%% of beams fit, %zu particles", locs[i].name.c_str(),
+                         100.0 * last.beams_within_10cm, locs[i].mcl->size());
+        }
         std::fflush(stderr);
         next_progress = rel + std::max(1.0, 0.05 * end_s);
       }

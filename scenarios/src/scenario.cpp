@@ -101,19 +101,8 @@ bool valid_name(const std::string& s) {
   return true;
 }
 
-}  // namespace
-
-Scenario load_scenario(const std::string& path, const LoadOptions& options) {
-  // Parse and check duplicates on the file as written, then apply overrides.
-  const YamlNode as_written = YamlNode::load_file(path);
-  // The same tree (not a clone: YAML::Clone drops the line marks); overrides write into it.
-  YAML::Node tree = as_written.raw();
-  std::vector<Override> overrides;
-  for (const auto& text : options.overrides) overrides.push_back(parse_override(text));
-  if (options.seed) overrides.push_back(parse_override("seed=" + std::to_string(*options.seed)));
-  if (!tree.IsMap()) as_written.fail("expected a scenario mapping (name, world, localizers, ...)");
-  apply_overrides(tree, overrides);
-  const YamlNode root(tree, path, "");
+// Everything after the overrides: the scenario's keys, checked strictly.
+Scenario parse_scenario(const YamlNode& root, const std::string& path) {
   root.allow_only(kTopLevelKeys);
 
   Scenario s;
@@ -147,6 +136,25 @@ Scenario load_scenario(const std::string& path, const LoadOptions& options) {
   sim::check_camera_events(root, s.cameras);
   if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const LoadOptions& options) {
+  // Parse and check duplicates on the file as written, then apply overrides.
+  const YamlNode as_written = YamlNode::load_file(path);
+  // The same tree (not a clone: YAML::Clone drops the line marks); overrides write into it.
+  YAML::Node tree = as_written.raw();
+  std::vector<Override> overrides;
+  for (const auto& text : options.overrides) overrides.push_back(parse_override(text));
+  if (options.seed) overrides.push_back(parse_override("seed=" + std::to_string(*options.seed)));
+  if (!tree.IsMap()) as_written.fail("expected a scenario mapping (name, world, localizers, ...)");
+  apply_overrides(tree, overrides);
+  try {
+    return parse_scenario(YamlNode(tree, path, ""), path);
+  } catch (const world::InputError& e) {
+    throw blame_override(e, overrides, path);
+  }
 }
 
 }  // namespace scenarios

@@ -75,23 +75,44 @@ TEST(Mcl, UpdatesOnFirstScanThenOnlyAfterEnoughMotion) {
 }
 
 // The cost figures (ns per particle-beam) divide by the beams weighed, not
-// by the scan's readings.
+// by the scan's readings: invalid ones never count, max-range ones only for
+// the beam model (which weighs them), and a skipped update keeps the count.
 TEST(Mcl, CountsTheBeamsItWeighed) {
-  MclConfig c = small_config();
-  c.likelihood_field.max_beams = 0;
-  Mcl mcl(c, office_grid(), 3);
   const world::Pose2 start(7, 2, 0);
-  mcl.initialize_gaussian(start, Eigen::Matrix3d::Identity() * 1e-4);
   world::LaserScan scan = office_scan(start);
   const std::size_t n = scan.ranges.size();
-  ASSERT_GT(n, 20u);
-  for (std::size_t i = 0; i < 10; ++i) scan.ranges[i] = NAN;
-  for (std::size_t i = 10; i < 15; ++i) scan.ranges[i] = scan.range_max;  // no return: no end point
-  std::size_t valid = 0;
-  for (double r : scan.ranges) valid += r >= scan.range_min && r < scan.range_max;
-  ASSERT_TRUE(mcl.on_laser(scan));
-  EXPECT_EQ(mcl.last_beam_count(), valid);
-  EXPECT_LE(valid, n - 15);
+  ASSERT_GT(n, 40u);
+  for (std::size_t i = 0; i < n; i += 4) scan.ranges[i] = NAN;                // every 4th: invalid
+  for (std::size_t i = 1; i < n; i += 4) scan.ranges[i] = scan.range_max;     // every 4th: no return
+  auto count_of = [&](const char* model, int max_beams) {
+    MclConfig c = small_config();
+    c.laser_model = model;
+    c.likelihood_field.max_beams = c.beam.max_beams = max_beams;
+    c.beam.table_angles = 16;  // a small expected-range table: the count is what is tested
+    Mcl mcl(c, office_grid(), 3);
+    mcl.initialize_gaussian(start, Eigen::Matrix3d::Identity() * 1e-4);
+    mcl.on_odometry(odom(0, 0, 0));
+    EXPECT_TRUE(mcl.on_laser(scan));
+    const std::size_t first = mcl.last_beam_count();
+    world::LaserScan none = scan;
+    for (auto& r : none.ranges) r = NAN;
+    EXPECT_FALSE(mcl.on_laser(none));  // no motion: skipped, the count stays
+    EXPECT_EQ(mcl.last_beam_count(), first);
+    return first;
+  };
+  const std::size_t quarter = (n + 3) / 4;
+  EXPECT_EQ(count_of("likelihood_field", 0), n - 2 * quarter);
+  EXPECT_EQ(count_of("beam", 0), n - quarter);
+  // 8 selected beams at indices 0, (n-1)/7, ...: those on an invalid index drop out.
+  std::size_t valid_of_8 = 0, returns_of_8 = 0;
+  for (int k = 0; k < 8; ++k) {
+    const std::size_t i = static_cast<std::size_t>(std::llround(k * (n - 1) / 7.0));
+    valid_of_8 += i % 4 != 0;
+    returns_of_8 += i % 4 > 1;
+  }
+  ASSERT_LT(returns_of_8, 8u);
+  EXPECT_EQ(count_of("likelihood_field", 8), returns_of_8);
+  EXPECT_EQ(count_of("beam", 8), valid_of_8);
 }
 
 TEST(Mcl, TemperedWhileGlobalNotWhileTracking) {

@@ -40,3 +40,21 @@ TEST(Overrides, BadPathsNameTheOverride) {
   EXPECT_THROW(apply_overrides(root, {parse_override("seed.x=1")}), world::InputError);
   EXPECT_THROW(apply_overrides(root, {parse_override("seed=[1,")}), world::InputError);
 }
+
+TEST(Overrides, LoaderKeyPathAndBlame) {
+  const auto o = parse_override("localizers.0.likelihood_field.max_beams=abc");
+  EXPECT_EQ(scenarios::loader_key_path(o), "localizers[0].likelihood_field.max_beams");
+  const world::InputError at("s.yaml", 1, "localizers[0].likelihood_field.max_beams", "expected an integer");
+  const world::InputError blamed = scenarios::blame_override(at, {o}, "s.yaml");
+  EXPECT_EQ(blamed.file(), "--set");
+  EXPECT_EQ(blamed.key(), o.original);
+  EXPECT_EQ(blamed.expected(), "expected an integer");
+  // Another key, a key that only shares a prefix, or another file: unchanged.
+  for (const world::InputError& e : {world::InputError("s.yaml", 4, "localizers[0].name", "x"),
+                                     world::InputError("s.yaml", 4, "localizers[0].likelihood_field.max_beams_x", "x"),
+                                     world::InputError("w.yaml", 0, "localizers[0].likelihood_field.max_beams", "x")}) {
+    const world::InputError kept = scenarios::blame_override(e, {o}, "s.yaml");
+    EXPECT_EQ(kept.file(), e.file());
+    EXPECT_EQ(kept.key(), e.key());
+  }
+}

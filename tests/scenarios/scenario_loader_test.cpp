@@ -76,6 +76,30 @@ TEST(ScenarioLoader, OverridesAndSeed) {
   EXPECT_NE(std::string(error_of(kMinimal, o).what()).find("max_partcles"), std::string::npos);
 }
 
+// The value an override wrote has no line in the file: its errors name the
+// override, not the file; the file's own errors keep file and line.
+TEST(ScenarioLoader, OverrideErrorsNameTheOverride) {
+  scenarios::LoadOptions o;
+  o.overrides = {"localizers.0.max_partcles=5"};
+  world::InputError e = error_of(kMinimal, o);
+  EXPECT_EQ(e.file(), "--set");
+  EXPECT_EQ(e.key(), "localizers.0.max_partcles=5");
+  EXPECT_NE(e.expected().find("unknown key"), std::string::npos);
+  o.overrides = {"duration=-3"};
+  e = error_of(kMinimal, o);
+  EXPECT_EQ(e.file(), "--set");
+  EXPECT_EQ(e.key(), "duration=-3");
+  o.overrides = {"localizers.0.likelihood_field={hit_stdev: 1}"};
+  e = error_of(kMinimal, o);
+  EXPECT_EQ(e.file(), "--set");
+  EXPECT_NE(e.expected().find("'localizers[0].likelihood_field.hit_stdev': unknown key"), std::string::npos);
+  // A good override does not take the blame for the file's own mistake.
+  o.overrides = {"duration=3"};
+  e = error_of(std::string(kMinimal) + "colour: red\n", o);
+  EXPECT_NE(e.file(), "--set");
+  EXPECT_EQ(e.line(), 6);
+}
+
 TEST(ScenarioLoader, ErrorsNameFileLineAndKey) {
   auto e = error_of(std::string(kMinimal) + "colour: red\n");
   EXPECT_EQ(e.key(), "colour");

@@ -56,6 +56,7 @@ expect_code 0 "run --overwrite" "$dsmcl" run "$scen" --out "$work/run" --set dur
 expect_code 2 "run missing scenario" "$dsmcl" run "$work/none.yaml" --out "$work/r2"
 expect_code 2 "run bad --set key" "$dsmcl" run "$scen" --out "$work/r2" --set robot.strat=1
 expect_err_has "bad --set names key" "robot.strat"
+expect_err_has "bad --set is blamed on --set, not the file" "dsmcl: --set: 'robot.strat=1': unknown key"
 expect_code 2 "run bad --set value" "$dsmcl" run "$scen" --out "$work/r2" --set duration=long
 printf 'name: broken\nworld: {generator: office\n' > "$work/broken.yaml"
 expect_code 2 "run broken yaml" "$dsmcl" run "$work/broken.yaml" --out "$work/r2"
@@ -95,10 +96,13 @@ if [ -f "$intel" ]; then
   awk -F, 'NR == 2 {exit !($9 < 0.2)}' "$rp/metrics.csv" && ok "replay --init first starts at the first pose" \
     || bad "replay first error: $(awk -F, 'NR == 2 {print $9}' "$rp/metrics.csv")"
   expect_code 2 "replay refuses to overwrite" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --out "$rp" --quiet
+  grep -q "dsmcl replay:" "$work/out.txt" && bad "replay read the log before refusing the folder" \
+    || ok "replay refuses the folder before reading the log"
   expect_code 2 "replay bad --init" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --init 1,2 --out "$work/rp2"
   expect_err_has "replay bad --init names it" "1,2"
   expect_code 2 "replay bad --set key" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --set kld.eror=1 --out "$work/rp2"
   expect_err_has "replay bad --set names the key" "kld.eror"
+  expect_err_has "replay bad --set is blamed on --set" "dsmcl: --set: 'kld.eror=1': unknown key"
   expect_code 2 "replay bad --log-option" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --log-option beam_angle=x --out "$work/rp2"
   expect_err_has "replay bad --log-option names the key" "beam_angle"
   expect_code 2 "replay missing map" "$dsmcl" replay --log "$intel" --map "$work/none.yaml" --out "$work/rp2"

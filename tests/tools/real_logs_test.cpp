@@ -6,7 +6,7 @@
 // - UoB lgfloor bag: global localization converges, then >= 80% of the beams
 //   end within 10 cm of a map obstacle, in every seed, with the localizer for
 //   such a laser (scenarios/localizers/dense_laser.yaml); the defaults are
-//   guarded at what they reach (60-69%).
+//   guarded below what they reach (64-69% after converging, measured).
 // Skipped when ../shared/data is absent.
 
 #include <gtest/gtest.h>
@@ -125,11 +125,13 @@ TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
 
 // scenarios/localizers/dense_laser.yaml, the settings for such a laser in a
 // populated hall: measured 81.7-81.9% after converging at 5.0-7.2 s, in each
-// of seeds 1-80 (the ceiling is about 82%).
+// of seeds 1-80 (the ceiling is about 82%). Seeds 18 and 19 are the ones the
+// default translation noise (alpha3 0.1) lost at 125-145 s (79.3-79.5%):
+// they guard the file's alpha3 0.03.
 TEST(UobLgfloor, DenseLaserLocalizerReachesTheTargetInEverySeed) {
   if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
   const std::string localizer = std::string(DSMCL_SOURCE_DIR) + "/scenarios/localizers/dense_laser.yaml";
-  for (int seed = 1; seed <= 10; ++seed) {
+  for (int seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 18, 19}) {
     const fs::path out = work_dir() / ("uob_dense_" + std::to_string(seed));
     dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --localizer " + localizer + " --init global --seed " +
           std::to_string(seed) + " --out " + out.string() + " --overwrite --quiet");

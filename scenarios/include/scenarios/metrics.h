@@ -22,7 +22,7 @@ struct MetricsRow {
   double sample_error_m = 0.0;   // the paper's: mean distance of all samples from the truth
   std::size_t particles = 0;
   double neff = 0.0;
-  double position_sd_m = 0.0;      // sqrt of the estimate's x and y variances: the filter's own spread
+  double position_sd_m = 0.0;      // sqrt(var x + var y) of the heaviest cluster (the estimate), not of all particles
   double beams_within_10cm = 0.0;  // share of the scan's beams ending within 0.1 m of a map obstacle, at the estimate
 };
 

@@ -37,6 +37,12 @@ struct RunResult {
 // overwrite is off), before anything is written.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
+// The checks the runs make on options.out_dir before writing, without
+// touching it: none given, or a non-empty folder without --overwrite or that
+// is not a run folder, throws world::InputError. For callers with slow work
+// to do first (loading a long log), so the error comes before it.
+void check_out_dir(const RunOptions& options);
+
 // The same loop on any source (a real log): the map and localizers come from
 // the scenario-like spec; used by `dsmcl replay`.
 RunResult run_source(sim::MeasurementSource& source, const Scenario& scenario, const RunOptions& options);
