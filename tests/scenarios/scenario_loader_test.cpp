@@ -1,6 +1,7 @@
 #include "scenarios/scenario.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
@@ -50,6 +51,29 @@ TEST(ScenarioLoader, EveryShippedScenarioLoads) {
     ++n;
   }
   EXPECT_GE(n, 3);
+}
+
+// A localizer file for `dsmcl replay --localizer` is one entry of a
+// scenario's localizers list: the same keys work in both places.
+TEST(ScenarioLoader, ShippedLocalizerFilesWorkAsScenarioEntries) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(DSMCL_SOURCE_DIR) / "scenarios" / "localizers")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const YAML::Node entry = YAML::LoadFile(e.path().string());
+    YAML::Node scenario = YAML::Load(kMinimal);
+    scenario["localizers"][0] = entry;
+    YAML::Emitter out;
+    out << scenario;
+    const auto s = load_scenario(write_scenario("with_localizer.yaml", out.c_str()).string());
+    ASSERT_EQ(s.localizers.size(), 1u);
+    EXPECT_EQ(s.localizers[0].name, entry["name"].as<std::string>());
+    if (entry["likelihood_field"] && entry["likelihood_field"]["max_beams"]) {
+      EXPECT_EQ(s.localizers[0].config.likelihood_field.max_beams, entry["likelihood_field"]["max_beams"].as<int>());
+    }
+    ++n;
+  }
+  EXPECT_GE(n, 1);
 }
 
 TEST(ScenarioLoader, MinimalScenarioGetsDefaults) {
