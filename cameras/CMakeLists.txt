@@ -11,6 +11,12 @@ add_library(cameras
   src/training.cpp
   src/analytic_detector.cpp
   src/floor_detection.cpp
+  src/calibration.cpp
+  src/calibration_tsai.cpp
+  src/calibration_opencv.cpp
+  src/detection_model.cpp
+  src/calibration_file.cpp
+  src/pair_collector.cpp
 )
 target_include_directories(cameras PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cameras

@@ -6,6 +6,9 @@ add_library(scenarios
   src/scenario.cpp
   src/runner.cpp
   src/camera_pipeline.cpp
+  src/calibration_collector.cpp
+  src/self_calibration.cpp
+  src/calibrate_collection.cpp
 )
 target_include_directories(scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(scenarios PRIVATE DSMCL_VERSION_STRING="${PROJECT_VERSION}")

@@ -6,6 +6,8 @@ add_library(sim
   src/laser_noise.cpp
   src/odometry_noise.cpp
   src/controllers.cpp
+  src/path_planner.cpp
+  src/coverage_route.cpp
   src/obstacle_path.cpp
   src/convex_pieces.cpp
   src/physics.cpp
@@ -13,6 +15,7 @@ add_library(sim
   src/example_scenes.cpp
   src/camera_config.cpp
   src/camera_sensors.cpp
+  src/calibration_drive.cpp
 )
 target_include_directories(sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sim PUBLIC world Eigen3::Eigen PRIVATE box2d::box2d)

@@ -6,6 +6,7 @@ add_executable(dsmcl
   run_command.cpp
   map_command.cpp
   replay_command.cpp
+  calibrate_command.cpp
 )
 target_include_directories(dsmcl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dsmcl PRIVATE DSMCL_VERSION="${PROJECT_VERSION}")

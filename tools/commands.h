@@ -26,6 +26,7 @@ struct RunCommandOptions {
   std::string out_dir;                 // default runs/<name>_seed<seed>
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;       // --set key.path=value
+  std::string calibration;             // a calibration file for every camera (dsmcl calibrate)
   bool overwrite = false;
   bool frames = false;
   bool quiet = false;
@@ -56,5 +57,25 @@ struct ReplayCommandOptions {
   bool quiet = false;
 };
 int run_replay_command(const ReplayCommandOptions& options);
+
+struct CalibrateCommandOptions {
+  std::string scenario;                   // calibrate a scenario's cameras (the simulator), or
+  std::string log;                        // a CARMEN log's CAMDET lines
+  std::string out;                        // the calibration file to write
+  std::string pose_source = "truth";      // truth | estimate
+  std::string method = "tsai";            // whose camera is written: tsai | opencv | homography
+  std::vector<std::string> cameras;       // scenario: which cameras (default all)
+  std::vector<std::string> camera_sizes;  // log: id=WIDTHxHEIGHT per camera
+  std::string map;                        // log, estimate: map_server YAML
+  std::string record_log;                 // scenario: also write the drive as a CARMEN log
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;          // scenario overrides
+  int pairs = 200;                        // pairs per camera
+  double spacing = 0.2;                   // metres between kept pairs
+  double marker_height = 0.405;           // log: metres (a scenario knows its robot)
+  bool overwrite = false;
+  bool quiet = false;
+};
+int run_calibrate_command(const CalibrateCommandOptions& options);
 
 }  // namespace tools

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run_opts.out_dir, "Run folder (default runs/<name>_seed<seed>)");
   run_cmd->add_option("--seed", run_opts.seed, "Replace the scenario's seed");
   run_cmd->add_option("--set", run_opts.sets, "Override a scenario key: key.path=value (repeatable)");
+  run_cmd->add_option("--calibration", run_opts.calibration, "Calibration file (dsmcl calibrate) for every camera");
   run_cmd->add_flag("--overwrite", run_opts.overwrite, "Replace an existing run folder");
   run_cmd->add_flag("--frames", run_opts.frames, "Write camera frames to frames/");
   run_cmd->add_flag("--quiet", run_opts.quiet, "No progress line");
@@ -67,6 +68,28 @@ int main(int argc, char** argv) {
   replay_cmd->add_flag("--overwrite", replay_opts.overwrite, "Replace an existing run folder");
   replay_cmd->add_flag("--quiet", replay_opts.quiet, "No progress line");
 
+  tools::CalibrateCommandOptions cal_opts;
+  CLI::App* cal_cmd = app.add_subcommand("calibrate", "Calibrate the cameras from the robot: a scenario's calibration drive, or a log's CAMDET lines");
+  cal_cmd->add_option("scenario", cal_opts.scenario, "Scenario YAML (or use --log)");
+  cal_cmd->add_option("--log", cal_opts.log, "CARMEN log with CAMDET lines and reference poses (TRUEPOS)");
+  cal_cmd->add_option("--out", cal_opts.out, "Calibration YAML to write")->required();
+  cal_cmd->add_option("--pose-source", cal_opts.pose_source, "Where the robot's position comes from: truth or estimate")
+      ->capture_default_str();
+  cal_cmd->add_option("--method", cal_opts.method, "Method whose camera is written: tsai, opencv, homography")
+      ->capture_default_str();
+  cal_cmd->add_option("--camera", cal_opts.cameras, "Scenario: a camera to calibrate (repeatable; default all)");
+  cal_cmd->add_option("--camera-size", cal_opts.camera_sizes, "Log: id=WIDTHxHEIGHT for each camera (repeatable)");
+  cal_cmd->add_option("--map", cal_opts.map, "Log with --pose-source estimate: map_server map YAML");
+  cal_cmd->add_option("--record-log", cal_opts.record_log, "Scenario: also write the drive as a CARMEN log (CAMDET lines)");
+  cal_cmd->add_option("--seed", cal_opts.seed, "Replace the scenario's seed");
+  cal_cmd->add_option("--set", cal_opts.sets, "Override a scenario key: key.path=value (repeatable)");
+  cal_cmd->add_option("--pairs", cal_opts.pairs, "Pairs per camera")->capture_default_str();
+  cal_cmd->add_option("--spacing", cal_opts.spacing, "Metres between kept pairs")->capture_default_str();
+  cal_cmd->add_option("--marker-height", cal_opts.marker_height, "Log: height of the marker plane, metres")
+      ->capture_default_str();
+  cal_cmd->add_flag("--overwrite", cal_opts.overwrite, "Replace an existing calibration file");
+  cal_cmd->add_flag("--quiet", cal_opts.quiet, "No progress line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -82,6 +105,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand(render_cmd)) return tools::run_render_command(render_opts);
     if (app.got_subcommand(map_cmd)) return tools::run_map_command(map_opts);
     if (app.got_subcommand(replay_cmd)) return tools::run_replay_command(replay_opts);
+    if (app.got_subcommand(cal_cmd)) return tools::run_calibrate_command(cal_opts);
     std::cout << app.help();
     return 0;
   } catch (const world::InputError& e) {

@@ -17,10 +17,12 @@ std::string default_out_dir(const scenarios::Scenario& s) {
   return "runs/" + s.name + "_seed" + std::to_string(s.seed);
 }
 
-scenarios::Scenario load(const std::string& file, const std::vector<std::string>& sets, const std::optional<std::uint64_t>& seed) {
+scenarios::Scenario load(const std::string& file, const std::vector<std::string>& sets,
+                         const std::optional<std::uint64_t>& seed, const std::string& calibration = "") {
   scenarios::LoadOptions lo;
   lo.overrides = sets;
   lo.seed = seed;
+  lo.calibration_file = calibration;
   return scenarios::load_scenario(file, lo);
 }
 
@@ -49,7 +51,7 @@ void print_summary(const scenarios::RunResult& r) {
 }  // namespace
 
 int run_run_command(const RunCommandOptions& o) {
-  const scenarios::Scenario s = load(o.scenario, o.sets, o.seed);
+  const scenarios::Scenario s = load(o.scenario, o.sets, o.seed, o.calibration);
   scenarios::RunOptions ro;
   ro.out_dir = o.out_dir.empty() ? default_out_dir(s) : o.out_dir;
   ro.overwrite = o.overwrite;

@@ -2,6 +2,7 @@
 
 #include <cassert>
 
+#include "cameras/detection_model.h"
 #include "cameras/floor_detection.h"
 #include "cameras/training.h"
 #include "cameras/visibility.h"
@@ -33,8 +34,10 @@ CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& p
   marker_height_ = robot.marker_height();
   bool any_rendered = false;
   for (const auto& c : sc.cameras) {
-    Camera cam{c, c.camera(), {}};
-    cam.floor = cameras::visible_floor_region(cam.camera, sc.geometry).outer;
+    Camera cam{c, c.camera(), std::nullopt, {}};
+    if (const auto it = sc.calibrations.find(c.id); it != sc.calibrations.end()) cam.calibration = it->second;
+    // The floor the robot believes the camera sees: through its model.
+    cam.floor = cameras::visible_floor_region(cam.model(), sc.geometry).outer;
     index_[c.id] = cameras_.size();
     if (!c.enabled) off_.insert(c.id);
     any_rendered = any_rendered || rendered(c);
@@ -65,15 +68,37 @@ void CameraPipeline::attach(sim::Simulator& simulator) const {
   sim::add_cameras(simulator, configs, renderer_);
 }
 
+std::optional<cameras::MarkerDetection> CameraPipeline::find_marker(const world::CameraFrame& frame) const {
+  if (index_.count(frame.camera_id) == 0 || !detector_) return std::nullopt;
+  return detector_->detect(frame.image);
+}
+
 std::optional<world::Detection> CameraPipeline::detect(const world::CameraFrame& frame) const {
-  const auto it = index_.find(frame.camera_id);
-  if (it == index_.end() || !detector_) return std::nullopt;
-  const Camera& c = cameras_[it->second];
-  const auto marker = detector_->detect(frame.image);
+  const auto marker = find_marker(frame);
   if (!marker) return std::nullopt;
-  // The TRUE camera parameters: until self-calibration lands (a later issue).
-  return cameras::to_floor_detection(c.camera, *marker, marker_height_, c.config.pixel_noise_px, frame.stamp,
-                                     c.config.id);
+  return to_detection(frame.camera_id, *marker, frame.stamp);
+}
+
+std::optional<world::Detection> CameraPipeline::to_detection(const std::string& camera_id,
+                                                             const cameras::MarkerDetection& marker,
+                                                             double stamp) const {
+  const auto it = index_.find(camera_id);
+  if (it == index_.end()) return std::nullopt;
+  const Camera& c = cameras_[it->second];
+  if (!c.calibration)
+    return cameras::to_floor_detection(c.camera, marker, marker_height_, c.config.pixel_noise_px, stamp, camera_id);
+  // A calibrated camera: its own model and the detection model learned with it.
+  const cameras::PinholeCamera& model = c.calibration->camera;
+  const auto sample = cameras::make_detection_sample(model, marker.centre, marker_height_, Eigen::Vector2d::Zero());
+  if (!sample) return std::nullopt;
+  const cameras::Gaussian2 error = c.calibration->detection_model.error(sample->jacobian);
+  world::Detection d;
+  d.stamp = stamp;
+  d.camera_id = camera_id;
+  d.position = sample->detected - error.mean;
+  d.covariance = error.covariance;
+  d.pixel = marker.centre;
+  return d;
 }
 
 void CameraPipeline::on_event(const world::Event& event) {

@@ -124,7 +124,9 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       rec.add_event(*ev);
       if (cameras) cameras->on_event(*ev);
     } else if (auto* det = std::get_if<world::Detection>(&*m)) {
-      record_detection(*det, stamp);
+      // An analytic camera's pixel goes through the camera's model like a frame's.
+      const auto d = cameras ? cameras->to_detection(det->camera_id, {det->pixel, 0.0, 1.0}, det->stamp) : *det;
+      if (d) record_detection(*d, stamp);
     } else if (auto* fr = std::get_if<world::CameraFrame>(&*m)) {
       if (frames) world::write_image_atomically(rec.frame_path(fr->camera_id, stamp), fr->image);
       if (cameras)

@@ -1,5 +1,6 @@
 #include "scenarios/scenario.h"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <set>
@@ -101,8 +102,47 @@ bool valid_name(const std::string& s) {
   return true;
 }
 
+std::string camera_list(const std::vector<sim::CameraConfig>& cams) {
+  std::string s;
+  for (const auto& c : cams) s += (s.empty() ? "" : ", ") + c.id;
+  return s.empty() ? "none" : s;
+}
+
+// The calibration files the cameras name (or `all_file` for every camera):
+// each loaded once; it must hold every camera that names it, and every
+// camera it holds must be one of the scenario's.
+void load_calibrations(const YamlNode& root, Scenario& s, const std::string& all_file) {
+  std::map<std::string, cameras::CalibrationFile> files;
+  for (std::size_t i = 0; i < s.cameras.size(); ++i) {
+    sim::CameraConfig& cam = s.cameras[i];
+    if (!all_file.empty()) cam.calibration_file = all_file;
+    if (cam.calibration_file.empty()) continue;
+    auto blame = [&](const std::string& what) -> world::InputError {
+      if (!all_file.empty()) return world::InputError(all_file, 0, "", what);
+      const YamlNode key = root["cameras"].at(i)["calibration"];
+      return world::InputError(key.file(), key.line(), key.key_path(), what);
+    };
+    auto it = files.find(cam.calibration_file);
+    if (it == files.end()) {
+      cameras::CalibrationFile f = cameras::load_calibration_file(cam.calibration_file);
+      for (const auto& c : f.cameras)
+        if (std::none_of(s.cameras.begin(), s.cameras.end(), [&](const auto& sc) { return sc.id == c.name; }))
+          throw blame("calibration file names camera '" + c.name + "', which the scenario lacks (it has " +
+                      camera_list(s.cameras) + ")");
+      it = files.emplace(cam.calibration_file, std::move(f)).first;
+    }
+    const cameras::CameraCalibration* c = it->second.find(cam.id);
+    if (!c) throw blame("calibration file " + cam.calibration_file + " lacks camera '" + cam.id + "'");
+    if (c->camera.intrinsics().width != cam.intrinsics.width || c->camera.intrinsics().height != cam.intrinsics.height)
+      throw blame("camera '" + cam.id + "' is calibrated for " + std::to_string(c->camera.intrinsics().width) + "x" +
+                  std::to_string(c->camera.intrinsics().height) + " images, the scenario's are " +
+                  std::to_string(cam.intrinsics.width) + "x" + std::to_string(cam.intrinsics.height));
+    s.calibrations.emplace(cam.id, *c);
+  }
+}
+
 // Everything after the overrides: the scenario's keys, checked strictly.
-Scenario parse_scenario(const YamlNode& root, const std::string& path) {
+Scenario parse_scenario(const YamlNode& root, const std::string& path, const std::string& calibration_file) {
   root.allow_only(kTopLevelKeys);
 
   Scenario s;
@@ -134,6 +174,9 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path) {
   }
   if (auto c = root.child("cameras")) s.cameras = sim::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
   sim::check_camera_events(root, s.cameras);
+  if (!calibration_file.empty() && s.cameras.empty())
+    throw world::InputError(calibration_file, 0, "", "the scenario has no cameras to calibrate");
+  load_calibrations(root, s, calibration_file);
   if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);
   return s;
 }
@@ -151,7 +194,7 @@ Scenario load_scenario(const std::string& path, const LoadOptions& options) {
   if (!tree.IsMap()) as_written.fail("expected a scenario mapping (name, world, localizers, ...)");
   apply_overrides(tree, overrides);
   try {
-    return parse_scenario(YamlNode(tree, path, ""), path);
+    return parse_scenario(YamlNode(tree, path, ""), path, options.calibration_file);
   } catch (const world::InputError& e) {
     throw blame_override(e, overrides, path);
   }

@@ -8,6 +8,7 @@ target_sources(sim PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/camera_detections.cpp
   ${CMAKE_CURRENT_LIST_DIR}/carmen_records.cpp
   ${CMAKE_CURRENT_LIST_DIR}/carmen_log.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/carmen_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ros_bag.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ros_messages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ros_bag_player.cpp

@@ -73,7 +73,8 @@ cameras::CameraIntrinsics parse_intrinsics(const YamlNode& n) {
 CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, double physics_hz) {
   n.expect_map();
   n.allow_only({"id", "position", "look_at", "yaw_deg", "pitch_deg", "roll_deg", "width", "height", "hfov_deg", "fx",
-                "fy", "cx", "cy", "k1", "k2", "rate", "detector", "pixel_noise", "image_noise", "enabled"});
+                "fy", "cx", "cy", "k1", "k2", "rate", "detector", "pixel_noise", "image_noise", "enabled",
+                "calibration"});
   CameraConfig c;
   const YamlNode id = n["id"];
   c.id = id.as_string();
@@ -93,6 +94,11 @@ CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, 
       v->fail("image_noise goes with detector: rendered (analytic cameras have no pixels; set it to 0)");
   }
   c.enabled = n.get_bool("enabled", true);
+  if (auto v = n.child("calibration")) {
+    const std::string value = v->as_string();
+    if (value.empty()) v->fail("expected truth or a calibration file from dsmcl calibrate");
+    if (value != "truth") c.calibration_file = v->resolve_path(value);
+  }
   // Coarse grid: only "some floor or none" matters here.
   cameras::VisibleFloorParams floor;
   floor.resolution = 0.1;

@@ -59,6 +59,16 @@ void Simulator::add_detection_sensor(std::unique_ptr<DetectionSensor> sensor, bo
   detection_sources_.push_back({std::move(sensor), period});
 }
 
+void Simulator::set_camera_on(const std::string& id, bool on) {
+  if (on) cameras_off_.erase(id);
+  else cameras_off_.insert(id);
+}
+
+void Simulator::set_controller(std::unique_ptr<Controller> controller) {
+  assert(controller != nullptr && step_ == 0 && !step_emitted_ && pending_.empty());
+  controller_ = std::move(controller);
+}
+
 std::string Simulator::description() const {
   return "simulator: " + (config_.world.name.empty() ? std::string("unnamed world") : config_.world.name);
 }

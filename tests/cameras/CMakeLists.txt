@@ -8,6 +8,9 @@ add_executable(cameras_tests
   floor_detection_test.cpp
   training_test.cpp
   scene_mesh_test.cpp
+  calibration_test.cpp
+  detection_model_test.cpp
+  calibration_file_test.cpp
 )
 # scene_mesh_test reaches the renderer's internal mesh header.
 target_include_directories(cameras_tests PRIVATE ${PROJECT_SOURCE_DIR}/cameras/src)

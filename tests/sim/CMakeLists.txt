@@ -11,6 +11,9 @@ add_executable(sim_tests
   simulator_stream_test.cpp
   determinism_test.cpp
   camera_sensors_test.cpp
+  path_planner_test.cpp
+  coverage_route_test.cpp
+  calibration_drive_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim test_common GTest::gtest_main GTest::gmock)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

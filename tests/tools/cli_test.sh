@@ -122,5 +122,44 @@ if [ -f "$intel" ]; then
   [ ! -e "$work/rp2" ] && [ ! -e "$work/rp4" ] && ok "nothing written on bad replays" || bad "replay wrote despite errors"
 fi
 
+# dsmcl calibrate: a short drive (20 pairs per camera), the file, a run with it
+cams="$src/scenarios/office_cameras.yaml"
+expect_code 0 "calibrate a short drive" "$dsmcl" calibrate "$cams" --pairs 20 --out "$work/calib.yaml" \
+  --record-log "$work/drive.log" --quiet
+grep -q "tsai \*" "$work/out.txt" && grep -q "opencv" "$work/out.txt" && grep -q "homography" "$work/out.txt" \
+  && ok "calibrate prints the three methods" || bad "calibrate table: $(cat "$work/out.txt")"
+grep -q "^cameras:" "$work/calib.yaml" && grep -q "name: west" "$work/calib.yaml" && grep -q "reprojection_rms_px" "$work/calib.yaml" \
+  && ok "calibrate wrote the file" || bad "calibration file incomplete"
+grep -q "^CAMDET west" "$work/drive.log" && grep -q "^CAMNODET" "$work/drive.log" && grep -q "^TRUEPOS" "$work/drive.log" \
+  && ok "calibrate --record-log wrote camera lines and reference poses" || bad "drive log incomplete"
+cp "$work/calib.yaml" "$work/calib.before"
+expect_code 2 "calibrate refuses to overwrite" "$dsmcl" calibrate "$cams" --pairs 20 --out "$work/calib.yaml" --quiet
+cmp -s "$work/calib.yaml" "$work/calib.before" && ok "existing calibration kept" || bad "calibration file changed"
+expect_code 0 "run with the calibration" "$dsmcl" run "$cams" --calibration "$work/calib.yaml" --set duration=3 \
+  --out "$work/run_cal" --quiet
+expect_code 0 "calibrate from the drive's log" "$dsmcl" calibrate --log "$work/drive.log" \
+  --camera-size west=480x360 --camera-size east=480x360 --pairs 20 --out "$work/calib_log.yaml"
+grep -q "name: east" "$work/calib_log.yaml" && ok "calibrate from a log wrote both cameras" || bad "log calibration file"
+sed '/name: east/,$d' "$work/calib.yaml" > "$work/west_only.yaml"
+expect_code 2 "run with a file lacking a camera" "$dsmcl" run "$cams" --calibration "$work/west_only.yaml" --out "$work/rc2"
+expect_err_has "lacking camera named" "lacks camera 'east'"
+expect_code 2 "calibrate unknown camera" "$dsmcl" calibrate "$cams" --camera north --out "$work/c2.yaml"
+expect_err_has "unknown camera named" "north"
+expect_code 2 "calibrate bad pose source" "$dsmcl" calibrate "$cams" --pose-source guess --out "$work/c2.yaml"
+expect_code 2 "calibrate neither scenario nor log" "$dsmcl" calibrate --out "$work/c2.yaml"
+# Degenerate logs: a camera that never saw the robot, too few pairs, pairs on a line.
+awk 'BEGIN { for (i = 0; i < 100; i++) { t = i * 0.1; x = 1 + 0.3 * i;
+  printf "TRUEPOS %.3f 5 0 %.3f 5 0 %.3f h %.3f\n", x, x, t, t;
+  printf "CAMDET cam %.1f 200 20 1 %.3f h %.3f\n", 10 + 4 * i, t, t } }' > "$work/line.log"
+expect_code 2 "calibrate: camera never saw the robot" "$dsmcl" calibrate --log "$work/line.log" --camera-size north=480x360 --out "$work/c2.yaml"
+expect_err_has "never saw: says so" "'cameras.north': never saw the robot"
+expect_code 2 "calibrate: pairs on a line" "$dsmcl" calibrate --log "$work/line.log" --camera-size cam=480x360 --out "$work/c2.yaml"
+expect_err_has "on a line: says so" "line"
+head -n 10 "$work/line.log" > "$work/few.log"
+expect_code 2 "calibrate: too few pairs" "$dsmcl" calibrate --log "$work/few.log" --camera-size cam=480x360 --out "$work/c2.yaml"
+expect_err_has "too few: says how many" "at least 20 needed"
+expect_code 2 "calibrate: bad --camera-size" "$dsmcl" calibrate --log "$work/few.log" --camera-size cam=480 --out "$work/c2.yaml"
+[ ! -e "$work/c2.yaml" ] && [ ! -e "$work/rc2" ] && ok "nothing written on bad calibrations" || bad "written despite errors"
+
 echo "dsmcl_cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -8,8 +8,11 @@
 // labelled by hand. Analytic cameras (`detector: analytic`) emit detections
 // from the simulator directly and pass through here only for their views.
 //
-// Back-projection uses each camera's TRUE parameters: self-calibration is a
-// later issue and will substitute the estimated camera here.
+// Back-projection goes through each camera's model as the scenario names it
+// (its `calibration` key): the simulator's true camera (`truth`, the
+// default), or the camera from a calibration file (`dsmcl calibrate`) with
+// the detection model learned there. With a calibrated camera nothing here
+// reads the true parameters: they only render the frames.
 
 #include <map>
 #include <memory>
@@ -18,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "cameras/calibration_file.h"
 #include "cameras/marker_detector.h"
 #include "cameras/scene_renderer.h"
 #include "scenarios/scenario.h"
@@ -44,9 +48,16 @@ class CameraPipeline {
   // Adds one sensor per camera (sim::add_cameras). Call once per simulator.
   void attach(sim::Simulator& simulator) const;
 
+  // The marker in a rendered camera's frame (pixels only); nothing when not found.
+  std::optional<cameras::MarkerDetection> find_marker(const world::CameraFrame& frame) const;
   // The marker detection in a rendered camera's frame, as a floor detection
   // stamped with the frame's time; nothing when the marker is not found.
   std::optional<world::Detection> detect(const world::CameraFrame& frame) const;
+  // The floor detection for a marker seen at `pixel` by camera `camera_id`
+  // (a frame's, an analytic camera's or a log's CAMDET line), through the
+  // camera's model; nothing for an unknown camera or a ray that misses.
+  std::optional<world::Detection> to_detection(const std::string& camera_id, const cameras::MarkerDetection& marker,
+                                               double stamp) const;
   // Follows camera_off / camera_on events (for the views' on flag).
   void on_event(const world::Event& event);
   // Each camera's visible floor (one view per outer boundary), greyed while off.
@@ -55,7 +66,9 @@ class CameraPipeline {
  private:
   struct Camera {
     sim::CameraConfig config;
-    cameras::PinholeCamera camera;
+    cameras::PinholeCamera camera;  // the true camera: renders, and draws the views
+    std::optional<cameras::CameraCalibration> calibration;  // what back-projects when given
+    const cameras::PinholeCamera& model() const { return calibration ? calibration->camera : camera; }
     std::vector<std::vector<Eigen::Vector2d>> floor;  // outer boundaries of the visible floor, world frame
   };
   std::vector<Camera> cameras_;

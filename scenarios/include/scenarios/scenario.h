@@ -6,11 +6,13 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cameras/calibration_file.h"
 #include "localization/mcl.h"
 #include "sim/camera_config.h"
 #include "sim/config.h"
@@ -48,6 +50,9 @@ struct Scenario {
   std::shared_ptr<const world::OccupancyGrid> map;
   sim::SimulatorConfig sim;
   std::vector<sim::CameraConfig> cameras;  // fixed environmental cameras (may be empty)
+  // Cameras whose `calibration` names a file: id -> what the file says.
+  // Cameras not listed back-project through the simulator's true camera.
+  std::map<std::string, cameras::CameraCalibration> calibrations;
   std::vector<LocalizerSpec> localizers;
   OutputSpec outputs;
 };
@@ -55,6 +60,9 @@ struct Scenario {
 struct LoadOptions {
   std::vector<std::string> overrides;  // "key.path=value"
   std::optional<std::uint64_t> seed;   // replaces the file's seed
+  // A calibration file for every camera (`dsmcl run --calibration`): it must
+  // name exactly the scenario's cameras.
+  std::string calibration_file;
 };
 
 Scenario load_scenario(const std::string& path, const LoadOptions& options = {});

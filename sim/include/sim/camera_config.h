@@ -29,6 +29,10 @@ struct CameraConfig {
   double pixel_noise_px = 0.3;
   double image_noise = 0.0;  // rendered: Gaussian noise per pixel and channel, 8-bit levels (0: clean)
   bool enabled = true;       // false: off from the start, until a camera_on event
+  // What turns its pixels into floor points: empty for the simulator's true
+  // camera (`calibration: truth`), else a calibration file's path (resolved
+  // against the scenario's folder) that names this camera.
+  std::string calibration_file;
 
   cameras::PinholeCamera camera() const { return {intrinsics, pose}; }
 };

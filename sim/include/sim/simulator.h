@@ -50,6 +50,14 @@ class Simulator : public MeasurementSource {
   void add_frame_sensor(std::unique_ptr<FrameSensor> sensor, bool on = true);
   // The same for a sensor that emits detections instead of frames.
   void add_detection_sensor(std::unique_ptr<DetectionSensor> sensor, bool on = true);
+  // Drives the robot with `controller` instead of the one config().controller
+  // describes (e.g. a CalibrationDrive). Only before the first next(); the
+  // caller may keep a raw pointer to it for as long as the simulator lives.
+  void set_controller(std::unique_ptr<Controller> controller);
+  // Switches a frame or detection sensor from outside the scenario's events
+  // (a calibration drive stops rendering a camera it has finished with);
+  // takes effect from the next step. No event is emitted.
+  void set_camera_on(const std::string& id, bool on);
 
   std::optional<world::Measurement> next() override;
   std::string description() const override;

@@ -1,0 +1,58 @@
+#pragma once
+// The calibration file `dsmcl calibrate` writes and scenarios and replays
+// load: one YAML mapping with a top-level `cameras:` list, one entry per
+// camera (format in cameras/README.md "Calibration file"). Camera parameters
+// and the detection model are written with 17 significant digits, so a file
+// loads back to the very same camera.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cameras/camera_model.h"
+#include "cameras/detection_model.h"
+
+namespace cameras {
+
+// One method's result on a camera's pairs, for the side-by-side report.
+struct MethodReport {
+  std::string method;                  // "tsai", "opencv", "homography"
+  double reprojection_rms_px = 0.0;    // over the pairs
+  std::optional<double> floor_rms_m;   // against the true camera, where there is one
+  double fx = 0.0, k1 = 0.0;           // what it found (pixels; on normalized coordinates)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // camera centre found, metres
+  std::string error;                   // non-empty: the method failed on these pairs (why)
+};
+
+struct CameraCalibration {
+  std::string name;                    // the camera's id in the scenario
+  std::string method;                  // the method whose camera this is
+  std::size_t pairs = 0;
+  double reprojection_rms_px = 0.0;
+  std::optional<double> floor_rms_m;   // null when there is no true camera (a real one)
+  PinholeCamera camera{CameraIntrinsics{}, CameraPose{}};
+  DetectionModel detection_model;
+  // Report only (written, read back when present):
+  std::optional<double> heldout_gaussian, heldout_projected;  // mean log-likelihood per held-out detection
+  std::size_t detection_samples = 0;
+  std::vector<MethodReport> comparison;
+};
+
+struct CalibrationFile {
+  std::string source;            // what was calibrated from: a scenario or log path
+  std::string pose_source;       // "truth" or "estimate"
+  double marker_height = 0.405;  // metres: the plane the pairs lie on
+  std::vector<CameraCalibration> cameras;
+
+  const CameraCalibration* find(const std::string& name) const;
+};
+
+std::string format_calibration_file(const CalibrationFile& file);
+// Atomic (world::write_file_atomically); throws std::runtime_error when it cannot write.
+void write_calibration_file(const std::string& path, const CalibrationFile& file);
+// Strict: unknown keys, missing keys, bad values throw world::InputError with
+// file, line and key.
+CalibrationFile load_calibration_file(const std::string& path);
+
+}  // namespace cameras

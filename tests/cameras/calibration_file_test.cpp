@@ -1,0 +1,129 @@
+// The calibration file: what is written loads back to the very same camera
+// and model; bad files fail naming file, line and key.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "cameras/calibration_file.h"
+#include "scratch_dir.h"
+#include "world/input_error.h"
+
+namespace cameras {
+namespace {
+
+CalibrationFile example() {
+  CalibrationFile f;
+  f.source = "scenarios/office_cameras.yaml";
+  f.pose_source = "estimate";
+  f.marker_height = 0.405;
+  CameraCalibration c;
+  c.name = "west";
+  c.method = "tsai";
+  c.pairs = 200;
+  c.reprojection_rms_px = 0.31;
+  c.floor_rms_m = 0.0042;
+  CameraIntrinsics k = CameraIntrinsics::from_hfov(480, 360, 1.5707963267948966);
+  k.k1 = -0.0498765432101234;
+  c.camera = PinholeCamera(k, CameraPose::look_at({4.0, 4.3, 2.4}, {4.0, 5.8, 0.0}));
+  c.detection_model.kind = DetectionModel::Kind::kProjected;
+  c.detection_model.pixel_sigma_px = 0.4123456789;
+  c.detection_model.floor_sigma_m = 0.0031;
+  c.detection_model.mean = {0.001, -0.002};
+  c.detection_model.covariance << 2e-5, 1e-6, 1e-6, 3e-5;
+  c.heldout_gaussian = 5.5;
+  c.heldout_projected = 6.25;
+  c.detection_samples = 1234;
+  MethodReport r;
+  r.method = "opencv";
+  r.reprojection_rms_px = 0.32;
+  r.floor_rms_m = 0.005;
+  c.comparison.push_back(r);
+  MethodReport bad;
+  bad.method = "homography";
+  bad.error = "the pairs lie on a line: 0.01 m across it";
+  c.comparison.push_back(bad);
+  f.cameras.push_back(c);
+  CameraCalibration real = c;
+  real.name = "east";
+  real.floor_rms_m.reset();  // a real camera: no truth
+  real.heldout_gaussian.reset();
+  f.cameras.push_back(real);
+  return f;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const auto path = (testing_util::scratch_dir("calibration_file") / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(CalibrationFile, LoadsBackTheSameCamerasBitForBit) {
+  const CalibrationFile f = example();
+  const auto path = (testing_util::scratch_dir("calibration_file") / "calib.yaml").string();
+  write_calibration_file(path, f);
+  const CalibrationFile g = load_calibration_file(path);
+  ASSERT_EQ(g.cameras.size(), 2u);
+  EXPECT_EQ(g.source, f.source);
+  EXPECT_EQ(g.pose_source, "estimate");
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto &a = f.cameras[i], &b = g.cameras[i];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_TRUE(a.camera.intrinsics() == b.camera.intrinsics());
+    EXPECT_EQ(a.camera.pose().position, b.camera.pose().position);
+    EXPECT_EQ(a.camera.pose().world_from_camera, b.camera.pose().world_from_camera);
+    EXPECT_EQ(a.detection_model.kind, b.detection_model.kind);
+    EXPECT_EQ(a.detection_model.pixel_sigma_px, b.detection_model.pixel_sigma_px);
+    EXPECT_EQ(a.detection_model.floor_sigma_m, b.detection_model.floor_sigma_m);
+    EXPECT_EQ(a.detection_model.mean, b.detection_model.mean);
+    EXPECT_EQ(a.detection_model.covariance, b.detection_model.covariance);
+    EXPECT_EQ(a.pairs, b.pairs);
+    EXPECT_EQ(a.heldout_projected, b.heldout_projected);
+    EXPECT_EQ(a.detection_samples, b.detection_samples);
+    ASSERT_EQ(b.comparison.size(), 2u);
+    EXPECT_EQ(b.comparison[1].error, a.comparison[1].error);
+  }
+  EXPECT_FALSE(g.cameras[1].floor_rms_m);
+  EXPECT_FALSE(g.cameras[1].heldout_gaussian);
+  EXPECT_NE(g.find("east"), nullptr);
+  EXPECT_EQ(g.find("north"), nullptr);
+}
+
+void expect_error(const std::string& text, const std::string& key_part) {
+  const auto path = write("bad.yaml", text);
+  try {
+    load_calibration_file(path);
+    FAIL() << "accepted:\n" << text;
+  } catch (const world::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(key_part), std::string::npos) << e.what();
+  }
+}
+
+TEST(CalibrationFile, BadFilesNameTheKey) {
+  const std::string good = format_calibration_file(example());
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  expect_error(replaced("method: tsai", "method: zhang"), "method");
+  expect_error(replaced("pairs: 200", "pairs: 200\n    colour: red"), "colour");
+  expect_error(replaced("type: projected", "type: uniform"), "type");
+  expect_error(replaced("fx: ", "fx: -"), "fx");
+  expect_error(replaced("- name: east", "- name: west"), "duplicate camera");
+  expect_error("cameras: []\n", "cameras");
+  expect_error("just a string\n", "calibration");
+  // A rotation that is not one.
+  std::string s = good;
+  const auto at = s.find("        - [") + 11;
+  s.replace(at, 1, "9");
+  expect_error(s, "rotation");
+}
+
+TEST(CalibrationFile, MissingFileIsAnInputError) {
+  EXPECT_THROW(load_calibration_file("/nonexistent/calib.yaml"), world::InputError);
+}
+
+}  // namespace
+}  // namespace cameras
