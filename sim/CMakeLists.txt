@@ -1,5 +1,14 @@
-# The simulator (Box2D) and, from sim/logs/, the real-log players: every
-# MeasurementSource. Box2D stays private to this folder (src/physics.*).
+# Sources of measurements, two libraries behind one interface (DESIGN.md):
+#   sim_source  the MeasurementSource interface (sim/source.h), header only
+#   sim_logs    the real-log players (sim/logs/): world + bz2 + lz4, no Box2D
+#   sim         the Box2D simulator, with virtual cameras through cameras/
+add_library(sim_source INTERFACE)
+target_include_directories(sim_source INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/source/include)
+target_link_libraries(sim_source INTERFACE world)
+
+add_subdirectory(logs)
+
+# The simulator. Box2D stays private to this library (src/physics.*).
 add_library(sim
   src/seeding.cpp
   src/config.cpp
@@ -15,9 +24,6 @@ add_library(sim
   src/camera_sensors.cpp
 )
 target_include_directories(sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(sim PUBLIC world Eigen3::Eigen PRIVATE box2d::box2d)
+target_link_libraries(sim PUBLIC sim_source world Eigen3::Eigen PRIVATE box2d::box2d)
 # Virtual cameras (camera_config, camera_sensors) render through cameras/.
 target_link_libraries(sim PUBLIC cameras)
-
-# Real-log players (sim/logs/), added to this same library.
-include(${CMAKE_CURRENT_SOURCE_DIR}/logs/sources.cmake OPTIONAL)

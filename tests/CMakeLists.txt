@@ -8,7 +8,7 @@ target_compile_definitions(test_common INTERFACE
   DSMCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSMCL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
 # One test folder per library, each added when it exists (sim_logs: the
-# real-log players, part of the sim library).
+# real-log players, the sim_logs library in sim/logs/, built with sim/).
 foreach(dir world localization cameras sim sim_logs scenarios tools)
   string(REPLACE "_logs" "" component ${dir})
   if((dir STREQUAL "world" OR component IN_LIST DSMCL_COMPONENTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

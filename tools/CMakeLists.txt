@@ -1,5 +1,6 @@
 # The dsmcl command. CLI11 is slow to compile (DEPENDENCIES.md), so it lives
-# in main.cpp alone; each command's work is in its own file.
+# in main.cpp alone; each command's work and its options (a tools::Command,
+# command.h, no CLI11) are in its own file.
 add_executable(dsmcl
   main.cpp
   world_command.cpp
@@ -9,4 +10,4 @@ add_executable(dsmcl
 )
 target_include_directories(dsmcl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dsmcl PRIVATE DSMCL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(dsmcl PRIVATE world sim scenarios CLI11::CLI11)
+target_link_libraries(dsmcl PRIVATE world sim_logs scenarios CLI11::CLI11)

@@ -1,6 +1,7 @@
 add_executable(scenarios_tests
   overrides_test.cpp
   metrics_test.cpp
+  fit_figures_test.cpp
   recorder_test.cpp
   snapshot_test.cpp
   scenario_loader_test.cpp

@@ -1,4 +1,4 @@
-# The real-log players (sim/logs) and `dsmcl map` (tools/map_command.cpp,
+# The real-log players (sim_logs) and `dsmcl map` (tools/map_command.cpp,
 # compiled in here: tools/ is a program, not a library).
 add_executable(sim_logs_tests
   carmen_log_test.cpp
@@ -15,13 +15,7 @@ find_package(BZip2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 # bz2 and lz4 here too: the tests compress handmade chunks.
-target_link_libraries(sim_logs_tests PRIVATE sim world test_common BZip2::BZip2 PkgConfig::LZ4
+# sim_logs, not sim: these tests link no Box2D and no OSMesa.
+target_link_libraries(sim_logs_tests PRIVATE sim_logs world test_common BZip2::BZip2 PkgConfig::LZ4
   GTest::gtest_main GTest::gmock)
 gtest_discover_tests(sim_logs_tests DISCOVERY_TIMEOUT 60)
-
-# The replay's reference-free fit figures (scenarios/metrics.h), when scenarios is built.
-if("scenarios" IN_LIST DSMCL_COMPONENTS)
-  add_executable(sim_logs_fit_tests fit_figures_test.cpp)
-  target_link_libraries(sim_logs_fit_tests PRIVATE scenarios world test_common GTest::gtest_main)
-  gtest_discover_tests(sim_logs_fit_tests DISCOVERY_TIMEOUT 60)
-endif()
