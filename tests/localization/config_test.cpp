@@ -58,6 +58,7 @@ recovery: {alpha_slow: 0.002, alpha_fast: 0.2, random_fraction: 0.01}
 kld: {enabled: false, error: 0.02, quantile: 3, bin_size_xy: 0.25, bin_size_theta: 0.2}
 cluster: {bin_size_xy: 0.3, bin_size_theta: 0.4}
 )");
+  // Every key of the file above, each set to a value unlike its default.
   EXPECT_EQ(c.min_particles, 100u);
   EXPECT_EQ(c.max_particles, 2000u);
   EXPECT_EQ(c.update_min_d, 0.2);
@@ -68,17 +69,36 @@ cluster: {bin_size_xy: 0.3, bin_size_theta: 0.4}
   EXPECT_EQ(c.laser_likelihood_exponent, 0.5);
   EXPECT_EQ(c.threads, 2);
   EXPECT_EQ(c.motion.rotation_noise_from_rotation, 0.2);
+  EXPECT_EQ(c.motion.rotation_noise_from_translation, 0.3);
+  EXPECT_EQ(c.motion.translation_noise_from_translation, 0.4);
   EXPECT_EQ(c.motion.translation_noise_from_rotation, 0.5);
+  EXPECT_EQ(c.likelihood_field.hit_weight, 0.9);
+  EXPECT_EQ(c.likelihood_field.random_weight, 0.1);
+  EXPECT_EQ(c.likelihood_field.hit_stddev, 0.2);
   EXPECT_EQ(c.likelihood_field.max_obstacle_distance, 1.5);
   EXPECT_EQ(c.likelihood_field.max_beams, 30);
+  EXPECT_EQ(c.likelihood_field.max_range, 6.0);
+  EXPECT_EQ(c.beam.hit_weight, 0.7);
+  EXPECT_EQ(c.beam.short_weight, 0.1);
+  EXPECT_EQ(c.beam.max_weight, 0.1);
+  EXPECT_EQ(c.beam.random_weight, 0.1);
+  EXPECT_EQ(c.beam.hit_stddev, 0.3);
   EXPECT_EQ(c.beam.short_decay, 0.2);
+  EXPECT_EQ(c.beam.max_beams, 40);
+  EXPECT_EQ(c.beam.max_range, 7.0);
   EXPECT_EQ(c.beam.table_angles, 180);
+  EXPECT_EQ(c.beam.table_max_megabytes, 50.0);
   EXPECT_TRUE(c.selective_resampling);
   EXPECT_EQ(c.selective_resampling_fraction, 0.4);
+  EXPECT_EQ(c.recovery.alpha_slow, 0.002);
   EXPECT_EQ(c.recovery.alpha_fast, 0.2);
   EXPECT_EQ(c.recovery.random_fraction, 0.01);
   EXPECT_FALSE(c.kld.enabled);
+  EXPECT_EQ(c.kld.error, 0.02);
   EXPECT_EQ(c.kld.quantile, 3.0);
+  EXPECT_EQ(c.kld.bin_size_xy, 0.25);
+  EXPECT_EQ(c.kld.bin_size_theta, 0.2);
+  EXPECT_EQ(c.cluster_bin_size_xy, 0.3);
   EXPECT_EQ(c.cluster_bin_size_theta, 0.4);
   EXPECT_NO_THROW(validate(c));
 }
@@ -102,7 +122,49 @@ TEST(MclConfigYaml, WrongTypesAndRanges) {
 TEST(MclConfig, ValidateNamesTheField) {
   MclConfig c;
   c.max_particles = 10;
-  EXPECT_THROW(validate(c), std::invalid_argument);
+  try {
+    validate(c);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "max_particles");
+    // A config built in code is not lowered: the message says how to go below 2000.
+    EXPECT_NE(e.expected().find("set both"), std::string::npos) << e.what();
+  }
+}
+
+// One validator: a config built in code gets the same checks as one read
+// from YAML, the rules the loader alone once had included.
+TEST(MclConfig, CodeAndYamlGetTheSameChecks) {
+  const auto rejected_in_code = [](auto change) {
+    MclConfig c;
+    change(c);
+    try {
+      validate(c);
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.threads = 65; }), "threads");
+  EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.alpha_fast = 0.0005; }), "recovery.alpha_fast");
+  EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.random_fraction = 0.6; }), "recovery.random_fraction");
+  EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.likelihood_field.hit_weight = 1.5; }), "likelihood_field.hit_weight");
+  EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.random_fraction = 0.5; }), "accepted");
+  expect_error("threads: 65\n", "threads", 1);
+  expect_error("recovery:\n  alpha_fast: 0.0005\n", "recovery.alpha_fast", 2);
+  expect_error("recovery:\n  random_fraction: 0.6\n", "recovery.random_fraction", 2);
+  expect_error("likelihood_field:\n  hit_weight: 1.5\n", "likelihood_field.hit_weight", 2);
+  EXPECT_EQ(parse("recovery: {random_fraction: 0.5}\n").recovery.random_fraction, 0.5);
+}
+
+TEST(MclConfigYaml, AGivenMinimumAboveTheMaximumSaysHowToChoose) {
+  try {
+    parse("min_particles: 3000\nmax_particles: 1000\n");
+    FAIL() << "no error";
+  } catch (const world::InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(e.expected().find("min_particles (3000)"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // it. Keys are documented in localization/README.md.
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "localization/motion/odometry_model.h"
@@ -34,7 +35,11 @@ struct RecoveryParams {
 };
 
 struct MclConfig {
-  std::size_t min_particles = 2000;   // KLD lower bound (with KLD off the count stays at max_particles)
+  // KLD lower bound (with KLD off the count stays at max_particles). The YAML
+  // loader sets an absent min_particles to min(2000, max_particles), so a
+  // file with only `max_particles: 800` loads; a config built in code must
+  // lower both.
+  std::size_t min_particles = 2000;
   std::size_t max_particles = 20000;  // KLD upper bound; the count after initialization
   double update_min_d = 0.15;  // metres of odometric travel before the next filter update
   double update_min_a = 0.15;  // radians of odometric turn before the next filter update
@@ -69,16 +74,32 @@ struct MclConfig {
   KldParams kld;
   double cluster_bin_size_xy = 0.5;            // metres, bins joined into clusters when adjacent
   double cluster_bin_size_theta = 0.5235987756;  // radians (30 degrees)
-  int threads = 1;  // sensor update threads (1 or more); results are identical for any count
+  int threads = 1;  // sensor update threads, 1 to 64; results are identical for any count
 };
 
-// Reads one localizer's mapping; `name` and `init` may be present and are
-// ignored (the scenario runner reads them). Unknown keys, wrong types and
-// out-of-range values throw world::InputError naming file, line and key.
-MclConfig parse_mcl_config(const world::YamlNode& node);
+// What validate() found wrong: the key as written in YAML
+// ("recovery.random_fraction") and what was expected ("expected a number in
+// [0, 0.5], got 0.7").
+class ConfigError : public std::invalid_argument {
+ public:
+  ConfigError(std::string key, std::string expected);
+  const std::string& key() const { return key_; }
+  const std::string& expected() const { return expected_; }
 
-// Programmer-side check of a config built in code (asserts nothing; throws
-// std::invalid_argument naming the field).
+ private:
+  std::string key_;
+  std::string expected_;
+};
+
+// The one check of a config, built in code or read from YAML: every range
+// and every rule between fields. Throws ConfigError for the first field out
+// of range (Mcl's constructor calls it).
 void validate(const MclConfig& config);
+
+// Reads one localizer's mapping into an MclConfig, then validates it with
+// validate() above; `name` and `init` may be present and are ignored
+// (scenarios::parse_localizer reads them). Unknown keys, wrong types and
+// values validate() rejects throw world::InputError naming file, line and key.
+MclConfig parse_mcl_config(const world::YamlNode& node);
 
 }  // namespace localization
