@@ -52,11 +52,63 @@ LoadedWorld load_world_key(const YamlNode& w) {
   return out;
 }
 
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  return true;
+}
+
 world::Pose2 parse_pose(const YamlNode& n) {
   const std::vector<double> v = n.as_doubles();
   if (v.size() != 3) n.fail("expected a pose [x, y, theta] in metres and radians");
   return {v[0], v[1], v[2]};
 }
+
+OutputSpec parse_outputs(const YamlNode& n) {
+  n.expect_map();
+  n.allow_only({"snapshot_interval", "snapshot_times", "frames", "pixels_per_metre"});
+  OutputSpec o;
+  if (auto v = n.child("snapshot_interval")) o.snapshot_interval_s = world::non_negative(*v);
+  if (auto v = n.child("snapshot_times"))
+    for (const auto& e : v->elements()) o.snapshot_times.push_back(world::non_negative(e));
+  o.frames = n.get_bool("frames", false);
+  if (auto v = n.child("pixels_per_metre")) o.pixels_per_metre = world::in_range(*v, 1.0, 400.0);
+  return o;
+}
+
+// Everything after the overrides: the scenario's keys, checked strictly.
+Scenario parse_scenario(const YamlNode& root, const std::string& path) {
+  root.allow_only(kTopLevelKeys);
+
+  Scenario s;
+  s.file = path;
+  s.name = root.get_string("name", "");
+  if (!valid_name(s.name)) root["name"].fail("expected a name of letters, digits, '_' or '-'");
+  LoadedWorld w = load_world_key(root["world"]);
+  s.geometry = std::move(w.geometry);
+  s.map = std::make_shared<const world::OccupancyGrid>(std::move(w.grid));
+  s.sim = sim::parse_simulator_config(root, s.geometry);
+  s.seed = s.sim.seed;
+  s.duration_s = s.sim.duration_s;
+
+  InitSpec default_init;
+  if (auto i = root.child("init")) default_init = parse_init(*i, *s.map);
+  const YamlNode locs = root["localizers"];
+  if (!locs.is_sequence() || locs.size() == 0) locs.fail("expected a list of at least one localizer");
+  std::set<std::string> names;
+  for (const auto& l : locs.elements()) {
+    LocalizerSpec spec = parse_localizer(l, *s.map, default_init);
+    if (!names.insert(spec.name).second) l["name"].fail("duplicate localizer name '" + spec.name + "'");
+    s.localizers.push_back(std::move(spec));
+  }
+  if (auto c = root.child("cameras")) s.cameras = sim::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
+  sim::check_camera_events(root, s.cameras);
+  if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);
+  return s;
+}
+
+}  // namespace
 
 InitSpec parse_init(const YamlNode& n, const world::OccupancyGrid& grid) {
   n.expect_map();
@@ -82,63 +134,21 @@ InitSpec parse_init(const YamlNode& n, const world::OccupancyGrid& grid) {
   return s;
 }
 
-OutputSpec parse_outputs(const YamlNode& n) {
-  n.expect_map();
-  n.allow_only({"snapshot_interval", "snapshot_times", "frames", "pixels_per_metre"});
-  OutputSpec o;
-  if (auto v = n.child("snapshot_interval")) o.snapshot_interval_s = world::non_negative(*v);
-  if (auto v = n.child("snapshot_times"))
-    for (const auto& e : v->elements()) o.snapshot_times.push_back(world::non_negative(e));
-  o.frames = n.get_bool("frames", false);
-  if (auto v = n.child("pixels_per_metre")) o.pixels_per_metre = world::in_range(*v, 1.0, 400.0);
-  return o;
-}
-
-bool valid_name(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
-  return true;
-}
-
-// Everything after the overrides: the scenario's keys, checked strictly.
-Scenario parse_scenario(const YamlNode& root, const std::string& path) {
-  root.allow_only(kTopLevelKeys);
-
-  Scenario s;
-  s.file = path;
-  s.name = root.get_string("name", "");
-  if (!valid_name(s.name)) root["name"].fail("expected a name of letters, digits, '_' or '-'");
-  LoadedWorld w = load_world_key(root["world"]);
-  s.geometry = std::move(w.geometry);
-  s.map = std::make_shared<const world::OccupancyGrid>(std::move(w.grid));
-  s.sim = sim::parse_simulator_config(root, s.geometry);
-  s.seed = s.sim.seed;
-  s.duration_s = s.sim.duration_s;
-
-  InitSpec default_init;
-  if (auto i = root.child("init")) default_init = parse_init(*i, *s.map);
-  const YamlNode locs = root["localizers"];
-  if (!locs.is_sequence() || locs.size() == 0) locs.fail("expected a list of at least one localizer");
-  std::set<std::string> names;
-  for (const auto& l : locs.elements()) {
-    LocalizerSpec spec;
-    l.expect_map();
-    const YamlNode name = l["name"];
+LocalizerSpec parse_localizer(const YamlNode& entry, const world::OccupancyGrid& map, const InitSpec& default_init,
+                              const std::optional<std::string>& default_name) {
+  entry.expect_map();
+  LocalizerSpec spec;
+  if (entry.has("name") || !default_name) {
+    const YamlNode name = entry["name"];
     spec.name = name.as_string();
     if (!valid_name(spec.name)) name.fail("expected a name of letters, digits, '_' or '-'");
-    if (!names.insert(spec.name).second) name.fail("duplicate localizer name '" + spec.name + "'");
-    spec.config = localization::parse_mcl_config(l);
-    spec.init = l.has("init") ? parse_init(l["init"], *s.map) : default_init;
-    s.localizers.push_back(std::move(spec));
+  } else {
+    spec.name = *default_name;
   }
-  if (auto c = root.child("cameras")) s.cameras = sim::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
-  sim::check_camera_events(root, s.cameras);
-  if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);
-  return s;
+  spec.config = localization::parse_mcl_config(entry);
+  spec.init = entry.has("init") ? parse_init(entry["init"], map) : default_init;
+  return spec;
 }
-
-}  // namespace
 
 Scenario load_scenario(const std::string& path, const LoadOptions& options) {
   // Parse and check duplicates on the file as written, then apply overrides.
