@@ -1,11 +1,16 @@
 #pragma once
-// The dsmcl sub-commands. Each returns the process exit code and throws
-// world::InputError for bad input (main turns it into one line and exit 2).
+// The dsmcl sub-commands. Each has an options struct, a run_<name>_command
+// that returns the process exit code and throws world::InputError for bad
+// input (main turns it into one line and exit 2), and a <name>_command()
+// that binds its command-line options to the struct (command.h), written in
+// the command's own file.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "command.h"
 
 namespace tools {
 
@@ -20,6 +25,7 @@ struct WorldCommandOptions {
   double pixels_per_metre = 40.0;
 };
 int run_world_command(const WorldCommandOptions& options);
+Command world_command();
 
 struct RunCommandOptions {
   std::string scenario;
@@ -31,6 +37,7 @@ struct RunCommandOptions {
   bool quiet = false;
 };
 int run_run_command(const RunCommandOptions& options);
+Command run_command();
 
 struct RenderCommandOptions {
   std::string scenario;
@@ -41,12 +48,13 @@ struct RenderCommandOptions {
   bool overwrite = false;
 };
 int run_render_command(const RenderCommandOptions& options);
+Command render_command();
 
 struct ReplayCommandOptions {
   std::string log;        // CARMEN log or ROS 1 bag (.bag)
   std::string map;        // map_server YAML
   std::string localizer;  // YAML: the keys of one scenario localizers entry (optional)
-  std::string init = "global";  // global | first | x,y,theta
+  std::string init;       // global | first | x,y,theta; empty: the localizer file's init, else global
   std::string out_dir;
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;         // overrides of the localizer's keys
@@ -56,5 +64,6 @@ struct ReplayCommandOptions {
   bool quiet = false;
 };
 int run_replay_command(const ReplayCommandOptions& options);
+Command replay_command();
 
 }  // namespace tools

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -84,6 +85,16 @@ int run_map_command(const MapCommandOptions& o) {
             << grid.count(world::OccupancyGrid::kOccupied) << " occupied, " << grid.count(world::OccupancyGrid::kFree)
             << " free; wrote " << o.out_yaml << "\n";
   return 0;
+}
+
+Command map_command() {
+  auto o = std::make_shared<MapCommandOptions>();
+  Command c("map", "Build an occupancy map (map_server YAML + PGM) from a log with reference poses",
+            [o] { return run_map_command(*o); });
+  c.option("--log", o->log, "CARMEN log with reference poses").required();
+  c.option("--out", o->out_yaml, "Map YAML to write (the PGM goes beside it)").required();
+  c.option("--resolution", o->resolution, "Metres per cell").show_default();
+  return c;
 }
 
 }  // namespace tools

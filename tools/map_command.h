@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "command.h"
+
 namespace tools {
 
 struct MapCommandOptions {
@@ -16,5 +18,7 @@ struct MapCommandOptions {
 // Returns the exit code (0). Throws world::InputError for a log without
 // reference poses (a ROS bag, a raw CARMEN log), bad options or bad input.
 int run_map_command(const MapCommandOptions& options);
+// The command-line options of `dsmcl map` (command.h).
+Command map_command();
 
 }  // namespace tools

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "scenarios/overrides.h"
 #include "scenarios/runner.h"
+#include "scenarios/scenario.h"
 #include "sim/logs/carmen_log.h"
 #include "sim/logs/ros_bag_player.h"
 #include "world/input_error.h"
@@ -56,7 +57,9 @@ std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
   return p;
 }
 
-scenarios::InitSpec parse_init(const std::string& text, const std::vector<world::Measurement>& stream) {
+// --init TEXT: global | first | x,y,theta (the init block of a file is
+// scenarios::parse_init's).
+scenarios::InitSpec parse_init_option(const std::string& text, const std::vector<world::Measurement>& stream) {
   scenarios::InitSpec init;
   if (text == "global") return init;
   init.mode = scenarios::InitSpec::Mode::kPose;
@@ -121,11 +124,11 @@ int run_replay_command(const ReplayCommandOptions& o) {
   // Without --localizer every key comes from --set (or is a default).
   const std::string localizer_source = o.localizer.empty() ? "--set" : o.localizer;
   const world::YamlNode node(tree, localizer_source, "");
+  // The scenario loader's parser for one localizers entry: name checked,
+  // config validated, the file's own init block read the same way.
   scenarios::LocalizerSpec spec;
   try {
-    node.expect_map();
-    spec.name = node.get_string("name", "mcl");
-    spec.config = localization::parse_mcl_config(node);
+    spec = scenarios::parse_localizer(node, *s.map, scenarios::InitSpec{}, std::string("mcl"));
   } catch (const world::InputError& e) {
     throw scenarios::blame_override(e, overrides, localizer_source);
   }
@@ -140,7 +143,9 @@ int run_replay_command(const ReplayCommandOptions& o) {
   std::map<std::string, double> counters;
   std::unique_ptr<sim::MeasurementSource> source = open_log(o, &stream, counters);
   if (stream->empty()) throw world::InputError(o.log, 0, "", "the log holds no measurements");
-  spec.init = parse_init(o.init, *stream);
+  // --init replaces the localizer file's init block (a command-line choice
+  // wins, as --set does); without either the filter starts global.
+  if (!o.init.empty()) spec.init = parse_init_option(o.init, *stream);
   if (spec.init.mode == scenarios::InitSpec::Mode::kPose && !s.map->is_free(spec.init.pose.translation()))
     throw world::InputError("--init", 0, o.init, "the start pose is not on free space of the map");
   s.localizers.push_back(spec);
@@ -170,6 +175,28 @@ int run_replay_command(const ReplayCommandOptions& o) {
               x.mean_particles);
   std::printf("run folder: %s\n", r.out_dir.c_str());
   return 0;
+}
+
+Command replay_command() {
+  auto o = std::make_shared<ReplayCommandOptions>();
+  Command c("replay", "Run a localizer on a real log (CARMEN or ROS 1 bag) against a map",
+            [o] { return run_replay_command(*o); });
+  c.option("--log", o->log, "CARMEN log, or ROS 1 bag (.bag)").required();
+  c.option("--map", o->map, "map_server map YAML").required();
+  c.option("--localizer", o->localizer, "YAML with the keys of one scenario localizer");
+  c.option("--init", o->init,
+           "global, first (the log's first reference pose) or x,y,theta; replaces the localizer file's init "
+           "(default: that, else global)");
+  c.option("--out", o->out_dir, "Run folder").required();
+  c.option("--seed", o->seed, "Random seed (default 1)");
+  c.option("--set", o->sets, "Override a localizer key: key.path=value (repeatable)");
+  c.option("--log-option", o->log_options,
+           "Log player option key=value (CARMEN: beam_angles, range_max, range_min, corrected_log, "
+           "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame, interpolate_odometry)");
+  c.option("--snapshot-interval", o->snapshot_interval, "Seconds of log time between snapshots");
+  c.flag("--overwrite", o->overwrite, "Replace an existing run folder");
+  c.flag("--quiet", o->quiet, "No progress line");
+  return c;
 }
 
 }  // namespace tools

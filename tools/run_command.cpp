@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "commands.h"
@@ -91,6 +92,32 @@ int run_render_command(const RenderCommandOptions& o) {
   const scenarios::RunResult r = scenarios::run_scenario(s, ro);
   std::printf("dsmcl render: snapshots at %zu times in %s/snapshots/\n", times.size(), r.out_dir.c_str());
   return 0;
+}
+
+Command run_command() {
+  auto o = std::make_shared<RunCommandOptions>();
+  Command c("run", "Run a scenario headless and write its run folder", [o] { return run_run_command(*o); });
+  c.option("scenario", o->scenario, "Scenario YAML").required();
+  c.option("--out", o->out_dir, "Run folder (default runs/<name>_seed<seed>)");
+  c.option("--seed", o->seed, "Replace the scenario's seed");
+  c.option("--set", o->sets, "Override a scenario key: key.path=value (repeatable)");
+  c.flag("--overwrite", o->overwrite, "Replace an existing run folder");
+  c.flag("--frames", o->frames, "Write camera frames to frames/");
+  c.flag("--quiet", o->quiet, "No progress line");
+  return c;
+}
+
+Command render_command() {
+  auto o = std::make_shared<RenderCommandOptions>();
+  Command c("render", "Write belief snapshots (and camera frames) at given times",
+            [o] { return run_render_command(*o); });
+  c.option("scenario", o->scenario, "Scenario YAML").required();
+  c.option("--at", o->at, "Times in seconds, comma separated: 5,10,30").required();
+  c.option("--out", o->out_dir, "Output folder").required();
+  c.option("--seed", o->seed, "Replace the scenario's seed");
+  c.option("--set", o->sets, "Override a scenario key: key.path=value (repeatable)");
+  c.flag("--overwrite", o->overwrite, "Replace an existing output folder");
+  return c;
 }
 
 }  // namespace tools

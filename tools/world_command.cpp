@@ -55,4 +55,19 @@ int run_world_command(const WorldCommandOptions& o) {
   return 0;
 }
 
+Command world_command() {
+  auto o = std::make_shared<WorldCommandOptions>();
+  Command c("world", "Draw a world file, a map or a generated world to PNG (bird's-eye)",
+            [o] { return run_world_command(*o); });
+  c.option("--world", o->world_file, "World geometry YAML or map_server map YAML");
+  c.option("--generator", o->generator, "Generator: office, corridor, symmetric_corridor");
+  c.option("--param", o->params, "Generator parameter key=value (repeatable)");
+  c.option("--out", o->out_png, "PNG to write").required();
+  c.option("--save-map", o->save_map, "Also write the occupancy grid as map_server YAML + PGM");
+  c.option("--save-world", o->save_world, "Also write the generated world as world YAML");
+  c.option("--resolution", o->resolution, "Grid resolution in metres per cell").show_default();
+  c.option("--ppm", o->pixels_per_metre, "Picture scale in pixels per metre").show_default();
+  return c;
+}
+
 }  // namespace tools
