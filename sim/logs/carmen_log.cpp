@@ -39,6 +39,31 @@ bool looks_corrected(const std::vector<CarmenRecord>& records) {
   return checked > 0;
 }
 
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw world::InputError(path, 0, "", "cannot open the log file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// Corrected layout: the first ODOM after each FLASER is a reset, carrying
+// no motion and a junk stamp; it is consumed and never emitted.
+std::vector<bool> odometry_resets(const std::vector<CarmenRecord>& records) {
+  std::vector<bool> is_reset(records.size(), false);
+  for (std::size_t i = 0; i + 1 < records.size(); ++i) {
+    if (records[i].kind != CarmenRecord::Kind::kFrontLaser) continue;
+    for (std::size_t j = i + 1; j < records.size(); ++j) {
+      if (records[j].kind == CarmenRecord::Kind::kFrontLaser) break;  // no ODOM before the next scan
+      if (records[j].kind == CarmenRecord::Kind::kOdometry) {
+        is_reset[j] = true;
+        break;
+      }
+    }
+  }
+  return is_reset;
+}
+
 }  // namespace
 
 std::size_t make_stamps_non_decreasing(std::vector<double>& stamps, const std::vector<bool>& is_scan,
@@ -78,39 +103,17 @@ std::size_t make_stamps_non_decreasing(std::vector<double>& stamps, const std::v
 CarmenLogPlayer::CarmenLogPlayer(const std::string& path, const CarmenLogOptions& options) : path_(path) {
   if (!(options.range_max > 0.0) || !(options.range_min >= 0.0) || options.range_min >= options.range_max)
     throw world::InputError(path, 0, "range_max", "expected 0 <= range_min < range_max");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw world::InputError(path, 0, "", "cannot open the log file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-
-  logs_detail::CarmenParse parse = logs_detail::parse_carmen_text(text, path, options);
+  // 1. Lines to records.
+  logs_detail::CarmenParse parse = logs_detail::parse_carmen_text(read_whole_file(path), path, options);
   stats_ = parse.stats;
   problems_ = std::move(parse.problems);
   std::vector<CarmenRecord>& records = parse.records;
   if (records.empty()) throw world::InputError(path, 0, "", "expected a CARMEN log, found no measurement records");
-
+  // 2. The layout, and the stamp rule over everything emitted.
   const bool corrected = options.corrected_log == CorrectedLogLayout::kYes ||
                          (options.corrected_log == CorrectedLogLayout::kAuto && looks_corrected(records));
   stats_.corrected_layout = corrected;
-
-  // Corrected layout: the first ODOM after each FLASER is a reset, carrying
-  // no motion and a junk stamp; it is consumed here and never emitted.
-  std::vector<bool> is_reset(records.size(), false);
-  if (corrected) {
-    for (std::size_t i = 0; i + 1 < records.size(); ++i) {
-      if (records[i].kind != CarmenRecord::Kind::kFrontLaser) continue;
-      for (std::size_t j = i + 1; j < records.size(); ++j) {
-        if (records[j].kind == CarmenRecord::Kind::kFrontLaser) break;  // no ODOM before the next scan
-        if (records[j].kind == CarmenRecord::Kind::kOdometry) {
-          is_reset[j] = true;
-          break;
-        }
-      }
-    }
-  }
-
-  // Stamps of everything emitted, then the stamp rule over them.
+  const std::vector<bool> is_reset = corrected ? odometry_resets(records) : std::vector<bool>(records.size(), false);
   std::vector<double> stamps;
   std::vector<bool> is_scan;
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -119,10 +122,15 @@ CarmenLogPlayer::CarmenLogPlayer(const std::string& path, const CarmenLogOptions
     is_scan.push_back(records[i].is_laser());
   }
   stats_.stamps_adjusted = make_stamps_non_decreasing(stamps, is_scan, &stats_.scan_stamps_adjusted);
+  // 3. Records to measurements.
+  emit(records, is_reset, stamps, corrected);
+}
 
-  // Raw odometry, rebuilt from the corrected layout (README "What the poses
-  // mean"): compose p^-1 q for consecutive non-reset ODOM poses; resets only
-  // move p.
+// Raw odometry, rebuilt from the corrected layout (README "What the poses
+// mean"): compose p^-1 q for consecutive non-reset ODOM poses; resets only
+// move p. `stamps` holds one stamp per record that is not a reset.
+void CarmenLogPlayer::emit(std::vector<logs_detail::CarmenRecord>& records, const std::vector<bool>& is_reset,
+                           const std::vector<double>& stamps, bool corrected) {
   std::optional<world::Pose2> previous_odom;
   world::Pose2 rebuilt;
   for (std::size_t i = 0, k = 0; i < records.size(); ++i) {

@@ -89,6 +89,78 @@ void apply_offsets(std::vector<CarmenRecord>& records, const LaserOffsets& off) 
   }
 }
 
+// ODOM x y theta tv rv accel ts [host logger_ts]; TRUEPOS x y theta odom_x odom_y odom_theta ts [...]
+CarmenRecord read_pose_record(const FieldReader& r, bool true_pose) {
+  r.expect_count_between(8, 10, true_pose ? "TRUEPOS x y theta odom_x odom_y odom_theta timestamp [host logger_ts]"
+                                          : "ODOM x y theta tv rv accel timestamp [host logger_ts]");
+  CarmenRecord rec;
+  rec.kind = true_pose ? CarmenRecord::Kind::kTruePose : CarmenRecord::Kind::kOdometry;
+  rec.pose = read_pose(r, 1, "pose");
+  if (true_pose) rec.odom_pose = read_pose(r, 4, "odom pose");
+  // Resets in corrected logs carry junk stamps such as 8.6e-67: any number is accepted here.
+  rec.stamp = r.finite(7, "timestamp");
+  return rec;
+}
+
+// PARAM name value [host timestamp]: keeps the laser offsets, ignores the rest.
+void read_param(const FieldReader& r, const std::vector<std::string>& fields, LaserOffsets& offsets) {
+  r.expect_count_between(3, 5, "PARAM name value [host timestamp]");
+  const std::string& key = fields[1];
+  double* target = nullptr;
+  if (key == "robot_frontlaser_offset") target = &offsets.front_x;
+  if (key == "robot_frontlaser_side_offset") target = &offsets.front_y;
+  if (key == "robot_frontlaser_angular_offset") target = &offsets.front_theta;
+  if (key == "robot_rearlaser_offset") target = &offsets.rear_x;
+  if (key == "robot_rearlaser_side_offset") target = &offsets.rear_y;
+  if (key == "robot_rearlaser_angular_offset") target = &offsets.rear_theta;
+  if (target) *target = r.finite(2, key + " value (metres or radians)");
+}
+
+// One line: a record appended to out.records, a PARAM kept in `offsets`, or
+// a count. Throws world::InputError for a line that cannot be read.
+void read_line(const std::string& line, const std::string& file, int line_number, const CarmenLogOptions& o,
+               LaserOffsets& offsets, CarmenParse& out) {
+  CarmenLogStats& st = out.stats;
+  const std::vector<std::string> f = split_fields(line);
+  if (f.empty()) return;
+  if (f[0][0] == '#') {
+    ++st.comments;
+    return;
+  }
+  if (!is_record_name(f[0]) || line.find('\0') != std::string::npos)
+    throw world::InputError(file, line_number, "",
+                            "expected a record name such as FLASER or ODOM, got '" + f[0].substr(0, 20) + "'");
+  const FieldReader r(f, file, line_number);
+  const std::string& name = f[0];
+  CarmenRecord rec;
+  if (name == "FLASER" || name == "RLASER") {
+    rec = read_flaser(r, o);
+    rec.kind = name == "FLASER" ? CarmenRecord::Kind::kFrontLaser : CarmenRecord::Kind::kRearLaser;
+    ++(name == "FLASER" ? st.front_scans : st.rear_scans);
+  } else if (name == "ROBOTLASER1") {
+    rec = read_robotlaser(r, o);
+    ++st.robot_laser_scans;
+  } else if (name == "ODOM" || name == "TRUEPOS") {
+    rec = read_pose_record(r, name == "TRUEPOS");
+    ++(name == "ODOM" ? st.odometry_lines : st.true_poses);
+  } else if (name == "CAMDET" || name == "CAMNODET") {
+    rec.kind = CarmenRecord::Kind::kCamera;
+    rec.detection = *parse_pixel_detection(line, file, line_number);
+    rec.stamp = rec.detection.stamp;
+    ++st.camera_lines;
+  } else {
+    if (name == "PARAM") {
+      read_param(r, f, offsets);
+      ++st.params;
+    } else {
+      ++st.other_records;
+    }
+    return;
+  }
+  rec.line = line_number;
+  out.records.push_back(std::move(rec));
+}
+
 }  // namespace
 
 void carmen_beam_angles(int beams, CarmenBeamAngles convention, double* angle_min, double* angle_increment) {
@@ -102,7 +174,6 @@ void carmen_beam_angles(int beams, CarmenBeamAngles convention, double* angle_mi
 
 CarmenParse parse_carmen_text(const std::string& text, const std::string& file, const CarmenLogOptions& o) {
   CarmenParse out;
-  CarmenLogStats& st = out.stats;
   LaserOffsets offsets;
   std::size_t start = 0;
   int line_number = 0;
@@ -112,69 +183,12 @@ CarmenParse parse_carmen_text(const std::string& text, const std::string& file, 
     const std::string line = text.substr(start, end - start);
     start = end + 1;
     ++line_number;
-    ++st.lines;
-    const std::vector<std::string> f = split_fields(line);
-    if (f.empty()) continue;
-    if (f[0][0] == '#') {
-      ++st.comments;
-      continue;
-    }
-    const FieldReader r(f, file, line_number);
+    ++out.stats.lines;
     try {
-      if (!is_record_name(f[0]) || line.find('\0') != std::string::npos)
-        throw world::InputError(file, line_number, "", "expected a record name such as FLASER or ODOM, got '" +
-                                                           f[0].substr(0, 20) + "'");
-      const std::string& name = f[0];
-      if (name == "FLASER" || name == "RLASER") {
-        CarmenRecord rec = read_flaser(r, o);
-        rec.kind = name == "FLASER" ? CarmenRecord::Kind::kFrontLaser : CarmenRecord::Kind::kRearLaser;
-        rec.line = line_number;
-        ++(name == "FLASER" ? st.front_scans : st.rear_scans);
-        out.records.push_back(std::move(rec));
-      } else if (name == "ROBOTLASER1") {
-        CarmenRecord rec = read_robotlaser(r, o);
-        rec.line = line_number;
-        ++st.robot_laser_scans;
-        out.records.push_back(std::move(rec));
-      } else if (name == "ODOM" || name == "TRUEPOS") {
-        // ODOM x y theta tv rv accel ts [host logger_ts]; TRUEPOS x y theta odom_x odom_y odom_theta ts [...]
-        r.expect_count_between(8, 10, name == "ODOM" ? "ODOM x y theta tv rv accel timestamp [host logger_ts]"
-                                                     : "TRUEPOS x y theta odom_x odom_y odom_theta timestamp [host logger_ts]");
-        CarmenRecord rec;
-        rec.kind = name == "ODOM" ? CarmenRecord::Kind::kOdometry : CarmenRecord::Kind::kTruePose;
-        rec.line = line_number;
-        rec.pose = read_pose(r, 1, "pose");
-        if (name == "TRUEPOS") rec.odom_pose = read_pose(r, 4, "odom pose");
-        // Resets in corrected logs carry junk stamps such as 8.6e-67: any number is accepted here.
-        rec.stamp = r.finite(7, "timestamp");
-        ++(name == "ODOM" ? st.odometry_lines : st.true_poses);
-        out.records.push_back(std::move(rec));
-      } else if (name == "PARAM") {
-        r.expect_count_between(3, 5, "PARAM name value [host timestamp]");
-        const std::string& key = f[1];
-        double* target = nullptr;
-        if (key == "robot_frontlaser_offset") target = &offsets.front_x;
-        if (key == "robot_frontlaser_side_offset") target = &offsets.front_y;
-        if (key == "robot_frontlaser_angular_offset") target = &offsets.front_theta;
-        if (key == "robot_rearlaser_offset") target = &offsets.rear_x;
-        if (key == "robot_rearlaser_side_offset") target = &offsets.rear_y;
-        if (key == "robot_rearlaser_angular_offset") target = &offsets.rear_theta;
-        if (target) *target = r.finite(2, key + " value (metres or radians)");
-        ++st.params;
-      } else if (name == "CAMDET" || name == "CAMNODET") {
-        CarmenRecord rec;
-        rec.kind = CarmenRecord::Kind::kCamera;
-        rec.line = line_number;
-        rec.detection = *parse_pixel_detection(line, file, line_number);
-        rec.stamp = rec.detection.stamp;
-        ++st.camera_lines;
-        out.records.push_back(std::move(rec));
-      } else {
-        ++st.other_records;
-      }
+      read_line(line, file, line_number, o, offsets, out);
     } catch (const world::InputError& e) {
       if (o.corrupt_lines == CorruptLinePolicy::kFatal) throw;
-      ++st.corrupt_lines;
+      ++out.stats.corrupt_lines;
       out.problems.push_back(e.what());
     }
   }

@@ -66,6 +66,20 @@ std::vector<world::Measurement> with_odometry_at_scans(const std::vector<world::
   return out;
 }
 
+// The laser offset: the first base_frame -> scan frame transform anywhere
+// in the bag (the scans' frame is known only once a scan is read).
+std::optional<world::Pose2> laser_offset_in(const RosBag& bag, const std::string& path, const std::string& base_frame,
+                                            const std::string& scan_frame) {
+  for (const RosBagMessage& m : bag.messages()) {
+    const RosBagConnection& c = bag.connection_of(m);
+    if (!is_tf_topic(c.topic) || !is_tf_type(c.type)) continue;
+    for (const RosTransform& t : decode_tf_message(m.data, path, c.topic))
+      if (strip_frame_slash(t.header.frame_id) == base_frame && strip_frame_slash(t.child_frame_id) == scan_frame)
+        return planar_pose(t.translation, t.rotation);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 world::OdometryReading interpolate_odometry(const world::OdometryReading& a, const world::OdometryReading& b,
@@ -80,66 +94,22 @@ world::OdometryReading interpolate_odometry(const world::OdometryReading& a, con
 RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : path_(path), scan_topic_(o.scan_topic) {
   const RosBag bag = RosBag::read_file(path);
   stats_.chunks = bag.chunks();
-  const std::string odom_frame = strip_frame_slash(o.odom_frame);
-  const std::string base_frame = strip_frame_slash(o.base_frame);
-
+  const BagFrames frames{strip_frame_slash(o.odom_frame), strip_frame_slash(o.base_frame)};
   bool odometry_topic_used = o.odometry == RosOdometrySource::kOdometryTopic;
   if (o.odometry == RosOdometrySource::kAuto) {
     for (const RosBagMessage& m : bag.messages())
       if (bag.connection_of(m).topic == o.odometry_topic) odometry_topic_used = true;
   }
-
-  std::vector<world::Measurement> in_file_order;
-  std::optional<world::Pose2> offset;
+  // 1. Messages to measurements, in file order.
   std::string scan_frame;
-  double last_record_time = -1.0;
-  std::size_t index = 0;
-  for (const RosBagMessage& m : bag.messages()) {
-    const RosBagConnection& c = bag.connection_of(m);
-    const std::string where = "message " + std::to_string(index++) + " on " + c.topic;
-    if (m.record_time < last_record_time) ++stats_.record_time_steps_back;
-    last_record_time = m.record_time;
-    if (c.topic == o.scan_topic) {
-      if (c.type != "sensor_msgs/LaserScan")
-        throw world::InputError(path, 0, o.scan_topic, "a sensor_msgs/LaserScan topic, got " + c.type);
-      const RosLaserScan scan = decode_laser_scan(m.data, path, where);
-      scan_frame = strip_frame_slash(scan.header.frame_id);
-      in_file_order.push_back(to_world_scan(scan));
-      ++stats_.scans;
-    } else if (is_tf_topic(c.topic) && is_tf_type(c.type)) {
-      ++stats_.tf_messages;
-      for (const RosTransform& t : decode_tf_message(m.data, path, where)) {
-        const std::string parent = strip_frame_slash(t.header.frame_id);
-        const std::string child = strip_frame_slash(t.child_frame_id);
-        if (!odometry_topic_used && parent == odom_frame && child == base_frame)
-          in_file_order.push_back(world::OdometryReading{t.header.stamp, planar_pose(t.translation, t.rotation)});
-      }
-    } else if (odometry_topic_used && c.topic == o.odometry_topic) {
-      if (c.type != "nav_msgs/Odometry")
-        throw world::InputError(path, 0, o.odometry_topic, "a nav_msgs/Odometry topic, got " + c.type);
-      const RosOdometry od = decode_odometry(m.data, path, where);
-      in_file_order.push_back(world::OdometryReading{od.header.stamp, planar_pose(od.position, od.orientation)});
-    }
-  }
+  std::vector<world::Measurement> in_file_order = decode(bag, o, frames, odometry_topic_used, scan_frame);
   if (stats_.scans == 0)
     throw world::InputError(path, 0, o.scan_topic, "sensor_msgs/LaserScan messages on this topic, found none");
-
-  // The laser offset: the first base_frame -> scan frame transform anywhere
-  // in the bag (the scans' frame is known only once a scan is read).
-  for (const RosBagMessage& m : bag.messages()) {
-    const RosBagConnection& c = bag.connection_of(m);
-    if (!is_tf_topic(c.topic) || !is_tf_type(c.type)) continue;
-    for (const RosTransform& t : decode_tf_message(m.data, path, c.topic)) {
-      if (strip_frame_slash(t.header.frame_id) == base_frame && strip_frame_slash(t.child_frame_id) == scan_frame) {
-        offset = planar_pose(t.translation, t.rotation);
-        break;
-      }
-    }
-    if (offset) break;
-  }
+  // 2. The laser offset.
+  const std::optional<world::Pose2> offset = laser_offset_in(bag, path, frames.base, scan_frame);
   stats_.laser_offset_from_tf = offset.has_value();
   laser_offset_ = offset.value_or(world::Pose2());
-
+  // 3. Time order, odometry at the scans.
   double newest = -1.0;
   for (world::Measurement& m : in_file_order) {
     if (auto* s = std::get_if<world::LaserScan>(&m)) s->sensor_pose = laser_offset_;
@@ -151,7 +121,7 @@ RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : pa
   if (stats_.odometry == 0)
     throw world::InputError(path, 0, odometry_topic_used ? o.odometry_topic : "/tf",
                             odometry_topic_used ? "nav_msgs/Odometry messages, found none"
-                                                : "transforms " + odom_frame + " -> " + base_frame + ", found none");
+                                                : "transforms " + frames.odom + " -> " + frames.base + ", found none");
   // Time order by header stamps; file order breaks ties (README "Time").
   std::stable_sort(in_file_order.begin(), in_file_order.end(), [](const auto& a, const auto& b) {
     const double ta = world::stamp_of(a), tb = world::stamp_of(b);
@@ -159,6 +129,44 @@ RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : pa
   });
   stream_ = o.interpolate_odometry ? with_odometry_at_scans(in_file_order, stats_.odometry_interpolated)
                                    : std::move(in_file_order);
+}
+
+// Scans on the scan topic, odometry from the chosen source, in file order;
+// `scan_frame` gets the scans' frame. Counts scans, tf messages and
+// record-time steps back in stats_.
+std::vector<world::Measurement> RosBagPlayer::decode(const RosBag& bag, const RosBagOptions& o, const BagFrames& frames,
+                                                     bool odometry_topic_used, std::string& scan_frame) {
+  std::vector<world::Measurement> in_file_order;
+  double last_record_time = -1.0;
+  std::size_t index = 0;
+  for (const RosBagMessage& m : bag.messages()) {
+    const RosBagConnection& c = bag.connection_of(m);
+    const std::string where = "message " + std::to_string(index++) + " on " + c.topic;
+    if (m.record_time < last_record_time) ++stats_.record_time_steps_back;
+    last_record_time = m.record_time;
+    if (c.topic == o.scan_topic) {
+      if (c.type != "sensor_msgs/LaserScan")
+        throw world::InputError(path_, 0, o.scan_topic, "a sensor_msgs/LaserScan topic, got " + c.type);
+      const RosLaserScan scan = decode_laser_scan(m.data, path_, where);
+      scan_frame = strip_frame_slash(scan.header.frame_id);
+      in_file_order.push_back(to_world_scan(scan));
+      ++stats_.scans;
+    } else if (is_tf_topic(c.topic) && is_tf_type(c.type)) {
+      ++stats_.tf_messages;
+      for (const RosTransform& t : decode_tf_message(m.data, path_, where)) {
+        const std::string parent = strip_frame_slash(t.header.frame_id);
+        const std::string child = strip_frame_slash(t.child_frame_id);
+        if (!odometry_topic_used && parent == frames.odom && child == frames.base)
+          in_file_order.push_back(world::OdometryReading{t.header.stamp, planar_pose(t.translation, t.rotation)});
+      }
+    } else if (odometry_topic_used && c.topic == o.odometry_topic) {
+      if (c.type != "nav_msgs/Odometry")
+        throw world::InputError(path_, 0, o.odometry_topic, "a nav_msgs/Odometry topic, got " + c.type);
+      const RosOdometry od = decode_odometry(m.data, path_, where);
+      in_file_order.push_back(world::OdometryReading{od.header.stamp, planar_pose(od.position, od.orientation)});
+    }
+  }
+  return in_file_order;
 }
 
 std::optional<world::Measurement> RosBagPlayer::next() {

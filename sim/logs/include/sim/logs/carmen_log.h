@@ -18,6 +18,10 @@
 
 namespace sim {
 
+namespace logs_detail {
+struct CarmenRecord;
+}
+
 // Where beam i of an n-beam FLASER/RLASER points (the log stores no angles).
 // The angular step is 1° for 180/181 beams, 0.5° for 360/361, 0.25° for
 // 400/401 (CARMEN's carmen_laser_get_fov), 180°/(n-1) otherwise.
@@ -93,6 +97,10 @@ class CarmenLogPlayer : public MeasurementSource {
   void rewind() { cursor_ = 0; }
 
  private:
+  // Records (in file order, stamps ruled) to stream_ and detections_.
+  void emit(std::vector<logs_detail::CarmenRecord>& records, const std::vector<bool>& is_reset,
+            const std::vector<double>& stamps, bool corrected);
+
   std::string path_;
   CarmenLogStats stats_;
   std::vector<std::string> problems_;

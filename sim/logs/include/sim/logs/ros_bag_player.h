@@ -71,6 +71,12 @@ class RosBagPlayer : public MeasurementSource {
   void rewind() { cursor_ = 0; }
 
  private:
+  struct BagFrames {
+    std::string odom, base;  // tf frame names without the leading /
+  };
+  std::vector<world::Measurement> decode(const RosBag& bag, const RosBagOptions& options, const BagFrames& frames,
+                                         bool odometry_topic_used, std::string& scan_frame);
+
   std::string path_, scan_topic_;
   RosBagStats stats_;
   world::Pose2 laser_offset_;
