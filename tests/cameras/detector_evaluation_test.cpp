@@ -114,17 +114,22 @@ TEST(DetectorEvaluation, MeetsTheTargetsOnRenderedFrames) {
   const double median = errors.empty() ? 1e9 : errors[errors.size() / 2];
   const double p90 = errors.empty() ? 1e9 : errors[errors.size() * 9 / 10];
   const double rate = eligible ? static_cast<double>(found) / eligible : 0.0;
-  const double fp_rate = static_cast<double>(false_positives + found_elsewhere) / (negatives + eligible + hard);
+  // The target is per frame without a robot (issue 5): false positives over
+  // the robot-free frames only. A detection away from the robot in a frame
+  // with one is wrong too; it is held to the same rate over those frames.
+  const double fp_rate = static_cast<double>(false_positives) / negatives;
+  const double elsewhere_rate = static_cast<double>(found_elsewhere) / (eligible + hard);
   std::printf("[ figures  ] detection rate %.2f%% (%d of %d eligible frames); also found in %d of %d harder frames\n",
               100.0 * rate, found, eligible, detections_on_hard, hard);
-  std::printf("[ figures  ] false positives %d of %d frames without a robot, %d away from the robot in %d with one "
-              "(%.3f%%)\n",
-              false_positives, negatives, found_elsewhere, eligible + hard, 100.0 * fp_rate);
+  std::printf("[ figures  ] false positives %d of %d frames without a robot (%.3f%%); %d away from the robot in %d "
+              "with one (%.3f%%)\n",
+              false_positives, negatives, 100.0 * fp_rate, found_elsewhere, eligible + hard, 100.0 * elsewhere_rate);
   std::printf("[ figures  ] centre error median %.3f px, 90th percentile %.3f px, max %.3f px\n", median, p90,
               errors.empty() ? 0.0 : errors.back());
   EXPECT_GE(eligible, 600);
   EXPECT_GE(rate, 0.99);
   EXPECT_LE(fp_rate, 0.001);
+  EXPECT_LE(elsewhere_rate, 0.001);
   EXPECT_LE(median, 0.5);
 }
 

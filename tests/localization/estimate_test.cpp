@@ -7,6 +7,7 @@
 
 #include "matchers.h"
 #include "localization/particles.h"
+#include "world/random.h"
 
 namespace localization {
 namespace {
@@ -57,8 +58,7 @@ TEST(Estimate, CircularMeanAcrossPlusMinusPi) {
 TEST(Estimate, WrappedNormalHeadingVariance) {
   ParticleSet p;
   std::mt19937_64 rng(3);
-  std::normal_distribution<double> n(0.0, 0.2);
-  for (int i = 0; i < 20000; ++i) add(p, 0, 0, world::normalize_angle(M_PI + n(rng)), 0.0);
+  for (int i = 0; i < 20000; ++i) add(p, 0, 0, world::normalize_angle(M_PI + 0.2 * world::standard_normal(rng)), 0.0);
   p.normalize();
   const Cluster c = weighted_statistics(p, p.weights(), {});
   EXPECT_NEAR(std::abs(c.mean.theta), M_PI, 0.01);

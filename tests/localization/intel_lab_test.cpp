@@ -1,9 +1,11 @@
-// The default configuration on real data: the Intel Research Lab CARMEN log
-// (180 beams, sparse scans, poor odometry; ../shared/data/real/intel_lab).
-// The map is drawn from the log's corrected (SLAM) poses, the filter starts
-// at the first one and tracks with the raw odometry, and its estimate is
-// compared with the corrected poses. A test-only reader: the real log
-// player belongs to sim/.
+// This library alone on real scans: the Intel Research Lab CARMEN log (180
+// beams, sparse scans, poor odometry; ../shared/data/real/intel_lab). Not
+// the product's figure on that log (tests/tools/real_logs_test.cpp runs the
+// real player and `dsmcl map`'s map): a test-only reader of FLASER and ODOM
+// lines (localization/ links no log player), a map of scan end points only,
+// range_max 40 m where the player uses 80. The filter starts at the first
+// corrected (SLAM) pose, tracks with the raw odometry, and its estimate is
+// compared with the corrected poses.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,7 +84,7 @@ std::shared_ptr<const world::OccupancyGrid> map_from_corrected_poses(const std::
   return g;
 }
 
-TEST(IntelLab, DefaultsTrackTheRealLog) {
+TEST(IntelLab, DefaultsTrackTheScansOnAnEndPointMap) {
   const std::string path = std::string(DSMCL_SHARED_DIR) + "/data/real/intel_lab/intel-corrected.log";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
   const std::vector<IntelScan> scans = read_intel_log(path);

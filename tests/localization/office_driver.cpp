@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "world/generators.h"
+#include "world/random.h"
 #include "world/ray_cast.h"
 
 namespace localization_test {
@@ -37,7 +38,10 @@ void OfficeDriver::kidnap(std::size_t waypoint) {
 }
 
 void OfficeDriver::step() {
-  std::normal_distribution<double> unit(0.0, 1.0);
+  // world/random.h, as the product draws: <random>'s normal_distribution is
+  // implementation-defined, and the "N of 20 seeds" bounds must hold with
+  // any standard library.
+  const auto unit = [this] { return world::standard_normal(rng_); };
   constexpr int kSubsteps = 5;
   const double dt = options_.scan_period / kSubsteps;
   for (int k = 0; k < kSubsteps; ++k) {
@@ -49,16 +53,16 @@ void OfficeDriver::step() {
     const double w = std::clamp(3.0 * error, -options_.turn_rate, options_.turn_rate);
     const double forward = std::min(v * dt, to.norm()), turn = w * dt;
     truth_ = truth_.compose(world::Pose2(forward, 0.0, turn));
-    const double noisy_forward = forward * (1.0 + options_.odometry_translation_noise * unit(rng_));
-    const double noisy_turn = turn + std::abs(turn) * options_.odometry_rotation_noise * unit(rng_) +
-                              forward * options_.odometry_drift * unit(rng_);
+    const double noisy_forward = forward * (1.0 + options_.odometry_translation_noise * unit());
+    const double noisy_turn = turn + std::abs(turn) * options_.odometry_rotation_noise * unit() +
+                              forward * options_.odometry_drift * unit();
     odometry_ = odometry_.compose(world::Pose2(noisy_forward, 0.0, noisy_turn));
   }
   time_ += options_.scan_period;
 }
 
 world::LaserScan OfficeDriver::scan() {
-  std::normal_distribution<double> noise(0.0, options_.range_stddev);
+  const auto noise = [this] { return options_.range_stddev * world::standard_normal(rng_); };
   world::LaserScan s;
   s.stamp = time_;
   s.angle_min = -M_PI / 2.0;
@@ -70,7 +74,7 @@ world::LaserScan OfficeDriver::scan() {
   s.ranges.resize(options_.beams);
   for (int i = 0; i < options_.beams; ++i) {
     const auto r = world::cast_ray(*grid_, sensor.translation(), sensor.theta + s.beam_angle(i), options_.max_range);
-    s.ranges[i] = r ? static_cast<float>(std::clamp(*r + noise(rng_), 0.0, options_.max_range)) : static_cast<float>(options_.max_range);
+    s.ranges[i] = r ? static_cast<float>(std::clamp(*r + noise(), 0.0, options_.max_range)) : static_cast<float>(options_.max_range);
   }
   return s;
 }

@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
 # Usage: cli_test.sh DSMCL SOURCE_DIR WORK_DIR
 # Each check prints "ok: ..." or "FAIL: ..."; the last line counts them.
+# Checks on the real logs (../shared/data) print "SKIP: ..." when the data is
+# missing; with CI set in the environment (CI has the data) a skip fails.
 set -u
 dsmcl=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-passed=0 failed=0
+passed=0 failed=0 skipped=0
 ok() { echo "ok: $1"; passed=$((passed + 1)); }
 bad() { echo "FAIL: $1"; failed=$((failed + 1)); }
+skip() {
+  skipped=$((skipped + 1))
+  if [ -n "${CI:-}" ]; then bad "$1 (CI is set: the data must be there)"; else echo "SKIP: $1"; fi
+}
 
 # expect_code CODE NAME CMD...: exit code, and for code 2 exactly one line on stderr.
 expect_code() {
@@ -74,6 +80,8 @@ if [ -f "$intel" ]; then
   expect_code 0 "map from the Intel log" "$dsmcl" map --log "$intel" --out "$work/intel.yaml"
   [ -s "$work/intel.pgm" ] && ok "map wrote pgm" || bad "map pgm missing"
   expect_code 2 "map from a bag (no reference poses)" "$dsmcl" map --log "$src/../shared/data/real/uob_lgfloor/lgfloor2.bag" --out "$work/uob.yaml"
+else
+  skip "dsmcl map on the Intel log: no $intel"
 fi
 expect_code 2 "map missing log" "$dsmcl" map --log "$work/none.log" --out "$work/none.yaml"
 
@@ -112,7 +120,17 @@ if [ -f "$intel" ]; then
     expect_code 2 "replay --init first without reference poses" "$dsmcl" replay --log "$bag" \
       --map "$src/../shared/data/real/uob_lgfloor/lgfloor.yaml" --init first --out "$work/rp2"
     expect_err_has "replay --init first says why" "no reference poses"
+  else
+    skip "dsmcl replay --init first on a bag: no $bag"
   fi
+  # The localizer file is one scenario localizers entry, checked by the same
+  # parser: its name, and its own init block (used when --init is not given).
+  printf 'name: "two words"\n' > "$work/badname.yaml"
+  expect_code 2 "replay bad localizer name" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --localizer "$work/badname.yaml" --out "$work/rp2"
+  expect_err_has "replay bad localizer name names the key" "'name'"
+  printf 'name: walled\ninit: {mode: pose, pose: [-100, -100, 0]}\n' > "$work/offmap.yaml"
+  expect_code 2 "replay localizer init off the map" "$dsmcl" replay --log "$intel" --map "$work/intel.yaml" --localizer "$work/offmap.yaml" --out "$work/rp2"
+  expect_err_has "replay localizer init names the key" "init.pose"
   # A corrupt line: skipped by default (and counted), fatal on request with its line number.
   { head -n 40 "$intel"; echo "FLASER 180 1 2 3"; tail -n +41 "$intel"; } > "$work/corrupt.log"
   expect_code 0 "replay skips a corrupt line" "$dsmcl" replay --log "$work/corrupt.log" --map "$work/intel.yaml" --init first --out "$work/rp3" --quiet
@@ -120,7 +138,9 @@ if [ -f "$intel" ]; then
   expect_code 2 "replay corrupt line fatal" "$dsmcl" replay --log "$work/corrupt.log" --map "$work/intel.yaml" --log-option corrupt_lines=fatal --out "$work/rp4"
   expect_err_has "replay corrupt line names its line" "corrupt.log:41"
   [ ! -e "$work/rp2" ] && [ ! -e "$work/rp4" ] && ok "nothing written on bad replays" || bad "replay wrote despite errors"
+else
+  skip "dsmcl replay on the Intel log, every replay check: no $intel"
 fi
 
-echo "dsmcl_cli: $passed passed, $failed failed"
+echo "dsmcl_cli: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]

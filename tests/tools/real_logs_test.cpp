@@ -5,9 +5,10 @@
 //   localization from a uniform start converges;
 // - UoB lgfloor bag: global localization converges, then >= 80% of the beams
 //   end within 10 cm of a map obstacle, in every seed, with the localizer for
-//   such a laser (scenarios/localizers/dense_laser.yaml); the defaults are
-//   guarded below what they reach (64-69% after converging, measured).
-// Skipped when ../shared/data is absent.
+//   such a laser (scenarios/localizers/dense_laser.yaml, tuned on this bag:
+//   a regression guard); the defaults, which miss that target, against
+//   bounds derived from the fit the map allows (below).
+// Skipped, and said so, when ../shared/data is absent.
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -103,11 +104,22 @@ TEST_F(IntelLab, GlobalLocalizationConverges) {
   }
 }
 
-// The target, >= 80% after convergence, is not met with our defaults
-// (see sim/logs/README.md "Fit to the map"): people and furniture that the
-// map lacks leave about 18% of the beams off the map even at the best pose,
-// and the defaults only settle for good 135-151 s into the 163 s log. This
-// guards what they do reach: converged, 64-69% after, 60-65% over the run.
+// The fit the map allows on this bag: at the best pose near each estimate
+// (a local search of +-0.3 m, +-8 deg), 82% of the valid beams end within
+// 10 cm of a map obstacle over the run; people and furniture the map lacks
+// hold back the rest (sim/logs/README.md "Fit to the map").
+constexpr double kUobFitCeiling = 0.82;
+constexpr double kUobLogSeconds = 163.0;
+constexpr double kUobScanRateHz = 10.0;  // 1,640 scans in 163 s
+
+// The defaults do not meet the target (>= 80% after convergence):
+// they settle for good only 135-151 s into the log (sim/logs/README.md). The
+// bounds say what they must still do, each from the ceiling or the log:
+// - confident at all, with at least 8 s (80 scans) of the log left, so that
+//   the figure after convergence is a mean over a run, not over a few scans;
+// - from then on, three quarters of the fit the map allows;
+// - over the whole run, the time before convergence included, two thirds of
+//   it: the filter is near the robot for most of the run, not lost.
 TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
   if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
   for (int seed = 1; seed <= 3; ++seed) {
@@ -116,30 +128,37 @@ TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
           " --out " + out.string() + " --overwrite --quiet");
     const YAML::Node s = localizer_summary(out);
     ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
-    EXPECT_LE(s["confident_from_s"].as<double>(), 155.0) << "seed " << seed;  // of 163 s
+    EXPECT_LE(s["confident_from_s"].as<double>(), kUobLogSeconds - 80 / kUobScanRateHz) << "seed " << seed;
     // beams_within_10cm: from confident_from_s on.
-    EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.60) << "seed " << seed;
-    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), 0.55) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.75 * kUobFitCeiling) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), 2.0 / 3.0 * kUobFitCeiling) << "seed " << seed;
   }
 }
 
-// scenarios/localizers/dense_laser.yaml, the settings for such a laser in a
-// populated hall: measured 81.7-81.9% after converging at 5.0-7.2 s, in each
-// of seeds 1-80 (the ceiling is about 82%). Seeds 18 and 19 are the ones the
-// default translation noise (alpha3 0.1) lost at 125-145 s (79.3-79.5%):
+// A regression guard, not evidence that dense_laser.yaml suits other robots:
+// the file was tuned on this one bag, and this checks it on the same bag.
+// Bounds: the target (>= 80% after convergence); convergence within
+// the first 15 s of 163 (5.0-7.2 s measured in seeds 1-80); over the whole
+// run the target less what 15 s of an unconverged start can cost (15/163 of
+// the run at no fit: 0.80 * (1 - 15/163) = 0.73; measured 79.0-79.9%).
+// Seeds 18 and 19 are in the list because they failed before the tune (the
+// default translation noise alpha3 0.1 lost them at 125-145 s, 79.3-79.5%):
 // they guard the file's alpha3 0.03.
-TEST(UobLgfloor, DenseLaserLocalizerReachesTheTargetInEverySeed) {
+TEST(UobLgfloor, DenseLaserRegressionGuardOnItsTuningBag) {
   if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
   const std::string localizer = std::string(DSMCL_SOURCE_DIR) + "/scenarios/localizers/dense_laser.yaml";
+  constexpr double kTarget = 0.80;
+  constexpr double kConvergedBy = 15.0;
   for (int seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 18, 19}) {
     const fs::path out = work_dir() / ("uob_dense_" + std::to_string(seed));
     dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --localizer " + localizer + " --init global --seed " +
           std::to_string(seed) + " --out " + out.string() + " --overwrite --quiet");
     const YAML::Node s = YAML::LoadFile((out / "summary.json").string())["localizers"]["dense_laser"];
     ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
-    EXPECT_LE(s["confident_from_s"].as<double>(), 15.0) << "seed " << seed;
-    EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.80) << "seed " << seed;
-    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), 0.77) << "seed " << seed;
+    EXPECT_LE(s["confident_from_s"].as<double>(), kConvergedBy) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm"].as<double>(), kTarget) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), kTarget * (1.0 - kConvergedBy / kUobLogSeconds))
+        << "seed " << seed;
   }
 }
 
