@@ -1,11 +1,13 @@
 #pragma once
 // The fast path for large sweeps (scenario `detector: analytic`): instead of
 // rendering and detecting, project the true marker centre with the true
-// camera and add seeded Gaussian pixel noise. It "sees" the marker under the
-// conditions the rendered detector is specified for: centre in the image, a
-// clear line of sight past the static world, at least min_visible_fraction
-// of the marker's outline in the image and a size of at least min_size_px.
-// Moving obstacles are not considered.
+// camera and add seeded Gaussian pixel noise. It "sees" the marker when the
+// centre is in the image, the line of sight past the static world is clear,
+// at least min_visible_fraction of the outline's sample points fall in the
+// image, and the outline's bounding box has a largest side of at least
+// min_size_px. These approximate, and are not, the conditions the rendered
+// detector is specified for (visible marker area, and a size that is not the
+// equivalent diameter reported in size_px). Moving obstacles are not considered.
 
 #include <cstdint>
 #include <optional>
