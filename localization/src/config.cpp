@@ -5,6 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "world/yaml_reader.h"
 
@@ -29,44 +32,22 @@ void read_count(const world::YamlNode& n, const char* key, std::size_t& out) {
   if (i < 0) v.fail("expected a whole number, got " + v.as_string());
   out = static_cast<std::size_t>(i);
 }
-std::optional<world::YamlNode> section(const world::YamlNode& n, const char* key) {
-  auto c = n.child(key);
-  if (c) c->expect_map();
-  return c;
-}
 
-void read_motion(const world::YamlNode& n, OdometryMotionParams& m) {
-  n.allow_only({"rotation_noise_from_rotation", "rotation_noise_from_translation", "translation_noise_from_translation",
-                "translation_noise_from_rotation"});
-  read_double(n, "rotation_noise_from_rotation", m.rotation_noise_from_rotation);
-  read_double(n, "rotation_noise_from_translation", m.rotation_noise_from_translation);
-  read_double(n, "translation_noise_from_translation", m.translation_noise_from_translation);
-  read_double(n, "translation_noise_from_rotation", m.translation_noise_from_rotation);
-}
-
-void read_likelihood_field(const world::YamlNode& n, LikelihoodFieldParams& p) {
-  n.allow_only({"hit_weight", "random_weight", "hit_stddev", "max_obstacle_distance", "max_beams", "max_range"});
-  read_double(n, "hit_weight", p.hit_weight);
-  read_double(n, "random_weight", p.random_weight);
-  read_double(n, "hit_stddev", p.hit_stddev);
-  read_double(n, "max_obstacle_distance", p.max_obstacle_distance);
-  read_int(n, "max_beams", p.max_beams);
-  read_double(n, "max_range", p.max_range);
-}
-
-void read_beam(const world::YamlNode& n, BeamModelParams& p) {
-  n.allow_only({"hit_weight", "short_weight", "max_weight", "random_weight", "hit_stddev", "short_decay", "max_beams",
-                "max_range", "table_angles", "table_max_megabytes"});
-  read_double(n, "hit_weight", p.hit_weight);
-  read_double(n, "short_weight", p.short_weight);
-  read_double(n, "max_weight", p.max_weight);
-  read_double(n, "random_weight", p.random_weight);
-  read_double(n, "hit_stddev", p.hit_stddev);
-  read_double(n, "short_decay", p.short_decay);
-  read_int(n, "max_beams", p.max_beams);
-  read_double(n, "max_range", p.max_range);
-  read_int(n, "table_angles", p.table_angles);
-  read_double(n, "table_max_megabytes", p.table_max_megabytes);
+// A section's keys and the fields they fill: the one list of its keys.
+using Field = std::variant<double*, int*, bool*>;
+void read_section(const world::YamlNode& root, const char* name,
+                  std::initializer_list<std::pair<const char*, Field>> fields) {
+  const auto n = root.child(name);
+  if (!n) return;
+  n->expect_map();
+  std::vector<std::string> keys;
+  for (const auto& f : fields) keys.push_back(f.first);
+  n->allow_only(keys);
+  for (const auto& [key, field] : fields) {
+    if (auto* d = std::get_if<double*>(&field)) read_double(*n, key, **d);
+    if (auto* i = std::get_if<int*>(&field)) read_int(*n, key, **i);
+    if (auto* b = std::get_if<bool*>(&field)) **b = n->get_bool(key, **b);
+  }
 }
 
 // A ConfigError as an InputError at the key it names (`rest`, a key path
@@ -132,33 +113,32 @@ MclConfig parse_mcl_config(const world::YamlNode& node) {
   read_double(node, "tempering_min_spread", c.tempering_min_spread);
   read_double(node, "laser_likelihood_exponent", c.laser_likelihood_exponent);
   read_int(node, "threads", c.threads);
-  if (auto s = section(node, "motion")) read_motion(*s, c.motion);
-  if (auto s = section(node, "likelihood_field")) read_likelihood_field(*s, c.likelihood_field);
-  if (auto s = section(node, "beam")) read_beam(*s, c.beam);
-  if (auto s = section(node, "resampling")) {
-    s->allow_only({"selective", "neff_fraction"});
-    c.selective_resampling = s->get_bool("selective", c.selective_resampling);
-    read_double(*s, "neff_fraction", c.selective_resampling_fraction);
-  }
-  if (auto s = section(node, "recovery")) {
-    s->allow_only({"alpha_slow", "alpha_fast", "random_fraction"});
-    read_double(*s, "alpha_slow", c.recovery.alpha_slow);
-    read_double(*s, "alpha_fast", c.recovery.alpha_fast);
-    read_double(*s, "random_fraction", c.recovery.random_fraction);
-  }
-  if (auto s = section(node, "kld")) {
-    s->allow_only({"enabled", "error", "quantile", "bin_size_xy", "bin_size_theta"});
-    c.kld.enabled = s->get_bool("enabled", c.kld.enabled);
-    read_double(*s, "error", c.kld.error);
-    read_double(*s, "quantile", c.kld.quantile);
-    read_double(*s, "bin_size_xy", c.kld.bin_size_xy);
-    read_double(*s, "bin_size_theta", c.kld.bin_size_theta);
-  }
-  if (auto s = section(node, "cluster")) {
-    s->allow_only({"bin_size_xy", "bin_size_theta"});
-    read_double(*s, "bin_size_xy", c.cluster_bin_size_xy);
-    read_double(*s, "bin_size_theta", c.cluster_bin_size_theta);
-  }
+  OdometryMotionParams& m = c.motion;
+  read_section(node, "motion", {{"rotation_noise_from_rotation", &m.rotation_noise_from_rotation},
+                                {"rotation_noise_from_translation", &m.rotation_noise_from_translation},
+                                {"translation_noise_from_translation", &m.translation_noise_from_translation},
+                                {"translation_noise_from_rotation", &m.translation_noise_from_rotation}});
+  LikelihoodFieldParams& l = c.likelihood_field;
+  read_section(node, "likelihood_field", {{"hit_weight", &l.hit_weight}, {"random_weight", &l.random_weight},
+                                          {"hit_stddev", &l.hit_stddev},
+                                          {"max_obstacle_distance", &l.max_obstacle_distance},
+                                          {"max_beams", &l.max_beams}, {"max_range", &l.max_range}});
+  BeamModelParams& b = c.beam;
+  read_section(node, "beam", {{"hit_weight", &b.hit_weight}, {"short_weight", &b.short_weight},
+                              {"max_weight", &b.max_weight}, {"random_weight", &b.random_weight},
+                              {"hit_stddev", &b.hit_stddev}, {"short_decay", &b.short_decay},
+                              {"max_beams", &b.max_beams}, {"max_range", &b.max_range},
+                              {"table_angles", &b.table_angles}, {"table_max_megabytes", &b.table_max_megabytes}});
+  read_section(node, "resampling",
+               {{"selective", &c.selective_resampling}, {"neff_fraction", &c.selective_resampling_fraction}});
+  RecoveryParams& r = c.recovery;
+  read_section(node, "recovery",
+               {{"alpha_slow", &r.alpha_slow}, {"alpha_fast", &r.alpha_fast}, {"random_fraction", &r.random_fraction}});
+  KldParams& k = c.kld;
+  read_section(node, "kld", {{"enabled", &k.enabled}, {"error", &k.error}, {"quantile", &k.quantile},
+                             {"bin_size_xy", &k.bin_size_xy}, {"bin_size_theta", &k.bin_size_theta}});
+  read_section(node, "cluster",
+               {{"bin_size_xy", &c.cluster_bin_size_xy}, {"bin_size_theta", &c.cluster_bin_size_theta}});
   try {
     validate(c);
   } catch (const ConfigError& e) {
@@ -182,8 +162,8 @@ void validate(const MclConfig& c) {
   non_negative(c.tempering_min_spread, "tempering_min_spread");
   require(c.laser_likelihood_exponent > 0.0 && c.laser_likelihood_exponent <= 1.0, "laser_likelihood_exponent",
           "expected a number in (0, 1], got " + number(c.laser_likelihood_exponent));
-  // 64: far more than the sensor update scales to (it is memory bound), and
-  // a typo of 1000 would start 1000 threads.
+  // 64: a guard against a typo starting hundreds of threads (results are
+  // identical for any count, so more threads than cores only costs).
   int_in_range(c.threads, 1, 64, "threads");
 
   const OdometryMotionParams& m = c.motion;
