@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "filter_runs.h"
@@ -23,6 +24,7 @@ TEST(FilterSlow, GlobalLocalizationConvergesWithin15sIn19Of20Seeds) {
     else
       missed += " " + std::to_string(seed);
   }
+  std::printf("[ figures  ] converged within 15 s in %d of seeds 0-19; missed:%s\n", converged, missed.c_str());
   EXPECT_GE(converged, 19) << "seeds not converged within 15 s:" << missed;
 }
 
@@ -40,6 +42,7 @@ TEST(FilterSlow, KidnapRecoveredWithin30sIn16Of20Seeds) {
     else
       missed += " " + std::to_string(seed);
   }
+  std::printf("[ figures  ] recovered within 30 s in %d of seeds 0-19; missed:%s\n", recovered, missed.c_str());
   EXPECT_GE(recovered, 16) << "seeds not recovered within 30 s:" << missed;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "world/generators.h"
@@ -15,9 +16,10 @@ TEST(Snapshot, DrawsParticlesPosesAndLegend) {
   in.title = "test";
   in.map = &map;
   in.geometry = &geometry;
-  in.particles = {{5.0, 5.5}, {5.2, 5.5}, {12.0, 5.0}};
+  // Particles, true pose and estimate apart, so that none hides another.
+  in.particles = {{8.0, 5.5}, {8.2, 5.5}, {12.0, 5.0}};
   in.weights = {0.5, 0.4, 0.1};
-  in.truth = {5.0, 5.5, 0.0};
+  in.truth = {5.0, 5.5, M_PI / 2};  // its arrow up, the estimate's to the right
   in.estimate = {5.1, 5.5, 0.1};
   in.estimate_covariance = Eigen::Matrix2d::Identity() * 0.01;
   in.cameras.push_back({"cam1", {{2, 2}, {4, 2}, {4, 4}, {2, 4}}, true});
@@ -26,34 +28,36 @@ TEST(Snapshot, DrawsParticlesPosesAndLegend) {
   world::MapCanvas reference(map, 40.0);
   ASSERT_EQ(img.size(), reference.image().size());
 
-  // Pixels of exactly `bgr` within `radius` pixels of a world point.
-  const auto count_near = [&](const cv::Mat& m, const Eigen::Vector2d& at, const cv::Vec3b& bgr, int radius) {
+  // Pixels of a colour family within `radius` pixels of a world point.
+  const auto count_near = [&](const cv::Mat& m, const Eigen::Vector2d& at, auto is_family, int radius) {
     const cv::Point2f c = reference.to_pixel(at);
     int n = 0;
     for (int y = static_cast<int>(c.y) - radius; y <= static_cast<int>(c.y) + radius; ++y)
       for (int x = static_cast<int>(c.x) - radius; x <= static_cast<int>(c.x) + radius; ++x)
-        if (y >= 0 && x >= 0 && y < m.rows && x < m.cols && m.at<cv::Vec3b>(y, x) == bgr) ++n;
+        if (y >= 0 && x >= 0 && y < m.rows && x < m.cols && is_family(m.at<cv::Vec3b>(y, x))) ++n;
     return n;
   };
+  // Colours of scenarios/src/snapshot.cpp: particles blue (200, 90, 20),
+  // true pose green (0, 150, 0), estimate red (0, 0, 220), BGR.
+  const auto blue = [](const cv::Vec3b& p) { return p[0] > p[2] + 80; };
+  const auto green = [](const cv::Vec3b& p) { return p[1] > p[0] + 60 && p[1] > p[2] + 60; };
+  const auto red = [](const cv::Vec3b& p) { return p[2] > p[0] + 80 && p[2] > p[1] + 80; };
   const cv::Vec3b kParticle(200, 90, 20), kTruth(0, 150, 0), kEstimate(0, 0, 220);
 
-  // Particles: the lone light one at (12, 5) in the particle colour family,
-  // and gone when there are no particles; the heaviest in the full colour.
-  const cv::Point2f lone = reference.to_pixel({12.0, 5.0});
-  const cv::Vec3b px = img.at<cv::Vec3b>(static_cast<int>(lone.y), static_cast<int>(lone.x));
-  EXPECT_GT(px[0], px[2]);
-  EXPECT_GT(count_near(img, {5.2, 5.5}, kParticle, 3) + count_near(img, {5.0, 5.5}, kParticle, 3), 0);
+  // Particles: each one in the particle colour, light or heavy; none when
+  // there are no particles.
+  for (const Eigen::Vector2d& p : in.particles) EXPECT_GT(count_near(img, p, blue, 1), 0) << p.transpose();
   scenarios::SnapshotInput no_particles = in;
   no_particles.particles.clear();
   no_particles.weights.clear();
   const cv::Mat bare = scenarios::draw_snapshot(no_particles, 40.0);
-  EXPECT_NE(bare.at<cv::Vec3b>(static_cast<int>(lone.y), static_cast<int>(lone.x)), px);
+  for (const Eigen::Vector2d& p : in.particles) EXPECT_EQ(count_near(bare, p, blue, 1), 0) << p.transpose();
 
-  // Poses: the true pose in its green and the estimate in its red, each at
-  // its place (the arrows are 0.6 m = 24 px long), not elsewhere.
-  EXPECT_GT(count_near(img, {5.0, 5.5}, kTruth, 6), 0);
-  EXPECT_GT(count_near(img, {5.4, 5.53}, kEstimate, 6), 0);
-  EXPECT_EQ(count_near(img, {12.0, 5.0}, kTruth, 20) + count_near(img, {12.0, 5.0}, kEstimate, 20), 0);
+  // Poses: the true pose's arrow in green along its heading (up), the
+  // estimate's in red along its own (right); arrows are 0.6 m = 24 px long.
+  EXPECT_GT(count_near(img, {5.0, 5.85}, green, 3), 0);
+  EXPECT_GT(count_near(img, {5.45, 5.53}, red, 3), 0);
+  EXPECT_EQ(count_near(img, {12.0, 5.0}, green, 20) + count_near(img, {12.0, 5.0}, red, 20), 0);
 
   // The legend, top right below the title bar: one swatch per entry, in
   // order, 18 px apart from y = 44 (world::MapCanvas::draw_legend).
