@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "cameras/visibility.h"
@@ -166,6 +167,30 @@ int run_calibrate_command(const CalibrateCommandOptions& o) {
   cameras::write_calibration_file(o.out, f);
   std::printf("wrote %s\n", o.out.c_str());
   return 0;
+}
+
+Command calibrate_command() {
+  auto o = std::make_shared<CalibrateCommandOptions>();
+  Command c("calibrate",
+            "Calibrate the cameras from the robot: a scenario's calibration drive, or a log's CAMDET lines",
+            [o] { return run_calibrate_command(*o); });
+  c.option("scenario", o->scenario, "Scenario YAML (or use --log)");
+  c.option("--log", o->log, "CARMEN log with CAMDET lines and reference poses (TRUEPOS)");
+  c.option("--out", o->out, "Calibration YAML to write").required();
+  c.option("--pose-source", o->pose_source, "Where the robot's position comes from: truth or estimate").show_default();
+  c.option("--method", o->method, "Method whose camera is written: tsai, opencv, homography").show_default();
+  c.option("--camera", o->cameras, "Scenario: a camera to calibrate (repeatable; default all)");
+  c.option("--camera-size", o->camera_sizes, "Log: id=WIDTHxHEIGHT for each camera (repeatable)");
+  c.option("--map", o->map, "Log with --pose-source estimate: map_server map YAML");
+  c.option("--record-log", o->record_log, "Scenario: also write the drive as a CARMEN log (CAMDET lines)");
+  c.option("--seed", o->seed, "Replace the scenario's seed");
+  c.option("--set", o->sets, "Override a scenario key: key.path=value (repeatable)");
+  c.option("--pairs", o->pairs, "Pairs per camera").show_default();
+  c.option("--spacing", o->spacing, "Metres between kept pairs").show_default();
+  c.option("--marker-height", o->marker_height, "Log: height of the marker plane, metres").show_default();
+  c.flag("--overwrite", o->overwrite, "Replace an existing calibration file");
+  c.flag("--quiet", o->quiet, "No progress line");
+  return c;
 }
 
 }  // namespace tools

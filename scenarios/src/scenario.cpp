@@ -53,34 +53,17 @@ LoadedWorld load_world_key(const YamlNode& w) {
   return out;
 }
 
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  return true;
+}
+
 world::Pose2 parse_pose(const YamlNode& n) {
   const std::vector<double> v = n.as_doubles();
   if (v.size() != 3) n.fail("expected a pose [x, y, theta] in metres and radians");
   return {v[0], v[1], v[2]};
-}
-
-InitSpec parse_init(const YamlNode& n, const world::OccupancyGrid& grid) {
-  n.expect_map();
-  n.allow_only({"mode", "pose", "sigma"});
-  InitSpec s;
-  const std::string mode = n.get_string("mode", "global");
-  if (mode == "global") {
-    s.mode = InitSpec::Mode::kGlobal;
-    if (n.has("pose") || n.has("sigma")) n.fail("pose and sigma go with mode: pose");
-  } else if (mode == "pose") {
-    s.mode = InitSpec::Mode::kPose;
-    const YamlNode pose = n["pose"];
-    s.pose = parse_pose(pose);
-    if (!grid.is_free(s.pose.translation())) pose.fail("expected a pose on free space of the map");
-    if (auto sg = n.child("sigma")) {
-      const std::vector<double> v = sg->as_doubles();
-      if (v.size() != 3 || v[0] < 0 || v[1] < 0 || v[2] < 0) sg->fail("expected [sx, sy, stheta], each >= 0");
-      s.sigma = {v[0], v[1], v[2]};
-    }
-  } else {
-    n["mode"].fail("expected global or pose");
-  }
-  return s;
 }
 
 OutputSpec parse_outputs(const YamlNode& n) {
@@ -93,13 +76,6 @@ OutputSpec parse_outputs(const YamlNode& n) {
   o.frames = n.get_bool("frames", false);
   if (auto v = n.child("pixels_per_metre")) o.pixels_per_metre = world::in_range(*v, 1.0, 400.0);
   return o;
-}
-
-bool valid_name(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
-  return true;
 }
 
 std::string camera_list(const std::vector<sim::CameraConfig>& cams) {
@@ -162,14 +138,8 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
   if (!locs.is_sequence() || locs.size() == 0) locs.fail("expected a list of at least one localizer");
   std::set<std::string> names;
   for (const auto& l : locs.elements()) {
-    LocalizerSpec spec;
-    l.expect_map();
-    const YamlNode name = l["name"];
-    spec.name = name.as_string();
-    if (!valid_name(spec.name)) name.fail("expected a name of letters, digits, '_' or '-'");
-    if (!names.insert(spec.name).second) name.fail("duplicate localizer name '" + spec.name + "'");
-    spec.config = localization::parse_mcl_config(l);
-    spec.init = l.has("init") ? parse_init(l["init"], *s.map) : default_init;
+    LocalizerSpec spec = parse_localizer(l, *s.map, default_init);
+    if (!names.insert(spec.name).second) l["name"].fail("duplicate localizer name '" + spec.name + "'");
     s.localizers.push_back(std::move(spec));
   }
   if (auto c = root.child("cameras")) s.cameras = sim::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
@@ -182,6 +152,46 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
 }
 
 }  // namespace
+
+InitSpec parse_init(const YamlNode& n, const world::OccupancyGrid& grid) {
+  n.expect_map();
+  n.allow_only({"mode", "pose", "sigma"});
+  InitSpec s;
+  const std::string mode = n.get_string("mode", "global");
+  if (mode == "global") {
+    s.mode = InitSpec::Mode::kGlobal;
+    if (n.has("pose") || n.has("sigma")) n.fail("pose and sigma go with mode: pose");
+  } else if (mode == "pose") {
+    s.mode = InitSpec::Mode::kPose;
+    const YamlNode pose = n["pose"];
+    s.pose = parse_pose(pose);
+    if (!grid.is_free(s.pose.translation())) pose.fail("expected a pose on free space of the map");
+    if (auto sg = n.child("sigma")) {
+      const std::vector<double> v = sg->as_doubles();
+      if (v.size() != 3 || v[0] < 0 || v[1] < 0 || v[2] < 0) sg->fail("expected [sx, sy, stheta], each >= 0");
+      s.sigma = {v[0], v[1], v[2]};
+    }
+  } else {
+    n["mode"].fail("expected global or pose");
+  }
+  return s;
+}
+
+LocalizerSpec parse_localizer(const YamlNode& entry, const world::OccupancyGrid& map, const InitSpec& default_init,
+                              const std::optional<std::string>& default_name) {
+  entry.expect_map();
+  LocalizerSpec spec;
+  if (entry.has("name") || !default_name) {
+    const YamlNode name = entry["name"];
+    spec.name = name.as_string();
+    if (!valid_name(spec.name)) name.fail("expected a name of letters, digits, '_' or '-'");
+  } else {
+    spec.name = *default_name;
+  }
+  spec.config = localization::parse_mcl_config(entry);
+  spec.init = entry.has("init") ? parse_init(entry["init"], map) : default_init;
+  return spec;
+}
 
 Scenario load_scenario(const std::string& path, const LoadOptions& options) {
   // Parse and check duplicates on the file as written, then apply overrides.

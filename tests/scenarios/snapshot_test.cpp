@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "world/generators.h"
 #include "world/map_canvas.h"
 
@@ -13,9 +16,10 @@ TEST(Snapshot, DrawsParticlesPosesAndLegend) {
   in.title = "test";
   in.map = &map;
   in.geometry = &geometry;
-  in.particles = {{5.0, 5.5}, {5.2, 5.5}, {12.0, 5.0}};
+  // Particles, true pose and estimate apart, so that none hides another.
+  in.particles = {{8.0, 5.5}, {8.2, 5.5}, {12.0, 5.0}};
   in.weights = {0.5, 0.4, 0.1};
-  in.truth = {5.0, 5.5, 0.0};
+  in.truth = {5.0, 5.5, M_PI / 2};  // its arrow up, the estimate's to the right
   in.estimate = {5.1, 5.5, 0.1};
   in.estimate_covariance = Eigen::Matrix2d::Identity() * 0.01;
   in.cameras.push_back({"cam1", {{2, 2}, {4, 2}, {4, 4}, {2, 4}}, true});
@@ -23,10 +27,49 @@ TEST(Snapshot, DrawsParticlesPosesAndLegend) {
   const cv::Mat img = scenarios::draw_snapshot(in, 40.0);
   world::MapCanvas reference(map, 40.0);
   ASSERT_EQ(img.size(), reference.image().size());
-  // The lone particle at (12, 5) is drawn in the particle colour family (blue-ish).
-  const cv::Point2f p = reference.to_pixel({12.0, 5.0});
-  const cv::Vec3b px = img.at<cv::Vec3b>(static_cast<int>(p.y), static_cast<int>(p.x));
-  EXPECT_GT(px[0], px[2]);
+
+  // Pixels of a colour family within `radius` pixels of a world point.
+  const auto count_near = [&](const cv::Mat& m, const Eigen::Vector2d& at, auto is_family, int radius) {
+    const cv::Point2f c = reference.to_pixel(at);
+    int n = 0;
+    for (int y = static_cast<int>(c.y) - radius; y <= static_cast<int>(c.y) + radius; ++y)
+      for (int x = static_cast<int>(c.x) - radius; x <= static_cast<int>(c.x) + radius; ++x)
+        if (y >= 0 && x >= 0 && y < m.rows && x < m.cols && is_family(m.at<cv::Vec3b>(y, x))) ++n;
+    return n;
+  };
+  // Colours of scenarios/src/snapshot.cpp: particles blue (200, 90, 20),
+  // true pose green (0, 150, 0), estimate red (0, 0, 220), BGR.
+  const auto blue = [](const cv::Vec3b& p) { return p[0] > p[2] + 80; };
+  const auto green = [](const cv::Vec3b& p) { return p[1] > p[0] + 60 && p[1] > p[2] + 60; };
+  const auto red = [](const cv::Vec3b& p) { return p[2] > p[0] + 80 && p[2] > p[1] + 80; };
+  const cv::Vec3b kParticle(200, 90, 20), kTruth(0, 150, 0), kEstimate(0, 0, 220);
+
+  // Particles: each one in the particle colour, light or heavy; none when
+  // there are no particles.
+  for (const Eigen::Vector2d& p : in.particles) EXPECT_GT(count_near(img, p, blue, 1), 0) << p.transpose();
+  scenarios::SnapshotInput no_particles = in;
+  no_particles.particles.clear();
+  no_particles.weights.clear();
+  const cv::Mat bare = scenarios::draw_snapshot(no_particles, 40.0);
+  for (const Eigen::Vector2d& p : in.particles) EXPECT_EQ(count_near(bare, p, blue, 1), 0) << p.transpose();
+
+  // Poses: the true pose's arrow in green along its heading (up), the
+  // estimate's in red along its own (right); arrows are 0.6 m = 24 px long.
+  EXPECT_GT(count_near(img, {5.0, 5.85}, green, 3), 0);
+  EXPECT_GT(count_near(img, {5.45, 5.53}, red, 3), 0);
+  EXPECT_EQ(count_near(img, {12.0, 5.0}, green, 20) + count_near(img, {12.0, 5.0}, red, 20), 0);
+
+  // The legend, top right below the title bar: one swatch per entry, in
+  // order, 18 px apart from y = 44 (world::MapCanvas::draw_legend).
+  const std::vector<cv::Vec3b> legend{kParticle,           kTruth,           kEstimate,         {0, 140, 255},
+                                      {90, 190, 90},       {180, 60, 160},   {160, 0, 200}};
+  for (std::size_t i = 0; i < legend.size(); ++i) {
+    const int y = 44 + 18 * static_cast<int>(i);
+    bool found = false;
+    for (int x = img.cols - 300; x < img.cols && !found; ++x) found = img.at<cv::Vec3b>(y, x) == legend[i];
+    EXPECT_TRUE(found) << "legend entry " << i << " at y " << y;
+  }
+
   // The title bar is white with dark text somewhere in it.
   double min_v = 255;
   cv::minMaxLoc(img(cv::Rect(0, 0, 300, 22)).reshape(1), &min_v);
