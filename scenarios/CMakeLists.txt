@@ -5,6 +5,7 @@ add_library(scenarios
   src/snapshot.cpp
   src/scenario.cpp
   src/runner.cpp
+  src/localizer_run.cpp
   src/camera_pipeline.cpp
   src/calibration_collector.cpp
   src/self_calibration.cpp

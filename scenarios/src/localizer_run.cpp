@@ -1,0 +1,102 @@
+#include "localizer_run.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "sim/seeding.h"
+
+namespace scenarios {
+namespace {
+
+// Position standard deviation of a confident estimate (FitFigures).
+constexpr double kConfidentStdM = 0.3;
+
+}  // namespace
+
+LocalizerRun::LocalizerRun(const LocalizerSpec& spec, const Scenario& sc)
+    : name_(spec.name),
+      mcl_(std::make_unique<localization::Mcl>(spec.config, sc.map, sim::derive_seed(sc.seed, "localizer:" + spec.name))) {
+  if (spec.init.mode == InitSpec::Mode::kGlobal) {
+    mcl_->initialize_global();
+  } else {
+    const Eigen::Vector3d var = spec.init.sigma.cwiseProduct(spec.init.sigma);
+    mcl_->initialize_gaussian(spec.init.pose, var.asDiagonal());
+  }
+}
+
+MetricsRow LocalizerRun::on_scan(const world::LaserScan& scan, double stamp, double rel,
+                                 const std::optional<world::Pose2>& truth, const world::DistanceField& fit_field) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (mcl_->on_laser(scan)) {
+    update_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++updates_;
+    // Particles after the update (it resamples first, and KLD may change the
+    // count) times the beams the model weighed (invalid and max-range
+    // readings cost nothing).
+    particle_beams_ += static_cast<double>(mcl_->size()) * static_cast<double>(mcl_->last_beam_count());
+  }
+  last_estimate_ = mcl_->estimate();
+  const localization::Estimate& est = last_estimate_;
+  // At every scan, so the figure can be taken after convergence and over the
+  // whole run; confident: position standard deviation below 0.3 m.
+  const double fit = beams_within_10cm(fit_field, scan, est.pose);
+  const double position_sd = std::sqrt(est.covariance(0, 0) + est.covariance(1, 1));
+  fit_t_.push_back(rel);
+  fit_.push_back(fit);
+  confident_.push_back(position_sd < kConfidentStdM);
+  path_.push_back(est.pose.translation());
+
+  MetricsRow row;
+  row.t = stamp;
+  row.estimate = est.pose;
+  if (truth) {
+    row.truth = *truth;
+    row.error_m = (est.pose.translation() - truth->translation()).norm();
+    row.error_theta_deg = std::abs(world::angle_difference(est.pose.theta, truth->theta)) * 180.0 / M_PI;
+    row.sample_error_m = mcl_->mean_sample_distance(truth->translation());
+  } else {
+    row.truth.x = row.truth.y = row.truth.theta = NAN;  // written as empty fields
+    row.error_m = row.error_theta_deg = row.sample_error_m = NAN;
+  }
+  row.particles = mcl_->size();
+  row.neff = mcl_->effective_sample_size();
+  row.position_sd_m = position_sd;
+  row.beams_within_10cm = fit;
+  return row;
+}
+
+SnapshotInput LocalizerRun::snapshot(const SnapshotScene& scene) const {
+  SnapshotInput in;
+  in.t = scene.t;
+  in.title = scene.scenario->name + " / " + name_;
+  in.map = scene.scenario->map.get();
+  in.geometry = &scene.scenario->geometry;
+  const auto& xs = mcl_->xs();
+  const auto& ys = mcl_->ys();
+  in.particles.reserve(xs.size());
+  for (std::size_t k = 0; k < xs.size(); ++k) in.particles.emplace_back(xs[k], ys[k]);
+  in.weights = mcl_->weights();
+  in.has_truth = scene.truth.has_value();
+  if (scene.truth) in.truth = *scene.truth;
+  in.estimate = last_estimate_.pose;
+  in.estimate_covariance = last_estimate_.covariance.topLeftCorner<2, 2>();
+  in.scan = scene.scan;
+  if (scene.true_path) in.true_path = *scene.true_path;
+  in.estimated_path = path_;
+  in.detections = scene.detections;
+  in.cameras = scene.cameras;
+  return in;
+}
+
+LocalizerSummary LocalizerRun::figures() const {
+  LocalizerSummary f;
+  if (updates_ > 0) f.ms_per_update = 1e3 * update_seconds_ / static_cast<double>(updates_);
+  if (particle_beams_ > 0) f.ns_per_particle_beam = 1e9 * update_seconds_ / particle_beams_;
+  const FitFigures fit = summarize_fit(fit_t_, fit_, confident_);
+  f.beams_within_10cm = fit.after_convergence;
+  f.beams_within_10cm_whole_run = fit.whole_run;
+  f.confident_from_s = fit.confident_from_s;
+  return f;
+}
+
+}  // namespace scenarios

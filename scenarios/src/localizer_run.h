@@ -1,0 +1,63 @@
+#pragma once
+// One localizer of a run (private to the runner): its filter, the path and
+// the cost and fit figures the run keeps for it, its metrics row at each
+// scan and its belief snapshot. The run loop only dispatches measurements:
+// "next measurement -> every localizer".
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "localization/mcl.h"
+#include "scenarios/metrics.h"
+#include "scenarios/scenario.h"
+#include "scenarios/snapshot.h"
+#include "world/distance_field.h"
+
+namespace scenarios {
+
+// What a snapshot shows besides the localizer: the same for every localizer.
+struct SnapshotScene {
+  double t = 0.0;  // seconds from the start
+  const Scenario* scenario = nullptr;
+  const world::LaserScan* scan = nullptr;
+  std::optional<world::Pose2> truth;
+  const std::vector<Eigen::Vector2d>* true_path = nullptr;
+  std::vector<world::Detection> detections;  // recent ones
+  std::vector<CameraView> cameras;
+};
+
+class LocalizerRun {
+ public:
+  // Seeded derive_seed(scenario seed, "localizer:" + name), initialized as its spec says.
+  LocalizerRun(const LocalizerSpec& spec, const Scenario& scenario);
+
+  const std::string& name() const { return name_; }
+  const localization::Mcl& filter() const { return *mcl_; }
+
+  void on_odometry(const world::OdometryReading& odometry) { mcl_->on_odometry(odometry); }
+  // The filter update for a scan (timed when it ran), then the scan's metrics
+  // row at stamp `stamp` (`rel` seconds from the start); truth may be absent (a log).
+  MetricsRow on_scan(const world::LaserScan& scan, double stamp, double rel, const std::optional<world::Pose2>& truth,
+                     const world::DistanceField& fit_field);
+
+  SnapshotInput snapshot(const SnapshotScene& scene) const;
+  // Cost per update and the reference-free fit figures (LocalizerSummary's runner fields).
+  LocalizerSummary figures() const;
+
+ private:
+  std::string name_;
+  std::unique_ptr<localization::Mcl> mcl_;
+  localization::Estimate last_estimate_;
+  std::vector<Eigen::Vector2d> path_;
+  double update_seconds_ = 0.0;
+  std::size_t updates_ = 0;
+  double particle_beams_ = 0.0;
+  // Per scan: time from the start, beams within 10 cm at the estimate, confident.
+  std::vector<double> fit_t_, fit_;
+  std::vector<bool> confident_;
+};
+
+}  // namespace scenarios
