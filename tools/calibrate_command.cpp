@@ -47,6 +47,9 @@ void print_table(const cameras::CalibrationFile& f) {
                   name.c_str(), m.reprojection_rms_px, figure(m.floor_rms_m, "%.4f m").c_str(), m.fx, m.k1,
                   m.position.x(), m.position.y(), m.position.z());
     }
+    if (c.outliers > 0)
+      std::printf("%-10s %zu pairs dropped: more than 20 px from the camera the others give\n", "",
+                  c.outliers);
     const auto& d = c.detection_model;
     std::printf("%-10s detection model: %s (held-out log-likelihood per detection: gaussian %s, projected %s; %zu "
                 "detections)\n",
@@ -135,7 +138,7 @@ cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenar
   if (opt.collector.pose_source == scenarios::PoseSource::kEstimate) {
     if (o.map.empty()) throw world::InputError("--map", 0, "", "the estimate pose source on a log needs --map");
     auto map = std::make_shared<const world::OccupancyGrid>(world::load_map_server(o.map));
-    localizer = std::make_unique<localization::Mcl>(localization::MclConfig{}, map, o.seed.value_or(1));
+    localizer = std::make_unique<localization::Mcl>(scenarios::calibration_tracking_config({}), map, o.seed.value_or(1));
     // Tracking from a known start: the log's first reference pose.
     const world::GroundTruth* first = nullptr;
     for (const auto& m : player.measurements())

@@ -85,6 +85,21 @@ CalibrationResult calibrate(CalibrationMethod method, const std::vector<Calibrat
   throw CalibrationError("unknown calibration method");
 }
 
+CalibrationResult calibrate_robust(CalibrationMethod method, const std::vector<CalibrationPair>& pairs, int width,
+                                   int height, const CalibrationOptions& options, double max_error_px,
+                                   std::size_t* dropped) {
+  check_pairs(pairs, options);
+  const CalibrationResult first =
+      calibrate(method, consistent_pairs(pairs, 2.0 * max_error_px), width, height, options);
+  std::vector<CalibrationPair> agreeing;
+  for (const auto& p : pairs) {
+    const auto px = first.camera.project(p.world);
+    if (px && (*px - p.pixel).norm() <= max_error_px) agreeing.push_back(p);
+  }
+  if (dropped) *dropped = pairs.size() - agreeing.size();
+  return calibrate(method, agreeing, width, height, options);
+}
+
 double reprojection_rms_px(const PinholeCamera& camera, const std::vector<CalibrationPair>& pairs) {
   if (pairs.empty()) return 0.0;
   double sum = 0.0;

@@ -1,6 +1,7 @@
 #include "cameras/calibration_file.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -63,6 +64,7 @@ void write_camera(std::ostringstream& o, const CameraCalibration& c) {
   o << "  - name: " << c.name << "\n"
     << "    method: " << c.method << "\n"
     << "    pairs: " << c.pairs << "\n"
+    << "    outliers: " << c.outliers << "\n"
     << "    reprojection_rms_px: " << figure(c.reprojection_rms_px) << "\n"
     << "    floor_rms_m: " << figure_or_null(c.floor_rms_m) << "\n"
     << "    intrinsics: {width: " << k.width << ", height: " << k.height << ", fx: " << exact(k.fx)
@@ -152,7 +154,7 @@ DetectionModel parse_model(const YamlNode& n, CameraCalibration& c) {
 
 CameraCalibration parse_camera(const YamlNode& n) {
   n.expect_map();
-  n.allow_only({"name", "method", "pairs", "reprojection_rms_px", "floor_rms_m", "intrinsics", "pose",
+  n.allow_only({"name", "method", "pairs", "outliers", "reprojection_rms_px", "floor_rms_m", "intrinsics", "pose",
                 "detection_model", "comparison"});
   CameraCalibration c;
   c.name = n["name"].as_string();
@@ -162,6 +164,7 @@ CameraCalibration parse_camera(const YamlNode& n) {
   const int pairs = n["pairs"].as_int();
   if (pairs < 0) n["pairs"].fail("expected a count >= 0");
   c.pairs = static_cast<std::size_t>(pairs);
+  c.outliers = static_cast<std::size_t>(std::max(0, n.get_int("outliers", 0)));
   c.reprojection_rms_px = world::non_negative(n["reprojection_rms_px"]);
   if (auto f = n.child("floor_rms_m")) c.floor_rms_m = optional_double(*f);
   const YamlNode pose = n["pose"];

@@ -173,4 +173,20 @@ CalibrationResult calibrate_opencv(const std::vector<CalibrationPair>& pairs, in
   return result;
 }
 
+std::vector<CalibrationPair> consistent_pairs(const std::vector<CalibrationPair>& pairs, double max_error_px) {
+  if (pairs.size() < 4) return pairs;
+  std::vector<cv::Point2d> from, to;
+  for (const auto& p : pairs) {
+    from.emplace_back(p.world.x(), p.world.y());
+    to.emplace_back(p.pixel.x(), p.pixel.y());
+  }
+  std::vector<unsigned char> inlier;
+  const cv::Mat h = cv::findHomography(from, to, cv::RANSAC, max_error_px, inlier, 2000, 0.999);
+  if (h.empty()) return pairs;
+  std::vector<CalibrationPair> out;
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    if (inlier[i]) out.push_back(pairs[i]);
+  return out;
+}
+
 }  // namespace cameras

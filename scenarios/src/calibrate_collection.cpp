@@ -18,6 +18,7 @@ const cameras::CalibrationMethod kMethods[] = {cameras::CalibrationMethod::kTsai
 struct MethodOutcome {
   std::optional<cameras::CalibrationResult> result;
   cameras::MethodReport report;
+  std::size_t dropped = 0;  // pairs left out as gross errors
 };
 
 MethodOutcome run_method(cameras::CalibrationMethod method, const std::vector<cameras::CalibrationPair>& pairs,
@@ -26,7 +27,8 @@ MethodOutcome run_method(cameras::CalibrationMethod method, const std::vector<ca
   MethodOutcome out;
   out.report.method = cameras::method_name(method);
   try {
-    out.result = cameras::calibrate(method, pairs, size.first, size.second, opt.calibration);
+    out.result = cameras::calibrate_robust(method, pairs, size.first, size.second, opt.calibration,
+                                           opt.outlier_threshold_px, &out.dropped);
   } catch (const cameras::CalibrationError& e) {
     out.report.error = e.what();
     return out;
@@ -61,12 +63,13 @@ cameras::CalibrationFile calibrate_collection(const Collection& collection,
   file.marker_height = plane;
   for (const CameraObservations& obs : collection.cameras) {
     const std::string key = "cameras." + obs.camera;
-    const auto& pairs = obs.collector.pairs();
-    if (pairs.empty()) {
+    const auto& collected = obs.collector.pairs();
+    if (collected.empty()) {
       std::string why = "never saw the robot: no calibration pairs";
       if (obs.unconfident > 0) why += " (" + std::to_string(obs.unconfident) + " sightings while the localizer was unsure)";
       throw world::InputError(source, 0, key, why);
     }
+    const std::vector<cameras::CalibrationPair>& pairs = collected;
     try {
       cameras::check_pairs(pairs, opt.calibration);
     } catch (const cameras::CalibrationError& e) {
@@ -91,6 +94,7 @@ cameras::CalibrationFile calibrate_collection(const Collection& collection,
         if (!m.result) throw world::InputError(source, 0, key, cameras::method_name(method) + ": " + m.report.error);
         chosen = m.result;
         cal.floor_rms_m = m.report.floor_rms_m;
+        cal.outliers = m.dropped;
       }
       cal.comparison.push_back(m.report);
     }

@@ -40,10 +40,26 @@ std::vector<const sim::CameraConfig*> chosen_cameras(const Scenario& sc, const s
   return out;
 }
 
+}  // namespace
+
+localization::MclConfig calibration_tracking_config(localization::MclConfig config) {
+  // Random-sample recovery is for a robot that may have been moved; here the
+  // start is known and nobody moves it, and in a building of look-alike
+  // corridor ends an injected sample can win at the mirror place while the
+  // filter stays confident (seen on office_cameras: 12 m jumps at 0.08 m
+  // spread), which would give the camera pairs from the wrong end.
+  config.recovery.alpha_slow = 0.0;
+  config.recovery.alpha_fast = 0.0;
+  config.recovery.random_fraction = 0.0;
+  return config;
+}
+
+namespace {
+
 // The robot tracks from its known start, as in the paper: a tight Gaussian.
 std::unique_ptr<localization::Mcl> tracking_localizer(const Scenario& sc) {
   if (sc.localizers.empty()) throw world::InputError(sc.file, 0, "localizers", "expected a localizer for the estimate");
-  auto mcl = std::make_unique<localization::Mcl>(sc.localizers.front().config, sc.map,
+  auto mcl = std::make_unique<localization::Mcl>(calibration_tracking_config(sc.localizers.front().config), sc.map,
                                                  sim::derive_seed(sc.seed, "calibration-localizer"));
   const Eigen::Vector3d sigma(0.05, 0.05, 0.02);
   mcl->initialize_gaussian(sc.sim.robot.start, sigma.cwiseProduct(sigma).asDiagonal());

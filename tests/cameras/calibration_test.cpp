@@ -315,4 +315,27 @@ TEST(CalibrationChecks, CameraBelowThePlaneIsRefused) {
   expect_error(sample_pairs(below, 0.0, 8), "below the marker plane");
 }
 
+// Gross errors in the world points (the robot's estimate 12 m off for a
+// while) are dropped before calibrating; good pairs, with the lens's
+// distortion the homography cannot model, are kept.
+TEST(CalibrationOutliers, GrossErrorsAreDroppedAndDistortedGoodPairsKept) {
+  const PinholeCamera truth = cameras_with(-0.05)[0].camera;
+  std::vector<CalibrationPair> pairs = sample_pairs(truth, 0.3, 11);
+  std::size_t dropped = 99;
+  const CalibrationResult clean =
+      cameras::calibrate_robust(CalibrationMethod::kTsai, pairs, 480, 360, {}, 20.0, &dropped);
+  EXPECT_EQ(dropped, 0u);  // corner pairs, 20+ px off any homography, come back through the lens model
+  for (std::size_t i = 0; i < 30; ++i) pairs[i * 6].world.x() += 12.0;  // the mirror end of the corridor
+  // Calibrating with them: refused, or far off (not a usable camera).
+  try {
+    EXPECT_GT(calibrate(CalibrationMethod::kTsai, pairs, truth).reprojection_rms_px, 5.0);
+  } catch (const CalibrationError&) {
+  }
+  const CalibrationResult r = cameras::calibrate_robust(CalibrationMethod::kTsai, pairs, 480, 360, {}, 20.0, &dropped);
+  EXPECT_EQ(dropped, 30u);
+  EXPECT_EQ(r.pairs, 170u);
+  EXPECT_NEAR(r.reprojection_rms_px, clean.reprojection_rms_px, 0.05);  // as on the clean pairs
+  EXPECT_NEAR(r.camera.intrinsics().fx, truth.intrinsics().fx, 0.01 * truth.intrinsics().fx);
+}
+
 }  // namespace

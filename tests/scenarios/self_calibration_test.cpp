@@ -69,7 +69,11 @@ TEST(SelfCalibration, OfficeCamerasFromTheTruePoseWithinHalfAPixelAndTwoCentimet
   for (const auto& cam : f.cameras) {
     SCOPED_TRACE(cam.name);
     EXPECT_EQ(cam.method, "tsai");
-    EXPECT_EQ(cam.pairs, 200u);  // the target, reached on the generated drive
+    // The target, reached on the generated drive; with the true pose
+    // only the detector can err grossly (a marker half hidden by the bench):
+    // at most 2% of the pairs.
+    EXPECT_EQ(cam.pairs + cam.outliers, 200u);
+    EXPECT_LE(cam.outliers, 4u);
     EXPECT_LE(cam.reprojection_rms_px, 0.5);
     ASSERT_TRUE(cam.floor_rms_m);
     EXPECT_LE(*cam.floor_rms_m, 0.02);
@@ -109,7 +113,8 @@ TEST(SelfCalibration, OfficeCamerasFromTheRobotsOwnEstimateWithinFiveCentimetres
   ASSERT_EQ(f.cameras.size(), 2u);
   for (const auto& cam : f.cameras) {
     SCOPED_TRACE(cam.name);
-    EXPECT_EQ(cam.pairs, 200u);
+    EXPECT_EQ(cam.pairs + cam.outliers, 200u);
+    EXPECT_LE(cam.outliers, 20u);  // a gross error of the estimate is rare
     ASSERT_TRUE(cam.floor_rms_m);
     EXPECT_LE(*cam.floor_rms_m, 0.05);
   }

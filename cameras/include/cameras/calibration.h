@@ -94,6 +94,23 @@ CalibrationResult calibrate_homography(const std::vector<CalibrationPair>& pairs
 CalibrationResult calibrate(CalibrationMethod method, const std::vector<CalibrationPair>& pairs, int width, int height,
                             const CalibrationOptions& options = {});
 
+// The pairs that agree with one plane-to-image homography to within
+// max_error_px (OpenCV's RANSAC, deterministic): for pairs whose world points
+// may hold gross errors (the robot's own estimate gone wrong for a while). A
+// homography has no lens distortion, so the threshold must allow for it
+// (a few pixels at the edges of a k1 = -0.05 lens). Fewer than 4 pairs, or no
+// homography: the pairs as they are.
+std::vector<CalibrationPair> consistent_pairs(const std::vector<CalibrationPair>& pairs, double max_error_px);
+
+// calibrate() on the pairs that agree with each other, for pairs that may
+// hold gross errors: consistent_pairs at 2 x max_error_px (loose: a
+// homography cannot model the lens) finds them; the method's camera on the
+// rest then re-admits every pair within max_error_px of it, and the method
+// runs again on those. `dropped` (may be null) gets how many were left out.
+CalibrationResult calibrate_robust(CalibrationMethod method, const std::vector<CalibrationPair>& pairs, int width,
+                                   int height, const CalibrationOptions& options, double max_error_px,
+                                   std::size_t* dropped);
+
 // RMS distance (pixels) between each pair's pixel and where the camera
 // projects its world point; infinity when a point does not project.
 double reprojection_rms_px(const PinholeCamera& camera, const std::vector<CalibrationPair>& pairs);

@@ -28,7 +28,8 @@ struct MethodReport {
 struct CameraCalibration {
   std::string name;                    // the camera's id in the scenario
   std::string method;                  // the method whose camera this is
-  std::size_t pairs = 0;
+  std::size_t pairs = 0;                // used
+  std::size_t outliers = 0;             // collected but inconsistent with the others (dropped)
   double reprojection_rms_px = 0.0;
   std::optional<double> floor_rms_m;   // null when there is no true camera (a real one)
   PinholeCamera camera{CameraIntrinsics{}, CameraPose{}};

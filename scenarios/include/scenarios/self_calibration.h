@@ -34,6 +34,10 @@ struct SelfCalibrationOptions {
   cameras::CalibrationMethod method = cameras::CalibrationMethod::kTsai;  // whose camera is written
   cameras::CalibrationOptions calibration;
   std::size_t model_block_size = 20;  // detections per held-out block (fit_detection_models)
+  // Pairs further than this from the camera the others give are dropped
+  // (cameras::calibrate_robust): a gross error of the pose source or the
+  // detector, not pixel noise (the estimate's few centimetres are ~5 px).
+  double outlier_threshold_px = 20.0;
   double max_duration_s = 1800.0;     // simulated seconds before the drive gives up
   double speed = 0.3;                 // m/s, the drive's cruise speed (the paper's)
   bool progress = false;              // a progress line on stderr
@@ -65,6 +69,10 @@ Collection collect_from_simulation(const Scenario& scenario, const std::vector<s
 Collection collect_from_log(sim::MeasurementSource& source, const std::vector<sim::PixelDetection>& detections,
                             const std::map<std::string, std::pair<int, int>>& image_sizes,
                             const SelfCalibrationOptions& options, std::unique_ptr<localization::Mcl> localizer);
+
+// The localizer config the estimate pose source tracks with: `config`
+// without random-sample recovery (a known start, no kidnapping).
+localization::MclConfig calibration_tracking_config(localization::MclConfig config);
 
 // Calibrates every camera of `collection`. `true_cameras` (by id; may be
 // empty) and `world` give floor_rms_m. Degenerate input (a camera that never
