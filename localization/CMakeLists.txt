@@ -7,11 +7,15 @@ add_library(localization
   src/sensor/likelihood_field.cpp
   src/sensor/ray_table.cpp
   src/sensor/beam_model.cpp
+  src/sensor/detection_model.cpp
+  src/sensor/visibility_raster.cpp
+  src/odometry_history.cpp
   src/resampling.cpp
   src/kld.cpp
   src/estimate.cpp
   src/thread_pool.cpp
   src/mcl.cpp
+  src/mcl_cameras.cpp
 )
 # The likelihood field's index loop is written to vectorize (SSE2, no
 # -march): exact integer and float work, no reassociation, same results.

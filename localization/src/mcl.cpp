@@ -56,6 +56,8 @@ void Mcl::start_from_new_particles() {
   recovery_started_ = false;
   collapsed_ = false;
   injected_ = 0;
+  heading_cache_valid_ = false;
+  linear_weights_valid_ = false;
 }
 
 void Mcl::initialize_global() {
@@ -87,6 +89,7 @@ void Mcl::on_odometry(const world::OdometryReading& odom) {
   if (!have_odometry_) odometry_at_update_ = odom.pose;
   odometry_latest_ = odom.pose;
   have_odometry_ = true;
+  odometry_history_.add(odom);
 }
 
 world::Pose2 Mcl::odometry_since_update() const { return odometry_at_update_.between(odometry_latest_); }
@@ -97,6 +100,8 @@ bool Mcl::on_laser(const world::LaserScan& scan) {
   const bool enough = std::hypot(moved.x, moved.y) >= config_.update_min_d || std::abs(moved.theta) >= config_.update_min_a;
   if (!update_pending_ && !enough) return false;
   if (weights_changed_) resample();
+  heading_cache_valid_ = false;
+  linear_weights_valid_ = false;
   if (have_odometry_) {
     OdometryMotionModel motion(config_.motion);
     motion.set_motion(OdometryMotionModel::decompose(odometry_at_update_, odometry_latest_));
@@ -220,6 +225,7 @@ double Mcl::reweigh(const std::vector<double>& log_likelihoods) {
   lw.swap(updated);
   particles_.normalize();
   weights_changed_ = true;
+  linear_weights_valid_ = false;
   return log_marginal;
 }
 

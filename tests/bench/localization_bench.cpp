@@ -1,13 +1,18 @@
 // Speed of the particle filter (issue 7, "Speed"). Reproduce with
 //   build-loc/tests/localization_bench
 // Figures: ns per particle-beam (likelihood field), expected-range lookups
-// per second (beam model), whole update time against the particle count.
+// per second (beam model), whole update time against the particle count;
+// camera updates (issue 13) per particle per camera beside the laser update:
+//   build-loc/tests/localization_bench --benchmark_filter='Detection|LaserPerParticle'
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <string>
 #include <random>
 
 #include "localization/mcl.h"
+#include "localization/sensor/detection_model.h"
+#include "localization/sensor/visibility_raster.h"
 #include "localization/sensor/beam_model.h"
 #include "localization/sensor/likelihood_field.h"
 #include "localization/thread_pool.h"
@@ -150,6 +155,99 @@ void BM_WholeUpdate(benchmark::State& state) {
   state.SetComplexityN(static_cast<benchmark::IterationCount>(n));
 }
 BENCHMARK(BM_WholeUpdate)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oN)->Unit(benchmark::kMillisecond);
+
+// Camera updates on the 30 m office, n particles scattered over it (global
+// localization: scattered reads), every particle in one of two views.
+localization::MclConfig fixed_count(std::size_t n) {
+  localization::MclConfig c;
+  c.kld.enabled = false;
+  c.min_particles = c.max_particles = n;
+  return c;
+}
+
+// Four cameras, each seeing one quadrant of the office (15 m x 15 m, 90 KB
+// of raster each): every particle is in exactly one view, so applying them
+// in turn keeps the weights bounded however long the loop runs.
+std::vector<localization::VisibilityRaster> quadrant_views() {
+  localization::VisibilityRasterParams p;
+  p.detection_rate = 0.995;
+  std::vector<localization::VisibilityRaster> views;
+  for (int q = 0; q < 4; ++q) {
+    const double x0 = q % 2 ? 15.0 : -1.0, y0 = q / 2 ? 15.0 : -1.0, x1 = q % 2 ? 31.0 : 15.0, y1 = q / 2 ? 31.0 : 15.0;
+    views.emplace_back("q" + std::to_string(q), std::vector<localization::VisibilityRaster::Ring>{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}},
+                       std::vector<localization::VisibilityRaster::Ring>{}, *big_office(), p);
+  }
+  return views;
+}
+
+benchmark::Counter per_particle(std::size_t n) {
+  // Shown in seconds per particle: "3.1n" reads 3.1 ns.
+  return benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The filter's call: lookups at the latency-corrected poses plus the
+// normalisation. Arg 1: cameras per call (1: one apply_negative_detection per
+// frame; 4: apply_negative_detections of four frames with one stamp).
+void BM_NegativeDetection(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const std::size_t cameras = static_cast<std::size_t>(state.range(1));
+  localization::Mcl mcl(fixed_count(n), big_office(), 1);
+  mcl.initialize_global();
+  mcl.on_odometry({0.0, world::Pose2(0, 0, 0)});
+  mcl.on_odometry({0.1, world::Pose2(0.03, 0, 0.01)});
+  const std::vector<localization::VisibilityRaster> views = quadrant_views();
+  const std::vector<const localization::VisibilityRaster*> all{&views[0], &views[1], &views[2], &views[3]};
+  std::size_t k = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(cameras == 1 ? mcl.apply_negative_detection(views[k++ % 4], 0.05)
+                                          : mcl.apply_negative_detections(all, 0.05));
+  state.counters["per_particle_camera"] = per_particle(n * cameras);
+}
+BENCHMARK(BM_NegativeDetection)->ArgsProduct({{2000, 20000, 100000}, {1, 4}})->Unit(benchmark::kMicrosecond);
+
+// The raster lookup alone.
+void BM_NegativeDetectionLookup(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const localization::ParticleSet p = scattered(*big_office(), n);
+  const std::vector<localization::VisibilityRaster> views = quadrant_views();
+  const localization::VisibilityRaster::Lookup view = views[0].lookup();
+  std::vector<double> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = view.log_factors[view.code_at(p.x[i], p.y[i])];
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["per_particle"] = per_particle(n);
+}
+BENCHMARK(BM_NegativeDetectionLookup)->Arg(2000)->Arg(20000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+void BM_PositiveDetection(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  localization::Mcl mcl(fixed_count(n), big_office(), 1);
+  mcl.initialize_global();
+  const localization::DetectionModel model({}, *big_office());
+  // Two detections far apart in turn: the weights stay bounded.
+  const localization::DetectionObservation a{0.0, "west", {8.0, 13.5}, Eigen::Matrix2d::Identity() * 0.0225};
+  const localization::DetectionObservation b{0.0, "east", {20.0, 13.5}, Eigen::Matrix2d::Identity() * 0.0225};
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(mcl.apply_detection(model, k++ % 2 ? a : b));
+  state.counters["per_particle"] = per_particle(n);
+}
+BENCHMARK(BM_PositiveDetection)->Arg(2000)->Arg(20000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+// The laser update at the same counts: 60 beams of the likelihood field, 1 thread.
+void BM_LaserPerParticle(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
+  model.set_scan(big_office_scan(30.0));
+  const localization::ParticleSet p = scattered(*big_office(), n);
+  std::vector<double> out(n);
+  for (auto _ : state) {
+    model.log_likelihoods(p, 0, n, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["per_particle"] = per_particle(n);
+}
+BENCHMARK(BM_LaserPerParticle)->Arg(2000)->Arg(20000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -14,6 +14,10 @@ add_executable(localization_tests
   thread_pool_test.cpp
   mcl_test.cpp
   filter_test.cpp
+  odometry_history_test.cpp
+  detection_model_test.cpp
+  visibility_raster_test.cpp
+  detection_filter_test.cpp
 )
 target_link_libraries(localization_tests PRIVATE localization_test_driver test_common GTest::gtest_main GTest::gmock)
 gtest_discover_tests(localization_tests DISCOVERY_TIMEOUT 60)

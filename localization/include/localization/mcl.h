@@ -12,12 +12,16 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "localization/config.h"
 #include "localization/estimate.h"
+#include "localization/odometry_history.h"
 #include "localization/particles.h"
+#include "localization/sensor/detection_model.h"
+#include "localization/sensor/visibility_raster.h"
 #include "world/measurements.h"
 #include "world/occupancy_grid.h"
 
@@ -52,6 +56,32 @@ class Mcl {
   // A result of -inf or NaN for every particle is a collapse: the call is
   // ignored and the next resampling draws uniform samples instead.
   void apply_log_likelihood(const std::function<double(const world::Pose2&)>& log_likelihood);
+
+  // Camera observations (issue 13), applied when they arrive. `stamp` is the
+  // capture time: each particle is weighed at its pose then, i.e. moved back
+  // by the odometry between `stamp` and the latest reading (interpolated
+  // between the two readings around it). Each returns false and changes
+  // nothing when `stamp` is older than the odometry kept
+  // (kOdometryHistorySeconds); without any odometry, poses are taken as now.
+  // A collapse is handled as by apply_log_likelihood.
+  static constexpr double kOdometryHistorySeconds = 5.0;
+  bool apply_log_likelihood_at(double stamp, const std::function<double(const world::Pose2&)>& log_likelihood);
+  // A camera saw the robot: weights times the detection model (eq. 7/8).
+  // Throws std::invalid_argument (the model's) for an invalid covariance,
+  // before anything changes.
+  bool apply_detection(const DetectionModel& model, const DetectionObservation& detection);
+  // A camera that is on processed a frame captured at `stamp` and did not
+  // find the robot: weights times the raster's factor, one lookup per particle.
+  bool apply_negative_detection(const VisibilityRaster& raster, double stamp);
+  // Several cameras' frames captured at `stamp`, none with the robot: the
+  // product of their factors, in one pass over the particles (cheaper per
+  // camera than one call each; the same weights up to rounding).
+  bool apply_negative_detections(const std::vector<const VisibilityRaster*>& rasters, double stamp);
+  // The odometry pose at `stamp` as the camera updates use it (nothing when
+  // no odometry was received or `stamp` is older than the history).
+  std::optional<world::Pose2> odometry_at(double stamp) const { return odometry_history_.at(stamp); }
+  std::size_t detection_count() const { return detections_; }
+  std::size_t negative_detection_count() const { return negative_detections_; }
 
   // The heaviest cluster's mean and covariance, and all clusters. Poses are
   // moved by the odometry received since the last update, so the estimate
@@ -97,6 +127,11 @@ class Mcl {
   void resample();
   void uniform_pose(double& x, double& y, double& theta);
   world::Pose2 odometry_since_update() const;
+  // The motion from the last update's odometry to the odometry at `stamp`
+  // (what moves a particle to its pose at `stamp`); nothing when too old.
+  std::optional<world::Pose2> odometry_from_update_to(double stamp) const;
+  // cos and sin of every particle's heading, recomputed after the particles moved.
+  void update_heading_cache();
 
   MclConfig config_;
   std::shared_ptr<const world::OccupancyGrid> map_;
@@ -113,6 +148,19 @@ class Mcl {
   bool weights_changed_ = false; // evidence since the last resampling
   bool have_odometry_ = false;
   world::Pose2 odometry_latest_, odometry_at_update_;
+  OdometryHistory odometry_history_{kOdometryHistorySeconds};
+  // Headings' cos and sin for the camera updates: a sincos per particle costs
+  // more than the whole negative update (see localization_bench).
+  // Floats: half the memory traffic, and 6e-8 relative error on a few
+  // centimetres of offset is nothing.
+  std::vector<float> cos_theta_, sin_theta_;
+  bool heading_cache_valid_ = false;
+  // exp(log_weight), kept by the negative update so that it normalises
+  // without an exp per particle (2000 particles: 36 ns per particle through
+  // reweigh, 3 with this; localization_bench); invalid after any other weight change.
+  std::vector<double> linear_weights_;
+  bool linear_weights_valid_ = false;
+  std::size_t detections_ = 0, negative_detections_ = 0;
   // Augmented MCL state: logs of the slow and fast averages of the per-beam likelihood.
   double log_w_slow_ = 0.0, log_w_fast_ = 0.0;
   bool recovery_started_ = false;

@@ -1,0 +1,153 @@
+// Camera detections in the running filter: the capture-time (latency)
+// correction, and global localization collapsed by one detection.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "localization/mcl.h"
+#include "office_driver.h"
+#include "world/random.h"
+
+namespace localization {
+namespace {
+
+using localization_test::office_grid;
+
+// A robot at 0.3 m/s turning at 0.4 rad/s; odometry exact but in its own
+// frame (a rigid offset from the world), so a wrong frame shows.
+world::Pose2 true_pose(double t) {
+  const double v = 0.3, w = 0.4;
+  const double theta = 0.3 + w * t;
+  return {7.0 + v / w * (std::sin(theta) - std::sin(0.3)), 2.0 - v / w * (std::cos(theta) - std::cos(0.3)), theta};
+}
+const world::Pose2 kOdometryFrame(-3.0, 11.0, 2.0);  // world -> odometry frame origin
+
+double posterior_mean_error(const Mcl& mcl, const Eigen::Vector2d& truth) {
+  // Weighted mean of the particles moved to now (mean_sample_distance's
+  // frame), against the truth now.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  const std::vector<double> w = mcl.weights();
+  const world::Pose2 now = *mcl.odometry_at(1e9), at_update = *mcl.odometry_at(0.0);
+  const world::Pose2 since = at_update.between(now);
+  for (std::size_t i = 0; i < mcl.size(); ++i) mean += w[i] * mcl.particles().pose(i).transform_point(since.translation());
+  return (mean - truth).norm();
+}
+
+// One run: particles around the true start, 2 s of odometry at 10 Hz, then
+// a detection of the true position captured 0.3 s before the latest
+// odometry. Returns the posterior mean error (m) with the capture-time
+// correction or treating the detection as current.
+double lagged_detection_error(std::uint64_t seed, bool corrected) {
+  MclConfig c;
+  c.kld.enabled = false;
+  c.min_particles = c.max_particles = 20000;
+  Mcl mcl(c, office_grid(), seed);
+  mcl.initialize_gaussian(true_pose(0), Eigen::Vector3d(0.09, 0.09, 0.0004).asDiagonal());
+  const double end = 2.0, latency = 0.3;
+  for (int k = 0; k <= 20; ++k) mcl.on_odometry({0.1 * k, kOdometryFrame.compose(true_pose(0.1 * k))});
+  const DetectionModel model({}, *office_grid());
+  const DetectionObservation d{end - latency, "cam", true_pose(end - latency).translation(), Eigen::Matrix2d::Identity() * 0.0025};
+  if (corrected)
+    EXPECT_TRUE(mcl.apply_detection(model, d));
+  else
+    mcl.apply_log_likelihood(model(d));
+  return posterior_mean_error(mcl, true_pose(end).translation());
+}
+
+TEST(DetectionLatency, CaptureTimeCorrectionBeatsTreatingTheDetectionAsCurrent) {
+  // 0.3 s at 0.3 m/s: the robot moved 9 cm since the frame was captured.
+  double sum_corrected = 0.0, sum_current = 0.0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    sum_corrected += lagged_detection_error(seed, true);
+    sum_current += lagged_detection_error(seed, false);
+  }
+  const double corrected = sum_corrected / 5, current = sum_current / 5;
+  std::printf("[ figures ] posterior mean error, 0.3 s latency at 0.3 m/s: corrected %.4f m, as current %.4f m\n",
+              corrected, current);
+  EXPECT_GT(current, 0.07);    // about the 9 cm travelled, pulled back by the prior's 0.3 m
+  EXPECT_LT(corrected, 0.02);  // the detection's own noise is 5 cm over 20 000 particles
+}
+
+TEST(DetectionLatency, StampOlderThanTheHistoryIsRefused) {
+  MclConfig c;
+  c.min_particles = 200;
+  c.max_particles = 2000;
+  Mcl mcl(c, office_grid(), 2);
+  mcl.initialize_gaussian(world::Pose2(7, 2, 0), Eigen::Matrix3d::Identity() * 1e-4);
+  for (int k = 0; k <= 100; ++k) mcl.on_odometry({0.1 * k, world::Pose2(0.01 * k, 0, 0)});
+  const DetectionModel model({}, *office_grid());
+  const std::vector<double> before = mcl.particles().log_weight;
+  EXPECT_FALSE(mcl.apply_detection(model, {10.0 - Mcl::kOdometryHistorySeconds - 0.5, "cam", {7, 2}, Eigen::Matrix2d::Identity() * 0.01}));
+  EXPECT_EQ(mcl.particles().log_weight, before);
+  EXPECT_EQ(mcl.detection_count(), 0u);
+  EXPECT_TRUE(mcl.apply_detection(model, {9.0, "cam", {7, 2}, Eigen::Matrix2d::Identity() * 0.01}));
+}
+
+TEST(DetectionLatency, CaptureBeforeTheLastUpdateMovesParticlesBack) {
+  // Noiseless motion; the robot faces +y in the world, odometry x is its
+  // forward. An update at 1 s moved the particles 0.5 m; a frame captured
+  // at 0.5 s (odometry 0.25 m) sees them 0.25 m back, and one at 1.2 s
+  // (0.6 m, after the update) 0.1 m ahead of the updated particles.
+  MclConfig c;
+  c.min_particles = c.max_particles = 200;
+  c.kld.enabled = false;
+  c.motion = OdometryMotionParams{0.0, 0.0, 0.0, 0.0};
+  Mcl mcl(c, office_grid(), 3);
+  mcl.initialize_gaussian(world::Pose2(7, 2, M_PI / 2), Eigen::Matrix3d::Zero());
+  for (int k = 0; k <= 12; ++k) {
+    mcl.on_odometry({0.1 * k, world::Pose2(0.05 * k, 0, 0)});
+    if (k == 0 || k == 10) {
+      localization_test::OfficeDriver d(office_grid(), {{7, 2}, {7, 3}}, 0, {}, 1);
+      mcl.on_laser(d.scan());
+    }
+  }
+  ASSERT_EQ(mcl.update_count(), 2u);
+  ASSERT_NEAR(mcl.ys()[0], 2.5, 1e-9);
+  for (const auto& [stamp, expected_y] : {std::pair{0.5, 2.25}, std::pair{1.2, 2.6}, std::pair{0.0, 2.0}}) {
+    world::Pose2 seen;
+    ASSERT_TRUE(mcl.apply_log_likelihood_at(stamp, [&](const world::Pose2& p) {
+      seen = p;
+      return 0.0;
+    }));
+    EXPECT_NEAR(seen.x, 7.0, 1e-9) << stamp;
+    EXPECT_NEAR(seen.y, expected_y, 1e-9) << stamp;
+  }
+}
+
+TEST(DetectionFilter, OneDetectionEndsGlobalLocalization) {
+  // Global localization in the office (its rooms look alike to the laser in
+  // the first seconds); one detection of the true position 3 s in.
+  int converged_with = 0, converged_without = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (const bool with_detection : {true, false}) {
+      const auto grid = office_grid();
+      Mcl mcl(MclConfig{}, grid, seed);
+      mcl.initialize_global();
+      localization_test::OfficeDriver driver(grid, localization_test::office_loop(), 0, {}, seed);
+      const DetectionModel model({}, *grid);
+      world::Pose2 truth;
+      for (int k = 0; k < 35; ++k) {  // 3.5 s
+        driver.step();
+        mcl.on_odometry(driver.odometry());
+        mcl.on_laser(driver.scan());
+        truth = driver.truth();
+        if (with_detection && k == 29) {
+          // Captured now, sigma 0.15 m (the paper's model error).
+          const Eigen::Vector2d seen = truth.translation();
+          mcl.apply_detection(model, {driver.time(), "cam", seen, Eigen::Matrix2d::Identity() * 0.0225});
+        }
+      }
+      const double error = (mcl.estimate().pose.translation() - truth.translation()).norm();
+      const double spread = mcl.mean_sample_distance(truth.translation());
+      std::printf("[ figures ] seed %d %s detection: estimate error %.3f m, mean sample distance %.3f m\n",
+                  static_cast<int>(seed), with_detection ? "with" : "without", error, spread);
+      (with_detection ? converged_with : converged_without) += error < 0.3 && spread < 0.5;
+    }
+  }
+  EXPECT_EQ(converged_with, 3);
+  EXPECT_LT(converged_without, converged_with);
+}
+
+}  // namespace
+}  // namespace localization
