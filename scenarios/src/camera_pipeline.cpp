@@ -1,6 +1,7 @@
 #include "scenarios/camera_pipeline.h"
 
 #include <cassert>
+#include <cmath>
 
 #include "cameras/detection_model.h"
 #include "cameras/floor_detection.h"
@@ -34,10 +35,28 @@ CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& p
   marker_height_ = robot.marker_height();
   bool any_rendered = false;
   for (const auto& c : sc.cameras) {
-    Camera cam{c, c.camera(), std::nullopt, {}};
+    Camera cam{c, c.camera(), std::nullopt, {}, nullptr};
     if (const auto it = sc.calibrations.find(c.id); it != sc.calibrations.end()) cam.calibration = it->second;
     // The floor the robot believes the camera sees: through its model.
     cam.floor = cameras::visible_floor_region(cam.model(), sc.geometry).outer;
+    cameras::VisibleFloorParams marker_plane;
+    marker_plane.plane_height = marker_height_;
+    const cameras::FloorRegion view = cameras::visible_floor_region(cam.model(), sc.geometry, marker_plane);
+    localization::VisibilityRasterParams rp;
+    rp.detection_rate = params.detection_rate;
+    // The detector needs most of the marker in view (cameras/README.md): near
+    // the edge of the region a robot that is there is often not found, and
+    // counting that as evidence against it would push the belief out of view.
+    const double margin = robot.marker.radius + 0.05;  // metres
+    const auto fully_in_view = [&view, margin](const Eigen::Vector2d& p) {
+      for (int k = 0; k < 8; ++k) {
+        const double a = k * M_PI / 4.0;
+        if (!view.contains(p + margin * Eigen::Vector2d(std::cos(a), std::sin(a)))) return 0.0;
+      }
+      return 1.0;
+    };
+    cam.raster =
+        std::make_shared<const localization::VisibilityRaster>(c.id, view.outer, view.holes, *sc.map, rp, fully_in_view);
     index_[c.id] = cameras_.size();
     if (!c.enabled) off_.insert(c.id);
     any_rendered = any_rendered || rendered(c);
@@ -99,6 +118,16 @@ std::optional<world::Detection> CameraPipeline::to_detection(const std::string& 
   d.covariance = error.covariance;
   d.pixel = marker.centre;
   return d;
+}
+
+bool CameraPipeline::learned_model(const std::string& camera_id) const {
+  const auto it = index_.find(camera_id);
+  return it != index_.end() && cameras_[it->second].calibration.has_value();
+}
+
+const localization::VisibilityRaster* CameraPipeline::raster(const std::string& camera_id) const {
+  const auto it = index_.find(camera_id);
+  return it == index_.end() ? nullptr : cameras_[it->second].raster.get();
 }
 
 void CameraPipeline::on_event(const world::Event& event) {

@@ -15,7 +15,9 @@ constexpr double kConfidentStdM = 0.3;
 
 LocalizerRun::LocalizerRun(const LocalizerSpec& spec, const Scenario& sc)
     : name_(spec.name),
+      cameras_(spec.cameras),
       mcl_(std::make_unique<localization::Mcl>(spec.config, sc.map, sim::derive_seed(sc.seed, "localizer:" + spec.name))) {
+  if (cameras_.positive) detection_model_.emplace(cameras_.model, *sc.map);
   if (spec.init.mode == InitSpec::Mode::kGlobal) {
     mcl_->initialize_global();
   } else {
@@ -65,6 +67,20 @@ MetricsRow LocalizerRun::on_scan(const world::LaserScan& scan, double stamp, dou
   return row;
 }
 
+void LocalizerRun::on_detection(const world::Detection& d, bool learned, double rel) {
+  if (!detection_model_) return;
+  localization::DetectionObservation obs{d.stamp, d.camera_id, d.position, d.covariance};
+  if (!learned) obs.covariance = cameras_.sigma_m * cameras_.sigma_m * Eigen::Matrix2d::Identity();
+  if (!mcl_->apply_detection(*detection_model_, obs)) return;  // older than the odometry kept
+  ++detections_applied_;
+  if (!first_detection_s_) first_detection_s_ = rel;
+}
+
+void LocalizerRun::on_empty_frame(const localization::VisibilityRaster& raster, double stamp) {
+  if (!cameras_.negative) return;
+  if (mcl_->apply_negative_detection(raster, stamp)) ++negative_frames_applied_;
+}
+
 SnapshotInput LocalizerRun::snapshot(const SnapshotScene& scene) const {
   SnapshotInput in;
   in.t = scene.t;
@@ -96,6 +112,9 @@ LocalizerSummary LocalizerRun::figures() const {
   f.beams_within_10cm = fit.after_convergence;
   f.beams_within_10cm_whole_run = fit.whole_run;
   f.confident_from_s = fit.confident_from_s;
+  f.detections_applied = detections_applied_;
+  f.negative_frames_applied = negative_frames_applied_;
+  f.first_detection_s = first_detection_s_;
   return f;
 }
 

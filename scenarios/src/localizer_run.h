@@ -43,13 +43,25 @@ class LocalizerRun {
   MetricsRow on_scan(const world::LaserScan& scan, double stamp, double rel, const std::optional<world::Pose2>& truth,
                      const world::DistanceField& fit_field);
 
+  // A camera saw the robot: weighed by the detection model when this
+  // localizer uses positive detections. `learned` says the detection's
+  // covariance comes from a learned model; otherwise the spec's sigma is used.
+  void on_detection(const world::Detection& detection, bool learned, double rel);
+  // A camera that is on processed a frame captured at `stamp` without finding
+  // the robot: weighed by its raster when this localizer uses negative ones.
+  void on_empty_frame(const localization::VisibilityRaster& raster, double stamp);
+
   SnapshotInput snapshot(const SnapshotScene& scene) const;
   // Cost per update and the reference-free fit figures (LocalizerSummary's runner fields).
   LocalizerSummary figures() const;
 
  private:
   std::string name_;
+  CameraDetectionSpec cameras_;
   std::unique_ptr<localization::Mcl> mcl_;
+  std::optional<localization::DetectionModel> detection_model_;  // when it uses positive detections
+  std::size_t detections_applied_ = 0, negative_frames_applied_ = 0;
+  std::optional<double> first_detection_s_;
   localization::Estimate last_estimate_;
   std::vector<Eigen::Vector2d> path_;
   double update_seconds_ = 0.0;

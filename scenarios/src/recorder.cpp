@@ -138,6 +138,9 @@ std::vector<LocalizerSummary> RunRecorder::finish(double sim_seconds, double wal
       out.back().beams_within_10cm = f.beams_within_10cm;
       out.back().beams_within_10cm_whole_run = f.beams_within_10cm_whole_run;
       out.back().confident_from_s = f.confident_from_s;
+      out.back().detections_applied = f.detections_applied;
+      out.back().negative_frames_applied = f.negative_frames_applied;
+      out.back().first_detection_s = f.first_detection_s;
     }
   }
   metrics_.flush();
@@ -176,7 +179,10 @@ void RunRecorder::write_summary(bool complete, double sim_s, double wall_s, cons
       << ", \"ns_per_particle_beam\": " << json_num(x.ns_per_particle_beam)
       << ", \"confident_from_s\": " << json_num(x.confident_from_s)
       << ", \"beams_within_10cm\": " << json_num(x.beams_within_10cm)
-      << ", \"beams_within_10cm_whole_run\": " << json_num(x.beams_within_10cm_whole_run) << ", \"recoveries\": [";
+      << ", \"beams_within_10cm_whole_run\": " << json_num(x.beams_within_10cm_whole_run)
+      << ", \"detections_applied\": " << x.detections_applied
+      << ", \"negative_frames_applied\": " << x.negative_frames_applied
+      << ", \"first_detection_s\": " << json_num(x.first_detection_s) << ", \"recoveries\": [";
     for (std::size_t k = 0; k < x.recoveries.size(); ++k) {
       const auto& r = x.recoveries[k];
       j << (k ? ", " : "") << "{\"kidnap_at_s\": " << json_num(r.kidnap_at_s)

@@ -144,11 +144,21 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     } else if (auto* det = std::get_if<world::Detection>(&*m)) {
       // An analytic camera's pixel goes through the camera's model like a frame's.
       const auto d = cameras ? cameras->to_detection(det->camera_id, {det->pixel, 0.0, 1.0}, det->stamp) : *det;
-      if (d) record_detection(*d, stamp);
+      if (d) {
+        record_detection(*d, stamp);
+        const bool learned = cameras && cameras->learned_model(d->camera_id);
+        for (auto& l : locs) l.on_detection(*d, learned, rel);
+      }
     } else if (auto* fr = std::get_if<world::CameraFrame>(&*m)) {
       if (frames) world::write_image_atomically(rec.frame_path(fr->camera_id, stamp), fr->image);
-      if (cameras)
-        if (auto d = cameras->detect(*fr)) record_detection(*d, stamp);
+      if (!cameras) continue;
+      // A frame arrives only while its camera is on: without the robot, it is evidence too.
+      if (auto d = cameras->detect(*fr)) {
+        record_detection(*d, stamp);
+        for (auto& l : locs) l.on_detection(*d, cameras->learned_model(fr->camera_id), rel);
+      } else if (const auto* raster = cameras->raster(fr->camera_id)) {
+        for (auto& l : locs) l.on_empty_frame(*raster, fr->stamp);
+      }
     } else if (auto* scan = std::get_if<world::LaserScan>(&*m)) {
       ++result.laser_scans;
       if (truth) true_path.push_back(truth->translation());

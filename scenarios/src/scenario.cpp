@@ -53,11 +53,26 @@ LoadedWorld load_world_key(const YamlNode& w) {
   return out;
 }
 
-bool valid_name(const std::string& s) {
+bool valid_name(const std::string& s, bool plus = false) {
   if (s.empty()) return false;
   for (char c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && !(plus && c == '+')) return false;
   return true;
+}
+
+// camera_detections: {use: none | positive | negative | positive+negative, sigma: m, outlier_weight: 0..1}
+CameraDetectionSpec parse_camera_detections(const YamlNode& n) {
+  n.expect_map();
+  n.allow_only({"use", "sigma", "outlier_weight"});
+  CameraDetectionSpec c;
+  const std::string use = n.get_string("use", "none");
+  if (use == "positive") c.positive = true;
+  else if (use == "negative") c.negative = true;
+  else if (use == "positive+negative") c.positive = c.negative = true;
+  else if (use != "none") n["use"].fail("expected none, positive, negative or positive+negative");
+  if (auto v = n.child("sigma")) c.sigma_m = world::in_range(*v, 1e-3, 10.0);
+  if (auto v = n.child("outlier_weight")) c.model.outlier_weight = world::in_range(*v, 0.0, 0.999);
+  return c;
 }
 
 world::Pose2 parse_pose(const YamlNode& n) {
@@ -184,11 +199,12 @@ LocalizerSpec parse_localizer(const YamlNode& entry, const world::OccupancyGrid&
   if (entry.has("name") || !default_name) {
     const YamlNode name = entry["name"];
     spec.name = name.as_string();
-    if (!valid_name(spec.name)) name.fail("expected a name of letters, digits, '_' or '-'");
+    if (!valid_name(spec.name, true)) name.fail("expected a name of letters, digits, '_', '-' or '+'");
   } else {
     spec.name = *default_name;
   }
   spec.config = localization::parse_mcl_config(entry);
+  if (auto c = entry.child("camera_detections")) spec.cameras = parse_camera_detections(*c);
   spec.init = entry.has("init") ? parse_init(entry["init"], map) : default_init;
   return spec;
 }

@@ -142,6 +142,14 @@ else
   skip "dsmcl replay on the Intel log, every replay check: no $intel"
 fi
 
+# camera detections in the filter: the localizer key, checked
+sym="$src/scenarios/symmetric_unseen.yaml"
+expect_code 0 "run a camera-fusion scenario" "$dsmcl" run "$sym" --set duration=3 --out "$work/sym" --quiet
+grep -q '"negative_frames_applied": [1-9]' "$work/sym/summary.json" && ok "summary counts negative frames" \
+  || bad "no negative frames in summary.json"
+expect_code 2 "run bad camera_detections.use" "$dsmcl" run "$sym" --set localizers.1.camera_detections.use=sometimes --out "$work/sym2"
+expect_err_has "bad camera_detections.use names the key" "camera_detections.use"
+
 # dsmcl calibrate: a short drive (20 pairs per camera), the file, a run with it
 cams="$src/scenarios/office_cameras.yaml"
 expect_code 0 "calibrate a short drive" "$dsmcl" calibrate "$cams" --pairs 20 --out "$work/calib.yaml" \

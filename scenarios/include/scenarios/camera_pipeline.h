@@ -24,6 +24,7 @@
 #include "cameras/calibration_file.h"
 #include "cameras/marker_detector.h"
 #include "cameras/scene_renderer.h"
+#include "localization/sensor/visibility_raster.h"
 #include "scenarios/scenario.h"
 #include "scenarios/snapshot.h"
 #include "world/measurements.h"
@@ -36,6 +37,9 @@ namespace scenarios {
 
 struct CameraPipelineParams {
   int training_frames_per_camera = 12;  // rendered frames per rendered camera (about 20 ms each with masks)
+  // The detector finds the robot in this share of frames where it is in view
+  // (cameras/README.md: 99.5 % of 776 eligible frames): the negative update's rate.
+  double detection_rate = 0.995;
 };
 
 class CameraPipeline {
@@ -58,6 +62,12 @@ class CameraPipeline {
   // camera's model; nothing for an unknown camera or a ray that misses.
   std::optional<world::Detection> to_detection(const std::string& camera_id, const cameras::MarkerDetection& marker,
                                                double stamp) const;
+  // Whether the camera's detections carry a learned covariance (a calibration
+  // file), rather than the simulator's pixel noise (`calibration: truth`).
+  bool learned_model(const std::string& camera_id) const;
+  // Where the camera would see the robot's marker (through its model), with
+  // the detector's detection rate: for negative updates. Null for an unknown camera.
+  const localization::VisibilityRaster* raster(const std::string& camera_id) const;
   // Follows camera_off / camera_on events (for the views' on flag).
   void on_event(const world::Event& event);
   // Each camera's visible floor (one view per outer boundary), greyed while off.
@@ -70,6 +80,7 @@ class CameraPipeline {
     std::optional<cameras::CameraCalibration> calibration;  // what back-projects when given
     const cameras::PinholeCamera& model() const { return calibration ? calibration->camera : camera; }
     std::vector<std::vector<Eigen::Vector2d>> floor;  // outer boundaries of the visible floor, world frame
+    std::shared_ptr<const localization::VisibilityRaster> raster;  // the marker plane in view
   };
   std::vector<Camera> cameras_;
   std::map<std::string, std::size_t> index_;  // camera id -> cameras_

@@ -47,6 +47,10 @@ struct LocalizerSummary {
   std::optional<double> beams_within_10cm;            // mean over the scans from confident_from_s on
   std::optional<double> beams_within_10cm_whole_run;  // mean over every scan
   std::optional<double> confident_from_s;             // reference-free convergence time
+  // Camera observations the filter weighed (camera_detections).
+  std::size_t detections_applied = 0;       // positive: a camera saw the robot
+  std::size_t negative_frames_applied = 0;  // negative: a camera that is on saw nothing
+  std::optional<double> first_detection_s;  // seconds from the start, of the first one applied
 };
 
 // Share of the scan's valid beams (range_min < r < range_max) whose end

@@ -32,10 +32,22 @@ struct InitSpec {
   Eigen::Vector3d sigma{0.1, 0.1, 0.05};             // kPose: std dev of x, y (m) and theta (rad)
 };
 
+// Which camera observations a localizer weighs (its `camera_detections` key).
+struct CameraDetectionSpec {
+  bool positive = false;  // a camera saw the robot: the detection model (eq. 7/8)
+  bool negative = false;  // a camera processed a frame and did not: its visibility raster
+  // Metres: the detection's standard deviation for a camera without a learned
+  // model (`calibration: truth`); the paper's learned figure. Never the
+  // simulator's own pixel noise, or the filter would be judged by its noise generator.
+  double sigma_m = 0.15;
+  localization::DetectionModelParams model;  // the outlier floor
+};
+
 struct LocalizerSpec {
-  std::string name;  // unique, [A-Za-z0-9_-]+ (it names files)
+  std::string name;  // unique, [A-Za-z0-9_+-]+ (it names files)
   localization::MclConfig config;
   InitSpec init;
+  CameraDetectionSpec cameras;
 };
 
 struct OutputSpec {
