@@ -48,8 +48,8 @@ void print_table(const cameras::CalibrationFile& f) {
                   m.position.x(), m.position.y(), m.position.z());
     }
     if (c.outliers > 0)
-      std::printf("%-10s %zu pairs dropped: more than 20 px from the camera the others give\n", "",
-                  c.outliers);
+      std::printf("%-10s %zu pairs dropped: more than %.0f px from the camera the others give\n", "", c.outliers,
+                  scenarios::SelfCalibrationOptions{}.outlier_threshold_px);
     const auto& d = c.detection_model;
     std::printf("%-10s detection model: %s (held-out log-likelihood per detection: gaussian %s, projected %s; %zu "
                 "detections)\n",
@@ -90,10 +90,14 @@ scenarios::SelfCalibrationOptions options_from(const CalibrateCommandOptions& o)
   const auto method = cameras::parse_method(o.method);
   if (!method) throw world::InputError("--method", 0, o.method, "expected tsai, opencv or homography");
   opt.method = *method;
-  if (o.pairs < 6) throw world::InputError("--pairs", 0, std::to_string(o.pairs), "expected at least 6 pairs");
+  if (o.pairs < static_cast<int>(opt.calibration.min_pairs))
+    throw world::InputError("--pairs", 0, std::to_string(o.pairs),
+                            "expected at least " + std::to_string(opt.calibration.min_pairs) + " pairs (the calibration's minimum)");
   opt.collector.pairs.target_pairs = static_cast<std::size_t>(o.pairs);
   if (!(o.spacing >= 0.0)) throw world::InputError("--spacing", 0, std::to_string(o.spacing), "expected metres >= 0");
   opt.collector.pairs.min_spacing_m = o.spacing;
+  if (!(o.marker_height > 0.0 && o.marker_height <= 10.0))
+    throw world::InputError("--marker-height", 0, std::to_string(o.marker_height), "expected metres in (0, 10]");
   opt.collector.marker_height = o.marker_height;
   opt.progress = !o.quiet;
   return opt;
@@ -138,7 +142,7 @@ cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenar
   if (opt.collector.pose_source == scenarios::PoseSource::kEstimate) {
     if (o.map.empty()) throw world::InputError("--map", 0, "", "the estimate pose source on a log needs --map");
     auto map = std::make_shared<const world::OccupancyGrid>(world::load_map_server(o.map));
-    localizer = std::make_unique<localization::Mcl>(scenarios::calibration_tracking_config({}), map, o.seed.value_or(1));
+    localizer = std::make_unique<localization::Mcl>(scenarios::calibration_tracking_config({}), map, 1);
     // Tracking from a known start: the log's first reference pose.
     const world::GroundTruth* first = nullptr;
     for (const auto& m : player.measurements())
@@ -159,6 +163,10 @@ cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenar
 int run_calibrate_command(const CalibrateCommandOptions& o) {
   if (o.scenario.empty() == o.log.empty())
     throw world::InputError("dsmcl calibrate", 0, "", "expected a scenario file or --log FILE (one of them)");
+  if (!o.log.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed))
+    throw world::InputError("dsmcl calibrate", 0, "", "--camera, --set and --seed go with a scenario, not with --log");
+  if (o.log.empty() && (!o.camera_sizes.empty() || !o.map.empty()))
+    throw world::InputError("dsmcl calibrate", 0, "", "--camera-size and --map go with --log, not with a scenario");
   scenarios::SelfCalibrationOptions opt = options_from(o);
   check_out_file(o.out, o.overwrite);
   if (!o.record_log.empty()) {
@@ -190,7 +198,8 @@ Command calibrate_command() {
   c.option("--set", o->sets, "Override a scenario key: key.path=value (repeatable)");
   c.option("--pairs", o->pairs, "Pairs per camera").show_default();
   c.option("--spacing", o->spacing, "Metres between kept pairs").show_default();
-  c.option("--marker-height", o->marker_height, "Log: height of the marker plane, metres").show_default();
+  c.option("--marker-height", o->marker_height, "Log: height of the marker plane, metres (a scenario knows its robot's)")
+      .show_default();
   c.flag("--overwrite", o->overwrite, "Replace an existing calibration file");
   c.flag("--quiet", o->quiet, "No progress line");
   return c;

@@ -27,8 +27,9 @@ std::string figure(double v) {
   std::snprintf(b, sizeof b, "%.4g", v);
   return b;
 }
-std::string figure_or_null(const std::optional<double>& v) { return v ? figure(*v) : "null"; }
-std::string exact_or_null(const std::optional<double>& v) { return v ? exact(*v) : "null"; }
+// Not finite (a floor RMS of infinity, a log-likelihood of -inf) reads back as null too.
+std::string figure_or_null(const std::optional<double>& v) { return v && std::isfinite(*v) ? figure(*v) : "null"; }
+std::string exact_or_null(const std::optional<double>& v) { return v && std::isfinite(*v) ? exact(*v) : "null"; }
 
 std::string list(std::initializer_list<double> values) {
   std::string s = "[";
@@ -143,7 +144,9 @@ DetectionModel parse_model(const YamlNode& n, CameraCalibration& c) {
   m.floor_sigma_m = world::non_negative(n["floor_sigma_m"]);
   if (m.kind == DetectionModel::Kind::kProjected && m.pixel_sigma_px == 0.0 && m.floor_sigma_m == 0.0)
     n["pixel_sigma_px"].fail("expected pixel_sigma_px or floor_sigma_m > 0 for a projected model");
-  c.detection_samples = static_cast<std::size_t>(n.get_int("samples", 0));
+  const int samples = n.get_int("samples", 0);
+  if (samples < 0) n["samples"].fail("expected a count >= 0");
+  c.detection_samples = static_cast<std::size_t>(samples);
   if (auto h = n.child("heldout_log_likelihood")) {
     h->allow_only({"gaussian", "projected"});
     if (auto g = h->child("gaussian")) c.heldout_gaussian = optional_double(*g);
@@ -178,7 +181,7 @@ CameraCalibration parse_camera(const YamlNode& n) {
   c.camera = PinholeCamera(parse_intrinsics(n["intrinsics"]), cp);
   c.detection_model = parse_model(n["detection_model"], c);
   if (auto cmp = n.child("comparison")) {
-    // Report only: read for completeness, not used by a run.
+    // Report only: read back for tools, not used by a run.
     for (const auto& e : cmp->elements()) {
       e.allow_only({"method", "reprojection_rms_px", "floor_rms_m", "fx", "k1", "position", "error"});
       MethodReport r;
@@ -189,6 +192,11 @@ CameraCalibration parse_camera(const YamlNode& n) {
         if (auto f = e.child("floor_rms_m")) r.floor_rms_m = optional_double(*f);
         r.fx = e.get_double("fx", 0.0);
         r.k1 = e.get_double("k1", 0.0);
+        if (auto pos = e.child("position")) {
+          const std::vector<double> v = pos->as_doubles();
+          if (v.size() != 3) pos->fail("expected [x, y, z] in metres");
+          r.position = {v[0], v[1], v[2]};
+        }
       }
       c.comparison.push_back(r);
     }

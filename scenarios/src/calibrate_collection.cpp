@@ -42,11 +42,18 @@ MethodOutcome run_method(cameras::CalibrationMethod method, const std::vector<ca
   return out;
 }
 
+// Every detection through the calibrated camera, but those the calibration
+// would have dropped as gross errors (more than max_error_px from where the
+// camera puts the robot's position).
 std::vector<cameras::DetectionSample> detection_samples(const CameraObservations& obs,
-                                                        const cameras::PinholeCamera& camera, double plane) {
+                                                        const cameras::PinholeCamera& camera, double plane,
+                                                        double max_error_px) {
   std::vector<cameras::DetectionSample> out;
-  for (const auto& d : obs.detections)
+  for (const auto& d : obs.detections) {
+    const auto px = camera.project({d.reference.x(), d.reference.y(), plane});
+    if (!px || (*px - d.pixel).norm() > max_error_px) continue;
     if (auto s = cameras::make_detection_sample(camera, d.pixel, plane, d.reference)) out.push_back(*s);
+  }
   return out;
 }
 
@@ -103,7 +110,7 @@ cameras::CalibrationFile calibrate_collection(const Collection& collection,
     cal.reprojection_rms_px = chosen->reprojection_rms_px;
     cal.camera = chosen->camera;
 
-    const auto samples = detection_samples(obs, cal.camera, plane);
+    const auto samples = detection_samples(obs, cal.camera, plane, opt.outlier_threshold_px);
     // Blocks of consecutive detections alternate between fitting and scoring;
     // at least two of each even for a short drive.
     const std::size_t block = std::max<std::size_t>(1, std::min(opt.model_block_size, samples.size() / 4));

@@ -153,9 +153,11 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       if (frames) world::write_image_atomically(rec.frame_path(fr->camera_id, stamp), fr->image);
       if (!cameras) continue;
       // A frame arrives only while its camera is on: without the robot, it is evidence too.
-      if (auto d = cameras->detect(*fr)) {
-        record_detection(*d, stamp);
-        for (auto& l : locs) l.on_detection(*d, cameras->learned_model(fr->camera_id), rel);
+      if (const auto marker = cameras->find_marker(*fr)) {
+        if (auto d = cameras->to_detection(fr->camera_id, *marker, fr->stamp)) {
+          record_detection(*d, stamp);
+          for (auto& l : locs) l.on_detection(*d, cameras->learned_model(fr->camera_id), rel);
+        }
       } else if (const auto* raster = cameras->raster(fr->camera_id)) {
         for (auto& l : locs) l.on_empty_frame(*raster, fr->stamp);
       }

@@ -162,6 +162,13 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
   if (!calibration_file.empty() && s.cameras.empty())
     throw world::InputError(calibration_file, 0, "", "the scenario has no cameras to calibrate");
   load_calibrations(root, s, calibration_file);
+  // An analytic camera reports nothing when it does not see the robot: no
+  // frame, so no evidence for a negative update.
+  for (std::size_t i = 0; i < s.localizers.size(); ++i)
+    for (const auto& cam : s.cameras)
+      if (s.localizers[i].cameras.negative && cam.detector == sim::CameraConfig::Detector::kAnalytic)
+        root["localizers"].at(i)["camera_detections"]["use"].fail(
+            "negative detections need rendered cameras (camera '" + cam.id + "' is analytic: it reports nothing without the robot)");
   if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);
   return s;
 }

@@ -144,6 +144,7 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   double next_progress = 0.0;
   std::set<std::string> finished;
   while (auto m = simulator.next()) {
+    if (drive.done()) break;  // also when the last legs were skipped or ended out of any camera's view
     collector.on_measurement(*m);
     if (record) record->write(*m);
     if (const auto* frame = std::get_if<world::CameraFrame>(&*m)) {

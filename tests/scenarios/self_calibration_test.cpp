@@ -172,8 +172,14 @@ TEST(SelfCalibration, CalibrationFileLoadsIntoTheScenarioAndReplacesTheTrueCamer
   const auto d = pipeline.to_detection("east", {pixel, 20.0, 1.0}, 3.0);
   ASSERT_TRUE(d);
   EXPECT_LT((d->position - marker.head<2>()).norm(), 0.02);
-  EXPECT_EQ(d->covariance, f.find("east")->detection_model.error(*cameras::back_projection_jacobian(
-                               f.find("east")->camera, pixel, 0.405)).covariance);
+  // The learned model's covariance (millimetres here, learned from the true
+  // pose), not the one the simulator's pixel noise would give.
+  const auto sim_noise = cameras::to_floor_detection(east, {pixel, 20.0, 1.0}, 0.405, s.cameras[1].pixel_noise_px, 3.0,
+                                                     "east");
+  ASSERT_TRUE(sim_noise);
+  EXPECT_GT((d->covariance - sim_noise->covariance).norm(), 0.1 * sim_noise->covariance.norm());
+  EXPECT_GT(d->covariance(0, 0), 0.0);
+  EXPECT_LT(std::sqrt(d->covariance(0, 0)), 0.01);
 
   // A file lacking a camera of the scenario, or naming one it lacks.
   cameras::CalibrationFile west_only = f;

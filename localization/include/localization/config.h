@@ -97,7 +97,7 @@ class ConfigError : public std::invalid_argument {
 void validate(const MclConfig& config);
 
 // Reads one localizer's mapping into an MclConfig, then validates it with
-// validate() above; `name` and `init` may be present and are ignored
+// validate() above; `name`, `init` and `camera_detections` may be present and are ignored
 // (scenarios::parse_localizer reads them). Unknown keys, wrong types and
 // values validate() rejects throw world::InputError naming file, line and key.
 MclConfig parse_mcl_config(const world::YamlNode& node);

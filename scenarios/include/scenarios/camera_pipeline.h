@@ -11,8 +11,9 @@
 // Back-projection goes through each camera's model as the scenario names it
 // (its `calibration` key): the simulator's true camera (`truth`, the
 // default), or the camera from a calibration file (`dsmcl calibrate`) with
-// the detection model learned there. With a calibrated camera nothing here
-// reads the true parameters: they only render the frames.
+// the detection model learned there. With a calibrated camera the true
+// parameters only render the frames and the detector's training frames;
+// nothing that turns a pixel into a floor point reads them.
 
 #include <map>
 #include <memory>

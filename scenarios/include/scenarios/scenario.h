@@ -87,7 +87,7 @@ Scenario load_scenario(const std::string& path, const LoadOptions& options = {})
 // An `init` block: {mode: global} or {mode: pose, pose: [x, y, theta],
 // sigma: [sx, sy, stheta]}; the pose must lie on free space of `map`.
 InitSpec parse_init(const world::YamlNode& node, const world::OccupancyGrid& map);
-// One entry of `localizers`: `name` ([A-Za-z0-9_-]+; `default_name` when
+// One entry of `localizers`: `name` ([A-Za-z0-9_+-]+; `default_name` when
 // absent, required when there is none), the MclConfig keys, and `init`
 // (the entry's own, else `default_init`).
 LocalizerSpec parse_localizer(const world::YamlNode& entry, const world::OccupancyGrid& map,

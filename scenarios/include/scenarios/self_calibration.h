@@ -44,7 +44,7 @@ struct SelfCalibrationOptions {
 };
 
 struct Collection {
-  std::vector<CameraObservations> cameras;  // in the order asked for
+  std::vector<CameraObservations> cameras;  // simulation: in the order asked for; log: by camera id
   std::map<std::string, std::pair<int, int>> image_sizes;  // camera -> (width, height), pixels
   std::vector<std::string> notes;  // what a user should know (a leg skipped, the drive ran out of time)
   double marker_height = 0.405;    // metres: the plane of every pair
