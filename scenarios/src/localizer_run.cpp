@@ -99,8 +99,16 @@ SnapshotInput LocalizerRun::snapshot(const SnapshotScene& scene) const {
   in.scan = scene.scan;
   if (scene.true_path) in.true_path = *scene.true_path;
   in.estimated_path = path_;
+  // What this localizer weighed: detections with the covariance it used,
+  // and the views whose empty frames it counted against the particles there.
   in.detections = scene.detections;
+  if (cameras_.positive)
+    for (auto& d : in.detections)
+      if (scene.learned_cameras.count(d.camera_id) == 0)
+        d.covariance = cameras_.sigma_m * cameras_.sigma_m * Eigen::Matrix2d::Identity();
   in.cameras = scene.cameras;
+  if (cameras_.negative)
+    for (auto& v : in.cameras) v.negative = v.on && scene.empty_cameras.count(v.id) > 0;
   return in;
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct SnapshotScene {
   const std::vector<Eigen::Vector2d>* true_path = nullptr;
   std::vector<world::Detection> detections;  // recent ones
   std::vector<CameraView> cameras;
+  std::set<std::string> learned_cameras;  // their detections carry a learned covariance
+  std::set<std::string> empty_cameras;    // their latest frame showed no robot
 };
 
 class LocalizerRun {

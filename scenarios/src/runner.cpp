@@ -7,6 +7,7 @@
 #include <deque>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "localizer_run.h"
 #include "scenarios/camera_pipeline.h"
@@ -113,6 +114,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   std::optional<world::Pose2> truth;
   std::vector<Eigen::Vector2d> true_path;
   RecentDetections recent;
+  std::set<std::string> empty_cameras;  // cameras whose latest frame showed no robot
   auto record_detection = [&](const world::Detection& d, double stamp) {
     rec.add_detection(d, stamp);
     recent.add(d, stamp);
@@ -153,7 +155,10 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       if (frames) world::write_image_atomically(rec.frame_path(fr->camera_id, stamp), fr->image);
       if (!cameras) continue;
       // A frame arrives only while its camera is on: without the robot, it is evidence too.
-      if (const auto marker = cameras->find_marker(*fr)) {
+      const auto marker = cameras->find_marker(*fr);
+      if (marker) empty_cameras.erase(fr->camera_id);
+      else empty_cameras.insert(fr->camera_id);
+      if (marker) {
         if (auto d = cameras->to_detection(fr->camera_id, *marker, fr->stamp)) {
           record_detection(*d, stamp);
           for (auto& l : locs) l.on_detection(*d, cameras->learned_model(fr->camera_id), rel);
@@ -166,8 +171,10 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       if (truth) true_path.push_back(truth->translation());
       for (std::size_t i = 0; i < locs.size(); ++i) rec.add_row(i, locs[i].on_scan(*scan, stamp, rel, truth, fit_field));
       if (snapshots.due(rel)) {
-        SnapshotScene scene{rel, &sc, scan, truth, &true_path, recent.list(), {}};
+        SnapshotScene scene{rel, &sc, scan, truth, &true_path, recent.list(), {}, {}, empty_cameras};
         if (cameras) scene.cameras = cameras->views();
+        for (const auto& v : scene.cameras)
+          if (cameras->learned_model(v.id)) scene.learned_cameras.insert(v.id);
         for (const auto& l : locs)
           world::write_image_atomically(rec.snapshot_path(l.name(), rel),
                                         draw_snapshot(l.snapshot(scene), sc.outputs.pixels_per_metre));

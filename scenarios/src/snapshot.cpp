@@ -13,7 +13,8 @@ namespace scenarios {
 namespace {
 
 const cv::Scalar kParticle{200, 90, 20}, kTruth{0, 150, 0}, kEstimate{0, 0, 220}, kScan{0, 140, 255},
-    kCamera{180, 60, 160}, kDetection{160, 0, 200}, kTruePath{90, 190, 90}, kEstPath{110, 110, 240};
+    kCamera{180, 60, 160}, kDetection{160, 0, 200}, kTruePath{90, 190, 90}, kEstPath{110, 110, 240},
+    kNegative{120, 70, 60};
 
 }  // namespace
 
@@ -21,8 +22,12 @@ cv::Mat draw_snapshot(const SnapshotInput& in, double ppm) {
   assert(in.map != nullptr);
   world::MapCanvas canvas(*in.map, ppm);
   if (in.geometry) canvas.draw_footprints(in.geometry->footprints());
-  for (const auto& cam : in.cameras)
-    canvas.draw_polygon(cam.floor_polygon, cam.on ? kCamera : cv::Scalar(150, 150, 150), 1, true, 0.18);
+  bool any_negative = false;
+  for (const auto& cam : in.cameras) {
+    canvas.draw_polygon(cam.floor_polygon, cam.on ? (cam.negative ? kNegative : kCamera) : cv::Scalar(150, 150, 150),
+                        1, true, cam.negative ? 0.35 : 0.18);
+    any_negative = any_negative || cam.negative;
+  }
   if (in.has_truth) canvas.draw_path(in.true_path, kTruePath, 2);
   canvas.draw_path(in.estimated_path, kEstPath, 1);
 
@@ -63,6 +68,7 @@ cv::Mat draw_snapshot(const SnapshotInput& in, double ppm) {
   legend.push_back({"laser from estimate", kScan});
   legend.push_back({in.has_truth ? "true / estimated path" : "estimated path", in.has_truth ? kTruePath : kEstPath});
   if (!in.cameras.empty()) legend.push_back({"camera field of view", kCamera});
+  if (any_negative) legend.push_back({"saw nothing (negative update)", kNegative});
   if (!in.detections.empty()) legend.push_back({"detection (2 sigma)", kDetection});
   canvas.draw_legend(legend, 30);  // below the title bar
   canvas.draw_scale_bar();

@@ -75,3 +75,23 @@ TEST(Snapshot, DrawsParticlesPosesAndLegend) {
   cv::minMaxLoc(img(cv::Rect(0, 0, 300, 22)).reshape(1), &min_v);
   EXPECT_LT(min_v, 100);
 }
+
+// A camera view this localizer counted an empty frame of is shaded darker
+// than a plain field of view (the negative region of issue 13).
+TEST(Snapshot, NegativeViewIsShadedDarkerThanAPlainView) {
+  const world::WorldGeometry geometry = world::make_office();
+  const world::OccupancyGrid map = world::rasterize(geometry);
+  scenarios::SnapshotInput in;
+  in.map = &map;
+  in.geometry = &geometry;
+  in.cameras.push_back({"plain", {{2, 2}, {4, 2}, {4, 4}, {2, 4}}, true, false});
+  in.cameras.push_back({"empty", {{6, 2}, {8, 2}, {8, 4}, {6, 4}}, true, true});
+  const cv::Mat img = scenarios::draw_snapshot(in, 40.0);
+  world::MapCanvas reference(map, 40.0);
+  const auto brightness = [&](const Eigen::Vector2d& at) {
+    const cv::Vec3b p = img.at<cv::Vec3b>(reference.to_pixel(at));
+    return p[0] + p[1] + p[2];
+  };
+  // Inside the rooms' free floor, away from furniture: only the shading differs.
+  EXPECT_LT(brightness({7.0, 2.6}) + 60, brightness({3.0, 2.6}));
+}

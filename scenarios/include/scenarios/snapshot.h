@@ -19,6 +19,9 @@ struct CameraView {
   std::string id;
   std::vector<Eigen::Vector2d> floor_polygon;  // visible floor, world frame
   bool on = true;
+  // Its latest frame showed no robot and this localizer weighed that
+  // (a negative detection): shaded darker.
+  bool negative = false;
 };
 
 struct SnapshotInput {
@@ -34,7 +37,7 @@ struct SnapshotInput {
   const world::LaserScan* scan = nullptr;  // drawn from the estimate
   std::vector<Eigen::Vector2d> true_path, estimated_path;
   std::vector<CameraView> cameras;
-  std::vector<world::Detection> detections;  // recent ones, drawn as 2-sigma ellipses
+  std::vector<world::Detection> detections;  // recent ones, drawn as 2-sigma ellipses (the covariance the filter used)
 };
 
 cv::Mat draw_snapshot(const SnapshotInput& input, double pixels_per_metre);
