@@ -182,27 +182,24 @@ TEST(SelfCalibration, CalibrationFileLoadsIntoTheScenarioAndReplacesTheTrueCamer
   EXPECT_LT(std::sqrt(d->covariance(0, 0)), 0.01);
 
   // A file lacking a camera of the scenario, or naming one it lacks.
+  const auto expect_refused = [&](const cameras::CalibrationFile& file, const std::string& name,
+                                  const std::string& message) {
+    const std::string path = (dir / name).string();
+    cameras::write_calibration_file(path, file);
+    try {
+      load(1, path);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const world::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
   cameras::CalibrationFile west_only = f;
   west_only.cameras.pop_back();
-  const std::string lacking = (dir / "west_only.yaml").string();
-  cameras::write_calibration_file(lacking, west_only);
-  try {
-    load(1, lacking);
-    FAIL();
-  } catch (const world::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("lacks camera 'east'"), std::string::npos) << e.what();
-  }
+  expect_refused(west_only, "west_only.yaml", "lacks camera 'east'");
   cameras::CalibrationFile extra = f;
   extra.cameras.push_back(f.cameras[0]);
   extra.cameras.back().name = "north";
-  const std::string named = (dir / "extra.yaml").string();
-  cameras::write_calibration_file(named, extra);
-  try {
-    load(1, named);
-    FAIL();
-  } catch (const world::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'north', which the scenario lacks"), std::string::npos) << e.what();
-  }
+  expect_refused(extra, "extra.yaml", "'north', which the scenario lacks");
 }
 
 TEST(CalibrationCollector, InterpolatesTheReferencePoseAtThePixelsStamp) {
