@@ -33,6 +33,7 @@ struct RunCommandOptions {
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;       // --set key.path=value
   std::string calibration;             // a calibration file for every camera (dsmcl calibrate)
+  std::string record_log;              // also write the run's stream as a CARMEN log
   bool overwrite = false;
   bool frames = false;
   bool quiet = false;

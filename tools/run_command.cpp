@@ -58,6 +58,7 @@ int run_run_command(const RunCommandOptions& o) {
   ro.overwrite = o.overwrite;
   ro.write_frames = o.frames;
   ro.progress = !o.quiet;
+  ro.record_log = o.record_log;
   std::printf("dsmcl run: %s (seed %llu, %.0f s simulated, %zu localizers) -> %s\n", s.name.c_str(),
               static_cast<unsigned long long>(s.seed), s.duration_s, s.localizers.size(), ro.out_dir.c_str());
   std::fflush(stdout);
@@ -65,6 +66,7 @@ int run_run_command(const RunCommandOptions& o) {
   print_summary(r);
   std::printf("run folder: %s (summary.json, metrics.csv, trajectory_*.tum, events.csv, snapshots/)\n",
               r.out_dir.c_str());
+  if (!o.record_log.empty()) std::printf("log: %s\n", o.record_log.c_str());
   return 0;
 }
 
@@ -104,6 +106,7 @@ Command run_command() {
   c.option("--seed", o->seed, "Replace the scenario's seed");
   c.option("--set", o->sets, "Override a scenario key: key.path=value (repeatable)");
   c.option("--calibration", o->calibration, "Calibration file (dsmcl calibrate) for every camera");
+  c.option("--record-log", o->record_log, "Also write the run as a CARMEN log (odometry, scans, reference poses, CAMDET/CAMNODET)");
   c.flag("--overwrite", o->overwrite, "Replace an existing run folder");
   c.flag("--frames", o->frames, "Write camera frames to frames/");
   c.flag("--quiet", o->quiet, "No progress line");

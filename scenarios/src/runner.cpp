@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
+#include <sstream>
 
 #include "localizer_run.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/recorder.h"
 #include "scenarios/snapshot.h"
+#include "sim/logs/carmen_writer.h"
 #include "sim/simulator.h"
 #include "world/atomic_file.h"
 #include "world/distance_field.h"
@@ -37,6 +39,12 @@ namespace {
 
 void prepare_out_dir(const RunOptions& o) {
   check_out_dir(o);
+  if (!o.record_log.empty()) {
+    if (fs::is_directory(o.record_log))
+      throw world::InputError(o.record_log, 0, "", "expected a log file to write, found a folder");
+    if (fs::exists(o.record_log) && !o.overwrite)
+      throw world::InputError(o.record_log, 0, "", "file exists (use --overwrite or another name)");
+  }
   std::error_code ec;
   if (fs::exists(o.out_dir, ec) && !fs::is_empty(o.out_dir, ec)) fs::remove_all(o.out_dir, ec);
 }
@@ -115,6 +123,19 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   std::vector<Eigen::Vector2d> true_path;
   RecentDetections recent;
   std::set<std::string> empty_cameras;  // cameras whose latest frame showed no robot
+  std::ostringstream log;
+  std::optional<sim::CarmenLogWriter> recorder;
+  if (!opt.record_log.empty()) recorder.emplace(log);
+  // What a camera's detector saw, as a log's camera line.
+  const auto record_pixel = [&](const std::string& camera, double at, const std::optional<cameras::MarkerDetection>& mk) {
+    if (!recorder) return;
+    sim::PixelDetection p;
+    p.stamp = at;
+    p.camera_id = camera;
+    p.detected = mk.has_value();
+    if (mk) p.u = mk->centre.x(), p.v = mk->centre.y(), p.size_px = std::max(mk->size_px, 1.0), p.confidence = mk->confidence;
+    recorder->write_detection(p);
+  };
   auto record_detection = [&](const world::Detection& d, double stamp) {
     rec.add_detection(d, stamp);
     recent.add(d, stamp);
@@ -136,6 +157,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     const double rel = stamp - info.start_stamp;
     if (rel > end_s + 1e-9 && opt.stop_at_s >= 0) break;
     last_stamp = stamp;
+    if (recorder) recorder->write(*m);
     if (auto* gt = std::get_if<world::GroundTruth>(&*m)) {
       truth = gt->pose;
     } else if (auto* od = std::get_if<world::OdometryReading>(&*m)) {
@@ -145,6 +167,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       if (cameras) cameras->on_event(*ev);
     } else if (auto* det = std::get_if<world::Detection>(&*m)) {
       // An analytic camera's pixel goes through the camera's model like a frame's.
+      record_pixel(det->camera_id, det->stamp, cameras::MarkerDetection{det->pixel, 0.0, 1.0});
       const auto d = cameras ? cameras->to_detection(det->camera_id, {det->pixel, 0.0, 1.0}, det->stamp) : *det;
       if (d) {
         record_detection(*d, stamp);
@@ -156,6 +179,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       if (!cameras) continue;
       // A frame arrives only while its camera is on: without the robot, it is evidence too.
       const auto marker = cameras->find_marker(*fr);
+      record_pixel(fr->camera_id, fr->stamp, marker);
       if (marker) empty_cameras.erase(fr->camera_id);
       else empty_cameras.insert(fr->camera_id);
       if (marker) {
@@ -193,6 +217,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   std::map<std::string, double> numbers = opt.summary_numbers;
   numbers["realtime_factor"] = result.sim_seconds / std::max(result.wall_seconds, 1e-9);
   result.summaries = rec.finish(result.sim_seconds, result.wall_seconds, numbers, figures);
+  if (recorder) world::write_file_atomically(opt.record_log, log.str());
   return result;
 }
 

@@ -150,6 +150,19 @@ grep -q '"negative_frames_applied": [1-9]' "$work/sym/summary.json" && ok "summa
 expect_code 2 "run bad camera_detections.use" "$dsmcl" run "$sym" --set localizers.1.camera_detections.use=sometimes --out "$work/sym2"
 expect_err_has "bad camera_detections.use names the key" "camera_detections.use"
 
+# dsmcl run --record-log: the run as a CARMEN log that replay reads back
+expect_code 0 "run --record-log" "$dsmcl" run "$src/scenarios/office_cameras.yaml" --set duration=12 --out "$work/rec" \
+  --record-log "$work/rec.log" --quiet
+grep -q "^CAMDET west" "$work/rec.log" && grep -q "^CAMNODET" "$work/rec.log" && grep -q "^ROBOTLASER1" "$work/rec.log" \
+  && grep -q "^TRUEPOS" "$work/rec.log" && ok "recorded log has camera lines, scans and reference poses" || bad "recorded log incomplete"
+expect_code 2 "run --record-log refuses an existing log" "$dsmcl" run "$src/scenarios/office_cameras.yaml" --set duration=1 \
+  --out "$work/rec2" --record-log "$work/rec.log" --quiet
+"$dsmcl" world --generator office --out "$work/office_rec.png" --save-map "$work/office_rec.yaml" > /dev/null
+expect_code 0 "replay the recorded log" "$dsmcl" replay --log "$work/rec.log" --map "$work/office_rec.yaml" --init first \
+  --out "$work/rec_replay" --quiet
+grep -q '"converged_at_s": [0-9]' "$work/rec_replay/summary.json" && ok "replay of the recorded run converges" \
+  || bad "replay of the recorded run: $(head -c 300 "$work/rec_replay/summary.json")"
+
 # dsmcl calibrate: a short drive (20 pairs per camera), the file, a run with it
 cams="$src/scenarios/office_cameras.yaml"
 expect_code 0 "calibrate a short drive" "$dsmcl" calibrate "$cams" --pairs 20 --out "$work/calib.yaml" \

@@ -22,6 +22,10 @@ struct RunOptions {
   bool write_frames = false;           // besides outputs.frames
   bool progress = true;                // a progress line on stderr
   std::map<std::string, double> summary_numbers;  // added to summary.json (a log player's counters)
+  // Also write the run's stream as a CARMEN log (sim::CarmenLogWriter: odometry,
+  // scans, reference poses, a CAMDET or CAMNODET line per camera frame),
+  // written atomically when the run ends. Empty: none.
+  std::string record_log;
 };
 
 struct RunResult {
@@ -34,7 +38,8 @@ struct RunResult {
 };
 
 // Throws world::InputError when the run folder exists and is not empty (and
-// overwrite is off), before anything is written.
+// overwrite is off), or record_log exists (and overwrite is off), before
+// anything is written.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
 // The checks the runs make on options.out_dir before writing, without
