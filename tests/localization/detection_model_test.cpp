@@ -16,12 +16,7 @@ namespace {
 
 using localization_test::office_grid;
 
-MclConfig small_config() {
-  MclConfig c;
-  c.min_particles = 200;
-  c.max_particles = 2000;
-  return c;
-}
+using localization_test::small_config;
 
 const Eigen::Matrix2d kCovariance = (Eigen::Matrix2d() << 0.04, 0.01, 0.01, 0.0225).finished();
 

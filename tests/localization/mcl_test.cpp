@@ -13,12 +13,7 @@ namespace {
 using localization_test::office_grid;
 using testing_util::PoseNear;
 
-MclConfig small_config() {
-  MclConfig c;
-  c.min_particles = 200;
-  c.max_particles = 2000;
-  return c;
-}
+using localization_test::small_config;
 
 // A scan seen from `pose` in the office, noiseless.
 world::LaserScan office_scan(const world::Pose2& pose) {

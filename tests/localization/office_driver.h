@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "localization/config.h"
 #include "world/measurements.h"
 #include "world/occupancy_grid.h"
 
@@ -56,5 +57,13 @@ class OfficeDriver {
   double time_ = 0.0;
   world::Pose2 truth_, odometry_;
 };
+
+// A filter small enough for unit tests: 200..2000 particles (KLD on).
+inline localization::MclConfig small_config() {
+  localization::MclConfig c;
+  c.min_particles = 200;
+  c.max_particles = 2000;
+  return c;
+}
 
 }  // namespace localization_test

@@ -17,12 +17,7 @@ namespace {
 using localization_test::office_grid;
 using Ring = VisibilityRaster::Ring;
 
-MclConfig small_config() {
-  MclConfig c;
-  c.min_particles = 200;
-  c.max_particles = 2000;
-  return c;
-}
+using localization_test::small_config;
 
 VisibilityRasterParams rate(double detection_rate, double min_miss_factor = 0.05) {
   VisibilityRasterParams p;
