@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <vector>
 
 #include "cameras/detection_model.h"
 #include "cameras/floor_detection.h"
@@ -28,6 +29,28 @@ void add_image_noise(std::vector<cameras::LabelledFrame>& frames, double stddev,
   }
 }
 
+// The marker's equivalent diameter (2 sqrt(area / pi)) in the image of
+// `camera` with the robot at `p`: the disc's rim projected; 0 when any of it
+// is behind the camera.
+double marker_diameter_px(const cameras::PinholeCamera& camera, const Eigen::Vector2d& p, double height,
+                          double radius) {
+  constexpr int kRim = 16;
+  std::vector<Eigen::Vector2d> rim;
+  for (int k = 0; k < kRim; ++k) {
+    const double a = 2.0 * M_PI * k / kRim;
+    const auto px = camera.project({p.x() + radius * std::cos(a), p.y() + radius * std::sin(a), height});
+    if (!px) return 0.0;
+    rim.push_back(*px);
+  }
+  double twice_area = 0.0;
+  for (int k = 0; k < kRim; ++k) {
+    const Eigen::Vector2d& a = rim[k];
+    const Eigen::Vector2d& b = rim[(k + 1) % kRim];
+    twice_area += a.x() * b.y() - b.x() * a.y();
+  }
+  return 2.0 * std::sqrt(std::abs(twice_area) / 2.0 / M_PI);
+}
+
 }  // namespace
 
 CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& params) {
@@ -44,19 +67,24 @@ CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& p
     const cameras::FloorRegion view = cameras::visible_floor_region(cam.model(), sc.geometry, marker_plane);
     localization::VisibilityRasterParams rp;
     rp.detection_rate = params.detection_rate;
-    // The detector needs most of the marker in view (cameras/README.md): near
-    // the edge of the region a robot that is there is often not found, and
+    // Where the detector finds the robot at its measured rate
+    // (cameras/README.md: frames with >= 80 % of the marker in view and an
+    // equivalent diameter of >= 8 px). Near the edge of the region a robot that
+    // is there is often not found, and far away its marker is too small:
     // counting that as evidence against it would push the belief out of view.
     const double margin = robot.marker.radius + 0.05;  // metres
-    const auto fully_in_view = [&view, margin](const Eigen::Vector2d& p) {
+    const cameras::PinholeCamera& model = cam.model();
+    const double height = marker_height_, radius = robot.marker.radius;
+    const double min_diameter_px = params.min_marker_diameter_px;
+    const auto detectable = [&view, &model, margin, height, radius, min_diameter_px](const Eigen::Vector2d& p) {
       for (int k = 0; k < 8; ++k) {
         const double a = k * M_PI / 4.0;
         if (!view.contains(p + margin * Eigen::Vector2d(std::cos(a), std::sin(a)))) return 0.0;
       }
-      return 1.0;
+      return marker_diameter_px(model, p, height, radius) >= min_diameter_px ? 1.0 : 0.0;
     };
     cam.raster =
-        std::make_shared<const localization::VisibilityRaster>(c.id, view.outer, view.holes, *sc.map, rp, fully_in_view);
+        std::make_shared<const localization::VisibilityRaster>(c.id, view.outer, view.holes, *sc.map, rp, detectable);
     index_[c.id] = cameras_.size();
     if (!c.enabled) off_.insert(c.id);
     any_rendered = any_rendered || rendered(c);

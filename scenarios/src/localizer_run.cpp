@@ -71,7 +71,9 @@ void LocalizerRun::on_detection(const world::Detection& d, bool learned, double 
   if (!detection_model_) return;
   localization::DetectionObservation obs{d.stamp, d.camera_id, d.position, d.covariance};
   if (!learned) obs.covariance = cameras_.sigma_m * cameras_.sigma_m * Eigen::Matrix2d::Identity();
-  if (!mcl_->apply_detection(*detection_model_, obs)) return;  // older than the odometry kept
+  const bool applied = cameras_.resetting ? mcl_->apply_detection(*detection_model_, obs, *cameras_.resetting)
+                                          : mcl_->apply_detection(*detection_model_, obs);
+  if (!applied) return;  // older than the odometry kept
   ++detections_applied_;
   if (!first_detection_s_) first_detection_s_ = rel;
 }
@@ -123,6 +125,7 @@ LocalizerSummary LocalizerRun::figures() const {
   f.detections_applied = detections_applied_;
   f.negative_frames_applied = negative_frames_applied_;
   f.first_detection_s = first_detection_s_;
+  f.detection_resets = mcl_->detection_reset_count();
   return f;
 }
 

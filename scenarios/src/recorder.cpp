@@ -141,6 +141,7 @@ std::vector<LocalizerSummary> RunRecorder::finish(double sim_seconds, double wal
       out.back().detections_applied = f.detections_applied;
       out.back().negative_frames_applied = f.negative_frames_applied;
       out.back().first_detection_s = f.first_detection_s;
+      out.back().detection_resets = f.detection_resets;
     }
   }
   metrics_.flush();
@@ -182,7 +183,8 @@ void RunRecorder::write_summary(bool complete, double sim_s, double wall_s, cons
       << ", \"beams_within_10cm_whole_run\": " << json_num(x.beams_within_10cm_whole_run)
       << ", \"detections_applied\": " << x.detections_applied
       << ", \"negative_frames_applied\": " << x.negative_frames_applied
-      << ", \"first_detection_s\": " << json_num(x.first_detection_s) << ", \"recoveries\": [";
+      << ", \"first_detection_s\": " << json_num(x.first_detection_s)
+      << ", \"detection_resets\": " << x.detection_resets << ", \"recoveries\": [";
     for (std::size_t k = 0; k < x.recoveries.size(); ++k) {
       const auto& r = x.recoveries[k];
       j << (k ? ", " : "") << "{\"kidnap_at_s\": " << json_num(r.kidnap_at_s)

@@ -77,11 +77,19 @@ class RecentDetections {
  public:
   void add(const world::Detection& d, double stamp) {
     recent_.push_back(d);
-    while (!recent_.empty() && recent_.front().stamp < stamp - 2.0) recent_.pop_front();
+    drop_before(stamp - kSeconds);
   }
-  std::vector<world::Detection> list() const { return {recent_.begin(), recent_.end()}; }
+  // Those of the kSeconds before `stamp` (none once the cameras stopped seeing the robot).
+  std::vector<world::Detection> list(double stamp) {
+    drop_before(stamp - kSeconds);
+    return {recent_.begin(), recent_.end()};
+  }
 
  private:
+  static constexpr double kSeconds = 2.0;
+  void drop_before(double t) {
+    while (!recent_.empty() && recent_.front().stamp < t) recent_.pop_front();
+  }
   std::deque<world::Detection> recent_;
 };
 
@@ -195,7 +203,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       if (truth) true_path.push_back(truth->translation());
       for (std::size_t i = 0; i < locs.size(); ++i) rec.add_row(i, locs[i].on_scan(*scan, stamp, rel, truth, fit_field));
       if (snapshots.due(rel)) {
-        SnapshotScene scene{rel, &sc, scan, truth, &true_path, recent.list(), {}, {}, empty_cameras};
+        SnapshotScene scene{rel, &sc, scan, truth, &true_path, recent.list(stamp), {}, {}, empty_cameras};
         if (cameras) scene.cameras = cameras->views();
         for (const auto& v : scene.cameras)
           if (cameras->learned_model(v.id)) scene.learned_cameras.insert(v.id);

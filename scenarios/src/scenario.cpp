@@ -60,10 +60,11 @@ bool valid_name(const std::string& s, bool plus = false) {
   return true;
 }
 
-// camera_detections: {use: none | positive | negative | positive+negative, sigma: m, outlier_weight: 0..1}
+// camera_detections: {use: none | positive | negative | positive+negative, sigma: m, outlier_weight: 0..1,
+//                     reset_share: 0..1 (0: off), reset_below: 0..1}
 CameraDetectionSpec parse_camera_detections(const YamlNode& n) {
   n.expect_map();
-  n.allow_only({"use", "sigma", "outlier_weight"});
+  n.allow_only({"use", "sigma", "outlier_weight", "reset_share", "reset_below"});
   CameraDetectionSpec c;
   const std::string use = n.get_string("use", "none");
   if (use == "positive") c.positive = true;
@@ -72,6 +73,14 @@ CameraDetectionSpec parse_camera_detections(const YamlNode& n) {
   else if (use != "none") n["use"].fail("expected none, positive, negative or positive+negative");
   if (auto v = n.child("sigma")) c.sigma_m = world::in_range(*v, 1e-3, 10.0);
   if (auto v = n.child("outlier_weight")) c.model.outlier_weight = world::in_range(*v, 0.0, 0.999);
+  if (auto v = n.child("reset_below")) c.resetting->below = world::in_range(*v, 1e-6, 1.0);
+  if (auto v = n.child("reset_share")) {
+    const double share = world::in_range(*v, 0.0, 0.9);
+    if (share == 0.0) c.resetting.reset();
+    else c.resetting->share = share;
+  }
+  if (!c.positive && (n.has("reset_share") || n.has("reset_below")))
+    n.fail("reset_share and reset_below go with positive detections (use: positive or positive+negative)");
   return c;
 }
 

@@ -149,5 +149,104 @@ TEST(DetectionFilter, OneDetectionEndsGlobalLocalization) {
   EXPECT_LT(converged_without, converged_with);
 }
 
+// Sensor resetting (DetectionResetting): a filter sure the robot is at
+// (3, 2.5) gets a detection at (7, 2) (a kidnapping, or a wrong hypothesis).
+struct ResetCase {
+  std::shared_ptr<const world::OccupancyGrid> grid = office_grid();
+  Mcl mcl;
+  DetectionModel model;
+  explicit ResetCase(std::uint64_t seed) : mcl(fixed_count_config(2000), grid, seed), model({}, *grid) {
+    mcl.initialize_gaussian({3.0, 2.5, 0.0}, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  }
+  static MclConfig fixed_count_config(std::size_t n) {
+    MclConfig c;
+    c.kld.enabled = false;
+    c.min_particles = c.max_particles = n;
+    return c;
+  }
+  // Weight and count of the particles within 0.6 m of `p`.
+  std::pair<double, std::size_t> near(const Eigen::Vector2d& p) const {
+    const std::vector<double> w = mcl.weights();
+    double weight = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < mcl.size(); ++i)
+      if ((mcl.particles().pose(i).translation() - p).norm() < 0.6) weight += w[i], ++count;
+    return {weight, count};
+  }
+};
+
+const Eigen::Matrix2d kSigma15cm = Eigen::Matrix2d::Identity() * 0.0225;
+
+TEST(DetectionResetting, UnexplainedDetectionGivesItsShareToDrawsAtTheDetection) {
+  ResetCase c(1);
+  const DetectionResetting resetting{0.5, 0.1};
+  ASSERT_TRUE(c.mcl.apply_detection(c.model, {0.0, "cam", {7.0, 2.0}, kSigma15cm}, resetting));
+  EXPECT_EQ(c.mcl.detection_reset_count(), 1u);
+  const auto [weight, count] = c.near({7.0, 2.0});
+  EXPECT_NEAR(weight, 0.1, 1e-9);
+  EXPECT_GE(count, 195u);  // 200 drawn, a few beyond 0.6 m (4 sigma)
+  // The old belief keeps the rest of the weight, and its shape.
+  const auto [old_weight, old_count] = c.near({3.0, 2.5});
+  EXPECT_NEAR(old_weight, 0.9, 1e-9);
+  EXPECT_EQ(old_count, 1800u);
+  // Headings uniform: the camera cannot see them.
+  double cos_sum = 0.0, sin_sum = 0.0;
+  for (std::size_t i = 0; i < c.mcl.size(); ++i)
+    if ((c.mcl.particles().pose(i).translation() - Eigen::Vector2d(7.0, 2.0)).norm() < 0.6)
+      cos_sum += std::cos(c.mcl.thetas()[i]), sin_sum += std::sin(c.mcl.thetas()[i]);
+  EXPECT_LT(std::hypot(cos_sum, sin_sum) / static_cast<double>(count), 0.2);
+}
+
+TEST(DetectionResetting, SecondDetectionThereMovesTheBelief) {
+  ResetCase c(2);
+  const DetectionResetting resetting;
+  c.mcl.apply_detection(c.model, {0.0, "cam", {7.0, 2.0}, kSigma15cm}, resetting);
+  c.mcl.apply_detection(c.model, {0.0, "cam", {7.0, 2.0}, kSigma15cm}, resetting);
+  // The draws explain the second one: no second reset, and they take the belief.
+  EXPECT_EQ(c.mcl.detection_reset_count(), 1u);
+  EXPECT_GT(c.near({7.0, 2.0}).first, 0.99);
+}
+
+TEST(DetectionResetting, ExplainedDetectionDoesNotReset) {
+  ResetCase c(3);
+  c.mcl.apply_detection(c.model, {0.0, "cam", {3.05, 2.45}, kSigma15cm}, DetectionResetting{});
+  EXPECT_EQ(c.mcl.detection_reset_count(), 0u);
+  EXPECT_NEAR(c.near({3.0, 2.5}).first, 1.0, 1e-9);
+}
+
+TEST(DetectionResetting, DrawsAreWhereTheCameraSawTheRobotAtTheCaptureStamp) {
+  // 1 m of odometry straight ahead since the last update; the camera saw the
+  // robot at (7, 2) at the latest reading. Particles are kept as of the last
+  // update, so a draw moved by that metre (along its own heading) must land
+  // at (7, 2), and the draw itself lies on a 1 m ring around it.
+  ResetCase c(4);
+  c.mcl.on_odometry({0.0, {0.0, 0.0, 0.0}});
+  c.mcl.on_odometry({1.0, {1.0, 0.0, 0.0}});
+  c.mcl.apply_detection(c.model, {1.0, "cam", {7.0, 2.0}, kSigma15cm}, DetectionResetting{});
+  ASSERT_EQ(c.mcl.detection_reset_count(), 1u);
+  std::size_t drawn = 0, landed = 0, on_ring = 0;
+  for (std::size_t i = 0; i < c.mcl.size(); ++i) {
+    const world::Pose2 p = c.mcl.particles().pose(i);
+    if ((p.translation() - Eigen::Vector2d(3.0, 2.5)).norm() < 0.6) continue;
+    ++drawn;
+    landed += (p.compose({1.0, 0.0, 0.0}).translation() - Eigen::Vector2d(7.0, 2.0)).norm() < 0.6;
+    on_ring += std::abs((p.translation() - Eigen::Vector2d(7.0, 2.0)).norm() - 1.0) < 0.6;
+  }
+  EXPECT_EQ(drawn, 200u);
+  EXPECT_GE(landed, 195u);
+  EXPECT_GE(on_ring, 195u);
+  // The estimate still is the old belief (90 % of the weight), moved by the metre.
+  EXPECT_NEAR(c.mcl.estimate().pose.x, 4.0, 0.05);
+}
+
+TEST(DetectionResetting, InvalidParametersAreRefusedBeforeAnythingChanges) {
+  ResetCase c(5);
+  const DetectionObservation d{0.0, "cam", {7.0, 2.0}, kSigma15cm};
+  EXPECT_THROW(c.mcl.apply_detection(c.model, d, DetectionResetting{0.0, 0.1}), std::invalid_argument);
+  EXPECT_THROW(c.mcl.apply_detection(c.model, d, DetectionResetting{0.5, 1.0}), std::invalid_argument);
+  EXPECT_EQ(c.mcl.detection_count(), 0u);
+  EXPECT_NEAR(c.near({3.0, 2.5}).first, 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace localization

@@ -3,12 +3,15 @@
 // ends in either half. symmetric_corridor: one camera the robot passes;
 // symmetric_unseen: a camera that only the robot's mirror image would pass,
 // so only negative detections can tell. 20 seeds each, the count.
+// And office_kidnap: recovery time with and without cameras.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
@@ -58,6 +61,46 @@ TEST(CameraFusion, SymmetricUnseenOnlyNegativeDetectionsTellTheHalves) {
   // cannot tell the halves (a coin flip: at most 16 of 20 at p < 0.01).
   EXPECT_LE(right.at("laser+cameras"), 16);
   EXPECT_LE(right.at("laser"), 16);
+}
+
+// office_kidnap over 20 seeds: recovery time (s from the kidnap to being
+// within 0.3 m again for good) per localizer, never when it did not.
+TEST(CameraFusion, KidnapRecoveryWithAndWithoutCameras) {
+  const auto dir = testing_util::scratch_dir("camera_fusion_kidnap");
+  constexpr int kSeeds = 20;
+  std::map<std::string, std::vector<double>> times;
+  std::map<std::string, int> never;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    LoadOptions lo;
+    lo.seed = static_cast<std::uint64_t>(seed);
+    lo.overrides = {"outputs.snapshot_times=[]"};
+    const Scenario s = load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/office_kidnap.yaml", lo);
+    RunOptions ro;
+    ro.out_dir = (dir / "run").string();
+    ro.overwrite = true;
+    ro.progress = false;
+    const RunResult r = run_scenario(s, ro);
+    for (std::size_t i = 0; i < r.localizers.size(); ++i) {
+      const auto& rec = r.summaries[i].recoveries;
+      ASSERT_EQ(rec.size(), 1u) << r.localizers[i];
+      if (rec[0].recovered_at_s) times[r.localizers[i]].push_back(*rec[0].recovered_at_s - rec[0].kidnap_at_s);
+      else ++never[r.localizers[i]];
+    }
+  }
+  std::map<std::string, double> median;
+  for (auto& [name, t] : times) {
+    std::sort(t.begin(), t.end());
+    median[name] = t[t.size() / 2];
+    std::printf("office_kidnap: %s recovered in %zu of %d seeds; recovery time median %.1f s, range %.1f-%.1f s\n",
+                name.c_str(), t.size(), kSeeds, median[name], t.front(), t.back());
+  }
+  // Augmented MCL recovers on its own, the camera localizers at their first detection.
+  EXPECT_EQ(times["laser"].size(), 20u);
+  EXPECT_EQ(times["laser+cameras"].size(), 20u);
+  EXPECT_EQ(times["laser+cameras+negative"].size(), 20u);
+  EXPECT_LT(median["laser+cameras"], 0.5 * median["laser"]);
+  EXPECT_LT(median["laser+cameras+negative"], 0.5 * median["laser"]);
+  EXPECT_GE(never["no_recovery"], 15);
 }
 
 }  // namespace

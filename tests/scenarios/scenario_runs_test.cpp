@@ -88,7 +88,7 @@ TEST(ShippedScenarios, OfficeKidnapRecovers) {
   const RunFolder r = run("office_kidnap");
   ASSERT_TRUE(r.summary["complete"].as<bool>());
   EXPECT_EQ(r.summary["events"]["kidnap"].as<int>(), 1);
-  const auto rec = r.summary["localizers"]["augmented"]["recoveries"];
+  const auto rec = r.summary["localizers"]["laser"]["recoveries"];
   ASSERT_EQ(rec.size(), 1u);
   EXPECT_GE(num(rec[0]["recovery_time_s"]), 0.0);
   EXPECT_LE(num(rec[0]["recovery_time_s"]), 30.0);

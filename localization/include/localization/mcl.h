@@ -70,6 +70,12 @@ class Mcl {
   // Throws std::invalid_argument (the model's) for an invalid covariance,
   // before anything changes.
   bool apply_detection(const DetectionModel& model, const DetectionObservation& detection);
+  // The same, then sensor resetting when the belief cannot explain the
+  // detection (DetectionResetting); the drawn poses are the robot's at the
+  // capture stamp, moved to now by the odometry since, like every particle.
+  // Throws std::invalid_argument for `below` outside (0, 1] or `share` outside (0, 1).
+  bool apply_detection(const DetectionModel& model, const DetectionObservation& detection,
+                       const DetectionResetting& resetting);
   // A camera that is on processed a frame captured at `stamp` and did not
   // find the robot: weights times the raster's factor, one lookup per particle.
   bool apply_negative_detection(const VisibilityRaster& raster, double stamp);
@@ -82,6 +88,8 @@ class Mcl {
   std::optional<world::Pose2> odometry_at(double stamp) const { return odometry_history_.at(stamp); }
   std::size_t detection_count() const { return detections_; }
   std::size_t negative_detection_count() const { return negative_detections_; }
+  // Detections that reset part of the belief (apply_detection with resetting).
+  std::size_t detection_reset_count() const { return detection_resets_; }
 
   // The heaviest cluster's mean and covariance, and all clusters. Poses are
   // moved by the odometry received since the last update, so the estimate
@@ -160,7 +168,12 @@ class Mcl {
   // reweigh, 3 with this; localization_bench); invalid after any other weight change.
   std::vector<double> linear_weights_;
   bool linear_weights_valid_ = false;
-  std::size_t detections_ = 0, negative_detections_ = 0;
+  std::size_t detections_ = 0, negative_detections_ = 0, detection_resets_ = 0;
+  // Weighs by one detection; returns P(inlier | belief) (0 on a collapse), or
+  // nothing when `stamp` is older than the odometry kept.
+  std::optional<double> weigh_detection(const DetectionLikelihood& likelihood, double stamp);
+  // Replaces the lightest particles by draws from the detection (DetectionResetting).
+  void reset_from_detection(const DetectionObservation& detection, double share, const world::Pose2& offset);
   // Augmented MCL state: logs of the slow and fast averages of the per-beam likelihood.
   double log_w_slow_ = 0.0, log_w_fast_ = 0.0;
   bool recovery_started_ = false;

@@ -41,6 +41,9 @@ struct CameraPipelineParams {
   // The detector finds the robot in this share of frames where it is in view
   // (cameras/README.md: 99.5 % of 776 eligible frames): the negative update's rate.
   double detection_rate = 0.995;
+  // ... for markers of at least this equivalent diameter (the same figures):
+  // smaller ones are no evidence either way.
+  double min_marker_diameter_px = 8.0;
 };
 
 class CameraPipeline {

@@ -51,6 +51,7 @@ struct LocalizerSummary {
   std::size_t detections_applied = 0;       // positive: a camera saw the robot
   std::size_t negative_frames_applied = 0;  // negative: a camera that is on saw nothing
   std::optional<double> first_detection_s;  // seconds from the start, of the first one applied
+  std::size_t detection_resets = 0;         // detections the belief could not explain: sensor resetting
 };
 
 // Share of the scan's valid beams (range_min < r < range_max) whose end

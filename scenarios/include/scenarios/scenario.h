@@ -41,6 +41,9 @@ struct CameraDetectionSpec {
   // simulator's own pixel noise, or the filter would be judged by its noise generator.
   double sigma_m = 0.15;
   localization::DetectionModelParams model;  // the outlier floor
+  // Sensor resetting from a detection the belief cannot explain (global
+  // localization, kidnapping); nothing: never (`reset_share: 0`).
+  std::optional<localization::DetectionResetting> resetting = localization::DetectionResetting{};
 };
 
 struct LocalizerSpec {

@@ -41,12 +41,31 @@ class DetectionLikelihood {
 
   double operator()(const world::Pose2& pose) const { return at(pose.x, pose.y); }
   double at(double x, double y) const;
+  // log(eps * outlier density): the likelihood of a pose the Gaussian does not reach.
+  double log_outlier() const { return log_outlier_; }
+  Eigen::Vector2d mean() const { return {mean_x_, mean_y_}; }
 
  private:
   double mean_x_, mean_y_;
   double info_xx_, info_xy_, info_yy_;  // inverse covariance, 1/m^2
   double log_gaussian_peak_;            // log((1 - eps) / (2 pi sqrt(det covariance)))
   double log_outlier_;                  // log(eps * outlier density); -inf for eps 0
+};
+
+// Sensor resetting (Lenser and Veloso 2000) for a detection the belief cannot
+// explain: the robot is where the camera saw it and no particle is there
+// (global localization before the particles found it, a kidnapping). The
+// filter then gives `share` of its weight, and as many of its lightest
+// particles, to poses drawn from the detection's Gaussian with uniform
+// headings, and lets the laser and the next detections weigh them. The
+// belief explains the detection with probability
+//   P(inlier | belief) = 1 - eps * outlier density / p(detection | belief);
+// resetting starts below `below`. A tracking filter keeps it near 1 - eps, so
+// it never resets; a single false detection draws `share` of the weight to a
+// place the laser then refutes, while the rest of the belief keeps its shape.
+struct DetectionResetting {
+  double below = 0.5;  // in (0, 1]
+  double share = 0.1;  // in (0, 1)
 };
 
 class DetectionModel {

@@ -1,0 +1,136 @@
+# The paper's office (scenarios/paper_office.yaml): a 56 m corridor with 14
+# identical offices on each side (4 m apart, doors and furniture in the same
+# places), closed by a plain wall in the west and a lobby in the east (a
+# reception desk, two pillars, a bench). Along the corridor every office looks
+# like the next to a laser: only the two ends tell where the robot is.
+name: paper_office
+walls:
+  - {from: [0, 6], to: [0, 10]}
+  - {from: [0, 4], to: [0, 0]}
+  - {from: [4, 6], to: [4, 10]}
+  - {from: [4, 4], to: [4, 0]}
+  - {from: [8, 6], to: [8, 10]}
+  - {from: [8, 4], to: [8, 0]}
+  - {from: [12, 6], to: [12, 10]}
+  - {from: [12, 4], to: [12, 0]}
+  - {from: [16, 6], to: [16, 10]}
+  - {from: [16, 4], to: [16, 0]}
+  - {from: [20, 6], to: [20, 10]}
+  - {from: [20, 4], to: [20, 0]}
+  - {from: [24, 6], to: [24, 10]}
+  - {from: [24, 4], to: [24, 0]}
+  - {from: [28, 6], to: [28, 10]}
+  - {from: [28, 4], to: [28, 0]}
+  - {from: [32, 6], to: [32, 10]}
+  - {from: [32, 4], to: [32, 0]}
+  - {from: [36, 6], to: [36, 10]}
+  - {from: [36, 4], to: [36, 0]}
+  - {from: [40, 6], to: [40, 10]}
+  - {from: [40, 4], to: [40, 0]}
+  - {from: [44, 6], to: [44, 10]}
+  - {from: [44, 4], to: [44, 0]}
+  - {from: [48, 6], to: [48, 10]}
+  - {from: [48, 4], to: [48, 0]}
+  - {from: [52, 6], to: [52, 10]}
+  - {from: [52, 4], to: [52, 0]}
+  - {from: [56, 6], to: [56, 10]}
+  - {from: [56, 4], to: [56, 0]}
+  - {from: [0, 6], to: [0, 4]}
+  - {from: [0, 10], to: [56, 10]}
+  - {from: [0, 0], to: [56, 0]}
+  - {from: [0, 6], to: [1.5, 6]}
+  - {from: [2.4, 6], to: [5.5, 6]}
+  - {from: [6.4, 6], to: [9.5, 6]}
+  - {from: [10.4, 6], to: [13.5, 6]}
+  - {from: [14.4, 6], to: [17.5, 6]}
+  - {from: [18.4, 6], to: [21.5, 6]}
+  - {from: [22.4, 6], to: [25.5, 6]}
+  - {from: [26.4, 6], to: [29.5, 6]}
+  - {from: [30.4, 6], to: [33.5, 6]}
+  - {from: [34.4, 6], to: [37.5, 6]}
+  - {from: [38.4, 6], to: [41.5, 6]}
+  - {from: [42.4, 6], to: [45.5, 6]}
+  - {from: [46.4, 6], to: [49.5, 6]}
+  - {from: [50.4, 6], to: [53.5, 6]}
+  - {from: [54.4, 6], to: [56, 6]}
+  - {from: [0, 4], to: [0.6, 4]}
+  - {from: [1.5, 4], to: [4.6, 4]}
+  - {from: [5.5, 4], to: [8.6, 4]}
+  - {from: [9.5, 4], to: [12.6, 4]}
+  - {from: [13.5, 4], to: [16.6, 4]}
+  - {from: [17.5, 4], to: [20.6, 4]}
+  - {from: [21.5, 4], to: [24.6, 4]}
+  - {from: [25.5, 4], to: [28.6, 4]}
+  - {from: [29.5, 4], to: [32.6, 4]}
+  - {from: [33.5, 4], to: [36.6, 4]}
+  - {from: [37.5, 4], to: [40.6, 4]}
+  - {from: [41.5, 4], to: [44.6, 4]}
+  - {from: [45.5, 4], to: [48.6, 4]}
+  - {from: [49.5, 4], to: [52.6, 4]}
+  - {from: [53.5, 4], to: [56, 4]}
+  - {from: [56, 10], to: [56, 11]}
+  - {from: [56, 0], to: [56, -1]}
+  - {from: [56, 11], to: [66, 11]}
+  - {from: [56, -1], to: [66, -1]}
+  - {from: [66, -1], to: [66, 11]}
+boxes:
+  - {center: [3, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [0.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [2.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [3.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [7, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [4.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [6.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [7.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [11, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [8.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [10.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [11.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [15, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [12.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [14.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [15.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [19, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [16.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [18.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [19.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [23, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [20.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [22.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [23.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [27, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [24.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [26.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [27.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [31, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [28.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [30.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [31.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [35, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [32.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [34.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [35.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [39, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [36.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [38.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [39.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [43, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [40.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [42.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [43.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [47, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [44.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [46.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [47.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [51, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [48.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [50.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [51.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [55, 9.3], size: [1.4, 0.7], yaw: 0, height: 0.75}
+  - {center: [52.45, 8], size: [0.5, 1.2], yaw: 0, height: 1.6}
+  - {center: [54.5, 0.8], size: [1.2, 0.6], yaw: 0, height: 0.75}
+  - {center: [55.6, 2.5], size: [0.5, 0.9], yaw: 0, height: 1.6}
+  - {center: [59, 8.5], size: [2, 0.6], yaw: 0, height: 1.1}
+  - {center: [63, 2], size: [0.5, 0.5], yaw: 0, height: 2.5}
+  - {center: [63.5, 7], size: [0.5, 0.5], yaw: 0, height: 2.5}
+  - {center: [58.5, 1], size: [1.5, 0.8], yaw: 0.5, height: 0.45}
