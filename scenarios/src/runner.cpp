@@ -164,7 +164,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     // Snapshot, progress and stop times count from the first stamp (a log's are epoch seconds).
     const double rel = stamp - info.start_stamp;
     if (rel > end_s + 1e-9 && opt.stop_at_s >= 0) break;
-    last_stamp = stamp;
+    last_stamp = std::max(last_stamp, stamp);  // a late camera's frame carries its capture stamp
     if (recorder) recorder->write(*m);
     if (auto* gt = std::get_if<world::GroundTruth>(&*m)) {
       truth = gt->pose;

@@ -73,7 +73,7 @@ cameras::CameraIntrinsics parse_intrinsics(const YamlNode& n) {
 CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, double physics_hz) {
   n.expect_map();
   n.allow_only({"id", "position", "look_at", "yaw_deg", "pitch_deg", "roll_deg", "width", "height", "hfov_deg", "fx",
-                "fy", "cx", "cy", "k1", "k2", "rate", "detector", "pixel_noise", "image_noise", "enabled",
+                "fy", "cx", "cy", "k1", "k2", "rate", "latency", "detector", "pixel_noise", "image_noise", "enabled",
                 "calibration"});
   CameraConfig c;
   const YamlNode id = n["id"];
@@ -82,6 +82,7 @@ CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, 
   c.pose = parse_pose(n);
   c.intrinsics = parse_intrinsics(n);
   if (auto v = n.child("rate")) c.rate_hz = world::in_range(*v, 1e-3, physics_hz);
+  if (auto v = n.child("latency")) c.latency_s = world::in_range(*v, 0.0, 10.0);
   const std::string detector = n.get_string("detector", "rendered");
   if (detector == "rendered") c.detector = CameraConfig::Detector::kRendered;
   else if (detector == "analytic") c.detector = CameraConfig::Detector::kAnalytic;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -49,14 +50,16 @@ void Simulator::add_frame_sensor(std::unique_ptr<FrameSensor> sensor, bool on) {
   assert(sensor != nullptr && sensor->period_s() > 0.0);
   if (!on) cameras_off_.insert(sensor->id());
   const long period = steps_for_period(sensor->period_s());
-  frame_sources_.push_back({std::move(sensor), period});
+  const long latency = std::lround(sensor->latency_s() * config_.physics_hz);
+  frame_sources_.push_back({std::move(sensor), period, latency});
 }
 
 void Simulator::add_detection_sensor(std::unique_ptr<DetectionSensor> sensor, bool on) {
   assert(sensor != nullptr && sensor->period_s() > 0.0);
   if (!on) cameras_off_.insert(sensor->id());
   const long period = steps_for_period(sensor->period_s());
-  detection_sources_.push_back({std::move(sensor), period});
+  const long latency = std::lround(sensor->latency_s() * config_.physics_hz);
+  detection_sources_.push_back({std::move(sensor), period, latency});
 }
 
 void Simulator::set_camera_on(const std::string& id, bool on) {
@@ -182,14 +185,31 @@ void Simulator::emit_step() {
     for (const FrameSource* f : frames_due)
       if (auto frame = f->sensor->capture(s)) {
         frame->stamp = now;
-        pending_.push_back(std::move(*frame));
+        deliver(std::move(*frame), f->latency_steps);
       }
     for (const DetectionSource* d : detections_due)
       if (auto detection = d->sensor->detect(s)) {
         detection->stamp = now;
-        pending_.push_back(std::move(*detection));
+        deliver(std::move(*detection), d->latency_steps);
       }
   }
+  // Late cameras' measurements due now (captured at earlier steps).
+  while (!delayed_.empty() && delayed_.front().due_step <= step_) {
+    pending_.push_back(std::move(delayed_.front().measurement));
+    delayed_.pop_front();
+  }
+}
+
+void Simulator::deliver(world::Measurement m, long latency_steps) {
+  if (latency_steps <= 0) {
+    pending_.push_back(std::move(m));
+    return;
+  }
+  // Kept in due order; equal due steps in capture order.
+  const long due = step_ + latency_steps;
+  auto at = delayed_.end();
+  while (at != delayed_.begin() && std::prev(at)->due_step > due) --at;
+  delayed_.insert(at, Delayed{due, std::move(m)});
 }
 
 world::LaserScan Simulator::scan() {

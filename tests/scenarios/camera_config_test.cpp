@@ -74,7 +74,7 @@ TEST(CameraConfig, AnglesFocalLengthsAndOptions) {
   const auto s = load(scenario_with(
       "  - {id: a, position: [-3, -0.9, 2.4], yaw_deg: 90, pitch_deg: 60, width: 320, height: 240,\n"
       "     fx: 200, fy: 210, cx: 150, k1: -0.1, k2: 0.02, rate: 5, detector: analytic, pixel_noise: 0.5,\n"
-      "     enabled: false}\n" +
+      "     enabled: false, latency: 0.3}\n" +
       kGood));
   ASSERT_EQ(s.cameras.size(), 2u);
   const sim::CameraConfig& c = s.cameras[0];
@@ -84,6 +84,8 @@ TEST(CameraConfig, AnglesFocalLengthsAndOptions) {
   EXPECT_DOUBLE_EQ(c.intrinsics.cy, 119.5);  // default: the image centre
   EXPECT_DOUBLE_EQ(c.intrinsics.k1, -0.1);
   EXPECT_DOUBLE_EQ(c.rate_hz, 5.0);
+  EXPECT_DOUBLE_EQ(c.latency_s, 0.3);
+  EXPECT_DOUBLE_EQ(s.cameras[1].latency_s, 0.0);  // default
   EXPECT_EQ(c.detector, sim::CameraConfig::Detector::kAnalytic);
   EXPECT_DOUBLE_EQ(c.pixel_noise_px, 0.5);
   EXPECT_FALSE(c.enabled);
@@ -122,6 +124,7 @@ TEST(CameraConfig, BadInputNamesTheKey) {
       {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], rate: 0}\n", "", "cameras[0].rate", ""},
       {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], rate: 200}\n", "", "cameras[0].rate", ""},
       {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], rate: fast}\n", "", "cameras[0].rate", ""},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], latency: -0.1}\n", "", "cameras[0].latency", ""},
       {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], detector: neural}\n", "",
        "cameras[0].detector", "rendered or analytic"},
       {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], pixel_noise: -1}\n", "",

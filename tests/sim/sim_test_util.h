@@ -45,9 +45,11 @@ inline sim::ControllerConfig scripted(std::vector<sim::WheelSpeedSegment> segmen
 // robot's true x in decimetres (mod 256), so a test can check which scene it saw.
 class FakeCamera : public sim::FrameSensor {
  public:
-  FakeCamera(std::string id, double period, int* captures) : id_(std::move(id)), period_(period), captures_(captures) {}
+  FakeCamera(std::string id, double period, int* captures, double latency = 0.0)
+      : id_(std::move(id)), period_(period), latency_(latency), captures_(captures) {}
   std::string id() const override { return id_; }
   double period_s() const override { return period_; }
+  double latency_s() const override { return latency_; }
   std::optional<world::CameraFrame> capture(const sim::SceneState& scene) override {
     ++*captures_;
     world::CameraFrame f;
@@ -61,6 +63,7 @@ class FakeCamera : public sim::FrameSensor {
  private:
   std::string id_;
   double period_;
+  double latency_;
   int* captures_;
 };
 

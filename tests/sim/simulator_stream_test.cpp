@@ -91,3 +91,28 @@ TEST(SimulatorStream, EndsAtTheDurationAndStaysEnded) {
   EXPECT_DOUBLE_EQ(last, 0.5);
   EXPECT_FALSE(s.next().has_value());
 }
+
+TEST(SimulatorStream, LateCameraFramesArriveLaterWithTheirCaptureStamps) {
+  // 0.3 s latency at 10 Hz: the frame captured at t arrives after the
+  // odometry of t + 0.3, drawn from the scene at t.
+  sim::SimulatorConfig c = sim::office_patrol_config(7, 3.0);
+  sim::Simulator s(c);
+  int captures = 0;
+  s.add_frame_sensor(std::make_unique<FakeCamera>("late", 0.1, &captures, 0.3));
+  std::map<double, double> truth_x;  // stamp -> true x
+  double latest_odometry = -1.0;
+  int frames = 0, wrong_lag = 0, wrong_scene = 0;
+  run(s, [&](const world::Measurement& m) {
+    if (auto g = std::get_if<world::GroundTruth>(&m)) truth_x[g->stamp] = g->pose.x;
+    if (auto o = std::get_if<world::OdometryReading>(&m)) latest_odometry = o->stamp;
+    if (auto f = std::get_if<world::CameraFrame>(&m)) {
+      ++frames;
+      if (std::abs(latest_odometry - f->stamp - 0.3) > 1e-9) ++wrong_lag;
+      if (f->image.at<cv::Vec3b>(0, 0)[0] != std::lround(truth_x.at(f->stamp) * 10.0) % 256) ++wrong_scene;
+    }
+  });
+  EXPECT_EQ(captures, 31);  // [0, 3] s at 10 Hz
+  EXPECT_EQ(frames, 28);    // those captured after 2.7 s would arrive after the end
+  EXPECT_EQ(wrong_lag, 0);
+  EXPECT_EQ(wrong_scene, 0);
+}

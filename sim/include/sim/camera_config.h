@@ -23,6 +23,7 @@ struct CameraConfig {
   cameras::CameraIntrinsics intrinsics;
   cameras::CameraPose pose;
   double rate_hz = 10.0;  // frames (or analytic detections) per second
+  double latency_s = 0.0;  // from capture to arrival in the stream; the frame keeps its capture stamp
   Detector detector = Detector::kRendered;
   // Marker centre error, pixels (1 sigma per image axis): analytic adds this
   // much noise; both paths use it for the detection's covariance.

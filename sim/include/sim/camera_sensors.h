@@ -37,6 +37,7 @@ class RenderedCamera : public FrameSensor {
                  std::uint64_t scenario_seed);
   std::string id() const override { return config_.id; }
   double period_s() const override { return 1.0 / config_.rate_hz; }
+  double latency_s() const override { return config_.latency_s; }
   std::optional<world::CameraFrame> capture(const SceneState& scene) override;
 
  private:
@@ -55,6 +56,7 @@ class AnalyticCamera : public DetectionSensor {
                  std::uint64_t scenario_seed);
   std::string id() const override { return config_.id; }
   double period_s() const override { return 1.0 / config_.rate_hz; }
+  double latency_s() const override { return config_.latency_s; }
   std::optional<world::Detection> detect(const SceneState& scene) override;
 
  private:

@@ -39,6 +39,9 @@ class FrameSensor {
   virtual std::string id() const = 0;
   // Seconds between frames (rounded by the simulator to whole physics steps, >= 1).
   virtual double period_s() const = 0;
+  // Seconds from capture to arrival (rounded to whole physics steps): the
+  // frame enters the stream that much later, stamped with its capture time.
+  virtual double latency_s() const { return 0.0; }
   // The frame for this scene, stamped scene.stamp; nothing when the sensor
   // has no frame to give (dropped frame). Not called while the camera is off.
   virtual std::optional<world::CameraFrame> capture(const SceneState& scene) = 0;
@@ -51,6 +54,7 @@ class DetectionSensor {
   virtual ~DetectionSensor() = default;
   virtual std::string id() const = 0;
   virtual double period_s() const = 0;
+  virtual double latency_s() const { return 0.0; }  // as FrameSensor's
   // The detection for this scene, stamped scene.stamp; nothing when the robot is not seen.
   virtual std::optional<world::Detection> detect(const SceneState& scene) = 0;
 };

@@ -5,7 +5,7 @@
 // scheduled events. Fixed physics step; simulated time runs as fast as the
 // machine allows.
 //
-// Stream (stamps never decrease; all stamps are whole physics steps
+// Stream (stamps never decrease, except a late camera's; all stamps are whole physics steps
 // k / physics_hz, from 0 to duration): at each stamp, in this order,
 //   Event         (kidnap, camera_off/on, obstacle_start/stop, due at this step)
 //   OdometryReading  every round(physics_hz / odometry.rate) steps
@@ -13,6 +13,8 @@
 //   LaserScan     every round(physics_hz / laser.rate) steps (if enabled)
 //   CameraFrame   from each frame sensor that is on, every round(period * physics_hz) steps
 //   Detection     from each detection sensor that is on, likewise
+//   (a camera with latency: its frames and detections captured at earlier
+//   steps that arrive at this one, after the above, with their capture stamps)
 // A measurement describes the state after the step that ended at its stamp
 // (and after that stamp's events).
 
@@ -78,13 +80,22 @@ class Simulator : public MeasurementSource {
   struct FrameSource {
     std::unique_ptr<FrameSensor> sensor;
     long period_steps = 1;
+    long latency_steps = 0;
   };
   struct DetectionSource {
     std::unique_ptr<DetectionSensor> sensor;
     long period_steps = 1;
+    long latency_steps = 0;
+  };
+  // A late camera's measurement and the step it arrives at.
+  struct Delayed {
+    long due_step;
+    world::Measurement measurement;
   };
 
   void emit_step();     // the measurements at the current step
+  // Into the stream now, or after `latency_steps` steps (a late camera).
+  void deliver(world::Measurement m, long latency_steps);
   void advance_step();  // one physics step forward
   void apply_event(const EventConfig& event);
   void update_odometry_reading();
@@ -108,6 +119,7 @@ class Simulator : public MeasurementSource {
   std::set<std::string> cameras_off_;
   std::size_t next_event_ = 0;
   std::deque<world::Measurement> pending_;
+  std::deque<Delayed> delayed_;  // by due step, then capture order
   std::vector<Eigen::Vector2d> beam_directions_;  // unit vectors in the laser frame
 
   WheelSpeeds wheels_;  // actual rim speeds, m/s (after the acceleration limit)
