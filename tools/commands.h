@@ -62,6 +62,7 @@ struct ReplayCommandOptions {
   std::vector<std::string> sets;         // overrides of the localizer's keys
   std::vector<std::string> log_options;  // the player's options, key=value
   double snapshot_interval = 0.0;        // seconds of log time; 0: none
+  std::string calibration;               // calibration file for the log's CAMDET / CAMNODET lines
   bool overwrite = false;
   bool quiet = false;
 };

@@ -1,14 +1,18 @@
 // `dsmcl replay`: the localizers of the simulator runs, unchanged, on a real
 // log (CARMEN text log or ROS 1 bag) against a map_server map.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
+#include "cameras/calibration_file.h"
+#include "scenarios/camera_pipeline.h"
 #include "scenarios/overrides.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
@@ -36,12 +40,17 @@ world::YamlNode options_node(const std::vector<std::string>& kvs) {
 }
 
 // Opens the player; `counters` gets what it had to fix in the log (stamps
-// that went backwards, corrupt lines), for summary.json.
+// that went backwards, corrupt lines), for summary.json; `camera_lines` the
+// log's CAMDET / CAMNODET lines (a CARMEN log's; a bag has none).
 std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
                                                  const std::vector<world::Measurement>** stream,
-                                                 std::map<std::string, double>& counters) {
+                                                 std::map<std::string, double>& counters,
+                                                 std::vector<sim::PixelDetection>& camera_lines) {
   const world::YamlNode opts = options_node(o.log_options);
   if (fs::path(o.log).extension() == ".bag") {
+    if (!o.calibration.empty())
+      throw world::InputError("--calibration", 0, o.calibration,
+                              "camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
     auto p = std::make_unique<sim::RosBagPlayer>(o.log, sim::load_ros_bag_options(opts));
     *stream = &p->measurements();
     counters["log_reordered_measurements"] = static_cast<double>(p->stats().reordered);
@@ -54,6 +63,10 @@ std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
   counters["log_stamps_adjusted"] = static_cast<double>(p->stats().stamps_adjusted);
   counters["log_scan_stamps_adjusted"] = static_cast<double>(p->stats().scan_stamps_adjusted);
   counters["log_corrupt_lines_skipped"] = static_cast<double>(p->stats().corrupt_lines);
+  camera_lines = p->pixel_detections();
+  std::stable_sort(camera_lines.begin(), camera_lines.end(),
+                   [](const sim::PixelDetection& a, const sim::PixelDetection& b) { return a.stamp < b.stamp; });
+  counters["log_camera_lines"] = static_cast<double>(camera_lines.size());
   return p;
 }
 
@@ -139,10 +152,28 @@ int run_replay_command(const ReplayCommandOptions& o) {
   ro.progress = !o.quiet;
   scenarios::check_out_dir(ro);  // before reading a log that may take seconds
 
+  // Camera detections need the cameras that turn the log's pixels into floor
+  // positions: a calibration file (dsmcl calibrate).
+  const bool uses_cameras = spec.cameras.positive || spec.cameras.negative;
+  if (uses_cameras && o.calibration.empty())
+    throw world::InputError(localizer_source, 0, "camera_detections",
+                            "weighing camera detections needs --calibration FILE (the cameras of the log's CAMDET lines)");
+  std::optional<cameras::CalibrationFile> calibration;
+  if (!o.calibration.empty()) calibration = cameras::load_calibration_file(o.calibration);
+
   const std::vector<world::Measurement>* stream = nullptr;
   std::map<std::string, double> counters;
-  std::unique_ptr<sim::MeasurementSource> source = open_log(o, &stream, counters);
+  std::vector<sim::PixelDetection> camera_lines;
+  std::unique_ptr<sim::MeasurementSource> source = open_log(o, &stream, counters, camera_lines);
   if (stream->empty()) throw world::InputError(o.log, 0, "", "the log holds no measurements");
+  std::optional<scenarios::CameraPipeline> cameras;
+  if (calibration) {
+    for (const auto& line : camera_lines)
+      if (!calibration->find(line.camera_id))
+        throw world::InputError(o.calibration, 0, line.camera_id,
+                                "the log has camera lines of this camera, which the calibration file does not name");
+    cameras.emplace(*calibration, *s.map);
+  }
   // --init replaces the localizer file's init block (a command-line choice
   // wins, as --set does); without either the filter starts global.
   if (!o.init.empty()) spec.init = parse_init_option(o.init, *stream);
@@ -156,7 +187,8 @@ int run_replay_command(const ReplayCommandOptions& o) {
   std::printf("dsmcl replay: %s on %s (%zu measurements, %.0f s) -> %s\n", source->description().c_str(),
               o.map.c_str(), stream->size(), s.duration_s, o.out_dir.c_str());
   std::fflush(stdout);
-  const scenarios::RunResult r = scenarios::run_source(*source, s, ro);
+  const scenarios::RunResult r =
+      scenarios::run_source(*source, s, ro, cameras ? &*cameras : nullptr, cameras ? &camera_lines : nullptr);
   const auto& x = r.summaries.at(0);
   const auto percent = [](const std::optional<double>& v) {
     return opt_text(v ? std::optional<double>(100.0 * *v) : std::nullopt, "%.1f %%");
@@ -194,6 +226,9 @@ Command replay_command() {
            "Log player option key=value (CARMEN: beam_angles, range_max, range_min, corrected_log, "
            "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame, interpolate_odometry)");
   c.option("--snapshot-interval", o->snapshot_interval, "Seconds of log time between snapshots");
+  c.option("--calibration", o->calibration,
+           "Calibration file (dsmcl calibrate) of the cameras of the log's CAMDET / CAMNODET lines, for a localizer "
+           "with camera_detections");
   c.flag("--overwrite", o->overwrite, "Replace an existing run folder");
   c.flag("--quiet", o->quiet, "No progress line");
   return c;

@@ -53,42 +53,64 @@ double marker_diameter_px(const cameras::PinholeCamera& camera, const Eigen::Vec
 
 }  // namespace
 
+void CameraPipeline::add_camera(const sim::CameraConfig& config, const cameras::PinholeCamera& true_camera,
+                                std::optional<cameras::CameraCalibration> calibration,
+                                const world::WorldGeometry& geometry, const world::OccupancyGrid& map,
+                                const cameras::RobotAppearance& robot, const CameraPipelineParams& params) {
+  Camera cam{config, true_camera, std::move(calibration), {}, nullptr};
+  // The floor the robot believes the camera sees: through its model.
+  cam.floor = cameras::visible_floor_region(cam.model(), geometry).outer;
+  cameras::VisibleFloorParams marker_plane;
+  marker_plane.plane_height = marker_height_;
+  const cameras::FloorRegion view = cameras::visible_floor_region(cam.model(), geometry, marker_plane);
+  localization::VisibilityRasterParams rp;
+  rp.detection_rate = params.detection_rate;
+  // Where the detector finds the robot at its measured rate
+  // (cameras/README.md: frames with >= 80 % of the marker in view and an
+  // equivalent diameter of >= 8 px). Near the edge of the region a robot that
+  // is there is often not found, and far away its marker is too small:
+  // counting that as evidence against it would push the belief out of view.
+  const double margin = robot.marker.radius + 0.05;  // metres
+  const cameras::PinholeCamera& model = cam.model();
+  const double height = marker_height_, radius = robot.marker.radius;
+  const double min_diameter_px = params.min_marker_diameter_px;
+  const auto detectable = [&view, &model, margin, height, radius, min_diameter_px](const Eigen::Vector2d& p) {
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * M_PI / 4.0;
+      if (!view.contains(p + margin * Eigen::Vector2d(std::cos(a), std::sin(a)))) return 0.0;
+    }
+    return marker_diameter_px(model, p, height, radius) >= min_diameter_px ? 1.0 : 0.0;
+  };
+  cam.raster =
+      std::make_shared<const localization::VisibilityRaster>(config.id, view.outer, view.holes, map, rp, detectable);
+  index_[config.id] = cameras_.size();
+  if (!config.enabled) off_.insert(config.id);
+  cameras_.push_back(std::move(cam));
+}
+
+CameraPipeline::CameraPipeline(const cameras::CalibrationFile& file, const world::OccupancyGrid& map,
+                               const CameraPipelineParams& params) {
+  const cameras::RobotAppearance robot = sim::robot_appearance(sim::RobotConfig{});
+  marker_height_ = file.marker_height;
+  // The map's occupied cells as walls: what hides the floor from a camera.
+  const world::WorldGeometry geometry = world::geometry_from_grid(map);
+  for (const auto& c : file.cameras) {
+    sim::CameraConfig config;
+    config.id = c.name;
+    config.detector = sim::CameraConfig::Detector::kAnalytic;  // nothing to render: a log's pixels
+    add_camera(config, c.camera, c, geometry, map, robot, params);
+  }
+}
+
 CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& params) {
   const cameras::RobotAppearance robot = sim::robot_appearance(sc.sim.robot);
   marker_height_ = robot.marker_height();
   bool any_rendered = false;
   for (const auto& c : sc.cameras) {
-    Camera cam{c, c.camera(), std::nullopt, {}, nullptr};
-    if (const auto it = sc.calibrations.find(c.id); it != sc.calibrations.end()) cam.calibration = it->second;
-    // The floor the robot believes the camera sees: through its model.
-    cam.floor = cameras::visible_floor_region(cam.model(), sc.geometry).outer;
-    cameras::VisibleFloorParams marker_plane;
-    marker_plane.plane_height = marker_height_;
-    const cameras::FloorRegion view = cameras::visible_floor_region(cam.model(), sc.geometry, marker_plane);
-    localization::VisibilityRasterParams rp;
-    rp.detection_rate = params.detection_rate;
-    // Where the detector finds the robot at its measured rate
-    // (cameras/README.md: frames with >= 80 % of the marker in view and an
-    // equivalent diameter of >= 8 px). Near the edge of the region a robot that
-    // is there is often not found, and far away its marker is too small:
-    // counting that as evidence against it would push the belief out of view.
-    const double margin = robot.marker.radius + 0.05;  // metres
-    const cameras::PinholeCamera& model = cam.model();
-    const double height = marker_height_, radius = robot.marker.radius;
-    const double min_diameter_px = params.min_marker_diameter_px;
-    const auto detectable = [&view, &model, margin, height, radius, min_diameter_px](const Eigen::Vector2d& p) {
-      for (int k = 0; k < 8; ++k) {
-        const double a = k * M_PI / 4.0;
-        if (!view.contains(p + margin * Eigen::Vector2d(std::cos(a), std::sin(a)))) return 0.0;
-      }
-      return marker_diameter_px(model, p, height, radius) >= min_diameter_px ? 1.0 : 0.0;
-    };
-    cam.raster =
-        std::make_shared<const localization::VisibilityRaster>(c.id, view.outer, view.holes, *sc.map, rp, detectable);
-    index_[c.id] = cameras_.size();
-    if (!c.enabled) off_.insert(c.id);
+    std::optional<cameras::CameraCalibration> calibration;
+    if (const auto it = sc.calibrations.find(c.id); it != sc.calibrations.end()) calibration = it->second;
+    add_camera(c, c.camera(), calibration, sc.geometry, *sc.map, robot, params);
     any_rendered = any_rendered || rendered(c);
-    cameras_.push_back(std::move(cam));
   }
   if (!any_rendered) return;
 

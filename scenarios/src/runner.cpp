@@ -93,6 +93,61 @@ class RecentDetections {
   std::deque<world::Detection> recent_;
 };
 
+// What the cameras saw, to every localizer: a marker found (through the
+// camera's model, a floor detection) or a frame without it (negative
+// evidence), from a rendered frame, an analytic camera or a log's line.
+// Also recorded: events.csv, the snapshots' recent detections and which
+// cameras saw nothing last, and the recorded log's camera line.
+class CameraInput {
+ public:
+  CameraInput(const CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec,
+              sim::CarmenLogWriter* log)
+      : cameras_(cameras), locs_(locs), rec_(rec), log_(log) {}
+
+  // Camera `camera` processed a frame captured at `capture`; it arrived at
+  // `stamp` (`rel` seconds from the start).
+  void on_frame(const std::string& camera, double capture, const std::optional<cameras::MarkerDetection>& marker,
+                double stamp, double rel) {
+    record_line(camera, capture, marker);
+    if (!cameras_) return;
+    if (marker) empty_.erase(camera);
+    else empty_.insert(camera);
+    if (marker) {
+      if (auto d = cameras_->to_detection(camera, *marker, capture)) on_detection(*d, stamp, rel);
+    } else if (const auto* raster = cameras_->raster(camera)) {
+      for (auto& l : locs_) l.on_empty_frame(*raster, capture);
+    }
+  }
+  // A floor detection with no camera model to go through (a source without cameras).
+  void on_detection(const world::Detection& d, double stamp, double rel) {
+    rec_.add_detection(d, stamp);
+    recent_.add(d, stamp);
+    const bool learned = cameras_ && cameras_->learned_model(d.camera_id);
+    for (auto& l : locs_) l.on_detection(d, learned, rel);
+  }
+  std::vector<world::Detection> recent(double stamp) { return recent_.list(stamp); }
+  const std::set<std::string>& empty_cameras() const { return empty_; }
+
+ private:
+  // What a camera's detector saw, as a log's camera line.
+  void record_line(const std::string& camera, double at, const std::optional<cameras::MarkerDetection>& mk) {
+    if (!log_) return;
+    sim::PixelDetection p;
+    p.stamp = at;
+    p.camera_id = camera;
+    p.detected = mk.has_value();
+    if (mk) p.u = mk->centre.x(), p.v = mk->centre.y(), p.size_px = std::max(mk->size_px, 1.0), p.confidence = mk->confidence;
+    log_->write_detection(p);
+  }
+
+  const CameraPipeline* cameras_;
+  std::vector<LocalizerRun>& locs_;
+  RunRecorder& rec_;
+  sim::CarmenLogWriter* log_;
+  RecentDetections recent_;
+  std::set<std::string> empty_;  // cameras whose latest frame showed no robot
+};
+
 void print_progress(double rel, double end_s, const std::vector<LocalizerRun>& locs, const RunRecorder& rec,
                     bool have_truth) {
   std::fprintf(stderr, "\r  t = %6.1f / %.1f s", rel, end_s);
@@ -109,9 +164,10 @@ void print_progress(double rel, double end_s, const std::vector<LocalizerRun>& l
 }
 
 // The run loop: next measurement -> every localizer. `cameras` (may be null)
-// turns frames into detections and supplies the cameras' views.
+// turns frames into detections and supplies the cameras' views; `lines` (may
+// be null) are a log's camera lines, merged in by stamp.
 RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt,
-                     CameraPipeline* cameras) {
+                     CameraPipeline* cameras, const std::vector<sim::PixelDetection>* lines) {
   prepare_out_dir(opt);
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<LocalizerRun> locs;
@@ -129,24 +185,18 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
 
   std::optional<world::Pose2> truth;
   std::vector<Eigen::Vector2d> true_path;
-  RecentDetections recent;
-  std::set<std::string> empty_cameras;  // cameras whose latest frame showed no robot
   std::ostringstream log;
   std::optional<sim::CarmenLogWriter> recorder;
   if (!opt.record_log.empty()) recorder.emplace(log);
-  // What a camera's detector saw, as a log's camera line.
-  const auto record_pixel = [&](const std::string& camera, double at, const std::optional<cameras::MarkerDetection>& mk) {
-    if (!recorder) return;
-    sim::PixelDetection p;
-    p.stamp = at;
-    p.camera_id = camera;
-    p.detected = mk.has_value();
-    if (mk) p.u = mk->centre.x(), p.v = mk->centre.y(), p.size_px = std::max(mk->size_px, 1.0), p.confidence = mk->confidence;
-    recorder->write_detection(p);
-  };
-  auto record_detection = [&](const world::Detection& d, double stamp) {
-    rec.add_detection(d, stamp);
-    recent.add(d, stamp);
+  CameraInput camera_input(cameras, locs, rec, recorder ? &*recorder : nullptr);
+  std::size_t next_line = 0;
+  const auto feed_lines = [&](double before) {
+    for (; lines && next_line < lines->size() && (*lines)[next_line].stamp < before; ++next_line) {
+      const sim::PixelDetection& p = (*lines)[next_line];
+      std::optional<cameras::MarkerDetection> marker;
+      if (p.detected) marker = cameras::MarkerDetection{{p.u, p.v}, p.size_px, p.confidence};
+      camera_input.on_frame(p.camera_id, p.stamp, marker, p.stamp, p.stamp - info.start_stamp);
+    }
   };
   RunResult result;
   result.out_dir = opt.out_dir;
@@ -165,6 +215,9 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     const double rel = stamp - info.start_stamp;
     if (rel > end_s + 1e-9 && opt.stop_at_s >= 0) break;
     last_stamp = std::max(last_stamp, stamp);  // a late camera's frame carries its capture stamp
+    // A log's camera lines of earlier stamps, after everything else of their
+    // stamp (as the simulator's frames come after its odometry and scan).
+    feed_lines(stamp);
     if (recorder) recorder->write(*m);
     if (auto* gt = std::get_if<world::GroundTruth>(&*m)) {
       truth = gt->pose;
@@ -175,35 +228,18 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       if (cameras) cameras->on_event(*ev);
     } else if (auto* det = std::get_if<world::Detection>(&*m)) {
       // An analytic camera's pixel goes through the camera's model like a frame's.
-      record_pixel(det->camera_id, det->stamp, cameras::MarkerDetection{det->pixel, 0.0, 1.0});
-      const auto d = cameras ? cameras->to_detection(det->camera_id, {det->pixel, 0.0, 1.0}, det->stamp) : *det;
-      if (d) {
-        record_detection(*d, stamp);
-        const bool learned = cameras && cameras->learned_model(d->camera_id);
-        for (auto& l : locs) l.on_detection(*d, learned, rel);
-      }
+      if (cameras) camera_input.on_frame(det->camera_id, det->stamp, cameras::MarkerDetection{det->pixel, 0.0, 1.0}, stamp, rel);
+      else camera_input.on_detection(*det, stamp, rel);
     } else if (auto* fr = std::get_if<world::CameraFrame>(&*m)) {
       if (frames) world::write_image_atomically(rec.frame_path(fr->camera_id, stamp), fr->image);
-      if (!cameras) continue;
       // A frame arrives only while its camera is on: without the robot, it is evidence too.
-      const auto marker = cameras->find_marker(*fr);
-      record_pixel(fr->camera_id, fr->stamp, marker);
-      if (marker) empty_cameras.erase(fr->camera_id);
-      else empty_cameras.insert(fr->camera_id);
-      if (marker) {
-        if (auto d = cameras->to_detection(fr->camera_id, *marker, fr->stamp)) {
-          record_detection(*d, stamp);
-          for (auto& l : locs) l.on_detection(*d, cameras->learned_model(fr->camera_id), rel);
-        }
-      } else if (const auto* raster = cameras->raster(fr->camera_id)) {
-        for (auto& l : locs) l.on_empty_frame(*raster, fr->stamp);
-      }
+      if (cameras) camera_input.on_frame(fr->camera_id, fr->stamp, cameras->find_marker(*fr), stamp, rel);
     } else if (auto* scan = std::get_if<world::LaserScan>(&*m)) {
       ++result.laser_scans;
       if (truth) true_path.push_back(truth->translation());
       for (std::size_t i = 0; i < locs.size(); ++i) rec.add_row(i, locs[i].on_scan(*scan, stamp, rel, truth, fit_field));
       if (snapshots.due(rel)) {
-        SnapshotScene scene{rel, &sc, scan, truth, &true_path, recent.list(stamp), {}, {}, empty_cameras};
+        SnapshotScene scene{rel, &sc, scan, truth, &true_path, camera_input.recent(stamp), {}, {}, camera_input.empty_cameras()};
         if (cameras) scene.cameras = cameras->views();
         for (const auto& v : scene.cameras)
           if (cameras->learned_model(v.id)) scene.learned_cameras.insert(v.id);
@@ -217,6 +253,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       }
     }
   }
+  feed_lines(std::nextafter(last_stamp, HUGE_VAL));  // those of the last stamp
   if (opt.progress) std::fprintf(stderr, "\n");
   result.sim_seconds = last_stamp - info.start_stamp;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -231,8 +268,9 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
 
 }  // namespace
 
-RunResult run_source(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt) {
-  return run_stream(source, sc, opt, nullptr);
+RunResult run_source(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt,
+                     CameraPipeline* cameras, const std::vector<sim::PixelDetection>* camera_lines) {
+  return run_stream(source, sc, opt, cameras, camera_lines);
 }
 
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
@@ -240,7 +278,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   // Built before the run (renderer, detector training: a few tenths of a second per camera).
   CameraPipeline cameras(sc);
   cameras.attach(simulator);
-  return run_stream(simulator, sc, opt, &cameras);
+  return run_stream(simulator, sc, opt, &cameras, nullptr);
 }
 
 }  // namespace scenarios

@@ -67,8 +67,14 @@ CarmenRecord read_robotlaser(const FieldReader& r, const CarmenLogOptions& o) {
   store_ranges(r, 9, n, rec.scan);
   rec.pose = read_pose(r, base, "laser pose");
   rec.odom_pose = read_pose(r, base + 3, "robot pose");
-  // The laser in the robot frame, from the two poses the record carries.
-  rec.scan.sensor_pose = rec.odom_pose.between(rec.pose);
+  // The laser in the robot frame, from the two poses the record carries,
+  // to the nanometre and nanoradian: the subtraction leaves rounding noise
+  // of 1e-16 on a mount that is the same in every record (0.1 m comes back as
+  // 0.09999999999999987), which a replay of a recorded run would otherwise
+  // carry into every beam.
+  const auto snap = [](double v) { return std::round(v * 1e9) / 1e9; };
+  const world::Pose2 mount = rec.odom_pose.between(rec.pose);
+  rec.scan.sensor_pose = {snap(mount.x), snap(mount.y), snap(mount.theta)};
   rec.stamp = r.finite(base + 11, "timestamp");
   return rec;
 }

@@ -184,6 +184,22 @@ grep -q "name: east" "$work/calib_log.yaml" && ok "calibrate from a log wrote bo
 sed '/name: east/,$d' "$work/calib.yaml" > "$work/west_only.yaml"
 expect_code 2 "run with a file lacking a camera" "$dsmcl" run "$cams" --calibration "$work/west_only.yaml" --out "$work/rc2"
 expect_err_has "lacking camera named" "lacks camera 'east'"
+# dsmcl replay --calibration: a recorded camera run's CAMDET / CAMNODET lines weigh the replayed camera localizer
+expect_code 0 "record a calibrated camera run" "$dsmcl" run "$cams" --calibration "$work/calib.yaml" --set duration=20 \
+  --out "$work/run_cal_rec" --record-log "$work/cal_rec.log" --quiet
+printf 'name: laser+cameras\ncamera_detections: {use: positive+negative}\n' > "$work/cam_localizer.yaml"
+expect_code 0 "replay with the cameras" "$dsmcl" replay --log "$work/cal_rec.log" --map "$work/office_rec.yaml" \
+  --localizer "$work/cam_localizer.yaml" --calibration "$work/calib.yaml" --log-option range_min=0.02 \
+  --out "$work/replay_cams" --quiet
+grep -q '"detections_applied": [1-9]' "$work/replay_cams/summary.json" && grep -q '"negative_frames_applied": [1-9]' "$work/replay_cams/summary.json" \
+  && ok "replay weighed the log's detections and empty frames" || bad "replay camera figures: $(grep -o '"detections_applied": [0-9]*' "$work/replay_cams/summary.json")"
+expect_code 2 "replay camera localizer without --calibration" "$dsmcl" replay --log "$work/cal_rec.log" \
+  --map "$work/office_rec.yaml" --localizer "$work/cam_localizer.yaml" --out "$work/replay_cams2"
+expect_err_has "names the missing option" "needs --calibration"
+expect_code 2 "replay with a calibration lacking a logged camera" "$dsmcl" replay --log "$work/cal_rec.log" \
+  --map "$work/office_rec.yaml" --localizer "$work/cam_localizer.yaml" --calibration "$work/west_only.yaml" \
+  --out "$work/replay_cams3"
+expect_err_has "names the camera" "east"
 expect_code 2 "calibrate unknown camera" "$dsmcl" calibrate "$cams" --camera north --out "$work/c2.yaml"
 expect_err_has "unknown camera named" "north"
 expect_code 2 "calibrate bad pose source" "$dsmcl" calibrate "$cams" --pose-source guess --out "$work/c2.yaml"

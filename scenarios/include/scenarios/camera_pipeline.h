@@ -51,6 +51,13 @@ class CameraPipeline {
   // Renderer and detector only when some camera uses detector: rendered.
   // Throws std::runtime_error if OSMesa cannot create a context.
   explicit CameraPipeline(const Scenario& scenario, const CameraPipelineParams& params = {});
+  // The cameras of a calibration file and nothing else (a log's CAMDET /
+  // CAMNODET lines): their models back-project, the map's occupied cells hide
+  // the floor; nothing renders or detects.
+  CameraPipeline(const cameras::CalibrationFile& file, const world::OccupancyGrid& map,
+                 const CameraPipelineParams& params = {});
+  // Whether `camera_id` is one of its cameras.
+  bool has(const std::string& camera_id) const { return index_.count(camera_id) != 0; }
 
   bool empty() const { return cameras_.empty(); }
   // Adds one sensor per camera (sim::add_cameras). Call once per simulator.
@@ -80,12 +87,16 @@ class CameraPipeline {
  private:
   struct Camera {
     sim::CameraConfig config;
-    cameras::PinholeCamera camera;  // the true camera: renders, and draws the views
+    cameras::PinholeCamera camera;  // the true camera: renders (a log's: its calibrated one)
     std::optional<cameras::CameraCalibration> calibration;  // what back-projects when given
     const cameras::PinholeCamera& model() const { return calibration ? calibration->camera : camera; }
     std::vector<std::vector<Eigen::Vector2d>> floor;  // outer boundaries of the visible floor, world frame
     std::shared_ptr<const localization::VisibilityRaster> raster;  // the marker plane in view
   };
+  void add_camera(const sim::CameraConfig& config, const cameras::PinholeCamera& true_camera,
+                  std::optional<cameras::CameraCalibration> calibration, const world::WorldGeometry& geometry,
+                  const world::OccupancyGrid& map, const cameras::RobotAppearance& robot,
+                  const CameraPipelineParams& params);
   std::vector<Camera> cameras_;
   std::map<std::string, std::size_t> index_;  // camera id -> cameras_
   std::set<std::string> off_;

@@ -10,6 +10,7 @@
 
 #include "scenarios/metrics.h"
 #include "scenarios/scenario.h"
+#include "sim/logs/camera_detections.h"
 #include "sim/source.h"
 
 namespace scenarios {
@@ -48,8 +49,14 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 // to do first (loading a long log), so the error comes before it.
 void check_out_dir(const RunOptions& options);
 
+class CameraPipeline;
+
 // The same loop on any source (a real log): the map and localizers come from
-// the scenario-like spec; used by `dsmcl replay`.
-RunResult run_source(sim::MeasurementSource& source, const Scenario& scenario, const RunOptions& options);
+// the scenario-like spec; used by `dsmcl replay`. A log's camera lines
+// (CAMDET / CAMNODET, in stamp order) go through `cameras` (a calibration
+// file's) to the localizers that weigh camera detections; both may be null.
+RunResult run_source(sim::MeasurementSource& source, const Scenario& scenario, const RunOptions& options,
+                     CameraPipeline* cameras = nullptr,
+                     const std::vector<sim::PixelDetection>* camera_lines = nullptr);
 
 }  // namespace scenarios
