@@ -7,6 +7,7 @@ add_library(scenarios
   src/runner.cpp
   src/localizer_run.cpp
   src/camera_pipeline.cpp
+  src/online_calibration.cpp
   src/calibration_collector.cpp
   src/self_calibration.cpp
   src/calibrate_collection.cpp

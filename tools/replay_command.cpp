@@ -172,7 +172,7 @@ int run_replay_command(const ReplayCommandOptions& o) {
       if (!calibration->find(line.camera_id))
         throw world::InputError(o.calibration, 0, line.camera_id,
                                 "the log has camera lines of this camera, which the calibration file does not name");
-    cameras.emplace(*calibration, *s.map);
+    cameras.emplace(*calibration, s.map);
   }
   // --init replaces the localizer file's init block (a command-line choice
   // wins, as --set does); without either the filter starts global.

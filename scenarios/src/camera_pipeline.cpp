@@ -54,26 +54,33 @@ double marker_diameter_px(const cameras::PinholeCamera& camera, const Eigen::Vec
 }  // namespace
 
 void CameraPipeline::add_camera(const sim::CameraConfig& config, const cameras::PinholeCamera& true_camera,
-                                std::optional<cameras::CameraCalibration> calibration,
-                                const world::WorldGeometry& geometry, const world::OccupancyGrid& map,
-                                const cameras::RobotAppearance& robot, const CameraPipelineParams& params) {
+                                std::optional<cameras::CameraCalibration> calibration) {
   Camera cam{config, true_camera, std::move(calibration), {}, nullptr};
+  // Online: unknown until the run calibrates it (set_calibration).
+  cam.pending = config.calibration_online && !cam.calibration;
+  if (!cam.pending) build_views(cam);
+  index_[config.id] = cameras_.size();
+  if (!config.enabled) off_.insert(config.id);
+  cameras_.push_back(std::move(cam));
+}
+
+void CameraPipeline::build_views(Camera& cam) const {
   // The floor the robot believes the camera sees: through its model.
-  cam.floor = cameras::visible_floor_region(cam.model(), geometry).outer;
+  cam.floor = cameras::visible_floor_region(cam.model(), geometry_).outer;
   cameras::VisibleFloorParams marker_plane;
   marker_plane.plane_height = marker_height_;
-  const cameras::FloorRegion view = cameras::visible_floor_region(cam.model(), geometry, marker_plane);
+  const cameras::FloorRegion view = cameras::visible_floor_region(cam.model(), geometry_, marker_plane);
   localization::VisibilityRasterParams rp;
-  rp.detection_rate = params.detection_rate;
+  rp.detection_rate = params_.detection_rate;
   // Where the detector finds the robot at its measured rate
   // (cameras/README.md: frames with >= 80 % of the marker in view and an
   // equivalent diameter of >= 8 px). Near the edge of the region a robot that
   // is there is often not found, and far away its marker is too small:
   // counting that as evidence against it would push the belief out of view.
-  const double margin = robot.marker.radius + 0.05;  // metres
+  const double margin = robot_.marker.radius + 0.05;  // metres
   const cameras::PinholeCamera& model = cam.model();
-  const double height = marker_height_, radius = robot.marker.radius;
-  const double min_diameter_px = params.min_marker_diameter_px;
+  const double height = marker_height_, radius = robot_.marker.radius;
+  const double min_diameter_px = params_.min_marker_diameter_px;
   const auto detectable = [&view, &model, margin, height, radius, min_diameter_px](const Eigen::Vector2d& p) {
     for (int k = 0; k < 8; ++k) {
       const double a = k * M_PI / 4.0;
@@ -81,41 +88,47 @@ void CameraPipeline::add_camera(const sim::CameraConfig& config, const cameras::
     }
     return marker_diameter_px(model, p, height, radius) >= min_diameter_px ? 1.0 : 0.0;
   };
-  cam.raster =
-      std::make_shared<const localization::VisibilityRaster>(config.id, view.outer, view.holes, map, rp, detectable);
-  index_[config.id] = cameras_.size();
-  if (!config.enabled) off_.insert(config.id);
-  cameras_.push_back(std::move(cam));
+  cam.raster = std::make_shared<const localization::VisibilityRaster>(cam.config.id, view.outer, view.holes, *map_,
+                                                                      rp, detectable);
 }
 
-CameraPipeline::CameraPipeline(const cameras::CalibrationFile& file, const world::OccupancyGrid& map,
-                               const CameraPipelineParams& params) {
-  const cameras::RobotAppearance robot = sim::robot_appearance(sim::RobotConfig{});
+void CameraPipeline::set_calibration(const std::string& camera_id, const cameras::CameraCalibration& calibration) {
+  const auto it = index_.find(camera_id);
+  if (it == index_.end()) return;
+  Camera& cam = cameras_[it->second];
+  cam.calibration = calibration;
+  cam.pending = false;
+  build_views(cam);
+}
+
+CameraPipeline::CameraPipeline(const cameras::CalibrationFile& file, std::shared_ptr<const world::OccupancyGrid> map,
+                               const CameraPipelineParams& params)
+    : params_(params), map_(std::move(map)), robot_(sim::robot_appearance(sim::RobotConfig{})) {
   marker_height_ = file.marker_height;
   // The map's occupied cells as walls: what hides the floor from a camera.
-  const world::WorldGeometry geometry = world::geometry_from_grid(map);
+  geometry_ = world::geometry_from_grid(*map_);
   for (const auto& c : file.cameras) {
     sim::CameraConfig config;
     config.id = c.name;
     config.detector = sim::CameraConfig::Detector::kAnalytic;  // nothing to render: a log's pixels
-    add_camera(config, c.camera, c, geometry, map, robot, params);
+    add_camera(config, c.camera, c);
   }
 }
 
-CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& params) {
-  const cameras::RobotAppearance robot = sim::robot_appearance(sc.sim.robot);
-  marker_height_ = robot.marker_height();
+CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& params)
+    : params_(params), map_(sc.map), geometry_(sc.geometry), robot_(sim::robot_appearance(sc.sim.robot)) {
+  marker_height_ = robot_.marker_height();
   bool any_rendered = false;
   for (const auto& c : sc.cameras) {
     std::optional<cameras::CameraCalibration> calibration;
     if (const auto it = sc.calibrations.find(c.id); it != sc.calibrations.end()) calibration = it->second;
-    add_camera(c, c.camera(), calibration, sc.geometry, *sc.map, robot, params);
+    add_camera(c, c.camera(), calibration);
     any_rendered = any_rendered || rendered(c);
   }
   if (!any_rendered) return;
 
   cameras::RendererParams rp;
-  rp.robot = robot;
+  rp.robot = robot_;
   renderer_ = std::make_shared<cameras::SceneRenderer>(sc.geometry, rp);
   const std::uint64_t seed = sim::derive_seed(sc.seed, "detector");
   cv::RNG noise(seed);
@@ -154,6 +167,7 @@ std::optional<world::Detection> CameraPipeline::to_detection(const std::string& 
   const auto it = index_.find(camera_id);
   if (it == index_.end()) return std::nullopt;
   const Camera& c = cameras_[it->second];
+  if (c.pending) return std::nullopt;  // online, not calibrated yet: its pixels mean nothing to the filter
   if (!c.calibration)
     return cameras::to_floor_detection(c.camera, marker, marker_height_, c.config.pixel_noise_px, stamp, camera_id);
   // A calibrated camera: its own model and the detection model learned with it.
@@ -190,6 +204,7 @@ std::vector<CameraView> CameraPipeline::views() const {
   std::vector<CameraView> out;
   for (const Camera& c : cameras_)
     for (const auto& ring : c.floor) out.push_back({c.config.id, ring, off_.count(c.config.id) == 0});
+  // An online camera not calibrated yet has no view of its own: none drawn.
   return out;
 }
 

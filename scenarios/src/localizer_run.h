@@ -39,6 +39,8 @@ class LocalizerRun {
 
   const std::string& name() const { return name_; }
   const localization::Mcl& filter() const { return *mcl_; }
+  // Whether it weighs positive camera detections.
+  bool weighs_detections() const { return cameras_.positive; }
 
   void on_odometry(const world::OdometryReading& odometry) { mcl_->on_odometry(odometry); }
   // The filter update for a scan (timed when it ran), then the scan's metrics

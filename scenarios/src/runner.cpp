@@ -7,10 +7,12 @@
 #include <deque>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "localizer_run.h"
+#include "online_calibration.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/recorder.h"
 #include "scenarios/snapshot.h"
@@ -100,9 +102,17 @@ class RecentDetections {
 // cameras saw nothing last, and the recorded log's camera line.
 class CameraInput {
  public:
-  CameraInput(const CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec,
-              sim::CarmenLogWriter* log)
-      : cameras_(cameras), locs_(locs), rec_(rec), log_(log) {}
+  CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec, sim::CarmenLogWriter* log,
+              OnlineCalibration* online)
+      : cameras_(cameras), locs_(locs), rec_(rec), log_(log), online_(online) {
+    // Online calibration pairs come from the first localizer that weighs
+    // camera detections (the one the cameras are for), else the first.
+    for (std::size_t i = 0; i < locs.size(); ++i)
+      if (locs[i].weighs_detections()) {
+        calibrating_localizer_ = i;
+        break;
+      }
+  }
 
   // Camera `camera` processed a frame captured at `capture`; it arrived at
   // `stamp` (`rel` seconds from the start).
@@ -110,6 +120,10 @@ class CameraInput {
                 double stamp, double rel) {
     record_line(camera, capture, marker);
     if (!cameras_) return;
+    if (marker && online_ && online_->collecting(camera)) {
+      calibrate_online(camera, capture, marker->centre, stamp);
+      return;  // an unknown camera: its frames are no evidence yet
+    }
     if (marker) empty_.erase(camera);
     else empty_.insert(camera);
     if (marker) {
@@ -129,6 +143,15 @@ class CameraInput {
   const std::set<std::string>& empty_cameras() const { return empty_; }
 
  private:
+  void calibrate_online(const std::string& camera, double capture, const Eigen::Vector2d& pixel, double stamp) {
+    if (locs_.empty()) return;
+    const auto outcome =
+        online_->on_marker(camera, capture, pixel, locs_[calibrating_localizer_].filter().estimate());
+    if (!outcome) return;
+    if (outcome->calibration) cameras_->set_calibration(camera, *outcome->calibration);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    rec_.add_event({stamp, outcome->calibration ? "calibrated" : "calibration_failed", camera, nan, nan, outcome->message});
+  }
   // What a camera's detector saw, as a log's camera line.
   void record_line(const std::string& camera, double at, const std::optional<cameras::MarkerDetection>& mk) {
     if (!log_) return;
@@ -140,10 +163,12 @@ class CameraInput {
     log_->write_detection(p);
   }
 
-  const CameraPipeline* cameras_;
+  CameraPipeline* cameras_;
   std::vector<LocalizerRun>& locs_;
   RunRecorder& rec_;
   sim::CarmenLogWriter* log_;
+  OnlineCalibration* online_;
+  std::size_t calibrating_localizer_ = 0;
   RecentDetections recent_;
   std::set<std::string> empty_;  // cameras whose latest frame showed no robot
 };
@@ -188,7 +213,9 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   std::ostringstream log;
   std::optional<sim::CarmenLogWriter> recorder;
   if (!opt.record_log.empty()) recorder.emplace(log);
-  CameraInput camera_input(cameras, locs, rec, recorder ? &*recorder : nullptr);
+  std::optional<OnlineCalibration> online;
+  if (cameras) online.emplace(sc);
+  CameraInput camera_input(cameras, locs, rec, recorder ? &*recorder : nullptr, online ? &*online : nullptr);
   std::size_t next_line = 0;
   const auto feed_lines = [&](double before) {
     for (; lines && next_line < lines->size() && (*lines)[next_line].stamp < before; ++next_line) {
@@ -263,6 +290,9 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   numbers["realtime_factor"] = result.sim_seconds / std::max(result.wall_seconds, 1e-9);
   result.summaries = rec.finish(result.sim_seconds, result.wall_seconds, numbers, figures);
   if (recorder) world::write_file_atomically(opt.record_log, log.str());
+  // The cameras the run calibrated itself, as `dsmcl calibrate` writes them.
+  if (online && !online->calibrated().cameras.empty())
+    cameras::write_calibration_file((fs::path(opt.out_dir) / "calibration.yaml").string(), online->calibrated());
   return result;
 }
 

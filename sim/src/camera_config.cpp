@@ -97,8 +97,9 @@ CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, 
   c.enabled = n.get_bool("enabled", true);
   if (auto v = n.child("calibration")) {
     const std::string value = v->as_string();
-    if (value.empty()) v->fail("expected truth or a calibration file from dsmcl calibrate");
-    if (value != "truth") c.calibration_file = v->resolve_path(value);
+    if (value.empty()) v->fail("expected truth, online or a calibration file from dsmcl calibrate");
+    if (value == "online") c.calibration_online = true;
+    else if (value != "truth") c.calibration_file = v->resolve_path(value);
   }
   // Coarse grid: only "some floor or none" matters here.
   cameras::VisibleFloorParams floor;

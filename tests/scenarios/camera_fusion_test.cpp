@@ -8,11 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "cameras/calibration_file.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scratch_dir.h"
@@ -101,6 +104,55 @@ TEST(CameraFusion, KidnapRecoveryWithAndWithoutCameras) {
   EXPECT_LT(median["laser+cameras"], 0.5 * median["laser"]);
   EXPECT_LT(median["laser+cameras+negative"], 0.5 * median["laser"]);
   EXPECT_GE(never["no_recovery"], 15);
+}
+
+// office_online: both cameras start unknown and calibrate from
+// laser+cameras' own estimate as the robot weaves through them (seed 1).
+TEST(CameraFusion, OnlineCalibrationThenDetections) {
+  const auto dir = testing_util::scratch_dir("camera_fusion_online");
+  LoadOptions lo;
+  lo.overrides = {"outputs.snapshot_times=[]", "duration=500"};
+  const Scenario s = load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/office_online.yaml", lo);
+  RunOptions ro;
+  ro.out_dir = (dir / "run").string();
+  ro.overwrite = true;
+  ro.progress = false;
+  const RunResult r = run_scenario(s, ro);
+  // events.csv: one `calibrated` line per camera, with its figures.
+  std::ifstream events(dir / "run" / "events.csv");
+  std::string line;
+  std::map<std::string, double> calibrated_at;
+  while (std::getline(events, line)) {
+    // t,kind,source,x,y,detail
+    std::vector<std::string> field;
+    std::stringstream ss(line);
+    for (std::string f; field.size() < 3 && std::getline(ss, f, ',');) field.push_back(f);
+    if (field.size() < 3 || field[1] != "calibrated") continue;
+    calibrated_at[field[2]] = std::stod(field[0]);
+    std::printf("office_online: %s\n", line.c_str());
+  }
+  ASSERT_EQ(calibrated_at.size(), 2u);
+  const cameras::CalibrationFile f = cameras::load_calibration_file((dir / "run" / "calibration.yaml").string());
+  ASSERT_EQ(f.cameras.size(), 2u);
+  for (const auto& c : f.cameras) {
+    EXPECT_EQ(c.pairs + c.outliers, 200u) << c.name;
+    ASSERT_TRUE(c.floor_rms_m.has_value());
+    // The robot's own estimate: centimetres, as dsmcl calibrate --pose-source estimate.
+    EXPECT_LT(*c.floor_rms_m, 0.08) << c.name;
+  }
+  const double first_calibrated = std::min(calibrated_at["west"], calibrated_at["east"]);
+  for (std::size_t i = 0; i < r.localizers.size(); ++i) {
+    const LocalizerSummary& x = r.summaries[i];
+    if (r.localizers[i] == "laser") {
+      EXPECT_EQ(x.detections_applied, 0u);
+      continue;
+    }
+    // Nothing from a camera until it is calibrated, then its detections.
+    ASSERT_TRUE(x.first_detection_s.has_value()) << r.localizers[i];
+    EXPECT_GE(*x.first_detection_s + 1e-9, first_calibrated);
+    EXPECT_GT(x.detections_applied, 100u);
+    EXPECT_LT(x.final_error_m, 0.1);
+  }
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ TEST(RecordReplay, PaperOfficeFromItsLogGivesTheRunsFigures) {
   sim::CarmenLogOptions options;
   options.range_min = s.sim.laser.range_min;
   sim::CarmenLogPlayer player(ro.record_log, options);
-  CameraPipeline cameras(cameras::load_calibration_file(calibration), *s.map);
+  CameraPipeline cameras(cameras::load_calibration_file(calibration), s.map);
   RunOptions replay_options = ro;
   replay_options.out_dir = (dir / "replay").string();
   replay_options.record_log.clear();

@@ -54,7 +54,7 @@ class CameraPipeline {
   // The cameras of a calibration file and nothing else (a log's CAMDET /
   // CAMNODET lines): their models back-project, the map's occupied cells hide
   // the floor; nothing renders or detects.
-  CameraPipeline(const cameras::CalibrationFile& file, const world::OccupancyGrid& map,
+  CameraPipeline(const cameras::CalibrationFile& file, std::shared_ptr<const world::OccupancyGrid> map,
                  const CameraPipelineParams& params = {});
   // Whether `camera_id` is one of its cameras.
   bool has(const std::string& camera_id) const { return index_.count(camera_id) != 0; }
@@ -79,6 +79,10 @@ class CameraPipeline {
   // Where the camera would see the robot's marker (through its model), with
   // the detector's detection rate: for negative updates. Null for an unknown camera.
   const localization::VisibilityRaster* raster(const std::string& camera_id) const;
+  // A camera with `calibration: online` is unknown (no detections, no
+  // raster, no view) until the run calibrates it: from then on its pixels go
+  // through `calibration` and its learned detection model.
+  void set_calibration(const std::string& camera_id, const cameras::CameraCalibration& calibration);
   // Follows camera_off / camera_on events (for the views' on flag).
   void on_event(const world::Event& event);
   // Each camera's visible floor (one view per outer boundary), greyed while off.
@@ -92,11 +96,16 @@ class CameraPipeline {
     const cameras::PinholeCamera& model() const { return calibration ? calibration->camera : camera; }
     std::vector<std::vector<Eigen::Vector2d>> floor;  // outer boundaries of the visible floor, world frame
     std::shared_ptr<const localization::VisibilityRaster> raster;  // the marker plane in view
+    bool pending = false;  // online and not calibrated yet
   };
   void add_camera(const sim::CameraConfig& config, const cameras::PinholeCamera& true_camera,
-                  std::optional<cameras::CameraCalibration> calibration, const world::WorldGeometry& geometry,
-                  const world::OccupancyGrid& map, const cameras::RobotAppearance& robot,
-                  const CameraPipelineParams& params);
+                  std::optional<cameras::CameraCalibration> calibration);
+  // The camera's visible floor and raster, through its model.
+  void build_views(Camera& camera) const;
+  CameraPipelineParams params_;
+  std::shared_ptr<const world::OccupancyGrid> map_;
+  world::WorldGeometry geometry_;  // what hides the floor from the cameras
+  cameras::RobotAppearance robot_;
   std::vector<Camera> cameras_;
   std::map<std::string, std::size_t> index_;  // camera id -> cameras_
   std::set<std::string> off_;

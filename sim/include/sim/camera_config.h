@@ -34,6 +34,7 @@ struct CameraConfig {
   // camera (`calibration: truth`), else a calibration file's path (resolved
   // against the scenario's folder) that names this camera.
   std::string calibration_file;
+  bool calibration_online = false;  // `calibration: online`: the run calibrates it from a localizer's estimate
 
   cameras::PinholeCamera camera() const { return {intrinsics, pose}; }
 };
