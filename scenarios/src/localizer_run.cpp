@@ -78,9 +78,9 @@ void LocalizerRun::on_detection(const world::Detection& d, bool learned, double 
   if (!first_detection_s_) first_detection_s_ = rel;
 }
 
-void LocalizerRun::on_empty_frame(const localization::VisibilityRaster& raster, double stamp) {
-  if (!cameras_.negative) return;
-  if (mcl_->apply_negative_detection(raster, stamp)) ++negative_frames_applied_;
+void LocalizerRun::on_empty_frames(const std::vector<const localization::VisibilityRaster*>& rasters, double stamp) {
+  if (!cameras_.negative || rasters.empty()) return;
+  if (mcl_->apply_negative_detections(rasters, stamp)) negative_frames_applied_ += rasters.size();
 }
 
 SnapshotInput LocalizerRun::snapshot(const SnapshotScene& scene) const {

@@ -52,9 +52,10 @@ class LocalizerRun {
   // localizer uses positive detections. `learned` says the detection's
   // covariance comes from a learned model; otherwise the spec's sigma is used.
   void on_detection(const world::Detection& detection, bool learned, double rel);
-  // A camera that is on processed a frame captured at `stamp` without finding
-  // the robot: weighed by its raster when this localizer uses negative ones.
-  void on_empty_frame(const localization::VisibilityRaster& raster, double stamp);
+  // Cameras that are on processed frames captured at `stamp` without finding
+  // the robot: weighed by their rasters when this localizer uses negative
+  // ones, in one pass over the particles (Mcl::apply_negative_detections).
+  void on_empty_frames(const std::vector<const localization::VisibilityRaster*>& rasters, double stamp);
 
   SnapshotInput snapshot(const SnapshotScene& scene) const;
   // Cost per update and the reference-free fit figures (LocalizerSummary's runner fields).

@@ -127,10 +127,21 @@ class CameraInput {
     if (marker) empty_.erase(camera);
     else empty_.insert(camera);
     if (marker) {
+      flush();
       if (auto d = cameras_->to_detection(camera, *marker, capture)) on_detection(*d, stamp, rel);
     } else if (const auto* raster = cameras_->raster(camera)) {
-      for (auto& l : locs_) l.on_empty_frame(*raster, capture);
+      // Frames of several cameras captured at one stamp: one pass (flush).
+      if (!empty_rasters_.empty() && empty_stamp_ != capture) flush();
+      empty_rasters_.push_back(raster);
+      empty_stamp_ = capture;
     }
+  }
+  // The empty frames held back to be weighed together: before any other
+  // measurement, and at the end.
+  void flush() {
+    if (empty_rasters_.empty()) return;
+    for (auto& l : locs_) l.on_empty_frames(empty_rasters_, empty_stamp_);
+    empty_rasters_.clear();
   }
   // A floor detection with no camera model to go through (a source without cameras).
   void on_detection(const world::Detection& d, double stamp, double rel) {
@@ -169,6 +180,8 @@ class CameraInput {
   sim::CarmenLogWriter* log_;
   OnlineCalibration* online_;
   std::size_t calibrating_localizer_ = 0;
+  std::vector<const localization::VisibilityRaster*> empty_rasters_;
+  double empty_stamp_ = 0.0;
   RecentDetections recent_;
   std::set<std::string> empty_;  // cameras whose latest frame showed no robot
 };
@@ -245,6 +258,8 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     // A log's camera lines of earlier stamps, after everything else of their
     // stamp (as the simulator's frames come after its odometry and scan).
     feed_lines(stamp);
+    // Empty frames wait for the other cameras' frames of their stamp only.
+    if (!std::holds_alternative<world::CameraFrame>(*m)) camera_input.flush();
     if (recorder) recorder->write(*m);
     if (auto* gt = std::get_if<world::GroundTruth>(&*m)) {
       truth = gt->pose;
@@ -281,6 +296,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     }
   }
   feed_lines(std::nextafter(last_stamp, HUGE_VAL));  // those of the last stamp
+  camera_input.flush();
   if (opt.progress) std::fprintf(stderr, "\n");
   result.sim_seconds = last_stamp - info.start_stamp;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
