@@ -1,6 +1,8 @@
 add_library(world
   src/pose2.cpp
   src/input_error.cpp
+  src/input_file.cpp
+  src/grid_limits.cpp
   src/yaml_reader.cpp
   src/geometry.cpp
   src/occupancy_grid.cpp

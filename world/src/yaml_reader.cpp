@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "world/input_error.h"
+#include "world/input_file.h"
 
 namespace world {
 namespace {
@@ -17,20 +18,42 @@ int line_of(const YAML::Node& n) {
   return m.line >= 0 ? m.line + 1 : 0;
 }
 
-void check_duplicates(const YAML::Node& n, const std::string& file, const std::string& path) {
+// Aliases make the tree a graph: `&a [*a]` refers to itself (a cycle, walked
+// forever) and ten levels of ten aliases each expand to 10^10 nodes (walked
+// for hours). Every reader walks the tree as a tree, so both are refused here
+// (the nesting and the number of nodes with aliases expanded), with the line.
+constexpr int kMaxDepth = 64;
+constexpr std::size_t kMaxNodes = 1000000;
+
+void check_duplicates(const YAML::Node& n, const std::string& file, const std::string& path, int depth,
+                      std::size_t& nodes) {
+  if (depth > kMaxDepth)
+    throw InputError(file, line_of(n), path,
+                     "expected at most " + std::to_string(kMaxDepth) + " levels of nesting (an alias that refers to itself?)");
+  if (++nodes > kMaxNodes)
+    throw InputError(file, line_of(n), path,
+                     "expected at most " + std::to_string(kMaxNodes) + " values with aliases expanded (aliases of aliases?)");
   if (n.IsMap()) {
     std::set<std::string> seen;
     for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar())
+        throw InputError(file, line_of(it->first), path, "expected plain keys (a key that is a list or a mapping)");
       const std::string key = it->first.Scalar();
       const std::string child = path.empty() ? key : path + "." + key;
       if (!seen.insert(key).second)
         throw InputError(file, line_of(it->first), child, "duplicate key (each key may appear once)");
-      check_duplicates(it->second, file, child);
+      check_duplicates(it->second, file, child, depth + 1, nodes);
     }
   } else if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i)
-      check_duplicates(n[i], file, path + "[" + std::to_string(i) + "]");
+    std::size_t i = 0;
+    for (auto it = n.begin(); it != n.end(); ++it, ++i)
+      check_duplicates(*it, file, path + "[" + std::to_string(i) + "]", depth + 1, nodes);
   }
+}
+
+void check_duplicates(const YAML::Node& n, const std::string& file) {
+  std::size_t nodes = 0;
+  check_duplicates(n, file, "", 0, nodes);
 }
 
 YAML::Node parse(const std::string& text, const std::string& file) {
@@ -44,11 +67,7 @@ YAML::Node parse(const std::string& text, const std::string& file) {
 }  // namespace
 
 YamlNode YamlNode::load_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open file (expected a readable YAML file)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return YamlNode(parse(ss.str(), path), path, "");
+  return YamlNode(parse(read_input_file(path, "a readable YAML file"), path), path, "");
 }
 
 YamlNode YamlNode::load_string(const std::string& text, const std::string& file_name) {
@@ -57,7 +76,7 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& file_
 
 YamlNode::YamlNode(YAML::Node node, std::string file, std::string key_path)
     : node_(std::move(node)), file_(std::make_shared<const std::string>(std::move(file))), key_path_(std::move(key_path)) {
-  if (key_path_.empty()) check_duplicates(node_, *file_, "");
+  if (key_path_.empty()) check_duplicates(node_, *file_);
 }
 
 YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string key_path, int line_hint)
