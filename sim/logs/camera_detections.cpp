@@ -6,6 +6,7 @@
 
 #include "text_fields.h"
 #include "world/input_error.h"
+#include "world/input_file.h"
 
 namespace sim {
 
@@ -47,6 +48,7 @@ std::string format_pixel_detection(const PixelDetection& d) {
 }
 
 std::vector<PixelDetection> read_pixel_detections(const std::string& path) {
+  world::check_input_file(path, "a file of CAMDET / CAMNODET lines");
   std::ifstream in(path);
   if (!in) throw world::InputError(path, 0, "", "cannot open the file");
   std::vector<PixelDetection> out;

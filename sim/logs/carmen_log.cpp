@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -9,6 +10,7 @@
 
 #include "carmen_records.h"
 #include "world/input_error.h"
+#include "world/input_file.h"
 
 namespace sim {
 namespace {
@@ -39,12 +41,10 @@ bool looks_corrected(const std::vector<CarmenRecord>& records) {
   return checked > 0;
 }
 
+constexpr double kMaxScanStepBackS = 10.0;
+
 std::string read_whole_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw world::InputError(path, 0, "", "cannot open the log file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  return world::read_input_file(path, "a CARMEN log file");
 }
 
 // Corrected layout: the first ODOM after each FLASER is a reset, carrying
@@ -108,12 +108,34 @@ CarmenLogPlayer::CarmenLogPlayer(const std::string& path, const CarmenLogOptions
   stats_ = parse.stats;
   problems_ = std::move(parse.problems);
   std::vector<CarmenRecord>& records = parse.records;
-  if (records.empty()) throw world::InputError(path, 0, "", "expected a CARMEN log, found no measurement records");
+  if (records.empty())
+    throw world::InputError(path, 0, "",
+                            "expected a CARMEN log, found no measurement records" +
+                                (problems_.empty() ? std::string()
+                                                   : " (" + std::to_string(problems_.size()) +
+                                                         " corrupt lines skipped, the first: " + problems_.front() + ")"));
   // 2. The layout, and the stamp rule over everything emitted.
   const bool corrected = options.corrected_log == CorrectedLogLayout::kYes ||
                          (options.corrected_log == CorrectedLogLayout::kAuto && looks_corrected(records));
   stats_.corrected_layout = corrected;
   const std::vector<bool> is_reset = corrected ? odometry_resets(records) : std::vector<bool>(records.size(), false);
+  // The stamp rule absorbs jitter (the Intel log's scans step back by up to
+  // 0.86 s); a clock that runs backwards for longer would freeze the stream
+  // at one stamp for that long: refused, at the line where it went back.
+  double latest_scan = -std::numeric_limits<double>::infinity();
+  int latest_line = 0;
+  for (const CarmenRecord& r : records) {
+    if (!r.is_laser()) continue;
+    if (r.stamp < latest_scan - kMaxScanStepBackS) {
+      char what[200];
+      std::snprintf(what, sizeof what,
+                    "expected scan stamps in time order, the clock goes back %.1f s from line %d (at most %.0f s "
+                    "back is absorbed)",
+                    latest_scan - r.stamp, latest_line, kMaxScanStepBackS);
+      throw world::InputError(path, r.line, "", what);
+    }
+    if (r.stamp > latest_scan) latest_scan = r.stamp, latest_line = r.line;
+  }
   std::vector<double> stamps;
   std::vector<bool> is_scan;
   for (std::size_t i = 0; i < records.size(); ++i) {

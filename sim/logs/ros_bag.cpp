@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "world/input_error.h"
+#include "world/input_file.h"
 
 namespace sim {
 namespace {
@@ -164,11 +165,7 @@ RosBag RosBag::read_bytes(const std::string& bytes, const std::string& name) {
 }
 
 RosBag RosBag::read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw world::InputError(path, 0, "", "cannot open the bag file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return read_bytes(buffer.str(), path);
+  return read_bytes(world::read_input_file(path, "a ROS bag file"), path);
 }
 
 const RosBagConnection& RosBag::connection_of(const RosBagMessage& message) const {

@@ -1,6 +1,7 @@
 #include "sim/logs/ros_bag_player.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "sim/logs/ros_messages.h"
@@ -110,11 +111,25 @@ RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : pa
   stats_.laser_offset_from_tf = offset.has_value();
   laser_offset_ = offset.value_or(world::Pose2());
   // 3. Time order, odometry at the scans.
+  // Sorting absorbs messages a little out of order; a clock that ran backwards
+  // for longer would interleave two stretches of the drive: refused.
+  constexpr double kMaxStepBackS = 10.0;
   double newest = -1.0;
+  std::size_t index = 0;
   for (world::Measurement& m : in_file_order) {
     if (auto* s = std::get_if<world::LaserScan>(&m)) s->sensor_pose = laser_offset_;
     if (std::holds_alternative<world::OdometryReading>(m)) ++stats_.odometry;
     const double t = world::stamp_of(m);
+    if (t < newest - kMaxStepBackS) {
+      char what[240];
+      std::snprintf(what, sizeof what,
+                    "expected header stamps in time order: %s %zu (in file order) is stamped %.1f s before one "
+                    "earlier in the file (at most %.0f s is sorted out)",
+                    std::holds_alternative<world::LaserScan>(m) ? "scan" : "odometry reading", index, newest - t,
+                    kMaxStepBackS);
+      throw world::InputError(path, 0, "", what);
+    }
+    ++index;
     if (t < newest) ++stats_.reordered;
     newest = std::max(newest, t);
   }
