@@ -28,6 +28,10 @@ CLI::App* add_command(CLI::App& app, const tools::Command& command) {
             added = sub->add_flag(o.name, *target, o.help);
           else
             added = sub->add_option(o.name, *target, o.help);
+          // CLI11 reads "-1" and 10^23 into a uint64_t as 2^64 - 1, silently:
+          // seeds are checked as numbers first (the loader's range, [0, 10^19)).
+          if constexpr (std::is_same_v<decltype(target), std::optional<std::uint64_t>*>)
+            added->check(CLI::Range(0.0, 9999999999999999999.0));
           if (o.required) added->required();
           if (o.show_default) added->capture_default_str();
         },

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "scenarios/overrides.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
@@ -88,10 +89,15 @@ scenarios::InitSpec parse_init_option(const std::string& text, const std::vector
   while (std::getline(ss, item, ',')) {
     try {
       std::size_t used = 0;
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) v.clear();
+      const double x = std::stod(item, &used);
+      // A bad field refuses the whole option ("1x,2,3,4" is not "2,3,4").
+      if (used != item.size() || !std::isfinite(x)) {
+        v.assign(4, 0.0);
+        break;
+      }
+      v.push_back(x);
     } catch (const std::logic_error&) {
-      v.clear();
+      v.assign(4, 0.0);
       break;
     }
   }
@@ -156,7 +162,9 @@ int run_replay_command(const ReplayCommandOptions& o) {
   std::printf("dsmcl replay: %s on %s (%zu measurements, %.0f s) -> %s\n", source->description().c_str(),
               o.map.c_str(), stream->size(), s.duration_s, o.out_dir.c_str());
   std::fflush(stdout);
+  ro.stop = install_interrupt_handlers();
   const scenarios::RunResult r = scenarios::run_source(*source, s, ro);
+  if (r.interrupted) return report_interrupted(r);
   const auto& x = r.summaries.at(0);
   const auto percent = [](const std::optional<double>& v) {
     return opt_text(v ? std::optional<double>(100.0 * *v) : std::nullopt, "%.1f %%");

@@ -1,5 +1,6 @@
 // `dsmcl world`: load or generate a world, rasterize it, draw it.
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -8,6 +9,7 @@
 #include "commands.h"
 #include "world/atomic_file.h"
 #include "world/generator_config.h"
+#include "world/grid_limits.h"
 #include "world/input_error.h"
 #include "world/map_canvas.h"
 #include "world/map_server.h"
@@ -42,8 +44,22 @@ int run_world_command(const WorldCommandOptions& o) {
       geometry = world::parse_world(root);
     }
   }
-  if (geometry) grid = world::rasterize(*geometry, {o.resolution, 0.5, true});
+  if (geometry) {
+    const world::RasterizeOptions raster{o.resolution, 0.5, true};
+    if (!(o.resolution > 0.0) || !std::isfinite(o.resolution))
+      throw world::InputError("--resolution", 0, "", "expected a positive number of metres per cell");
+    if (auto problem = world::raster_size_problem(*geometry, raster))
+      throw world::InputError(o.world_file.empty() ? "--generator " + o.generator : o.world_file, 0, "", *problem);
+    grid = world::rasterize(*geometry, raster);
+  }
 
+  // The picture's size, before drawing it: --ppm 10000 on a 100 m map is 10^12 pixels.
+  const double picture_px = grid.width() * grid.resolution() * o.pixels_per_metre * grid.height() * grid.resolution() *
+                            o.pixels_per_metre;
+  if (picture_px > 1e8)
+    throw world::InputError("dsmcl world", 0, "--ppm",
+                            "expected a picture of at most 10^8 pixels, this map at this scale would be " +
+                                std::to_string(static_cast<long long>(picture_px)) + ": lower --ppm");
   world::MapCanvas canvas(grid, o.pixels_per_metre);
   if (geometry) canvas.draw_footprints(geometry->footprints());
   canvas.draw_scale_bar();

@@ -151,6 +151,10 @@ MclConfig parse_mcl_config(const world::YamlNode& node) {
 void validate(const MclConfig& c) {
   // Keys are the YAML key paths (README), so the loader can point at the line.
   int_at_least(static_cast<long long>(c.min_particles), 1, "min_particles");
+  // Ten million particles take about 1 GB with their tables and seconds per
+  // update; more is a typo, not an allocation to attempt.
+  require(c.max_particles <= 10000000, "max_particles",
+          "expected at most 10000000 particles, got " + std::to_string(c.max_particles));
   require(c.max_particles >= c.min_particles, "max_particles",
           "expected max_particles >= min_particles (" + std::to_string(c.min_particles) +
               "); min_particles defaults to 2000, and only the YAML loader lowers an absent min_particles to "

@@ -8,6 +8,7 @@
 
 #include "scenarios/overrides.h"
 #include "world/generator_config.h"
+#include "world/grid_limits.h"
 #include "world/input_error.h"
 #include "world/map_server.h"
 #include "world/yaml_reader.h"
@@ -48,6 +49,7 @@ LoadedWorld load_world_key(const YamlNode& w) {
     out.grid = world::load_map_server(m->resolve_path(m->as_string()));
     out.geometry = world::geometry_from_grid(out.grid);
   } else {
+    if (auto problem = world::raster_size_problem(out.geometry, raster)) w.fail(*problem);
     out.grid = world::rasterize(out.geometry, raster);
   }
   return out;
@@ -170,6 +172,17 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
         root["localizers"].at(i)["camera_detections"]["use"].fail(
             "negative detections need rendered cameras (camera '" + cam.id + "' is analytic: it reports nothing without the robot)");
   if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);
+  // A snapshot is the whole map at pixels_per_metre: refuse sizes no picture should have.
+  const double snapshot_px = s.map->width() * s.map->resolution() * s.outputs.pixels_per_metre * s.map->height() *
+                             s.map->resolution() * s.outputs.pixels_per_metre;
+  const bool snapshots = s.outputs.snapshot_interval_s > 0 || !s.outputs.snapshot_times.empty();
+  if (snapshots && snapshot_px > 1e8) {
+    const std::string what = "expected snapshots of at most 10^8 pixels, this map at " +
+                             std::to_string(s.outputs.pixels_per_metre) + " pixels per metre would be " +
+                             std::to_string(static_cast<long long>(snapshot_px));
+    if (auto o = root.child("outputs"); o && o->has("pixels_per_metre")) (*o)["pixels_per_metre"].fail(what);
+    root["world"].fail(what + " (lower outputs.pixels_per_metre)");
+  }
   return s;
 }
 
