@@ -9,3 +9,15 @@ target_compile_definitions(real_logs_tests PRIVATE DSMCL_BINARY="$<TARGET_FILE:d
 target_link_libraries(real_logs_tests PRIVATE test_common ${DSMCL_YAML} GTest::gtest_main)
 add_dependencies(real_logs_tests dsmcl)
 gtest_discover_tests(real_logs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
+
+# Every class of bad input (tests/README.md's table) through the dsmcl binary:
+# exit 2, one line naming file, line or key, no output written (~15 s).
+add_test(NAME dsmcl_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:dsmcl>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_work)
+set_tests_properties(dsmcl_bad_input PROPERTIES TIMEOUT 300)
+
+# Run folders that survive (issue 16): bit-for-bit repeat runs, SIGTERM and
+# SIGINT leave an incomplete folder with every row, a second SIGINT ends at once.
+add_test(NAME dsmcl_run_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_test.sh $<TARGET_FILE:dsmcl>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_folder_work)
+set_tests_properties(dsmcl_run_folder PROPERTIES TIMEOUT 300)
