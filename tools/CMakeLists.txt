@@ -8,6 +8,7 @@ add_executable(dsmcl
   map_command.cpp
   replay_command.cpp
   calibrate_command.cpp
+  interrupt.cpp
 )
 target_include_directories(dsmcl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dsmcl PRIVATE DSMCL_VERSION="${PROJECT_VERSION}")

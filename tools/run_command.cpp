@@ -1,5 +1,6 @@
 // `dsmcl run` and `dsmcl render`: load a scenario, run it headless, print a summary.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "world/input_error.h"
@@ -62,7 +64,9 @@ int run_run_command(const RunCommandOptions& o) {
   std::printf("dsmcl run: %s (seed %llu, %.0f s simulated, %zu localizers) -> %s\n", s.name.c_str(),
               static_cast<unsigned long long>(s.seed), s.duration_s, s.localizers.size(), ro.out_dir.c_str());
   std::fflush(stdout);
+  ro.stop = install_interrupt_handlers();
   const scenarios::RunResult r = scenarios::run_scenario(s, ro);
+  if (r.interrupted) return report_interrupted(r);
   print_summary(r);
   std::printf("run folder: %s (summary.json, metrics.csv, trajectory_*.tum, events.csv, snapshots/)\n",
               r.out_dir.c_str());
@@ -78,7 +82,7 @@ int run_render_command(const RenderCommandOptions& o) {
     try {
       std::size_t used = 0;
       const double t = std::stod(item, &used);
-      if (used != item.size() || t < 0) throw std::invalid_argument(item);
+      if (used != item.size() || !(t >= 0) || !std::isfinite(t)) throw std::invalid_argument(item);
       times.push_back(t);
     } catch (const std::logic_error&) {
       throw world::InputError("--at", 0, "", "expected times in seconds separated by commas, got '" + item + "'");

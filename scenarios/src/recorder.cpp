@@ -74,7 +74,7 @@ RunRecorder::RunRecorder(std::string out_dir, RunInfo info) : out_dir_(std::move
   std::error_code ec;
   fs::create_directories(fs::path(out_dir_) / "snapshots", ec);
   if (ec) throw std::runtime_error(out_dir_ + ": cannot create run folder: " + ec.message());
-  metrics_ = open_stream(out_dir_ + "/metrics.csv");
+  metrics_ = open_stream(out_dir_ + "/metrics.csv.partial");
   metrics_ << "t,localizer,true_x,true_y,true_theta,est_x,est_y,est_theta,error_m,error_theta_deg,sample_error_m,"
               "particles,neff,position_sd_m,beams_within_10cm\n";
   metrics_.flush();
@@ -84,7 +84,7 @@ RunRecorder::RunRecorder(std::string out_dir, RunInfo info) : out_dir_(std::move
     trajectories_.push_back(
         std::make_unique<std::ofstream>(open_stream(out_dir_ + "/trajectory_" + name + ".tum.partial")));
   rows_.resize(info_.localizers.size());
-  write_summary(false, 0.0, 0.0, {}, {});
+  write_summary(false, 0.0, {}, {});
 }
 
 RunRecorder::~RunRecorder() = default;
@@ -124,7 +124,7 @@ void RunRecorder::add_detection(const world::Detection& d, double t) {
 
 std::vector<LocalizerSummary> RunRecorder::finish(double sim_seconds, double wall_seconds,
                                                   const std::map<std::string, double>& extra,
-                                                  const std::vector<LocalizerSummary>& figures) {
+                                                  const std::vector<LocalizerSummary>& figures, bool complete) {
   std::vector<LocalizerSummary> out;
   std::vector<double> kidnaps = kidnaps_;
   for (double& k : kidnaps) k -= info_.start_stamp;
@@ -143,7 +143,10 @@ std::vector<LocalizerSummary> RunRecorder::finish(double sim_seconds, double wal
       out.back().first_detection_s = f.first_detection_s;
     }
   }
-  metrics_.flush();
+  // Every stream under its final name (an interrupted run's too: they hold
+  // all it recorded); summary.json last, so "complete" is true only when all is there.
+  metrics_.close();
+  fs::rename(out_dir_ + "/metrics.csv.partial", out_dir_ + "/metrics.csv");
   events_.close();
   fs::rename(out_dir_ + "/events.csv.partial", out_dir_ + "/events.csv");
   for (std::size_t i = 0; i < trajectories_.size(); ++i) {
@@ -151,23 +154,42 @@ std::vector<LocalizerSummary> RunRecorder::finish(double sim_seconds, double wal
     const std::string base = out_dir_ + "/trajectory_" + info_.localizers[i] + ".tum";
     fs::rename(base + ".partial", base);
   }
-  write_summary(true, sim_seconds, wall_seconds, out, extra);
+  write_timing(wall_seconds, out, extra);
+  write_summary(complete, sim_seconds, out, extra);
   finished_ = true;
   return out;
 }
 
-void RunRecorder::write_summary(bool complete, double sim_s, double wall_s, const std::vector<LocalizerSummary>& s,
+// Wall-clock figures differ from run to run: they go to timing.json, so that
+// summary.json is the same bit for bit for the same scenario, seed and binary.
+static bool is_timing_number(const std::string& key) { return key == "realtime_factor"; }
+
+void RunRecorder::write_timing(double wall_s, const std::vector<LocalizerSummary>& s,
+                               const std::map<std::string, double>& extra) {
+  std::ostringstream j;
+  j << "{\n  \"wall_seconds\": " << json_num(wall_s);
+  for (const auto& [k, v] : extra)
+    if (is_timing_number(k)) j << ",\n  \"" << json_escape(k) << "\": " << json_num(v);
+  j << ",\n  \"localizers\": {";
+  for (std::size_t i = 0; i < s.size(); ++i)
+    j << (i ? "," : "") << "\n    \"" << json_escape(info_.localizers[i]) << "\": {\"ms_per_update\": "
+      << json_num(s[i].ms_per_update) << ", \"ns_per_particle_beam\": " << json_num(s[i].ns_per_particle_beam) << "}";
+  j << (s.empty() ? "}" : "\n  }") << "\n}\n";
+  world::write_file_atomically(out_dir_ + "/timing.json", j.str());
+}
+
+void RunRecorder::write_summary(bool complete, double sim_s, const std::vector<LocalizerSummary>& s,
                                 const std::map<std::string, double>& extra) {
   std::ostringstream j;
   j << "{\n  \"scenario\": \"" << json_escape(info_.scenario) << "\",\n  \"scenario_file\": \""
     << json_escape(info_.scenario_file) << "\",\n  \"seed\": " << info_.seed << ",\n  \"source\": \""
     << json_escape(info_.source) << "\",\n  \"version\": \"" << DSMCL_VERSION_STRING << "\",\n  \"sim_seconds\": "
-    << json_num(sim_s) << ",\n  \"wall_seconds\": " << json_num(wall_s) << ",\n  \"complete\": "
-    << (complete ? "true" : "false") << ",\n  \"events\": {";
+    << json_num(sim_s) << ",\n  \"complete\": " << (complete ? "true" : "false") << ",\n  \"events\": {";
   bool first = true;
   for (const auto& [k, v] : event_counts_) j << (first ? "" : ", ") << "\"" << json_escape(k) << "\": " << v, first = false;
   j << "},\n";
-  for (const auto& [k, v] : extra) j << "  \"" << json_escape(k) << "\": " << json_num(v) << ",\n";
+  for (const auto& [k, v] : extra)
+    if (!is_timing_number(k)) j << "  \"" << json_escape(k) << "\": " << json_num(v) << ",\n";
   j << "  \"localizers\": {";
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto& x = s[i];
@@ -175,9 +197,7 @@ void RunRecorder::write_summary(bool complete, double sim_s, double wall_s, cons
       << json_num(x.converged_at_s) << ", \"final_error_m\": " << json_num(x.final_error_m)
       << ", \"rmse_after_convergence_m\": " << json_num(x.rmse_after_convergence_m)
       << ", \"heading_rmse_after_convergence_deg\": " << json_num(x.heading_rmse_after_convergence_deg)
-      << ", \"mean_particles\": " << json_num(x.mean_particles) << ", \"ms_per_update\": " << json_num(x.ms_per_update)
-      << ", \"ns_per_particle_beam\": " << json_num(x.ns_per_particle_beam)
-      << ", \"confident_from_s\": " << json_num(x.confident_from_s)
+      << ", \"mean_particles\": " << json_num(x.mean_particles) << ", \"confident_from_s\": " << json_num(x.confident_from_s)
       << ", \"beams_within_10cm\": " << json_num(x.beams_within_10cm)
       << ", \"beams_within_10cm_whole_run\": " << json_num(x.beams_within_10cm_whole_run)
       << ", \"detections_applied\": " << x.detections_applied

@@ -27,6 +27,8 @@ namespace scenarios {
 void check_out_dir(const RunOptions& o) {
   if (o.out_dir.empty()) throw world::InputError("--out", 0, "", "expected a run folder");
   std::error_code ec;
+  if (fs::exists(o.out_dir, ec) && !fs::is_directory(o.out_dir, ec))
+    throw world::InputError(o.out_dir, 0, "", "expected a run folder, found a file");
   if (fs::exists(o.out_dir, ec) && !fs::is_empty(o.out_dir, ec)) {
     if (!o.overwrite)
       throw world::InputError(o.out_dir, 0, "", "run folder exists and is not empty (use --overwrite or another --out)");
@@ -147,6 +149,10 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   bool first = true;
 
   while (auto m = source.next()) {
+    if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
+      result.interrupted = true;
+      break;
+    }
     const double stamp = world::stamp_of(*m);
     if (first) {
       info.start_stamp = stamp;
@@ -216,8 +222,8 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   for (const auto& l : locs) figures.push_back(l.figures());
   std::map<std::string, double> numbers = opt.summary_numbers;
   numbers["realtime_factor"] = result.sim_seconds / std::max(result.wall_seconds, 1e-9);
-  result.summaries = rec.finish(result.sim_seconds, result.wall_seconds, numbers, figures);
-  if (recorder) world::write_file_atomically(opt.record_log, log.str());
+  result.summaries = rec.finish(result.sim_seconds, result.wall_seconds, numbers, figures, !result.interrupted);
+  if (recorder && !result.interrupted) world::write_file_atomically(opt.record_log, log.str());
   return result;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -34,8 +35,10 @@ TEST(Recorder, WritesTheRunFolderContract) {
   r.beams_within_10cm = 0.8125;
   rec.add_row(0, r);
   rec.add_row(1, r);
-  EXPECT_NE(slurp(dir / "metrics.csv").find("0.100000,a,1.000000,2.000000,0.500000,1.100000"), std::string::npos);
-  EXPECT_NE(slurp(dir / "metrics.csv").find(",10,9.50,0.250000,0.8125\n"), std::string::npos);
+  // Rows are on disk as they are added (a run killed outright keeps them), under the temporary name.
+  EXPECT_NE(slurp(dir / "metrics.csv.partial").find("0.100000,a,1.000000,2.000000,0.500000,1.100000"), std::string::npos);
+  EXPECT_NE(slurp(dir / "metrics.csv.partial").find(",10,9.50,0.250000,0.8125\n"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "metrics.csv"));
   rec.add_event({0.2, "kidnap", "robot", 3.0, 4.0, "to (3, 4)"});
   rec.add_detection(world::Detection{0.3, "cam1", {5, 6}, Eigen::Matrix2d::Identity() * 0.01, {320, 240}}, 0.3);
   EXPECT_TRUE(fs::exists(dir / "events.csv.partial"));
@@ -56,6 +59,26 @@ TEST(Recorder, WritesTheRunFolderContract) {
   EXPECT_NE(summary.find("\"a\": {\"converged_at_s\": 0.100000"), std::string::npos);
   EXPECT_NE(summary.find("\"kidnap_at_s\": 0.200000"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "events.csv.partial"));
+  EXPECT_FALSE(fs::exists(dir / "metrics.csv.partial"));
+  // No wall-clock figure in summary.json (the same run gives the same bytes): they are in timing.json.
+  EXPECT_EQ(summary.find("wall_seconds"), std::string::npos);
+  EXPECT_NE(slurp(dir / "timing.json").find("\"wall_seconds\": 0.500000"), std::string::npos);
+}
+
+TEST(Recorder, AStoppedRunIsMarkedIncompleteWithEveryRow) {
+  const fs::path dir = testing_util::scratch_dir("recorder_test") / "stopped";
+  fs::remove_all(dir);
+  scenarios::RunRecorder rec(dir.string(), {"demo", "demo.yaml", 7, "test source", {"a"}, 0.0});
+  scenarios::MetricsRow r;
+  for (int i = 0; i < 3; ++i) {
+    r.t = 0.1 * i;
+    rec.add_row(0, r);
+  }
+  rec.finish(0.2, 0.5, {}, {}, /*complete=*/false);
+  const std::string metrics = slurp(dir / "metrics.csv");
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 4);  // the header and the three rows
+  EXPECT_NE(slurp(dir / "summary.json").find("\"complete\": false"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "metrics.csv.partial"));
 }
 
 TEST(Recorder, TumLineIsAUnitQuaternionAboutZ) {

@@ -1,9 +1,12 @@
 #pragma once
 // Writes the run folder (DESIGN.md "Run folder"; issue 4's contract):
-// summary.json, metrics.csv (flushed after every row, so an interrupted run
-// leaves what it had), trajectory_<localizer>.tum, events.csv, snapshots/.
-// Streams other than metrics.csv are written under "<name>.partial" and
-// renamed when the run finishes; summary.json is replaced atomically.
+// summary.json, metrics.csv, trajectory_<localizer>.tum, events.csv,
+// snapshots/. Every stream is written under "<name>.partial" and renamed when
+// the run finishes or is stopped (finish); metrics.csv.partial is flushed
+// after every row, so a run killed outright leaves every row it had.
+// summary.json says "complete": false from the start and is replaced
+// atomically by finish; it holds no wall-clock figure (those are in
+// timing.json), so the same scenario, seed and binary give the same bytes.
 
 #include <cstdint>
 #include <fstream>
@@ -46,16 +49,19 @@ class RunRecorder {
   const std::vector<MetricsRow>& rows(std::size_t localizer) const { return rows_.at(localizer); }
   const std::vector<double>& kidnaps() const { return kidnaps_; }
 
-  // Summaries from the rows, renames the streams into place, writes summary.json (complete: true).
+  // Summaries from the rows, renames the streams into place, writes summary.json
+  // ("complete": `complete`; false for a run stopped early by a signal).
   // `runner_figures` (one per localizer, may be empty) carries the runner's
   // ms_per_update, ns_per_particle_beam and beams_within_10cm into the summaries.
   std::vector<LocalizerSummary> finish(double sim_seconds, double wall_seconds,
                                        const std::map<std::string, double>& extra_numbers = {},
-                                       const std::vector<LocalizerSummary>& runner_figures = {});
+                                       const std::vector<LocalizerSummary>& runner_figures = {}, bool complete = true);
 
  private:
-  void write_summary(bool complete, double sim_seconds, double wall_seconds, const std::vector<LocalizerSummary>& s,
+  void write_summary(bool complete, double sim_seconds, const std::vector<LocalizerSummary>& s,
                      const std::map<std::string, double>& extra);
+  void write_timing(double wall_seconds, const std::vector<LocalizerSummary>& s,
+                    const std::map<std::string, double>& extra);
   std::string out_dir_;
   RunInfo info_;
   std::ofstream metrics_, events_;

@@ -2,6 +2,7 @@
 // Runs a scenario: the simulator's measurement stream fed to every localizer
 // side by side (the identical stream), recorded into a run folder.
 
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -26,6 +27,10 @@ struct RunOptions {
   // scans, reference poses, a CAMDET or CAMNODET line per camera frame),
   // written atomically when the run ends. Empty: none.
   std::string record_log;
+  // Polled once per measurement: when it turns true the run stops there and
+  // its folder is closed with "complete": false (tools/interrupt.h sets it on
+  // SIGINT / SIGTERM). The record_log is then not written. Null: never.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunResult {
@@ -35,6 +40,7 @@ struct RunResult {
   double sim_seconds = 0.0;
   double wall_seconds = 0.0;
   std::size_t laser_scans = 0;
+  bool interrupted = false;  // stopped by RunOptions::stop before the end
 };
 
 // Throws world::InputError when the run folder exists and is not empty (and
