@@ -54,7 +54,7 @@ struct Target {
   bool remap = false;
   cv::Mat map_fixed, map_fraction;  // cv::remap maps (CV_16SC2 + CV_16UC1), image -> canvas
   cv::Mat map_nearest;              // the same, rounded to the nearest canvas pixel (for masks)
-  cv::Mat rgba;                     // the OSMesa colour buffer, top row first
+  cv::Mat rgba;  // its part of the OSMesa colour buffer (Impl::canvas), top row first
 };
 
 Target make_target(const CameraIntrinsics& k) {
@@ -93,7 +93,6 @@ Target make_target(const CameraIntrinsics& k) {
     cv::convertMaps(map_x, map_y, t.map_nearest, unused, CV_16SC2, true);
     t.remap = true;
   }
-  t.rgba.create(t.height, t.width, CV_8UC4);
   return t;
 }
 
@@ -141,6 +140,13 @@ struct SceneRenderer::Impl {
   std::vector<std::uint8_t> bootstrap_buffer = std::vector<std::uint8_t>(16 * 16 * 4);
   GpuMesh world, robot_body, marker_front, marker_back, cylinder, box;
   std::vector<Target> targets;
+  // One OSMesa colour buffer, as large as the largest target, for all of
+  // them: each draws into its bottom-left corner (glViewport), seen through
+  // Target::rgba. Mesa's OSMesaMakeCurrent with another size or buffer leaked
+  // about 0.8 MB per switch (two cameras of different canvases: 2 GB per
+  // simulated minute); with one buffer it is called once per growth only.
+  cv::Mat canvas;  // CV_8UC4, top row first (OSMESA_Y_UP = 0)
+  bool canvas_bound = false;
   const Target* bound = nullptr;
   std::string gl_renderer;
   cv::RNG noise;  // cv::RNG: a fixed, seeded generator (never cv::theRNG)
@@ -179,15 +185,25 @@ struct SceneRenderer::Impl {
       if (t.intrinsics == k) return t;
     targets.push_back(make_target(k));
     bound = nullptr;  // the vector may have moved the bound target
+    const Target& added = targets.back();
+    if (added.width > canvas.cols || added.height > canvas.rows) {
+      canvas.create(std::max(canvas.rows, added.height), std::max(canvas.cols, added.width), CV_8UC4);
+      canvas_bound = false;
+    }
+    // Window row y of a viewport at the origin is the canvas's row rows - 1 - y.
+    for (Target& t : targets) t.rgba = canvas(cv::Rect(0, canvas.rows - t.height, t.width, t.height));
     return targets.back();
   }
 
   void bind(const Target& t) {
-    if (bound == &t && OSMesaGetCurrentContext() == context) return;
-    if (!OSMesaMakeCurrent(context, const_cast<std::uint8_t*>(t.rgba.ptr<std::uint8_t>()), GL_UNSIGNED_BYTE, t.width,
-                           t.height))
-      throw std::runtime_error("OSMesaMakeCurrent failed");
-    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    if (!canvas_bound || OSMesaGetCurrentContext() != context) {
+      if (!OSMesaMakeCurrent(context, canvas.ptr<std::uint8_t>(), GL_UNSIGNED_BYTE, canvas.cols, canvas.rows))
+        throw std::runtime_error("OSMesaMakeCurrent failed");
+      OSMesaPixelStore(OSMESA_Y_UP, 0);
+      canvas_bound = true;
+      bound = nullptr;
+    }
+    if (bound == &t) return;
     glViewport(0, 0, t.width, t.height);
     bound = &t;
   }
