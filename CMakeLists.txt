@@ -16,6 +16,10 @@ string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_R
 
 option(DSMCL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DSMCL_BUILD_TESTS "Build unit tests, scenario tests and benchmarks" ON)
+# libFuzzer targets (tests/fuzz/, README "Fuzzing"): clang only, its own build
+# folder (tests/fuzz/run.sh makes build-fuzz/); everything is compiled with
+# coverage, ASan and UBSan, and the normal tests are not built.
+option(DSMCL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -27,6 +31,15 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(DSMCL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(DSMCL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DSMCL_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++ (tests/fuzz/run.sh does)")
+  endif()
+  # Undefined behaviour aborts (a finding), as a crash does.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  set(DSMCL_BUILD_TESTS OFF)
 endif()
 
 find_package(Eigen3 3.3 CONFIG REQUIRED)
@@ -56,4 +69,6 @@ endforeach()
 if(DSMCL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(DSMCL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

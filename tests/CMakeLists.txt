@@ -15,6 +15,10 @@ foreach(dir world localization cameras sim sim_logs scenarios tools)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The fuzz targets on their committed corpus and regressions (fuzz/CMakeLists.txt).
+if("scenarios" IN_LIST DSMCL_COMPONENTS)
+  add_subdirectory(fuzz)
+endif()
 # Benchmarks: each folder's bench sources are listed in tests/bench/<folder>.cmake.
 find_package(benchmark REQUIRED)
 foreach(dir localization cameras sim scenarios)
