@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <sys/resource.h>
 
 #include "commands.h"
 #include "interrupt.h"
@@ -49,6 +50,9 @@ void print_summary(const scenarios::RunResult& r) {
   }
   std::printf("%.1f simulated s in %.2f wall s: %.1f simulated seconds per wall second, %zu laser scans\n",
               r.sim_seconds, r.wall_seconds, r.sim_seconds / std::max(r.wall_seconds, 1e-9), r.laser_scans);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("peak memory (RSS): %.0f MB\n", usage.ru_maxrss / 1024.0);  // Linux: ru_maxrss in KiB
 }
 
 }  // namespace

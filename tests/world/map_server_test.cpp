@@ -77,3 +77,35 @@ TEST(MapServer, BadInputNamesTheKey) {
   write(dir / "junk.pgm", "not an image");
   EXPECT_EQ(key_of("image: junk.pgm\nresolution: 1\norigin: [0, 0, 0]\n"), "image");
 }
+
+// The image header is read before the decoder allocates what it claims.
+TEST(MapServer, ImageHeadersAreCheckedBeforeDecoding) {
+  const fs::path dir = temp_dir("map_headers");
+  const auto error_for = [&](const std::string& image_bytes) -> std::string {
+    std::ofstream(dir / "m.pgm", std::ios::binary) << image_bytes;
+    write(dir / "m.yaml", "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+    try {
+      world::load_map_server((dir / "m.yaml").string());
+    } catch (const world::InputError& e) {
+      EXPECT_EQ(e.line(), 1);
+      EXPECT_EQ(e.key(), "image");
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error_for("P5\n1000000 1000000\n255\n").find("at most 5e+07 cells, got 1000000 x 1000000"),
+            std::string::npos);
+  EXPECT_NE(error_for("P5\n0 0\n255\n").find("at least 1 x 1 cells"), std::string::npos);
+  EXPECT_NE(error_for("P5\n# a comment\n40 30\n255\n" + std::string(100, '\0')).find("image truncated"),
+            std::string::npos);
+  EXPECT_NE(error_for("P5\n4 x\n255\n").find("expected a PNM header"), std::string::npos);
+  EXPECT_NE(error_for(std::string("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\x0f\x42\x40\0\x0f\x42\x40", 24)).find("at most 5e+07"),
+            std::string::npos);
+  EXPECT_NE(error_for("GIF89a").find("expected a PGM (or other PNM), PNG or BMP image"), std::string::npos);
+  // A well-formed 3 x 2 PGM still loads.
+  std::ofstream(dir / "m.pgm", std::ios::binary) << "P5\n# ok\n3 2\n255\n" << std::string("\0\xfe\xfe\xfe\xfe\0", 6);
+  const OccupancyGrid g = world::load_map_server((dir / "m.yaml").string());
+  EXPECT_EQ(g.width(), 3);
+  EXPECT_EQ(g.height(), 2);
+  EXPECT_EQ(g.at(0, 1), OccupancyGrid::kOccupied);  // the image's top-left pixel is the map's top row
+}

@@ -92,3 +92,43 @@ TEST(YamlNode, ResolvesPathsRelativeToTheFile) {
   EXPECT_EQ(n.resolve_path("../z.pgm"), "/data/z.pgm");
   EXPECT_EQ(n.resolve_path("/abs.pgm"), "/abs.pgm");
 }
+
+// Aliases make a graph of the tree: one that refers to itself is a cycle,
+// aliases of aliases expand exponentially. Both are refused with the line,
+// at once; plain aliases read as copies.
+TEST(YamlNode, AliasThatRefersToItselfIsRefusedWithItsLine) {
+  const InputError e = error_of([] { YamlNode::load_string("a: 1\nb: &self [1, *self]\n", "self.yaml"); });
+  EXPECT_EQ(e.file(), "self.yaml");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(std::string(e.what()).find("refers to itself"), std::string::npos) << e.what();
+}
+
+TEST(YamlNode, AliasesOfAliasesAreRefusedBeforeTheyExpand) {
+  // Ten levels of ten aliases: 10^10 values once expanded.
+  std::string text = "a: &a [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n";
+  for (char c = 'b'; c <= 'k'; ++c) {
+    const std::string prev = std::string("*") + static_cast<char>(c - 1);
+    text += std::string(1, c) + ": &" + c + " [" + prev;
+    for (int i = 1; i < 10; ++i) text += ", " + prev;
+    text += "]\n";
+  }
+  const InputError e = error_of([&] { YamlNode::load_string(text, "bomb.yaml"); });
+  EXPECT_NE(std::string(e.what()).find("at most 1000000 values"), std::string::npos) << e.what();
+}
+
+TEST(YamlNode, PlainAliasesReadAsCopies) {
+  const YamlNode n = YamlNode::load_string("p: &p [1, 2]\nq: *p\n", "alias.yaml");
+  EXPECT_EQ(n["q"].as_vec2(), Eigen::Vector2d(1, 2));
+}
+
+TEST(YamlNode, NestingPast64LevelsIsRefused) {
+  const std::string text = "a: " + std::string(100, '[') + std::string(100, ']') + "\n";
+  const InputError e = error_of([&] { YamlNode::load_string(text, "deep.yaml"); });
+  EXPECT_NE(std::string(e.what()).find("levels of nesting"), std::string::npos) << e.what();
+}
+
+TEST(YamlNode, AFolderOrAMissingFileIsOneMessage) {
+  EXPECT_NE(std::string(error_of([] { YamlNode::load_file("/"); }).what()).find("is a folder"), std::string::npos);
+  EXPECT_NE(std::string(error_of([] { YamlNode::load_file("/nonexistent/x.yaml"); }).what()).find("no such file"),
+            std::string::npos);
+}

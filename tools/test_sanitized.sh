@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer
+# (cmake -DDSMCL_SANITIZE=ON, in build-asan/): every test but the labels
+# slow and scenario (whole runs, 3-10x slower under ASan; they run in the
+# normal build). Any sanitizer report fails its test: UBSan halts on the
+# first error, LSan reports leaks except OSMesa's few hundred bytes at exit
+# (tests/cameras/lsan.supp, DEPENDENCIES.md). Run by .ci/run after tools/test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir="${DSMCL_ASAN_BUILD_DIR:-build-asan}"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDSMCL_SANITIZE=ON
+fi
+cmake --build "$build_dir" -j "$(nproc)"
+export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$PWD/tests/cameras/lsan.supp"
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" -LE "slow|scenario"
