@@ -19,6 +19,9 @@ add_library(localization
 )
 # The likelihood field's index loop is written to vectorize (SSE2, no
 # -march): exact integer and float work, no reassociation, same results.
-set_source_files_properties(src/sensor/likelihood_field.cpp PROPERTIES COMPILE_OPTIONS "-ftree-loop-vectorize;-fvect-cost-model=dynamic")
+# GCC's flags (clang, for the fuzz build, vectorizes at -O2 on its own).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/sensor/likelihood_field.cpp PROPERTIES COMPILE_OPTIONS "-ftree-loop-vectorize;-fvect-cost-model=dynamic")
+endif()
 target_include_directories(localization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(localization PUBLIC world Threads::Threads)

@@ -14,10 +14,12 @@ gtest_discover_tests(real_logs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow
 # exit 2, one line naming file, line or key, no output written (~15 s).
 add_test(NAME dsmcl_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:dsmcl>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_work)
-set_tests_properties(dsmcl_bad_input PROPERTIES TIMEOUT 300)
+# About 40 s on an idle machine, 0.2 s of CPU per case; each case is a process
+# start, so a loaded machine (ctest -j2 beside a build) took 300 s for 78 of them.
+set_tests_properties(dsmcl_bad_input PROPERTIES TIMEOUT 900)
 
 # Run folders that survive (issue 16): bit-for-bit repeat runs, SIGTERM and
 # SIGINT leave an incomplete folder with every row, a second SIGINT ends at once.
 add_test(NAME dsmcl_run_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_test.sh $<TARGET_FILE:dsmcl>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_folder_work)
-set_tests_properties(dsmcl_run_folder PROPERTIES TIMEOUT 300)
+set_tests_properties(dsmcl_run_folder PROPERTIES TIMEOUT 600)
