@@ -1,12 +1,15 @@
 // `dsmcl run` and `dsmcl render`: load a scenario, run it headless, print a summary.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <sys/resource.h>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "world/input_error.h"
@@ -47,6 +50,9 @@ void print_summary(const scenarios::RunResult& r) {
   }
   std::printf("%.1f simulated s in %.2f wall s: %.1f simulated seconds per wall second, %zu laser scans\n",
               r.sim_seconds, r.wall_seconds, r.sim_seconds / std::max(r.wall_seconds, 1e-9), r.laser_scans);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("peak memory (RSS): %.0f MB\n", usage.ru_maxrss / 1024.0);  // Linux: ru_maxrss in KiB
 }
 
 }  // namespace
@@ -62,7 +68,9 @@ int run_run_command(const RunCommandOptions& o) {
   std::printf("dsmcl run: %s (seed %llu, %.0f s simulated, %zu localizers) -> %s\n", s.name.c_str(),
               static_cast<unsigned long long>(s.seed), s.duration_s, s.localizers.size(), ro.out_dir.c_str());
   std::fflush(stdout);
+  ro.stop = install_interrupt_handlers();
   const scenarios::RunResult r = scenarios::run_scenario(s, ro);
+  if (r.interrupted) return report_interrupted(r);
   print_summary(r);
   std::printf("run folder: %s (summary.json, metrics.csv, trajectory_*.tum, events.csv, snapshots/)\n",
               r.out_dir.c_str());
@@ -78,7 +86,7 @@ int run_render_command(const RenderCommandOptions& o) {
     try {
       std::size_t used = 0;
       const double t = std::stod(item, &used);
-      if (used != item.size() || t < 0) throw std::invalid_argument(item);
+      if (used != item.size() || !(t >= 0) || !std::isfinite(t)) throw std::invalid_argument(item);
       times.push_back(t);
     } catch (const std::logic_error&) {
       throw world::InputError("--at", 0, "", "expected times in seconds separated by commas, got '" + item + "'");
