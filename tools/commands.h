@@ -52,6 +52,33 @@ struct RenderCommandOptions {
 int run_render_command(const RenderCommandOptions& options);
 Command render_command();
 
+struct SweepCommandOptions {
+  std::string scenario;
+  std::string seeds;                  // "1-20", "1,3,5"
+  std::vector<std::string> vary;      // key.path=v1,v2,...
+  std::vector<std::string> sets;      // --set for every run
+  std::string calibration;
+  std::string out_dir;
+  int jobs = 0;                       // 0: one per core (with --slurm: 1 per task)
+  std::string shard;                  // "i/n"; empty: all
+  bool slurm = false;                 // write DIR/sweep.slurm instead of running
+  bool submit = false;                // and submit it with sbatch
+  int tasks = 0;                      // array tasks; 0: one per run (at most 1000)
+  std::vector<std::string> sbatch;    // extra #SBATCH directives
+};
+int run_sweep_command(const SweepCommandOptions& options);
+Command sweep_command();
+
+struct PlotCommandOptions {
+  std::vector<std::string> inputs;  // sweep folders or run folders
+  std::string out;                  // FILE.png or FILE.pdf; FILE.csv and FILE.md beside it
+  std::string metric = "error";     // error | sample_error | particles
+  bool log_y = false;
+  std::string title;
+};
+int run_plot_command(const PlotCommandOptions& options);
+Command plot_command();
+
 struct ReplayCommandOptions {
   std::string log;        // CARMEN log or ROS 1 bag (.bag)
   std::string map;        // map_server YAML

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
 
   const std::vector<tools::Command> commands = {
       tools::world_command(), tools::run_command(), tools::render_command(), tools::map_command(),
-      tools::replay_command(), tools::calibrate_command(),
+      tools::replay_command(), tools::calibrate_command(), tools::sweep_command(), tools::plot_command(),
   };
   std::vector<CLI::App*> subs;
   for (const tools::Command& c : commands) subs.push_back(add_command(app, c));
