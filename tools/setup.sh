@@ -5,7 +5,9 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config ccache
           libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libbz2-dev liblz4-dev)
+          libbz2-dev liblz4-dev
+          libplplot-dev plplot-driver-cairo          # dsmcl plot
+          slurmctld slurmd slurm-client munge)       # the Slurm test (a cluster on localhost)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -156,8 +156,9 @@ int run_sweep_command(const SweepCommandOptions& o) {
   const std::size_t workers =
       o.jobs > 0 ? static_cast<std::size_t>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
   const std::size_t total = mine.size(), skipped = total - jobs.size();
-  std::printf("dsmcl sweep: %s, %zu conditions x %zu seeds = %zu runs", plan.scenario_name.c_str(),
-              plan.conditions.size(), plan.seeds.size(), plan.runs.size());
+  std::printf("dsmcl sweep: %s, %zu condition%s x %zu seed%s = %zu runs", plan.scenario_name.c_str(),
+              plan.conditions.size(), plan.conditions.size() == 1 ? "" : "s", plan.seeds.size(),
+              plan.seeds.size() == 1 ? "" : "s", plan.runs.size());
   if (shard.count > 1) std::printf(" (shard %zu/%zu: %zu)", shard.index, shard.count, total);
   std::printf(", %zu already complete, %zu to run on %zu workers -> %s\n", skipped, jobs.size(),
               std::min(workers, std::max<std::size_t>(jobs.size(), 1)), o.out_dir.c_str());

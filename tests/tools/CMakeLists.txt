@@ -9,3 +9,18 @@ target_compile_definitions(real_logs_tests PRIVATE DSMCL_BINARY="$<TARGET_FILE:d
 target_link_libraries(real_logs_tests PRIVATE test_common ${DSMCL_YAML} GTest::gtest_main)
 add_dependencies(real_logs_tests dsmcl)
 gtest_discover_tests(real_logs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
+
+# The experiments library (tools/experiments): plan, statistics, run folders, workers, figure.
+add_executable(experiments_tests sweep_plan_test.cpp experiments_test.cpp)
+target_link_libraries(experiments_tests PRIVATE experiments test_common GTest::gtest_main)
+gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60)
+
+# dsmcl sweep, plot and render --at end to end on short laser-only runs (~40 s).
+add_test(NAME dsmcl_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:dsmcl>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_work)
+set_tests_properties(dsmcl_sweep PROPERTIES TIMEOUT 300)
+
+# A real single-node Slurm cluster on localhost runs a small sweep (~15 s);
+# skipped (77) without Slurm, failed without it when CI is set.
+add_test(NAME dsmcl_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:dsmcl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(dsmcl_slurm PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
