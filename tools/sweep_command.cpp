@@ -50,26 +50,45 @@ std::string check_conditions(const experiments::SweepPlan& plan) {
   return name;
 }
 
+// Whether `dir` holds anything but sweep.json's temporary files.
+bool holds_other_files(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return false;
+  if (!fs::is_directory(dir, ec)) return true;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename().string().rfind("sweep.json.tmp.", 0) != 0) return true;
+  return false;
+}
+
+// Compares the plan with the sweep.json already in the folder; throws when they differ.
+void check_same_plan(const fs::path& json, experiments::SweepPlan& plan) {
+  std::error_code ec;
+  const experiments::SweepPlan old = experiments::read_sweep_json(json.string());
+  // The scenario may be named by another path to the same file (another working folder).
+  if (old.scenario_file != plan.scenario_file && fs::equivalent(old.scenario_file, plan.scenario_file, ec))
+    plan.scenario_file = old.scenario_file;
+  if (read_file(json) != experiments::sweep_json(plan))
+    throw world::InputError(json.string(), 0, "",
+                            "a different sweep (scenario, --set, --vary, --seeds or --calibration) was run into this "
+                            "folder: use another --out");
+}
+
 // DIR must be new, empty, or this very sweep's folder (its sweep.json says
 // the same plan: a rerun or another shard). Writes sweep.json when absent.
+// Shards started at once on a new folder (a job array) all write the same
+// sweep.json, each atomically; each then checks the one that won.
 void prepare_sweep_dir(const std::string& dir, experiments::SweepPlan& plan) {
   const fs::path json = fs::path(dir) / "sweep.json";
   std::error_code ec;
-  if (fs::exists(json, ec)) {
-    const experiments::SweepPlan old = experiments::read_sweep_json(json.string());
-    // The scenario may be named by another path to the same file (another working folder).
-    if (old.scenario_file != plan.scenario_file && fs::equivalent(old.scenario_file, plan.scenario_file, ec))
-      plan.scenario_file = old.scenario_file;
-    if (read_file(json) != experiments::sweep_json(plan))
-      throw world::InputError(json.string(), 0, "",
-                              "a different sweep (scenario, --set, --vary, --seeds or --calibration) was run into this "
-                              "folder: use another --out");
-    return;
+  if (!fs::exists(json, ec)) {
+    if (holds_other_files(dir) && !fs::exists(json, ec))  // (another shard may have written it meanwhile)
+      throw world::InputError(dir, 0, "", "exists and is not a sweep folder (no sweep.json): use another --out");
+    if (!fs::exists(json, ec)) {
+      fs::create_directories(dir);
+      world::write_file_atomically(json.string(), experiments::sweep_json(plan));
+    }
   }
-  if (fs::exists(dir, ec) && (!fs::is_directory(dir, ec) || !fs::is_empty(dir, ec)))
-    throw world::InputError(dir, 0, "", "exists and is not a sweep folder (no sweep.json): use another --out");
-  fs::create_directories(dir);
-  world::write_file_atomically(json.string(), experiments::sweep_json(plan));
+  check_same_plan(json, plan);
 }
 
 std::string this_program() {

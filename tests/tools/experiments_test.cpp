@@ -16,22 +16,15 @@
 #include "experiments/statistics.h"
 #include "experiments/sweep_plan.h"
 #include "experiments/workers.h"
+#include "input_error_of.h"
 #include "scratch_dir.h"
-#include "world/input_error.h"
 
 namespace ex = experiments;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const world::InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing_util::input_error_of;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -206,7 +199,7 @@ TEST(Aggregate, Metrics) {
   EXPECT_EQ(ex::parse_metric("sample_error"), ex::Metric::sample_error);
   EXPECT_EQ(ex::metric_column(ex::Metric::particles), "particles");
   EXPECT_NE(ex::axis_label(ex::Metric::error).find("(m)"), std::string::npos);
-  EXPECT_EQ(error_of([] { ex::parse_metric("speed"); }).rfind("--metric: ", 0), 0u);
+  EXPECT_EQ(input_error_of([] { ex::parse_metric("speed"); }).rfind("--metric: ", 0), 0u);
 }
 
 // ---- run folders on disk
@@ -255,20 +248,20 @@ TEST_F(RunFolders, ReadsSummaryAndMetrics) {
 
 TEST_F(RunFolders, BadFilesNameFileLineAndColumn) {
   const fs::path d = write_run("bad", true, "0.0,kld,1,2,0,1,2,0,zero,1,0.7,1000,9,0.1,0.5\n");
-  EXPECT_NE(error_of([&] { ex::read_run_folder(d.string()); }).find("metrics.csv:2: 'error_m': expected a number"),
+  EXPECT_NE(input_error_of([&] { ex::read_run_folder(d.string()); }).find("metrics.csv:2: 'error_m': expected a number"),
             std::string::npos);
   write_run("bad", true, "0.0,kld,1,2\n");
-  EXPECT_NE(error_of([&] { ex::read_run_folder(d.string()); }).find("metrics.csv:2: expected 15 fields, got 4"),
+  EXPECT_NE(input_error_of([&] { ex::read_run_folder(d.string()); }).find("metrics.csv:2: expected 15 fields, got 4"),
             std::string::npos);
   write_run("bad", true, "0.0,walker,1,2,0,1,2,0,0.5,1,0.7,1000,9,0.1,0.5\n");
-  EXPECT_NE(error_of([&] { ex::read_run_folder(d.string()); }).find("'walker' is not a localizer"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { ex::read_run_folder(d.string()); }).find("'walker' is not a localizer"), std::string::npos);
   std::ofstream(d / "metrics.csv") << "t,localizer\n";
-  EXPECT_NE(error_of([&] { ex::read_run_folder(d.string()); }).find("metrics.csv:1: 'error_m'"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { ex::read_run_folder(d.string()); }).find("metrics.csv:1: 'error_m'"), std::string::npos);
   std::ofstream(d / "summary.json") << "{\"scenario\": \"o\", \"seed\": 1, \"complete\": true, \"localizers\": "
                                        "{\"kld\": {\"converged_at_s\": \"soon\"}}}";
-  EXPECT_NE(error_of([&] { ex::read_run_folder(d.string()); }).find("'localizers.kld.converged_at_s'"),
+  EXPECT_NE(input_error_of([&] { ex::read_run_folder(d.string()); }).find("'localizers.kld.converged_at_s'"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { ex::read_run_folder((dir_ / "none").string()); }).find("cannot read"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { ex::read_run_folder((dir_ / "none").string()); }).find("cannot read"), std::string::npos);
   EXPECT_FALSE(ex::run_complete((dir_ / "none").string()));
 }
 
@@ -288,7 +281,7 @@ TEST_F(RunFolders, CollectsSweepsAndPlainRunFolders) {
   EXPECT_EQ(c.runs[2].folder, plain.string());
   EXPECT_EQ(c.runs[2].condition, "");
   EXPECT_EQ(c.missing.size(), 2u);
-  EXPECT_NE(error_of([&] { ex::collect_runs({(dir_ / "sweep/duration=6").string()}); })
+  EXPECT_NE(input_error_of([&] { ex::collect_runs({(dir_ / "sweep/duration=6").string()}); })
                 .find("expected a sweep folder (with sweep.json) or a run folder"),
             std::string::npos);
 }
@@ -399,9 +392,9 @@ TEST_F(Figure, IsAPngOrAPdfWrittenAtomically) {
   for (const auto& e : fs::directory_iterator(dir_))
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << "left behind: " << e.path();
   o.out_file = (dir_ / "f.jpg").string();
-  EXPECT_EQ(error_of([&] { ex::draw_figure(a.curves, o); }).rfind("--out: ", 0), 0u);
+  EXPECT_EQ(input_error_of([&] { ex::draw_figure(a.curves, o); }).rfind("--out: ", 0), 0u);
   o.out_file = (dir_ / "no/such/f.png").string();
-  EXPECT_NE(error_of([&] { ex::draw_figure(a.curves, o); }).find("does not exist"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { ex::draw_figure(a.curves, o); }).find("does not exist"), std::string::npos);
 }
 
 }  // namespace

@@ -71,11 +71,12 @@ grep -q '"seeds": \[1, 2\]' A/sweep.json && grep -q "\"folder\": \"$c6/seed2\"" 
   && ok "sweep.json lists seeds, conditions and run folders" || bad "sweep.json: $(cat A/sweep.json)"
 [ -s "A/logs/$c3/seed1.log" ] && ok "each run's output is kept" || bad "no run log"
 
-# Each run is the `dsmcl run` a user would type; on 1 worker or 2, the same.
-"$dsmcl" run "$scen" --seed 2 --set duration=3 --set localizers.0.max_particles=6000 --out alone --quiet > /dev/null 2>&1
-same_run alone "A/$c6/seed2" && ok "a sweep's run folder is the same as dsmcl run alone" || bad "run folder differs from dsmcl run alone"
-"$dsmcl" sweep "$scen" --seeds 1-2 "${vary[@]}" --jobs 1 --out B > /dev/null 2>&1
-same_sweep A B && ok "--jobs 2 and --jobs 1 give the same run folders" || bad "--jobs 1 and --jobs 2 differ"
+# Each run, made on 2 workers, is the `dsmcl run` a user would type alone.
+"$dsmcl" run "$scen" --seed 2 --set duration=3 --set localizers.0.max_particles=6000 --out alone6 --quiet > /dev/null 2>&1
+"$dsmcl" run "$scen" --seed 1 --set duration=3 --set localizers.0.max_particles=3000 --out alone3 --quiet > /dev/null 2>&1
+same_run alone6 "A/$c6/seed2" && same_run alone3 "A/$c3/seed1" && ok "a sweep's run folders are the same as dsmcl run alone" \
+  || bad "run folder differs from dsmcl run alone"
+same_run alone6 "A/$c6/seed1" && bad "same_run cannot tell two seeds apart" || ok "same_run tells two seeds apart"
 
 # A rerun has nothing to do and changes nothing; another plan is refused.
 cp "A/$c3/seed1/summary.json" summary.before
@@ -90,19 +91,20 @@ expect_code 2 "a folder that is not a sweep" "$dsmcl" sweep "$scen" --seeds 1 --
 
 # Interrupted (SIGTERM after the first run completes, as a batch system's
 # time limit does), then resumed: the same run folders as uninterrupted.
-"$dsmcl" sweep "$scen" --seeds 1-3 "${vary[@]}" --jobs 1 --out C > C.out 2> C.err &
+"$dsmcl" sweep "$scen" --seeds 1-3 --set duration=3 --set localizers.0.max_particles=3000 --jobs 1 --out C > C.out 2> C.err &
 sweep_pid=$!
 for _ in $(seq 300); do [ "$(count_complete C 2> /dev/null)" -ge 1 ] && break; sleep 0.05; done
 kill -TERM $sweep_pid
 wait $sweep_pid
 code=$?
 before=$(count_complete C)
-[ $code -eq 130 ] && grep -q "interrupted" C.err && [ "$before" -ge 1 ] && [ "$before" -lt 6 ] \
-  && ok "SIGTERM stops the sweep ($before of 6 complete)" || bad "interrupt: exit $code, $before complete: $(cat C.err)"
-expect_code 0 "the same command resumes it" "$dsmcl" sweep "$scen" --seeds 1-3 "${vary[@]}" --jobs 2 --out C
-expect_out_has "resume skips the complete runs" "$before already complete, $((6 - before)) to run"
-[ "$(count_complete C)" -eq 6 ] && ok "resumed sweep complete" || bad "$(count_complete C) of 6 after resuming"
-same_run "A/$c3/seed1" "C/$c3/seed1" && same_run "A/$c6/seed2" "C/$c6/seed2" \
+[ $code -eq 130 ] && grep -q "interrupted" C.err && [ "$before" -ge 1 ] && [ "$before" -lt 3 ] \
+  && ok "SIGTERM stops the sweep ($before of 3 complete)" || bad "interrupt: exit $code, $before complete: $(cat C.err)"
+expect_code 0 "the same command resumes it" "$dsmcl" sweep "$scen" --seeds 1-3 --set duration=3 \
+  --set localizers.0.max_particles=3000 --jobs 2 --out C
+expect_out_has "resume skips the complete runs" "$before already complete, $((3 - before)) to run"
+[ "$(count_complete C)" -eq 3 ] && ok "resumed sweep complete" || bad "$(count_complete C) of 3 after resuming"
+same_run "A/$c3/seed1" C/base/seed1 && same_run "A/$c3/seed2" C/base/seed2 \
   && ok "resumed runs are the same as uninterrupted ones" || bad "resumed runs differ"
 
 # Shards: disjoint slices that together are the sweep.
@@ -121,8 +123,9 @@ grep -q "not a run folder" D/logs/base/seed2.log && ok "the failed run's stderr 
 [ "$(count_complete D)" -eq 2 ] && ok "the other runs completed" || bad "$(count_complete D) complete besides the failure"
 
 # On a terminal: a progress bar redrawn in place.
-script -qec "'$dsmcl' sweep '$scen' --seeds 1-2 --set duration=3 --jobs 2 --out T" /dev/null > tty.txt 2>&1
-grep -q '\[############################\]  2/2 runs  elapsed [0-9:]*  ETA' tty.txt && grep -q $'\r' tty.txt \
+script -qec "'$dsmcl' sweep '$scen' --seeds 1 --set duration=1 --out T" /dev/null > tty.txt 2>&1
+grep -q '\[............................\]  0/1 runs  elapsed [0-9:]*  ETA --' tty.txt \
+  && grep -q '\[############################\]  1/1 runs  elapsed [0-9:]*  ETA 0:00' tty.txt && grep -q $'\r' tty.txt \
   && ok "a progress bar on a terminal" || bad "terminal output: $(cat -v tty.txt | head -5)"
 
 # --slurm writes the job array script without running anything.
@@ -146,8 +149,8 @@ expect_code 0 "plot particles to PDF" "$dsmcl" plot A --metric particles --out f
 expect_code 0 "plot plain run folders" "$dsmcl" plot "A/$c3/seed1" "A/$c3/seed2" --metric sample_error --out runs.png
 [ "$(wc -l < runs.csv)" -eq 3 ] && grep -q "^office_tracking,kld,,2,2," runs.csv && ok "plain run folders: a row per localizer" \
   || bad "runs.csv: $(cat runs.csv)"
-sed -i 's/"complete": true/"complete": false/' "B/$c6/seed2/summary.json"
-expect_code 0 "plot a sweep with an unfinished run" "$dsmcl" plot B --out part.png
+sed -i 's/"complete": true/"complete": false/' "E/$c6/seed2/summary.json"
+expect_code 0 "plot a sweep with an unfinished run" "$dsmcl" plot E --out part.png
 expect_out_has "plot says what it left out" "left out 1 run folders"
 expect_code 2 "plot bad --metric" "$dsmcl" plot A --metric speed --out x.png
 expect_err_has "bad --metric names it" "--metric"

@@ -8,21 +8,14 @@
 #include <set>
 
 #include "experiments/sweep_plan.h"
+#include "input_error_of.h"
 #include "scratch_dir.h"
-#include "world/input_error.h"
 
 namespace ex = experiments;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const world::InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing_util::input_error_of;
 
 TEST(Seeds, RangesAndLists) {
   EXPECT_EQ(ex::parse_seeds("1-3,7"), (std::vector<std::uint64_t>{1, 2, 3, 7}));
@@ -33,11 +26,11 @@ TEST(Seeds, RangesAndLists) {
 
 TEST(Seeds, BadTextNamesTheOptionAndTheItem) {
   for (const char* bad : {"", "3-1", "a", "1,,2", "1,", "-2", "1-x", "1.5", "1-2,2"}) {
-    const std::string e = error_of([&] { ex::parse_seeds(bad); });
+    const std::string e = input_error_of([&] { ex::parse_seeds(bad); });
     EXPECT_EQ(e.rfind("--seeds: ", 0), 0u) << bad << " -> " << e;
   }
-  EXPECT_NE(error_of([] { ex::parse_seeds("1-3,2"); }).find("seed 2 is given twice"), std::string::npos);
-  EXPECT_NE(error_of([] { ex::parse_seeds("1,x"); }).find("'x'"), std::string::npos);
+  EXPECT_NE(input_error_of([] { ex::parse_seeds("1-3,2"); }).find("seed 2 is given twice"), std::string::npos);
+  EXPECT_NE(input_error_of([] { ex::parse_seeds("1,x"); }).find("'x'"), std::string::npos);
 }
 
 TEST(Seeds, FormatReadsBack) {
@@ -63,7 +56,7 @@ TEST(Vary, SplitsAtTopLevelCommasOnly) {
 TEST(Vary, BadTextNamesTheOption) {
   for (const char* bad : {"duration", "=1,2", "duration=", "duration=1,", "duration=1,,2", "robot.start=[1,2",
                           "robot.start=1]", "duration=1,1"}) {
-    const std::string e = error_of([&] { ex::parse_vary(bad); });
+    const std::string e = input_error_of([&] { ex::parse_vary(bad); });
     EXPECT_EQ(e.rfind("--vary: ", 0), 0u) << bad << " -> " << e;
   }
 }
@@ -73,7 +66,7 @@ TEST(Shard, Parses) {
   EXPECT_EQ(s.index, 2u);
   EXPECT_EQ(s.count, 5u);
   for (const char* bad : {"5/5", "1/0", "x", "1/", "/2", "-1/2", "1/2/3", "a/b"}) {
-    const std::string e = error_of([&] { ex::parse_shard(bad); });
+    const std::string e = input_error_of([&] { ex::parse_shard(bad); });
     EXPECT_EQ(e.rfind("--shard: ", 0), 0u) << bad << " -> " << e;
   }
 }
@@ -112,9 +105,9 @@ TEST(Plan, FolderNamesAreSafeAndCollisionsRefused) {
   EXPECT_EQ(p.conditions[0].folder, "robot.start=_1__2__0_");
   EXPECT_EQ(p.conditions[0].label, "robot.start=[1, 2, 0]");
   const std::string e =
-      error_of([] { ex::make_plan("s.yaml", "o", {}, "", {ex::parse_vary("name=a b,a/b")}, {1}); });
+      input_error_of([] { ex::make_plan("s.yaml", "o", {}, "", {ex::parse_vary("name=a b,a/b")}, {1}); });
   EXPECT_NE(e.find("would share the folder 'name=a_b'"), std::string::npos) << e;
-  EXPECT_NE(error_of([] { ex::make_plan("s", "o", {}, "", {ex::parse_vary("a=1"), ex::parse_vary("a=2")}, {1}); })
+  EXPECT_NE(input_error_of([] { ex::make_plan("s", "o", {}, "", {ex::parse_vary("a=1"), ex::parse_vary("a=2")}, {1}); })
                 .find("varied twice"),
             std::string::npos);
 }
@@ -163,9 +156,9 @@ TEST(Plan, SweepJsonRoundTrips) {
   EXPECT_EQ(back.conditions[4].values, p.conditions[4].values);
 
   std::ofstream(file) << "{\"scenario\": \"x\"}";
-  EXPECT_NE(error_of([&] { ex::read_sweep_json(file); }).find("'scenario_file': missing"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { ex::read_sweep_json(file); }).find("'scenario_file': missing"), std::string::npos);
   std::ofstream(file) << "{\"scenario\": [1,";
-  EXPECT_NE(error_of([&] { ex::read_sweep_json(file); }).find("sweep.json"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { ex::read_sweep_json(file); }).find("sweep.json"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

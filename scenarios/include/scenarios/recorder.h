@@ -66,8 +66,11 @@ class RunRecorder {
   bool finished_ = false;
 };
 
-// Exposed for tests: JSON string escaping and a TUM line.
+// Exposed for tests and for readers of run folders (tools/experiments): JSON
+// string escaping, a CSV field (quoted when it holds a comma, quote or
+// newline) and a TUM line.
 std::string json_escape(const std::string& s);
+std::string csv_field(const std::string& s);
 std::string tum_line(double t, const world::Pose2& pose);
 
 }  // namespace scenarios

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "scenarios/metrics.h"
+#include "scenarios/recorder.h"  // csv_field
 #include "world/input_error.h"
 
 namespace experiments {
@@ -123,13 +124,6 @@ std::string fmt(double v, const char* f) {
 }
 std::string fmt(const std::optional<double>& v, const char* f) { return v ? fmt(*v, f) : ""; }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 std::string md_field(const std::string& s) {
   std::string out;
   for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
@@ -215,13 +209,13 @@ Aggregate aggregate(const std::vector<RunData>& runs, const std::vector<RunRef>&
 std::string table_csv(const Aggregate& a) {
   std::ostringstream out;
   out << "scenario,localizer,condition";
-  for (const std::string& k : a.varied_keys) out << ',' << csv_field(k);
+  for (const std::string& k : a.varied_keys) out << ',' << scenarios::csv_field(k);
   out << ",runs,converged,converged_share,converged_share_low,converged_share_high,"
          "convergence_time_s,convergence_time_low_s,convergence_time_high_s,"
          "error_after_convergence_m,error_after_convergence_low_m,error_after_convergence_high_m\n";
   for (const TableRow& r : a.table) {
-    out << csv_field(r.key.scenario) << ',' << csv_field(r.key.localizer) << ',' << csv_field(r.key.condition);
-    for (const std::string& k : a.varied_keys) out << ',' << csv_field(value_of(r.key, k));
+    out << scenarios::csv_field(r.key.scenario) << ',' << scenarios::csv_field(r.key.localizer) << ',' << scenarios::csv_field(r.key.condition);
+    for (const std::string& k : a.varied_keys) out << ',' << scenarios::csv_field(value_of(r.key, k));
     out << ',' << r.runs << ',' << r.converged.k << ',' << fmt(r.converged.share, "%.4f") << ','
         << fmt(r.converged.low, "%.4f") << ',' << fmt(r.converged.high, "%.4f") << ','
         << fmt(r.convergence_time_s.mean, "%.3f") << ',' << fmt(r.convergence_time_s.low, "%.3f") << ','
