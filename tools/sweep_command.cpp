@@ -121,6 +121,10 @@ int write_slurm(const SweepCommandOptions& o, const experiments::SweepPlan& plan
   std::string out;
   const int rc = experiments::run_capture({"sbatch", "--parsable", script}, &out);
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  if (rc == 127) {
+    std::fprintf(stderr, "dsmcl sweep: cannot run sbatch (is slurm-client installed?); the script is %s\n", script.c_str());
+    return 1;
+  }
   if (rc != 0) {
     std::fprintf(stderr, "dsmcl sweep: sbatch failed (exit %d): %s\n", rc, out.c_str());
     return 1;
@@ -179,8 +183,9 @@ int run_sweep_command(const SweepCommandOptions& o) {
               plan.conditions.size(), plan.conditions.size() == 1 ? "" : "s", plan.seeds.size(),
               plan.seeds.size() == 1 ? "" : "s", plan.runs.size());
   if (shard.count > 1) std::printf(" (shard %zu/%zu: %zu)", shard.index, shard.count, total);
-  std::printf(", %zu already complete, %zu to run on %zu workers -> %s\n", skipped, jobs.size(),
-              std::min(workers, std::max<std::size_t>(jobs.size(), 1)), o.out_dir.c_str());
+  const std::size_t used = std::min(workers, std::max<std::size_t>(jobs.size(), 1));
+  std::printf(", %zu already complete, %zu to run on %zu worker%s -> %s\n", skipped, jobs.size(), used,
+              used == 1 ? "" : "s", o.out_dir.c_str());
   std::fflush(stdout);
 
   const bool tty = ::isatty(2) == 1;
@@ -197,7 +202,9 @@ int run_sweep_command(const SweepCommandOptions& o) {
     const experiments::PlannedRun& run = plan.runs[job_run[j]];
     const bool ok = r.exit_code == 0 && experiments::run_complete((fs::path(o.out_dir) / run.folder).string());
     if (tty) std::fprintf(stderr, "\r\033[K");
-    if (!ok) {
+    if (!ok && r.stopped) {  // ended by the interrupt: unfinished, not failed; the rerun does it
+      --finished;
+    } else if (!ok) {
       ++failed;
       const std::string why = r.started ? experiments::last_line(jobs[j].log_file) : "could not start " + program;
       std::fprintf(stderr, "sweep: FAILED %s (exit %d): %s [log: %s]\n", run.folder.c_str(), r.exit_code, why.c_str(),

@@ -37,7 +37,8 @@ cleanup() {
   rm -rf "$W"
 }
 trap cleanup EXIT
-deadline=$((SECONDS + 240))
+trap 'exit 1' TERM INT HUP  # through the EXIT trap: the daemons are stopped
+deadline=$((SECONDS + 240))  # below ctest's TIMEOUT (300 s), so this script always cleans up itself
 left() { echo $((deadline - SECONDS)); }
 
 # Two free ports on the loopback (nothing answers on them).
@@ -54,7 +55,7 @@ ctld_port=$(free_port) slurmd_port=$(free_port)
 
 mkdir -p "$W/munge" "$W/state" "$W/spool"
 chmod 755 "$W/munge"  # munged refuses a 0700 socket folder
-mungekey --create --keyfile="$W/munge/munge.key" || { echo "FAIL: mungekey"; exit 1; }
+timeout 20 mungekey --create --keyfile="$W/munge/munge.key" || { echo "FAIL: mungekey"; exit 1; }
 munged -F --force --socket="$W/munge/munge.sock" --key-file="$W/munge/munge.key" \
   --pid-file="$W/munge/munged.pid" --seed-file="$W/munge/munged.seed" --log-file="$W/munged.log" 2>> "$W/munged.log" &
 pids+=($!)
@@ -62,7 +63,7 @@ for _ in $(seq 100); do [ -S "$W/munge/munge.sock" ] && break; sleep 0.1; done
 [ -S "$W/munge/munge.sock" ] && ok "munged is up" || { bad "munged did not start"; show_logs; exit 1; }
 
 user=$(id -un)
-cpus=$(slurmd -C | sed -n 's/.* CPUs=\([0-9]*\).*/\1/p' | head -1)
+cpus=$(timeout 20 slurmd -C | sed -n 's/.* CPUs=\([0-9]*\).*/\1/p' | head -1)
 cat > "$W/slurm.conf" << EOF
 ClusterName=dsmcltest
 SlurmctldHost=localhost(127.0.0.1)
@@ -104,7 +105,7 @@ done
 cd "$W"
 scen="$src/scenarios/office_tracking.yaml"
 args=("$scen" --seeds 1-2 --vary localizers.0.max_particles=3000,6000 --set duration=3)
-"$dsmcl" sweep "${args[@]}" --slurm --submit --tasks 2 --out sweep > submit.txt 2> submit.err
+timeout 60 "$dsmcl" sweep "${args[@]}" --slurm --submit --tasks 2 --out sweep > submit.txt 2> submit.err
 rc=$?
 job=$(sed -n 's/^submitted: job \([0-9][0-9]*\).*/\1/p' submit.txt)
 [ $rc -eq 0 ] && [ -n "$job" ] && ok "sweep --slurm --submit: job $job" \
@@ -132,13 +133,13 @@ grep -q "(shard 0/2: 2)" "sweep/logs/slurm-${job}_0.out" && grep -q "(shard 1/2:
   || bad "task logs: $(cat sweep/logs/slurm-${job}_*.out 2> /dev/null)"
 
 # The runs are the runs a user would make alone.
-"$dsmcl" run "$scen" --seed 2 --set duration=3 --set localizers.0.max_particles=6000 --out alone --quiet > /dev/null 2>&1
+timeout 60 "$dsmcl" run "$scen" --seed 2 --set duration=3 --set localizers.0.max_particles=6000 --out alone --quiet > /dev/null 2>&1
 cmp -s alone/metrics.csv "sweep/localizers.0.max_particles=6000/seed2/metrics.csv" \
   && ok "a run through Slurm is the same as dsmcl run alone" || bad "metrics.csv differs from dsmcl run alone"
 # Merged with plot; a local rerun of the same sweep has nothing left to do.
-"$dsmcl" plot sweep --out fig.png > plot.txt 2>&1 && [ -s fig.png ] && grep -q "4 run folders" plot.txt \
+timeout 60 "$dsmcl" plot sweep --out fig.png > plot.txt 2>&1 && [ -s fig.png ] && grep -q "4 run folders" plot.txt \
   && ok "plot merges the shards" || bad "plot: $(cat plot.txt)"
-"$dsmcl" sweep "${args[@]}" --out sweep > again.txt 2>&1 && grep -q "4 already complete, 0 to run" again.txt \
+timeout 60 "$dsmcl" sweep "${args[@]}" --out sweep > again.txt 2>&1 && grep -q "4 already complete, 0 to run" again.txt \
   && ok "a local rerun finds every run complete" || bad "rerun: $(cat again.txt)"
 
 echo "dsmcl_slurm: $passed passed, $failed failed"

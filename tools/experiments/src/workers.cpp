@@ -112,7 +112,7 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, const PoolOptions&
       const std::size_t j = next++;
       const pid_t pid = spawn(jobs[j]);
       if (pid < 0) {
-        finish(j, JobResult{127, 0.0, false});
+        finish(j, JobResult{127, 0.0, false, false});
         continue;
       }
       running.push_back({j, pid, clock::now()});
@@ -126,7 +126,7 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, const PoolOptions&
         const double s = std::chrono::duration<double>(clock::now() - running[i].start).count();
         const std::size_t job = running[i].job;
         running.erase(running.begin() + static_cast<long>(i));
-        finish(job, JobResult{got > 0 ? exit_code_of(status) : -1, s, true});
+        finish(job, JobResult{got > 0 ? exit_code_of(status) : -1, s, true, g_stop != 0});
         reaped = true;
       } else {
         ++i;

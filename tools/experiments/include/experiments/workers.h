@@ -20,6 +20,7 @@ struct JobResult {
   int exit_code = -1;   // the child's exit status; 128 + signal when a signal ended it
   double seconds = 0.0; // wall time
   bool started = false; // false: never started (interrupted before its turn) or could not be spawned
+  bool stopped = false; // it ended after SIGINT or SIGTERM reached the pool (a Ctrl-C reaches the children too)
 };
 
 struct PoolOptions {
