@@ -41,19 +41,33 @@ std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
                                                  const std::vector<world::Measurement>** stream,
                                                  std::map<std::string, double>& counters) {
   const world::YamlNode opts = options_node(o.log_options);
+  // Injected odometry faults are drawn from the run's seed.
+  const std::uint64_t seed = static_cast<std::uint64_t>(o.seed.value_or(1));
   if (fs::path(o.log).extension() == ".bag") {
-    auto p = std::make_unique<sim::RosBagPlayer>(o.log, sim::load_ros_bag_options(opts));
+    sim::RosBagOptions bag_options = sim::load_ros_bag_options(opts);
+    bag_options.odometry_faults_seed = seed;
+    auto p = std::make_unique<sim::RosBagPlayer>(o.log, bag_options);
     *stream = &p->measurements();
     counters["log_reordered_measurements"] = static_cast<double>(p->stats().reordered);
     counters["log_record_time_steps_back"] = static_cast<double>(p->stats().record_time_steps_back);
     counters["log_odometry_interpolated"] = static_cast<double>(p->stats().odometry_interpolated);
+    if (bag_options.odometry_faults.any()) {
+      counters["log_odometry_faulty"] = static_cast<double>(p->stats().odometry_faulty);
+      counters["log_odometry_dropped"] = static_cast<double>(p->stats().odometry_dropped);
+    }
     return p;
   }
-  auto p = std::make_unique<sim::CarmenLogPlayer>(o.log, sim::load_carmen_log_options(opts));
+  sim::CarmenLogOptions carmen_options = sim::load_carmen_log_options(opts);
+  carmen_options.odometry_faults_seed = seed;
+  auto p = std::make_unique<sim::CarmenLogPlayer>(o.log, carmen_options);
   *stream = &p->measurements();
   counters["log_stamps_adjusted"] = static_cast<double>(p->stats().stamps_adjusted);
   counters["log_scan_stamps_adjusted"] = static_cast<double>(p->stats().scan_stamps_adjusted);
   counters["log_corrupt_lines_skipped"] = static_cast<double>(p->stats().corrupt_lines);
+  if (carmen_options.odometry_faults.any()) {
+    counters["log_odometry_faulty"] = static_cast<double>(p->stats().odometry_faulty);
+    counters["log_odometry_dropped"] = static_cast<double>(p->stats().odometry_dropped);
+  }
   return p;
 }
 
@@ -192,7 +206,8 @@ Command replay_command() {
   c.option("--set", o->sets, "Override a localizer key: key.path=value (repeatable)");
   c.option("--log-option", o->log_options,
            "Log player option key=value (CARMEN: beam_angles, range_max, range_min, corrected_log, "
-           "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame, interpolate_odometry)");
+           "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame, interpolate_odometry; "
+           "both: odometry_faults={sign_flips: {count: 20, duration: [1, 7]}}, drawn from --seed)");
   c.option("--snapshot-interval", o->snapshot_interval, "Seconds of log time between snapshots");
   c.flag("--overwrite", o->overwrite, "Replace an existing run folder");
   c.flag("--quiet", o->quiet, "No progress line");

@@ -124,6 +124,10 @@ CarmenLogPlayer::CarmenLogPlayer(const std::string& path, const CarmenLogOptions
   stats_.stamps_adjusted = make_stamps_non_decreasing(stamps, is_scan, &stats_.scan_stamps_adjusted);
   // 3. Records to measurements.
   emit(records, is_reset, stamps, corrected);
+  // 4. Odometry that lies, when asked for.
+  const OdometryFaultInjector faults = apply_odometry_faults(stream_, options.odometry_faults, options.odometry_faults_seed);
+  stats_.odometry_faulty = faults.readings_changed();
+  stats_.odometry_dropped = faults.readings_dropped();
 }
 
 // Raw odometry, rebuilt from the corrected layout (README "What the poses
@@ -205,7 +209,7 @@ Enum parse_choice(const world::YamlNode& node, std::initializer_list<std::pair<c
 
 CarmenLogOptions load_carmen_log_options(const world::YamlNode& node) {
   node.expect_map();
-  node.allow_only({"beam_angles", "range_max", "range_min", "corrected_log", "corrupt_lines"});
+  node.allow_only({"beam_angles", "range_max", "range_min", "corrected_log", "corrupt_lines", "odometry_faults"});
   CarmenLogOptions o;
   if (auto n = node.child("beam_angles"))
     o.beam_angles = parse_choice<CarmenBeamAngles>(
@@ -219,6 +223,7 @@ CarmenLogOptions load_carmen_log_options(const world::YamlNode& node) {
   if (auto n = node.child("corrupt_lines"))
     o.corrupt_lines =
         parse_choice<CorruptLinePolicy>(*n, {{"skip", CorruptLinePolicy::kSkip}, {"fatal", CorruptLinePolicy::kFatal}});
+  if (auto n = node.child("odometry_faults")) o.odometry_faults = parse_odometry_faults(*n);
   return o;
 }
 

@@ -129,6 +129,9 @@ RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : pa
   });
   stream_ = o.interpolate_odometry ? with_odometry_at_scans(in_file_order, stats_.odometry_interpolated)
                                    : std::move(in_file_order);
+  const OdometryFaultInjector faults = apply_odometry_faults(stream_, o.odometry_faults, o.odometry_faults_seed);
+  stats_.odometry_faulty = faults.readings_changed();
+  stats_.odometry_dropped = faults.readings_dropped();
 }
 
 // Scans on the scan topic, odometry from the chosen source, in file order;
@@ -180,7 +183,8 @@ std::string RosBagPlayer::description() const {
 
 RosBagOptions load_ros_bag_options(const world::YamlNode& node) {
   node.expect_map();
-  node.allow_only({"scan_topic", "odometry", "odometry_topic", "odom_frame", "base_frame", "interpolate_odometry"});
+  node.allow_only({"scan_topic", "odometry", "odometry_topic", "odom_frame", "base_frame", "interpolate_odometry",
+                   "odometry_faults"});
   RosBagOptions o;
   o.scan_topic = node.get_string("scan_topic", o.scan_topic);
   if (auto n = node.child("odometry")) {
@@ -194,6 +198,7 @@ RosBagOptions load_ros_bag_options(const world::YamlNode& node) {
   o.odom_frame = node.get_string("odom_frame", o.odom_frame);
   o.base_frame = node.get_string("base_frame", o.base_frame);
   o.interpolate_odometry = node.get_bool("interpolate_odometry", o.interpolate_odometry);
+  if (auto n = node.child("odometry_faults")) o.odometry_faults = parse_odometry_faults(*n);
   return o;
 }
 

@@ -98,8 +98,9 @@ LaserConfig parse_laser_config(const YamlNode& n) {
 
 OdometryNoiseConfig parse_odometry_config(const YamlNode& n) {
   n.allow_only({"model", "rate", "left_scale_error", "right_scale_error", "slip_sigma", "wheel_base_error",
-                "ticks_per_revolution", "alpha1", "alpha2", "alpha3", "alpha4"});
+                "ticks_per_revolution", "alpha1", "alpha2", "alpha3", "alpha4", "faults"});
   OdometryNoiseConfig c;
+  if (auto v = n.child("faults")) c.faults = parse_odometry_faults(*v);
   if (auto v = n.child("model")) {
     const std::string m = v->as_string();
     if (m == "encoders") c.model = OdometryNoiseConfig::Model::kEncoders;

@@ -24,6 +24,8 @@ Simulator::Simulator(SimulatorConfig config)
       thrun_(config_.odometry.thrun),
       laser_noise_(config_.laser.noise, config_.laser.range_max),
       odometry_rng_(derive_seed(config_.seed, "odometry")),
+      odometry_faults_(schedule_odometry_faults(config_.odometry.faults, 0.0, config_.duration_s,
+                                                derive_seed(config_.seed, "odometry_faults"))),
       laser_rng_(derive_seed(config_.seed, "laser")) {
   // Programmer errors (parse_simulator_config refuses these in user input).
   assert(config_.physics_hz > 0.0 && config_.duration_s >= 0.0);
@@ -172,7 +174,9 @@ void Simulator::emit_step() {
 
   if (odometry_due) {
     update_odometry_reading();
-    pending_.push_back(world::OdometryReading{now, odometry_pose_});
+    // odometry_pose_ stays the model's; the faults change what is reported.
+    if (auto reported = odometry_faults_.apply(world::OdometryReading{now, odometry_pose_}))
+      pending_.push_back(*reported);
   }
   const bool cameras_due = !frames_due.empty() || !detections_due.empty();
   if (odometry_due || laser_due || cameras_due) pending_.push_back(world::GroundTruth{now, true_pose_});

@@ -162,6 +162,9 @@ TEST(SimulatorConfig, TyposAndBadValuesNameTheirKey) {
   EXPECT_EQ(error_key(start + "laser: {noise: {short_probability: 0.7, max_probability: 0.5}}"), "laser.noise");
   EXPECT_EQ(error_key(start + "odometry: {model: encoders, alpha1: 0.1}"), "odometry.alpha1");
   EXPECT_EQ(error_key(start + "odometry: {model: magic}"), "odometry.model");
+  EXPECT_EQ(error_key(start + "odometry: {faults: {sign_flips: {count: 2, duration: [7, 1]}}}"),
+            "odometry.faults.sign_flips.duration");
+  EXPECT_EQ(error_key(start + "odometry: {faults: {slips: {count: 2}}}"), "odometry.faults.slips");
   EXPECT_EQ(error_key(start + "controller: {type: waypoints}"), "controller.waypoints");
   EXPECT_EQ(error_key(start + "controller: {type: zigzag, polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]}"),
             "controller.polygon");

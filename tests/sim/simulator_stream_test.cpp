@@ -1,9 +1,11 @@
 // The measurement stream: order, rates, frame sensors and camera events.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "sim/example_scenes.h"
+#include "sim/seeding.h"
 #include "sim_test_util.h"
 
 using sim_test::FakeCamera;
@@ -90,4 +92,39 @@ TEST(SimulatorStream, EndsAtTheDurationAndStaysEnded) {
   run(s, [&](const world::Measurement& m) { last = world::stamp_of(m); });
   EXPECT_DOUBLE_EQ(last, 0.5);
   EXPECT_FALSE(s.next().has_value());
+}
+
+// odometry.faults: the same run with one sign-flip stretch reports, inside
+// it, the opposite of each increment the fault-free run reports, and the
+// same increments everywhere else (the faults draw from their own engine).
+TEST(SimulatorStream, OdometrySignFlipReversesTheIncrementsOnlyInsideItsStretch) {
+  sim::SimulatorConfig c = sim::office_patrol_config(7, 10.0);
+  c.odometry.model = sim::OdometryNoiseConfig::Model::kThrun;  // noisy: a shifted stream would show
+  auto odometry_of = [](const sim::SimulatorConfig& config) {
+    sim::Simulator s(config);
+    std::vector<world::OdometryReading> out;
+    sim_test::run(s, [&](const world::Measurement& m) {
+      if (auto* o = std::get_if<world::OdometryReading>(&m)) out.push_back(*o);
+    });
+    return out;
+  };
+  const auto clean = odometry_of(c);
+  c.odometry.faults.sign_flips.timing.count = 1;
+  c.odometry.faults.sign_flips.min_duration = c.odometry.faults.sign_flips.max_duration = 3.0;
+  const auto faulty = odometry_of(c);
+  const auto schedule = sim::schedule_odometry_faults(c.odometry.faults, 0.0, 10.0, sim::derive_seed(7, "odometry_faults"));
+  ASSERT_EQ(schedule.size(), 1u);
+  ASSERT_EQ(faulty.size(), clean.size());
+  int flipped = 0;
+  for (std::size_t i = 1; i < clean.size(); ++i) {
+    const world::Pose2 d = clean[i - 1].pose.between(clean[i].pose);
+    const world::Pose2 f = faulty[i - 1].pose.between(faulty[i].pose);
+    const bool inside = schedule[0].start <= clean[i].stamp && clean[i].stamp < schedule[0].end;
+    const double sign = inside ? -1.0 : 1.0;
+    EXPECT_NEAR(f.x, sign * d.x, 1e-9) << "t " << clean[i].stamp;
+    EXPECT_NEAR(f.y, sign * d.y, 1e-9) << "t " << clean[i].stamp;
+    EXPECT_NEAR(f.theta, sign * d.theta, 1e-9) << "t " << clean[i].stamp;
+    flipped += inside && std::hypot(d.x, d.y) > 1e-4 ? 1 : 0;
+  }
+  EXPECT_GE(flipped, 30) << "3 s at 20 Hz, mostly driving";
 }

@@ -8,6 +8,7 @@ add_executable(sim_logs_tests
   lgfloor_bag_test.cpp
   map_command_test.cpp
   robustness_test.cpp
+  odometry_faults_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/map_command.cpp
 )
 target_include_directories(sim_logs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../tools)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/odometry_faults.h"
 #include "world/geometry.h"
 #include "world/pose2.h"
 #include "world/yaml_reader.h"
@@ -79,6 +80,9 @@ struct OdometryNoiseConfig {
   double rate = 20.0;  // Hz (rounded to whole physics steps)
   EncoderNoiseConfig encoders;
   ThrunOdometryNoiseConfig thrun;
+  // Faults on top of either model (sim/odometry_faults.h), drawn from
+  // derive_seed(seed, "odometry_faults") over [0, duration].
+  OdometryFaultsConfig faults;
 };
 OdometryNoiseConfig parse_odometry_config(const world::YamlNode& node);
 

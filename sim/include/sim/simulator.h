@@ -118,6 +118,7 @@ class Simulator : public MeasurementSource {
   ThrunOdometryNoise thrun_;
   LaserNoiseModel laser_noise_;
   std::mt19937_64 odometry_rng_;
+  OdometryFaultInjector odometry_faults_;
   std::mt19937_64 laser_rng_;
 };
 

@@ -8,11 +8,13 @@
 // sim/logs/README.md.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/logs/camera_detections.h"
+#include "sim/odometry_faults.h"
 #include "sim/source.h"
 #include "world/yaml_reader.h"
 
@@ -53,10 +55,16 @@ struct CarmenLogOptions {
   // odom_x odom_y odom_theta.
   CorrectedLogLayout corrected_log = CorrectedLogLayout::kAuto;
   CorruptLinePolicy corrupt_lines = CorruptLinePolicy::kSkip;
+  // Faults injected into the odometry readings after the stamp rule
+  // (sim/odometry_faults.h), drawn from odometry_faults_seed over the
+  // stream's span (dsmcl replay sets it from --seed; not a YAML key).
+  OdometryFaultsConfig odometry_faults;
+  std::uint64_t odometry_faults_seed = 1;
 };
 
 // Strict YAML: keys beam_angles (from_minus_90 | centered), range_max (m),
-// range_min (m), corrected_log (auto | yes | no), corrupt_lines (skip | fatal).
+// range_min (m), corrected_log (auto | yes | no), corrupt_lines (skip | fatal),
+// odometry_faults (parse_odometry_faults).
 CarmenLogOptions load_carmen_log_options(const world::YamlNode& node);
 
 struct CarmenLogStats {
@@ -74,6 +82,8 @@ struct CarmenLogStats {
   std::size_t corrupt_lines = 0;      // skipped under CorruptLinePolicy::kSkip
   std::size_t stamps_adjusted = 0;       // measurements whose stamp the stamp rule changed
   std::size_t scan_stamps_adjusted = 0;  // of which laser scans
+  std::size_t odometry_faulty = 0;       // readings odometry_faults changed
+  std::size_t odometry_dropped = 0;      // readings odometry_faults' gaps removed
   bool corrected_layout = false;
 };
 

@@ -5,11 +5,13 @@
 // replayed as world:: measurements ordered by their header stamps.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/logs/ros_bag.h"
+#include "sim/odometry_faults.h"
 #include "sim/source.h"
 #include "world/yaml_reader.h"
 
@@ -31,10 +33,16 @@ struct RosBagOptions {
   // Emit an odometry reading interpolated at each scan's stamp just before the
   // scan, as amcl's tf lookup at the scan stamp does (README "ROS 1 bags").
   bool interpolate_odometry = true;
+  // Faults injected into the odometry readings of the sorted stream
+  // (interpolated ones included; sim/odometry_faults.h), drawn from
+  // odometry_faults_seed (dsmcl replay sets it from --seed; not a YAML key).
+  OdometryFaultsConfig odometry_faults;
+  std::uint64_t odometry_faults_seed = 1;
 };
 
 // Strict YAML: keys scan_topic, odometry (auto | topic | tf), odometry_topic,
-// odom_frame, base_frame, interpolate_odometry (bool).
+// odom_frame, base_frame, interpolate_odometry (bool), odometry_faults
+// (parse_odometry_faults).
 RosBagOptions load_ros_bag_options(const world::YamlNode& node);
 
 struct RosBagStats {
@@ -45,6 +53,8 @@ struct RosBagStats {
   bool laser_offset_from_tf = false;  // false: the laser sits at base_frame's origin
   std::size_t record_time_steps_back = 0;  // messages received before the one before them
   std::size_t reordered = 0;               // measurements whose header stamp is older than one before it in the file
+  std::size_t odometry_faulty = 0;         // readings odometry_faults changed
+  std::size_t odometry_dropped = 0;        // readings odometry_faults' gaps removed
   RosBagChunkCounts chunks;
 };
 
