@@ -1,6 +1,7 @@
 #include "localization/config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -99,7 +100,7 @@ MclConfig parse_mcl_config(const world::YamlNode& node) {
   // name, init and camera_detections belong to the scenario's localizer entry (scenarios/).
   node.allow_only({"name", "init", "camera_detections", "min_particles", "max_particles", "update_min_d", "update_min_a", "laser_model",
                    "tempering_min_ess_fraction", "tempering_min_spread", "laser_likelihood_exponent", "threads",
-                   "motion", "likelihood_field", "beam", "resampling", "recovery", "kld", "cluster"});
+                   "motion", "likelihood_field", "beam", "resampling", "recovery", "odometry_check", "kld", "cluster"});
   MclConfig c;
   read_count(node, "min_particles", c.min_particles);
   read_count(node, "max_particles", c.max_particles);
@@ -135,6 +136,10 @@ MclConfig parse_mcl_config(const world::YamlNode& node) {
   RecoveryParams& r = c.recovery;
   read_section(node, "recovery",
                {{"alpha_slow", &r.alpha_slow}, {"alpha_fast", &r.alpha_fast}, {"random_fraction", &r.random_fraction}});
+  OdometryCheckParams& oc = c.odometry_check;
+  read_section(node, "odometry_check",
+               {{"enabled", &oc.enabled}, {"trigger_drop", &oc.trigger_drop}, {"accept_drop", &oc.accept_drop}, {"margin_xy", &oc.margin_xy},
+                {"margin_theta", &oc.margin_theta}, {"min_log_ratio", &oc.min_log_ratio}});
   KldParams& k = c.kld;
   read_section(node, "kld", {{"enabled", &k.enabled}, {"error", &k.error}, {"quantile", &k.quantile},
                              {"bin_size_xy", &k.bin_size_xy}, {"bin_size_theta", &k.bin_size_theta}});
@@ -206,6 +211,14 @@ void validate(const MclConfig& c) {
   // At most half: "a few random samples" (the paper); above that the random
   // samples would outnumber the resampled ones at every step.
   in_range(r.random_fraction, 0.0, 0.5, "recovery.random_fraction");
+
+  const OdometryCheckParams& oc = c.odometry_check;
+  positive(oc.trigger_drop, "odometry_check.trigger_drop");
+  require(oc.accept_drop >= oc.trigger_drop, "odometry_check.accept_drop",
+          "expected accept_drop >= trigger_drop (" + number(oc.trigger_drop) + "), got " + number(oc.accept_drop));
+  non_negative(oc.margin_xy, "odometry_check.margin_xy");
+  in_range(oc.margin_theta, 0.0, M_PI, "odometry_check.margin_theta");
+  non_negative(oc.min_log_ratio, "odometry_check.min_log_ratio");
 
   positive(c.kld.error, "kld.error");
   positive(c.kld.quantile, "kld.quantile");

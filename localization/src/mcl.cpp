@@ -17,7 +17,22 @@ namespace localization {
 
 namespace {
 constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+
+// The odometry check's scan match: coarse grid steps (metres, radians).
+constexpr double kMatchStepXy = 0.1;
+constexpr double kMatchStepTheta = 0.05;
+
+// The recent per-beam log marginal's moving average, rate per update.
+constexpr double kRecentRate = 0.1;
+
+// splitmix64, for the odometry check's own engine.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
 }
+}  // namespace
 
 
 
@@ -28,6 +43,7 @@ Mcl::Mcl(MclConfig config, std::shared_ptr<const world::OccupancyGrid> map, std:
   for (std::size_t i = 0; i < map_->cells().size(); ++i)
     if (map_->cells()[i] == world::OccupancyGrid::kFree) free_cells_.push_back(i);
   if (free_cells_.empty()) throw std::invalid_argument("Mcl: the map has no free cell");
+  check_rng_.seed(mix(seed ^ 0x6F646F6D65747279ULL));  // "odometry"
   if (config_.threads > 1) pool_ = std::make_unique<ThreadPool>(config_.threads);
   if (config_.laser_model == "beam")
     beam_ = std::make_unique<BeamModel>(config_.beam, map_, pool_.get());
@@ -58,6 +74,7 @@ void Mcl::start_from_new_particles() {
   injected_ = 0;
   heading_cache_valid_ = false;
   linear_weights_valid_ = false;
+  recent_valid_ = false;
 }
 
 void Mcl::initialize_global() {
@@ -86,6 +103,11 @@ void Mcl::initialize_gaussian(const world::Pose2& mean, const Eigen::Matrix3d& c
 }
 
 void Mcl::on_odometry(const world::OdometryReading& odom) {
+  if (have_odometry_) {
+    const world::Pose2 d = odometry_latest_.between(odom.pose);
+    odometry_path_xy_ += std::hypot(d.x, d.y);
+    odometry_path_theta_ += std::abs(d.theta);
+  }
   if (!have_odometry_) odometry_at_update_ = odom.pose;
   odometry_latest_ = odom.pose;
   have_odometry_ = true;
@@ -98,47 +120,64 @@ bool Mcl::on_laser(const world::LaserScan& scan) {
   if (!initialized_) initialize_global();
   const world::Pose2 moved = odometry_since_update();
   const bool enough = std::hypot(moved.x, moved.y) >= config_.update_min_d || std::abs(moved.theta) >= config_.update_min_a;
-  if (!update_pending_ && !enough) return false;
+  // Odometry that went back on itself since the update (its path longer
+  // than its net travel by update_min_d) may have moved the robot without a
+  // net reading: with the odometry check, that updates and is checked too.
+  // Travel only: the Intel log's odometry turns back and forth by 0.2-0.5
+  // rad between scans in a fifth of them, and a wrong turn shows in the scan.
+  const bool reversed = config_.odometry_check.enabled && have_odometry_ &&
+                        odometry_path_xy_ - std::hypot(moved.x, moved.y) >= config_.update_min_d;
+  if (!update_pending_ && !enough && !reversed) return false;
   if (weights_changed_) resample();
   heading_cache_valid_ = false;
   linear_weights_valid_ = false;
+  const bool check = have_odometry_ && config_.odometry_check.enabled;
+  if (check) before_motion_ = particles_;
   if (have_odometry_) {
     OdometryMotionModel motion(config_.motion);
     motion.set_motion(OdometryMotionModel::decompose(odometry_at_update_, odometry_latest_));
     for (std::size_t i = 0; i < particles_.size(); ++i) motion.sample(particles_.x[i], particles_.y[i], particles_.theta[i], rng_);
     odometry_at_update_ = odometry_latest_;
   }
-  sensor_update(scan);
+  sensor_update(scan, check, reversed);
+  odometry_path_xy_ = odometry_path_theta_ = 0.0;
   update_pending_ = false;
   ++updates_;
   return true;
 }
 
-void Mcl::sensor_update(const world::LaserScan& scan) {
-  std::size_t beams = 0;
-  log_likelihoods_.resize(particles_.size());
-  double* out = log_likelihoods_.data();
+void Mcl::scan_log_likelihoods(const ParticleSet& set, std::vector<double>& out_values) {
+  out_values.resize(set.size());
+  double* out = out_values.data();
   std::function<void(std::size_t, std::size_t)> chunk;
+  if (beam_)
+    chunk = [&](std::size_t b, std::size_t e) { beam_->log_likelihoods(set, b, e, out + b); };
+  else
+    chunk = [&](std::size_t b, std::size_t e) { likelihood_field_->log_likelihoods(set, b, e, out + b); };
+  if (pool_)
+    pool_->parallel_for(set.size(), chunk);
+  else
+    chunk(0, set.size());
+}
+
+void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed) {
+  std::size_t beams = 0;
   if (beam_) {
     beam_->set_scan(scan);
     beams = beam_->beam_count();
-    chunk = [&](std::size_t b, std::size_t e) { beam_->log_likelihoods(particles_, b, e, out + b); };
   } else {
     likelihood_field_->set_scan(scan);
     beams = likelihood_field_->beam_count();
-    chunk = [&](std::size_t b, std::size_t e) { likelihood_field_->log_likelihoods(particles_, b, e, out + b); };
   }
   last_beam_count_ = beams;
   if (beams == 0) return;  // nothing to weigh by (every reading invalid or at max range)
-  if (pool_)
-    pool_->parallel_for(particles_.size(), chunk);
-  else
-    chunk(0, particles_.size());
+  scan_log_likelihoods(particles_, log_likelihoods_);
   // The untempered marginal feeds the recovery averages; the tempered
   // likelihoods the weights.
   std::vector<double> joint(particles_.size());
   for (std::size_t i = 0; i < joint.size(); ++i) joint[i] = particles_.log_weight[i] + log_likelihoods_[i];
-  const double log_marginal = log_sum_exp(joint);
+  double log_marginal = log_sum_exp(joint);
+  if (check) check_odometry(reversed, beams, joint, log_marginal);
   if (!std::isfinite(log_marginal)) {
     reweigh(log_likelihoods_);  // records the collapse
     return;
@@ -158,6 +197,12 @@ void Mcl::sensor_update(const world::LaserScan& scan) {
   // Augmented MCL on the per-beam geometric mean of the marginal, so that a
   // scan with fewer valid beams does not look like a kidnapping.
   const double log_w_avg = log_marginal / static_cast<double>(beams);
+  if (!recent_valid_) {
+    log_w_recent_ = log_w_avg;
+    recent_valid_ = true;
+  } else {
+    log_w_recent_ += kRecentRate * (log_w_avg - log_w_recent_);
+  }
   const RecoveryParams& r = config_.recovery;
   if (r.alpha_slow > 0.0 && r.alpha_fast > 0.0) {
     if (!recovery_started_) {
@@ -168,6 +213,135 @@ void Mcl::sensor_update(const world::LaserScan& scan) {
       log_w_fast_ = log_add_exp(std::log1p(-r.alpha_fast) + log_w_fast_, std::log(r.alpha_fast) + log_w_avg);
     }
   }
+}
+
+bool Mcl::check_odometry(bool reversed, std::size_t beams, std::vector<double>& joint, double& log_marginal) {
+  const OdometryCheckParams& p = config_.odometry_check;
+  const double n_beams = static_cast<double>(beams);
+  // A scan that the moved particles explain much worse than the recent ones
+  // starts a check (a collapse, -inf, does too), and so does odometry that
+  // went back on itself: in a corridor a wrong motion along it costs the
+  // scan little.
+  if (!recent_valid_) return false;
+  if (!reversed && log_marginal / n_beams >= log_w_recent_ - p.trigger_drop) return false;
+  // The estimate before the motion, from the tracked samples (not the
+  // uniform ones the last resampling injected): one compact hypothesis, or
+  // no check (there is no "previous estimate" to search around).
+  const std::size_t kept = before_motion_.size() - std::min(injected_, before_motion_.size());
+  if (kept == 0) return false;
+  double max_lw = kMinusInf;
+  for (std::size_t i = 0; i < kept; ++i) max_lw = std::max(max_lw, before_motion_.log_weight[i]);
+  if (!std::isfinite(max_lw)) return false;
+  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sc = 0.0, ss = 0.0;
+  for (std::size_t i = 0; i < kept; ++i) {
+    const double w = std::exp(before_motion_.log_weight[i] - max_lw);
+    const double x = before_motion_.x[i], y = before_motion_.y[i];
+    sw += w;
+    sx += w * x;
+    sy += w * y;
+    sxx += w * x * x;
+    syy += w * y * y;
+    sc += w * std::cos(before_motion_.theta[i]);
+    ss += w * std::sin(before_motion_.theta[i]);
+  }
+  const double mx = sx / sw, my = sy / sw;
+  const double spread = std::sqrt(std::max(0.0, sxx / sw - mx * mx + syy / sw - my * my));
+  if (spread >= config_.tempering_min_spread) return false;
+  ++odometry_checks_;
+  const world::Pose2 previous(mx, my, std::atan2(ss, sc));
+  const world::Pose2 best = match_scan(previous, odometry_path_xy_ + p.margin_xy,
+                                       std::min(M_PI, odometry_path_theta_ + p.margin_theta));
+  const world::Pose2 matched = previous.between(best);
+  // The two motions are compared on equal terms: every sample moved by the
+  // matched motion with the motion model's noise for it, as the odometry's
+  // motion was (a sharper set would win every comparison by being sharp).
+  auto marginal_of = [&](const ParticleSet& set, std::vector<double>& likelihoods, std::vector<double>& set_joint) {
+    scan_log_likelihoods(set, likelihoods);
+    set_joint.resize(set.size());
+    for (std::size_t i = 0; i < set.size(); ++i) set_joint[i] = set.log_weight[i] + likelihoods[i];
+    return log_sum_exp(set_joint);
+  };
+  ParticleSet hypothesis = before_motion_;
+  OdometryMotionModel motion(config_.motion);
+  motion.set_motion(OdometryMotionModel::decompose(previous, best));
+  for (std::size_t i = 0; i < hypothesis.size(); ++i)
+    motion.sample(hypothesis.x[i], hypothesis.y[i], hypothesis.theta[i], check_rng_);
+  std::vector<double> likelihoods, hypothesis_joint;
+  double hypothesis_marginal = marginal_of(hypothesis, likelihoods, hypothesis_joint);
+  // Taken when it explains the scan as the recent scans were explained (a
+  // kidnapping leaves nothing near the old estimate that does) and beats
+  // the odometry by the prior odds of a fault.
+  const bool explains = hypothesis_marginal / n_beams >= log_w_recent_ - p.accept_drop;
+  const bool better = !std::isfinite(log_marginal) || hypothesis_marginal - log_marginal >= p.min_log_ratio;
+  if (!explains || !better) return false;
+  // Taken, the samples are drawn around the match with half the search's
+  // coarse step (what the match is sure of), not with the motion model's
+  // noise for a motion the odometry did not measure (on the Intel log's 2 m
+  // between scans 0.6 m and 0.6 rad: in a corridor the scan then settled on
+  // a heading 14 degrees off).
+  for (std::size_t i = 0; i < hypothesis.size(); ++i) {
+    const world::Pose2 moved = before_motion_.pose(i).compose(matched);
+    hypothesis.x[i] = moved.x + 0.5 * kMatchStepXy * world::standard_normal(check_rng_);
+    hypothesis.y[i] = moved.y + 0.5 * kMatchStepXy * world::standard_normal(check_rng_);
+    hypothesis.theta[i] = world::normalize_angle(moved.theta + 0.5 * kMatchStepTheta * world::standard_normal(check_rng_));
+  }
+  hypothesis_marginal = marginal_of(hypothesis, likelihoods, hypothesis_joint);
+  particles_ = std::move(hypothesis);
+  log_likelihoods_.swap(likelihoods);
+  joint.swap(hypothesis_joint);
+  log_marginal = hypothesis_marginal;
+  ++odometry_rejections_;
+  return true;
+}
+
+world::Pose2 Mcl::match_scan(const world::Pose2& centre, double radius_xy, double radius_theta) {
+  // Coarse steps of 0.1 m and 0.05 rad (the likelihood field's 0.15 m
+  // sigma, and 25 cm at 5 m range), then two refinements by 4 around the best.
+  double step_xy = kMatchStepXy, step_theta = kMatchStepTheta;
+  // A differential drive moves along its heading: the chord of a motion
+  // points (forwards or backwards) within the headings it passed, so within
+  // radius_theta of the start heading. Sideways motions are not searched
+  // (Intel log at 2262.85 s, fault free: a scan with 7 of 60 beams far off
+  // the map fitted best 1.4 m sideways, turned 0.47 rad, after 1 m ahead).
+  const double cos_c = std::cos(centre.theta), sin_c = std::sin(centre.theta);
+  auto drivable = [&](double x, double y) {
+    const double dx = x - centre.x, dy = y - centre.y;
+    const double ahead = cos_c * dx + sin_c * dy, left = -sin_c * dx + cos_c * dy;
+    if (ahead * ahead + left * left < kMatchStepXy * kMatchStepXy) return true;
+    const double bearing = std::abs(std::atan2(left, ahead));
+    return std::min(bearing, M_PI - bearing) <= radius_theta;
+  };
+  world::Pose2 best = centre;
+  double reach_xy = radius_xy, reach_theta = radius_theta;
+  ParticleSet candidates;
+  std::vector<double> scores;
+  for (int level = 0; level < 3; ++level) {
+    const int nxy = static_cast<int>(std::ceil(reach_xy / step_xy));
+    const int nth = static_cast<int>(std::ceil(reach_theta / step_theta));
+    candidates.resize(0);
+    for (int i = -nxy; i <= nxy; ++i)
+      for (int j = -nxy; j <= nxy; ++j) {
+        const double dx = i * step_xy, dy = j * step_xy;
+        if (level == 0 && dx * dx + dy * dy > reach_xy * reach_xy + 1e-12) continue;
+        if (!drivable(best.x + dx, best.y + dy)) continue;
+        for (int k = -nth; k <= nth; ++k) {
+          candidates.x.push_back(best.x + dx);
+          candidates.y.push_back(best.y + dy);
+          candidates.theta.push_back(world::normalize_angle(best.theta + k * step_theta));
+        }
+      }
+    candidates.log_weight.assign(candidates.x.size(), 0.0);
+    scan_log_likelihoods(candidates, scores);
+    std::size_t arg = 0;
+    for (std::size_t i = 1; i < scores.size(); ++i)
+      if (scores[i] > scores[arg]) arg = i;  // first of equals: deterministic
+    best = candidates.pose(arg);
+    reach_xy = step_xy;
+    reach_theta = step_theta;
+    step_xy /= 4.0;
+    step_theta /= 4.0;
+  }
+  return best;
 }
 
 bool Mcl::injected_samples_win(const std::vector<double>& joint) const {

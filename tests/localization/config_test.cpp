@@ -55,6 +55,7 @@ beam: {hit_weight: 0.7, short_weight: 0.1, max_weight: 0.1, random_weight: 0.1, 
        max_beams: 40, max_range: 7, table_angles: 180, table_max_megabytes: 50}
 resampling: {selective: true, neff_fraction: 0.4}
 recovery: {alpha_slow: 0.002, alpha_fast: 0.2, random_fraction: 0.01}
+odometry_check: {enabled: false, trigger_drop: 0.3, accept_drop: 0.6, margin_xy: 0.4, margin_theta: 0.2, min_log_ratio: 3}
 kld: {enabled: false, error: 0.02, quantile: 3, bin_size_xy: 0.25, bin_size_theta: 0.2}
 cluster: {bin_size_xy: 0.3, bin_size_theta: 0.4}
 )");
@@ -93,6 +94,12 @@ cluster: {bin_size_xy: 0.3, bin_size_theta: 0.4}
   EXPECT_EQ(c.recovery.alpha_slow, 0.002);
   EXPECT_EQ(c.recovery.alpha_fast, 0.2);
   EXPECT_EQ(c.recovery.random_fraction, 0.01);
+  EXPECT_FALSE(c.odometry_check.enabled);
+  EXPECT_EQ(c.odometry_check.trigger_drop, 0.3);
+  EXPECT_EQ(c.odometry_check.accept_drop, 0.6);
+  EXPECT_EQ(c.odometry_check.margin_xy, 0.4);
+  EXPECT_EQ(c.odometry_check.margin_theta, 0.2);
+  EXPECT_EQ(c.odometry_check.min_log_ratio, 3.0);
   EXPECT_FALSE(c.kld.enabled);
   EXPECT_EQ(c.kld.error, 0.02);
   EXPECT_EQ(c.kld.quantile, 3.0);
@@ -150,6 +157,10 @@ TEST(MclConfig, CodeAndYamlGetTheSameChecks) {
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.random_fraction = 0.6; }), "recovery.random_fraction");
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.likelihood_field.hit_weight = 1.5; }), "likelihood_field.hit_weight");
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.random_fraction = 0.5; }), "accepted");
+  EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.odometry_check.accept_drop = 0.1; }), "odometry_check.accept_drop");
+  EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.odometry_check.margin_theta = 4.0; }), "odometry_check.margin_theta");
+  expect_error("odometry_check:\n  trigger_drop: 0\n", "odometry_check.trigger_drop", 2);
+  expect_error("odometry_check: {enabled: true, trigger: 1}\n", "odometry_check.trigger", 1);
   expect_error("threads: 65\n", "threads", 1);
   expect_error("recovery:\n  alpha_fast: 0.0005\n", "recovery.alpha_fast", 2);
   expect_error("recovery:\n  random_fraction: 0.6\n", "recovery.random_fraction", 2);

@@ -14,6 +14,7 @@ RunRecord run_office(const localization::MclConfig& config, std::uint64_t seed, 
     mcl.initialize_gaussian(driver.truth(), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
   RunRecord r;
   mcl.on_odometry(driver.odometry());
+  world::Pose2 previous = driver.odometry().pose, reported = previous;
   bool kidnapped = false;
   while (driver.time() < o.duration) {
     driver.step();
@@ -21,7 +22,12 @@ RunRecord run_office(const localization::MclConfig& config, std::uint64_t seed, 
       driver.kidnap(o.kidnap_waypoint);
       kidnapped = true;
     }
-    mcl.on_odometry(driver.odometry());
+    const world::OdometryReading odometry = driver.odometry();
+    world::Pose2 d = previous.between(odometry.pose);
+    previous = odometry.pose;
+    if (o.flip_from <= odometry.stamp && odometry.stamp < o.flip_to) d = world::Pose2(-d.x, -d.y, -d.theta);
+    reported = reported.compose(d);
+    mcl.on_odometry({odometry.stamp, reported});
     mcl.on_laser(driver.scan());
     const localization::Estimate e = mcl.estimate();
     r.time.push_back(driver.time());
@@ -29,6 +35,7 @@ RunRecord run_office(const localization::MclConfig& config, std::uint64_t seed, 
     r.heading_error.push_back(std::abs(world::angle_difference(e.pose.theta, driver.truth().theta)));
     r.particles.push_back(mcl.size());
   }
+  r.odometry_rejections = mcl.odometry_rejection_count();
   return r;
 }
 

@@ -17,6 +17,9 @@ struct RunOptions {
   bool global = false;                     // global init; else a Gaussian around the true start
   std::optional<double> kidnap_time;       // seconds
   std::size_t kidnap_waypoint = 0;
+  // Odometry that lies: each increment reported reversed, (-dx, -dy,
+  // -dtheta), for readings with flip_from <= time < flip_to (seconds).
+  double flip_from = 0.0, flip_to = 0.0;
   DriverOptions driver;
 };
 
@@ -25,6 +28,7 @@ struct RunRecord {
   std::vector<double> position_error;  // m, estimate vs truth
   std::vector<double> heading_error;   // rad, absolute
   std::vector<std::size_t> particles;  // count after the scan
+  std::size_t odometry_rejections = 0;  // Mcl::odometry_rejection_count() at the end
 };
 
 RunRecord run_office(const localization::MclConfig& config, std::uint64_t seed, const RunOptions& options);

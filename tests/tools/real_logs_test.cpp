@@ -14,6 +14,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -72,10 +73,10 @@ class IntelLab : public ::testing::Test {
   void SetUp() override {
     if (!fs::exists(kIntelLog)) GTEST_SKIP() << "no " << kIntelLog;
   }
-  static fs::path replay(const std::string& init, int seed) {
-    const fs::path out = work_dir() / ("intel_" + init + "_" + std::to_string(seed));
+  static fs::path replay(const std::string& init, int seed, const std::string& tag = "", const std::string& extra = "") {
+    const fs::path out = work_dir() / ("intel_" + init + tag + "_" + std::to_string(seed));
     dsmcl("replay --log " + kIntelLog + " --map " + map_ + " --init " + init + " --seed " + std::to_string(seed) +
-          " --out " + out.string() + " --overwrite --quiet");
+          " --out " + out.string() + " --overwrite --quiet " + extra);
     return out;
   }
   static std::string map_;
@@ -90,6 +91,30 @@ TEST_F(IntelLab, TrackingFromTheFirstPoseMeetsTheTargetsInEverySeed) {
     EXPECT_LE(quantile(e, 0.5), 0.06) << "seed " << seed;
     EXPECT_LE(quantile(e, 0.95), 0.17) << "seed " << seed;
     EXPECT_LT(e.back(), 0.5) << "seed " << seed << " diverged";
+  }
+}
+
+// Issue 16's figure: 20 sign-flip stretches of 1-7 s (the odometry reports
+// the opposite of each increment) injected into the log's raw odometry,
+// drawn from the seed. Tracking from the first pose stays within 0.3 m for
+// at least 99% of the scans and its p95 is at most 1.5x the fault-free
+// run's, in each of seeds 1-5. Measured: 100% within 0.3 m in every seed, p95
+// 12.6-13.6 cm against 12.7-13.8 cm fault free (the odometry check,
+// localization/README.md); without the check 80% and lost (seed 1).
+TEST_F(IntelLab, TrackingThroughSignFlippedOdometryInEverySeed) {
+  const std::string flips = "--log-option 'odometry_faults={sign_flips: {count: 20, duration: [1, 7]}}'";
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::vector<double> clean = sorted_errors(replay("first", seed, "_fault_free"));
+    const fs::path run = replay("first", seed, "_flips", flips);
+    const std::vector<double> e = sorted_errors(run);
+    ASSERT_EQ(e.size(), 910u) << "one row per scan";
+    ASSERT_GT(YAML::LoadFile((run / "summary.json").string())["log_odometry_faulty"].as<double>(), 200.0)
+        << "the flips reached the odometry";
+    const double within = static_cast<double>(std::upper_bound(e.begin(), e.end(), 0.3) - e.begin()) / e.size();
+    std::printf("[ figures  ] seed %d: %.2f%% within 0.3 m, p95 %.1f cm (fault free %.1f cm), max %.2f m\n", seed,
+                100.0 * within, 100.0 * quantile(e, 0.95), 100.0 * quantile(clean, 0.95), e.back());
+    EXPECT_GE(within, 0.99) << "seed " << seed;
+    EXPECT_LE(quantile(e, 0.95), 1.5 * quantile(clean, 0.95)) << "seed " << seed;
   }
 }
 

@@ -34,6 +34,35 @@ struct RecoveryParams {
   double random_fraction = 0.0;
 };
 
+// Odometry that lies (issue 16): when a scan's likelihood collapses right
+// after a motion update, the laser's own motion hypothesis (a scan-to-map
+// search around the estimate before the motion) is weighed against the
+// odometry's, and replaces it when it explains the scan as well as the
+// recent scans were explained and far better than the odometry does.
+// localization/README.md "Odometry that lies" has the evidence.
+struct OdometryCheckParams {
+  bool enabled = true;
+  // Nats per beam: a scan whose per-beam log marginal falls this far below
+  // the moving average of the recent updates' (rate 0.1 per update) starts
+  // the check (Intel log, fault free: 2% of the updates fall 0.2 below,
+  // none 0.55)...
+  double trigger_drop = 0.2;
+  // ...and the laser's hypothesis is taken only when it comes back to within
+  // this of that average: as well explained as the recent scans were.
+  double accept_drop = 0.5;
+  // The search window around the estimate before the motion: the odometry's
+  // path since the update (the sum of its increments' lengths, which a sign
+  // flip does not change) plus this (metres), its summed turns plus this
+  // (radians): it holds the reported motion, its opposite, any mix of the
+  // two and no motion at all.
+  double margin_xy = 0.3;
+  double margin_theta = 0.3;
+  // Nats: the laser's hypothesis replaces the odometry's only when its
+  // marginal likelihood is larger by this (log prior odds of a fault,
+  // 4.6 = 1 in 100).
+  double min_log_ratio = 4.6;
+};
+
 struct MclConfig {
   // KLD lower bound (with KLD off the count stays at max_particles). The YAML
   // loader sets an absent min_particles to min(2000, max_particles), so a
@@ -71,6 +100,7 @@ struct MclConfig {
   bool selective_resampling = false;
   double selective_resampling_fraction = 0.5;
   RecoveryParams recovery;
+  OdometryCheckParams odometry_check;
   KldParams kld;
   double cluster_bin_size_xy = 0.5;            // metres, bins joined into clusters when adjacent
   double cluster_bin_size_theta = 0.5235987756;  // radians (30 degrees)

@@ -109,11 +109,27 @@ class Mcl {
   // Beams the last update weighed each particle by (valid ones of those
   // selected; max-range readings count for the beam model only).
   std::size_t last_beam_count() const { return last_beam_count_; }
+  // Updates whose motion came from the laser's own hypothesis instead of the
+  // odometry (config odometry_check), and updates that searched for one.
+  std::size_t odometry_rejection_count() const { return odometry_rejections_; }
+  std::size_t odometry_check_count() const { return odometry_checks_; }
 
  private:
   // Uniform weights and a clean filter state after the particles were (re)drawn.
   void start_from_new_particles();
-  void sensor_update(const world::LaserScan& scan);
+  // `check`: the odometry check may replace the motion just applied;
+  // `reversed`: the odometry went back on itself since the last update.
+  void sensor_update(const world::LaserScan& scan, bool check, bool reversed);
+  // The scan's log-likelihood of each of `set`'s poses (set_scan done).
+  void scan_log_likelihoods(const ParticleSet& set, std::vector<double>& out);
+  // The odometry check (OdometryCheckParams): when the scan does not support
+  // the reported motion (or the odometry reversed), moves before_motion_ by the laser's own motion
+  // instead; when that explains the scan, it replaces particles_,
+  // log_likelihoods_, `joint` and `log_marginal`. Returns whether it did.
+  bool check_odometry(bool reversed, std::size_t beams, std::vector<double>& joint, double& log_marginal);
+  // The pose near `centre` (within radius_xy metres, radius_theta radians)
+  // whose scan log-likelihood is largest: a coarse grid, refined twice.
+  world::Pose2 match_scan(const world::Pose2& centre, double radius_xy, double radius_theta);
   // Adds per-particle log-likelihoods; returns the log of the average
   // likelihood (the marginal), -inf on collapse (weights untouched).
   double reweigh(const std::vector<double>& log_likelihoods);
@@ -168,6 +184,17 @@ class Mcl {
   // The last resampling's uniform samples, at the end of the particle arrays.
   std::size_t injected_ = 0;
   std::size_t updates_ = 0, collapses_ = 0;
+  // The odometry check: the particles before the last motion, its own
+  // engine (a check that changes nothing leaves the filter's draws as they
+  // were), the recent per-beam log marginal (moving average, rate 0.1).
+  ParticleSet before_motion_;
+  std::mt19937_64 check_rng_;
+  double log_w_recent_ = 0.0;
+  // The odometry's path since the last update: summed increment lengths
+  // (metres) and turns (radians), the odometry check's search window.
+  double odometry_path_xy_ = 0.0, odometry_path_theta_ = 0.0;
+  bool recent_valid_ = false;
+  std::size_t odometry_rejections_ = 0, odometry_checks_ = 0;
   double last_tempering_ = 1.0;
   std::size_t last_beam_count_ = 0;
 };

@@ -162,7 +162,7 @@ std::optional<world::OdometryReading> OdometryFaultInjector::apply(const world::
   bool changed = false;
   if (inside(schedule_, OdometryFault::Kind::kGap, t)) {
     // Dead reckoning goes on; nothing is reported.
-    reported_ = reported_.compose(d);
+    reported_ = changed_ == 0 ? reading.pose : reported_.compose(d);
     ++dropped_;
     return std::nullopt;
   }
@@ -177,8 +177,10 @@ std::optional<world::OdometryReading> OdometryFaultInjector::apply(const world::
     d = d.compose(jumps_[next_jump_].offset);
     changed = true;
   }
-  reported_ = reported_.compose(d);
   if (changed) ++changed_;
+  // Until a fault changed an increment the reading passes through exactly
+  // (composing the increments back would round: the golden hash moved).
+  reported_ = changed_ == 0 ? reading.pose : reported_.compose(d);
   return world::OdometryReading{reading.stamp, reported_};
 }
 
