@@ -272,7 +272,13 @@ bool Mcl::check_odometry(bool reversed, std::size_t beams, std::vector<double>& 
   // kidnapping leaves nothing near the old estimate that does) and beats
   // the odometry by the prior odds of a fault.
   const bool explains = hypothesis_marginal / n_beams >= log_w_recent_ - p.accept_drop;
-  const bool better = !std::isfinite(log_marginal) || hypothesis_marginal - log_marginal >= p.min_log_ratio;
+  // Beats it by the prior odds of a fault, and by at least the drop that
+  // started the check per beam: a total over 512 correlated beams (the UoB
+  // bag) overstates the evidence, and there a crowd made matches 5 cm off
+  // win by 9-19 nats, 0.03-0.05 nats per beam (80.7% within 10 cm against 81.9%).
+  const bool better = !std::isfinite(log_marginal) ||
+                      (hypothesis_marginal - log_marginal >= p.min_log_ratio &&
+                       (hypothesis_marginal - log_marginal) / n_beams >= p.trigger_drop);
   if (!explains || !better) return false;
   // Taken, the samples are drawn around the match with half the search's
   // coarse step (what the match is sure of), not with the motion model's

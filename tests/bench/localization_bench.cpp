@@ -128,10 +128,13 @@ void BM_RayTableBuild(benchmark::State& state) {
 BENCHMARK(BM_RayTableBuild)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Motion + likelihood-field sensor update + low-variance resampling at a
-// fixed count (KLD off), tracking in the default office.
-void BM_WholeUpdate(benchmark::State& state) {
+// fixed count (KLD off), tracking in the default office; and the same without the odometry check (issue 16; on by default). The 50
+// recorded steps wrap around: once in 50 updates the odometry jumps back
+// 1.5 m, which the check searches.
+void whole_update(benchmark::State& state, bool odometry_check) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   localization::MclConfig c;
+  c.odometry_check.enabled = odometry_check;
   c.kld.enabled = false;
   c.min_particles = c.max_particles = n;
   c.update_min_d = 0.0;
@@ -154,7 +157,14 @@ void BM_WholeUpdate(benchmark::State& state) {
   }
   state.SetComplexityN(static_cast<benchmark::IterationCount>(n));
 }
+void BM_WholeUpdate(benchmark::State& state) { whole_update(state, true); }
+void BM_WholeUpdateWithoutOdometryCheck(benchmark::State& state) { whole_update(state, false); }
 BENCHMARK(BM_WholeUpdate)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oN)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeUpdateWithoutOdometryCheck)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Complexity(benchmark::oN)
+    ->Unit(benchmark::kMillisecond);
 
 // Camera updates on the 30 m office, n particles scattered over it (global
 // localization: scattered reads), every particle in one of two views.

@@ -98,9 +98,9 @@ TEST_F(IntelLab, TrackingFromTheFirstPoseMeetsTheTargetsInEverySeed) {
 // the opposite of each increment) injected into the log's raw odometry,
 // drawn from the seed. Tracking from the first pose stays within 0.3 m for
 // at least 99% of the scans and its p95 is at most 1.5x the fault-free
-// run's, in each of seeds 1-5. Measured: 100% within 0.3 m in every seed, p95
-// 12.6-13.6 cm against 12.7-13.8 cm fault free (the odometry check,
-// localization/README.md); without the check 80% and lost (seed 1).
+// run's, in each of seeds 1-5. Measured: 99.8-100% within 0.3 m, p95
+// 13.0-13.8 cm against 12.8-13.7 cm fault free (the odometry check,
+// localization/README.md); without the check 66-80%, lost for good.
 TEST_F(IntelLab, TrackingThroughSignFlippedOdometryInEverySeed) {
   const std::string flips = "--log-option 'odometry_faults={sign_flips: {count: 20, duration: [1, 7]}}'";
   for (int seed = 1; seed <= 5; ++seed) {
