@@ -98,7 +98,10 @@ TEST(DetectionLatency, CaptureBeforeTheLastUpdateMovesParticlesBack) {
   for (int k = 0; k <= 12; ++k) {
     mcl.on_odometry({0.1 * k, world::Pose2(0.05 * k, 0, 0)});
     if (k == 0 || k == 10) {
-      localization_test::OfficeDriver d(office_grid(), {{7, 2}, {7, 3}}, 0, {}, 1);
+      // The scan where the robot is (a scan of the start pose after 0.5 m of
+      // odometry would have the odometry check take the laser's motion).
+      const double y = 2.0 + 0.05 * k;
+      localization_test::OfficeDriver d(office_grid(), {{7, y}, {7, y + 1.0}}, 0, {}, 1);
       mcl.on_laser(d.scan());
     }
   }
