@@ -125,8 +125,10 @@ bool Mcl::on_laser(const world::LaserScan& scan) {
   // net reading: with the odometry check, that updates and is checked too.
   // Travel only: the Intel log's odometry turns back and forth by 0.2-0.5
   // rad between scans in a fifth of them, and a wrong turn shows in the scan.
+  // At least the search's coarse step: with update_min_d 0 every update
+  // would count (a path is never shorter than its chord).
   const bool reversed = config_.odometry_check.enabled && have_odometry_ &&
-                        odometry_path_xy_ - std::hypot(moved.x, moved.y) >= config_.update_min_d;
+                        odometry_path_xy_ - std::hypot(moved.x, moved.y) >= std::max(config_.update_min_d, kMatchStepXy);
   if (!update_pending_ && !enough && !reversed) return false;
   if (weights_changed_) resample();
   heading_cache_valid_ = false;
