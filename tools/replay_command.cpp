@@ -48,18 +48,28 @@ std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
                                                  std::map<std::string, double>& counters,
                                                  std::vector<sim::PixelDetection>& camera_lines) {
   const world::YamlNode opts = options_node(o.log_options);
+  // Injected odometry faults are drawn from the run's seed.
+  const std::uint64_t seed = static_cast<std::uint64_t>(o.seed.value_or(1));
   if (fs::path(o.log).extension() == ".bag") {
     if (!o.calibration.empty())
       throw world::InputError("--calibration", 0, o.calibration,
                               "camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
-    auto p = std::make_unique<sim::RosBagPlayer>(o.log, sim::load_ros_bag_options(opts));
+    sim::RosBagOptions bag_options = sim::load_ros_bag_options(opts);
+    bag_options.odometry_faults_seed = seed;
+    auto p = std::make_unique<sim::RosBagPlayer>(o.log, bag_options);
     *stream = &p->measurements();
     counters["log_reordered_measurements"] = static_cast<double>(p->stats().reordered);
     counters["log_record_time_steps_back"] = static_cast<double>(p->stats().record_time_steps_back);
     counters["log_odometry_interpolated"] = static_cast<double>(p->stats().odometry_interpolated);
+    if (bag_options.odometry_faults.any()) {
+      counters["log_odometry_faulty"] = static_cast<double>(p->stats().odometry_faulty);
+      counters["log_odometry_dropped"] = static_cast<double>(p->stats().odometry_dropped);
+    }
     return p;
   }
-  auto p = std::make_unique<sim::CarmenLogPlayer>(o.log, sim::load_carmen_log_options(opts));
+  sim::CarmenLogOptions carmen_options = sim::load_carmen_log_options(opts);
+  carmen_options.odometry_faults_seed = seed;
+  auto p = std::make_unique<sim::CarmenLogPlayer>(o.log, carmen_options);
   *stream = &p->measurements();
   counters["log_stamps_adjusted"] = static_cast<double>(p->stats().stamps_adjusted);
   counters["log_scan_stamps_adjusted"] = static_cast<double>(p->stats().scan_stamps_adjusted);
@@ -68,6 +78,10 @@ std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
   std::stable_sort(camera_lines.begin(), camera_lines.end(),
                    [](const sim::PixelDetection& a, const sim::PixelDetection& b) { return a.stamp < b.stamp; });
   counters["log_camera_lines"] = static_cast<double>(camera_lines.size());
+  if (carmen_options.odometry_faults.any()) {
+    counters["log_odometry_faulty"] = static_cast<double>(p->stats().odometry_faulty);
+    counters["log_odometry_dropped"] = static_cast<double>(p->stats().odometry_dropped);
+  }
   return p;
 }
 
@@ -232,7 +246,8 @@ Command replay_command() {
   c.option("--set", o->sets, "Override a localizer key: key.path=value (repeatable)");
   c.option("--log-option", o->log_options,
            "Log player option key=value (CARMEN: beam_angles, range_max, range_min, corrected_log, "
-           "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame, interpolate_odometry)");
+           "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame, interpolate_odometry; "
+           "both: odometry_faults={sign_flips: {count: 20, duration: [1, 7]}}, drawn from --seed)");
   c.option("--snapshot-interval", o->snapshot_interval, "Seconds of log time between snapshots");
   c.option("--calibration", o->calibration,
            "Calibration file (dsmcl calibrate) of the cameras of the log's CAMDET / CAMNODET lines, for a localizer "
