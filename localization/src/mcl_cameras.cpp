@@ -83,6 +83,7 @@ bool Mcl::apply_detection(const DetectionModel& model, const DetectionObservatio
 
 void Mcl::reset_from_detection(const DetectionObservation& detection, double share, const world::Pose2& offset) {
   const std::size_t n = particles_.size();
+  if (n < 2) return;  // nothing to keep beside the draws
   const std::size_t count = std::min(n - 1, std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(share * n))));
   // The lightest particles (ties by index, so the choice is reproducible).
   std::vector<std::size_t> order(n);
