@@ -22,14 +22,15 @@ expect_code() {
 expect_err_has() { if grep -qF -- "$2" err.txt; then ok "$1"; else bad "$1: stderr lacks '$2': $(cat err.txt)"; fi; }
 expect_out_has() { if grep -qF -- "$2" out.txt; then ok "$1"; else bad "$1: stdout lacks '$2': $(cat out.txt)"; fi; }
 
-# Two run folders hold the same run: every file byte for byte, summary.json
-# but for its wall-clock figures (wall_seconds, realtime_factor, ms_per_update, ns_per_particle_beam).
+# Two run folders hold the same run: every file byte for byte but
+# timing.json (wall-clock figures), and summary.json but for any wall-clock
+# figures (wall_seconds, realtime_factor, ms_per_update, ns_per_particle_beam).
 timeless() { sed -E 's/"(wall_seconds|realtime_factor|ms_per_update|ns_per_particle_beam)": [-0-9.e+]+//g' "$1"; }
 same_run() {
   local a=$1 b=$2 f
   [ -f "$a/summary.json" ] && [ -f "$b/summary.json" ] || return 1
   [ "$(cd "$a" && find . -type f | sort)" = "$(cd "$b" && find . -type f | sort)" ] || return 1
-  for f in $(cd "$a" && find . -type f ! -name summary.json); do cmp -s "$a/$f" "$b/$f" || return 1; done
+  for f in $(cd "$a" && find . -type f ! -name summary.json ! -name timing.json); do cmp -s "$a/$f" "$b/$f" || return 1; done
   [ "$(timeless "$a/summary.json")" = "$(timeless "$b/summary.json")" ]
 }
 same_sweep() {  # every planned run folder of $1 equals $2's
@@ -119,7 +120,7 @@ same_sweep A E && ok "two shards make the whole sweep" || bad "shards differ fro
 echo "not a run folder" > D/base/seed2
 expect_code 1 "a failed run fails the sweep" "$dsmcl" sweep "$scen" --seeds 1-3 --set duration=3 --out D
 expect_err_has "the failure names the run and its log" "FAILED base/seed2 (exit 2)"
-grep -q "not a run folder" D/logs/base/seed2.log && ok "the failed run's stderr is kept" || bad "log: $(cat D/logs/base/seed2.log)"
+grep -q "expected a run folder, found a file" D/logs/base/seed2.log && ok "the failed run's stderr is kept" || bad "log: $(cat D/logs/base/seed2.log)"
 [ "$(count_complete D)" -eq 2 ] && ok "the other runs completed" || bad "$(count_complete D) complete besides the failure"
 
 # On a terminal: a progress bar redrawn in place.
