@@ -5,8 +5,9 @@
 # camera's view, then through the east camera's. The west camera is switched
 # off for 5 s while the robot is in its view (greyed in the snapshots, no
 # detections). Detections are recorded in events.csv and drawn in the
-# snapshots; they do not yet change the localizers' weights (camera fusion
-# is a later issue), so the two localizers behave as in office_global.
+# snapshots; these two laser localizers do not weigh them (a localizer with
+# `camera_detections` would: paper_office.yaml), so they behave as in
+# office_global. `dsmcl calibrate` calibrates these cameras.
 name: office_cameras
 seed: 1
 duration: 50

@@ -94,9 +94,10 @@ TEST(RecordReplay, PaperOfficeFromItsLogGivesTheRunsFigures) {
   // Without negative detections nothing differs at all: the log carries the
   // stream to the last bit. (Negative ones see through the log's map, not the
   // world's furniture, so their weights differ slightly.)
-  for (std::size_t i = 0; i < run.localizers.size(); ++i)
-    if (run.localizers[i] == "laser" || run.localizers[i] == "laser+cameras")
-      EXPECT_EQ(replay.summaries[i].final_error_m, run.summaries[i].final_error_m) << run.localizers[i];
+  for (std::size_t i = 0; i < run.localizers.size(); ++i) {
+    if (run.localizers[i] != "laser" && run.localizers[i] != "laser+cameras") continue;
+    EXPECT_EQ(replay.summaries[i].final_error_m, run.summaries[i].final_error_m) << run.localizers[i];
+  }
 }
 
 }  // namespace
