@@ -7,6 +7,24 @@
 #include "world/random.h"
 
 namespace cameras {
+namespace {
+
+double equivalent_diameter(const std::vector<cv::Point2f>& outline) {
+  return 2.0 * std::sqrt(std::abs(cv::contourArea(outline)) / M_PI);
+}
+
+}  // namespace
+
+std::optional<double> marker_diameter_px(const PinholeCamera& camera, const RobotAppearance& robot,
+                                         const world::Pose2& pose) {
+  std::vector<cv::Point2f> projected;
+  for (const Eigen::Vector3d& p : marker_outline(robot, pose)) {
+    const auto q = camera.project(p);
+    if (!q) return std::nullopt;
+    projected.emplace_back(static_cast<float>(q->x()), static_cast<float>(q->y()));
+  }
+  return equivalent_diameter(projected);
+}
 
 AnalyticDetector::AnalyticDetector(const world::WorldGeometry& world, const RobotAppearance& robot,
                                    const AnalyticDetectorParams& params, std::uint64_t seed)
@@ -35,7 +53,7 @@ std::optional<MarkerDetection> AnalyticDetector::detect(const PinholeCamera& cam
   // Both draws always, so one frame's visibility never shifts the next frame's noise.
   const double du = world::standard_normal(rng_), dv = world::standard_normal(rng_);
   d.centre = *pixel + params_.pixel_noise_stddev * Eigen::Vector2d(du, dv);
-  d.size_px = 2.0 * std::sqrt(std::abs(cv::contourArea(projected)) / M_PI);
+  d.size_px = equivalent_diameter(projected);
   d.confidence = 1.0;
   return d;
 }

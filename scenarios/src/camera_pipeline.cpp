@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cameras/analytic_detector.h"
 #include "cameras/detection_model.h"
 #include "cameras/floor_detection.h"
 #include "cameras/training.h"
@@ -27,28 +28,6 @@ void add_image_noise(std::vector<cameras::LabelledFrame>& frames, double stddev,
     rng.fill(noise, cv::RNG::NORMAL, 0.0, stddev);
     cv::add(f.image, noise, f.image, cv::noArray(), CV_8U);
   }
-}
-
-// The marker's equivalent diameter (2 sqrt(area / pi)) in the image of
-// `camera` with the robot at `p`: the disc's rim projected; 0 when any of it
-// is behind the camera.
-double marker_diameter_px(const cameras::PinholeCamera& camera, const Eigen::Vector2d& p, double height,
-                          double radius) {
-  constexpr int kRim = 16;
-  std::vector<Eigen::Vector2d> rim;
-  for (int k = 0; k < kRim; ++k) {
-    const double a = 2.0 * M_PI * k / kRim;
-    const auto px = camera.project({p.x() + radius * std::cos(a), p.y() + radius * std::sin(a), height});
-    if (!px) return 0.0;
-    rim.push_back(*px);
-  }
-  double twice_area = 0.0;
-  for (int k = 0; k < kRim; ++k) {
-    const Eigen::Vector2d& a = rim[k];
-    const Eigen::Vector2d& b = rim[(k + 1) % kRim];
-    twice_area += a.x() * b.y() - b.x() * a.y();
-  }
-  return 2.0 * std::sqrt(std::abs(twice_area) / 2.0 / M_PI);
 }
 
 }  // namespace
@@ -79,14 +58,15 @@ void CameraPipeline::build_views(Camera& cam) const {
   // counting that as evidence against it would push the belief out of view.
   const double margin = robot_.marker.radius + 0.05;  // metres
   const cameras::PinholeCamera& model = cam.model();
-  const double height = marker_height_, radius = robot_.marker.radius;
+  const cameras::RobotAppearance& robot = robot_;
   const double min_diameter_px = params_.min_marker_diameter_px;
-  const auto detectable = [&view, &model, margin, height, radius, min_diameter_px](const Eigen::Vector2d& p) {
+  const auto detectable = [&view, &model, &robot, margin, min_diameter_px](const Eigen::Vector2d& p) {
     for (int k = 0; k < 8; ++k) {
       const double a = k * M_PI / 4.0;
       if (!view.contains(p + margin * Eigen::Vector2d(std::cos(a), std::sin(a)))) return 0.0;
     }
-    return marker_diameter_px(model, p, height, radius) >= min_diameter_px ? 1.0 : 0.0;
+    const auto diameter = cameras::marker_diameter_px(model, robot, {p.x(), p.y(), 0.0});
+    return diameter && *diameter >= min_diameter_px ? 1.0 : 0.0;
   };
   cam.raster = std::make_shared<const localization::VisibilityRaster>(cam.config.id, view.outer, view.holes, *map_,
                                                                       rp, detectable);
@@ -105,6 +85,7 @@ CameraPipeline::CameraPipeline(const cameras::CalibrationFile& file, std::shared
                                const CameraPipelineParams& params)
     : params_(params), map_(std::move(map)), robot_(sim::robot_appearance(sim::RobotConfig{})) {
   marker_height_ = file.marker_height;
+  robot_.body_height = marker_height_ - 0.005;  // RobotAppearance::marker_height(): the file's plane
   // The map's occupied cells as walls: what hides the floor from a camera.
   geometry_ = world::geometry_from_grid(*map_);
   for (const auto& c : file.cameras) {

@@ -19,6 +19,7 @@
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scratch_dir.h"
+#include "shipped_run.h"
 
 namespace scenarios {
 namespace {
@@ -32,15 +33,7 @@ std::map<std::string, int> right_half_counts(const std::string& scenario, int se
   std::map<std::string, int> right;
   const auto dir = testing_util::scratch_dir("camera_fusion_" + scenario);
   for (int seed = 1; seed <= seeds; ++seed) {
-    LoadOptions lo;
-    lo.seed = static_cast<std::uint64_t>(seed);
-    lo.overrides = {"outputs.snapshot_times=[]"};  // only the figures
-    const Scenario s = load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/" + scenario + ".yaml", lo);
-    RunOptions ro;
-    ro.out_dir = (dir / "run").string();
-    ro.overwrite = true;
-    ro.progress = false;
-    const RunResult r = run_scenario(s, ro);
+    const RunResult r = run_shipped(scenario, static_cast<std::uint64_t>(seed), {}, dir);
     for (std::size_t i = 0; i < r.localizers.size(); ++i)
       right[r.localizers[i]] += r.summaries[i].final_error_m < kRightHalfM ? 1 : 0;
   }
@@ -74,15 +67,7 @@ TEST(CameraFusion, KidnapRecoveryWithAndWithoutCameras) {
   std::map<std::string, std::vector<double>> times;
   std::map<std::string, int> never;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    LoadOptions lo;
-    lo.seed = static_cast<std::uint64_t>(seed);
-    lo.overrides = {"outputs.snapshot_times=[]"};
-    const Scenario s = load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/office_kidnap.yaml", lo);
-    RunOptions ro;
-    ro.out_dir = (dir / "run").string();
-    ro.overwrite = true;
-    ro.progress = false;
-    const RunResult r = run_scenario(s, ro);
+    const RunResult r = run_shipped("office_kidnap", static_cast<std::uint64_t>(seed), {}, dir);
     for (std::size_t i = 0; i < r.localizers.size(); ++i) {
       const auto& rec = r.summaries[i].recoveries;
       ASSERT_EQ(rec.size(), 1u) << r.localizers[i];
@@ -110,14 +95,7 @@ TEST(CameraFusion, KidnapRecoveryWithAndWithoutCameras) {
 // laser+cameras' own estimate as the robot weaves through them (seed 1).
 TEST(CameraFusion, OnlineCalibrationThenDetections) {
   const auto dir = testing_util::scratch_dir("camera_fusion_online");
-  LoadOptions lo;
-  lo.overrides = {"outputs.snapshot_times=[]", "duration=500"};
-  const Scenario s = load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/office_online.yaml", lo);
-  RunOptions ro;
-  ro.out_dir = (dir / "run").string();
-  ro.overwrite = true;
-  ro.progress = false;
-  const RunResult r = run_scenario(s, ro);
+  const RunResult r = run_shipped("office_online", std::nullopt, {"duration=500"}, dir);
   // events.csv: one `calibrated` line per camera, with its figures.
   std::ifstream events(dir / "run" / "events.csv");
   std::string line;

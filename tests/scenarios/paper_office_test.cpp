@@ -15,6 +15,7 @@
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scratch_dir.h"
+#include "shipped_run.h"
 
 namespace scenarios {
 namespace {
@@ -25,15 +26,7 @@ struct SeedFigures {
 };
 
 SeedFigures run_seed(int seed, const std::filesystem::path& dir) {
-  LoadOptions lo;
-  lo.seed = static_cast<std::uint64_t>(seed);
-  lo.overrides = {"outputs.snapshot_times=[]"};  // only the figures
-  const Scenario s = load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/paper_office.yaml", lo);
-  RunOptions ro;
-  ro.out_dir = (dir / "run").string();
-  ro.overwrite = true;
-  ro.progress = false;
-  const RunResult r = run_scenario(s, ro);
+  const RunResult r = run_shipped("paper_office", static_cast<std::uint64_t>(seed), {}, dir);
   SeedFigures f;
   for (std::size_t i = 0; i < r.localizers.size(); ++i) {
     f.converged_at_s[r.localizers[i]] = r.summaries[i].converged_at_s;

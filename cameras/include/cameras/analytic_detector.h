@@ -27,6 +27,13 @@ struct AnalyticDetectorParams {
   double min_visible_fraction = 0.8;  // of the outline's points inside the image
 };
 
+// The equivalent diameter (2 sqrt(area / pi), pixels) of the marker of a
+// robot at `pose` in `camera`'s image (its projected outline, inside the image
+// or not); nothing when part of it is behind the camera. The detector's
+// measured figures hold from 8 px (cameras/README.md).
+std::optional<double> marker_diameter_px(const PinholeCamera& camera, const RobotAppearance& robot,
+                                         const world::Pose2& pose);
+
 class AnalyticDetector {
  public:
   AnalyticDetector(const world::WorldGeometry& world, const RobotAppearance& robot,
