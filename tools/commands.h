@@ -75,6 +75,7 @@ struct PlotCommandOptions {
   std::string metric = "error";     // error | sample_error | particles
   bool log_y = false;
   std::string title;
+  std::string by;  // comma-separated varied keys to group by (empty: every varied key)
 };
 int run_plot_command(const PlotCommandOptions& options);
 Command plot_command();

@@ -21,13 +21,14 @@ namespace fs = std::filesystem;
 namespace tools {
 namespace {
 
-std::string default_title(const experiments::Aggregate& a) {
+std::string default_title(const experiments::Aggregate& a, bool merged) {
   std::size_t lo = SIZE_MAX, hi = 0;
   for (const auto& c : a.curves) lo = std::min(lo, c.runs), hi = std::max(hi, c.runs);
   std::string names;
   for (const std::string& s : a.scenarios) names += (names.empty() ? "" : ", ") + s;
   const std::string seeds = lo == hi ? std::to_string(hi) : std::to_string(lo) + "-" + std::to_string(hi);
-  return names + ": mean and 95% confidence band over " + seeds + (hi == 1 ? " seed" : " seeds");
+  const char* unit = merged ? (hi == 1 ? " run" : " runs") : (hi == 1 ? " seed" : " seeds");
+  return names + ": mean and 95% confidence band over " + seeds + unit;
 }
 
 }  // namespace
@@ -39,11 +40,19 @@ int run_plot_command(const PlotCommandOptions& o) {
     throw world::InputError("--out", 0, "", "expected a .png or .pdf file, got '" + o.out + "'");
   if (o.inputs.empty()) throw world::InputError("plot", 0, "", "expected sweep folders or run folders to merge");
 
-  const experiments::Collected found = experiments::collect_runs(o.inputs);
+  experiments::Collected found = experiments::collect_runs(o.inputs);
+  std::vector<std::string> by;
+  for (std::size_t from = 0; !o.by.empty() && from <= o.by.size();) {
+    const std::size_t comma = std::min(o.by.find(',', from), o.by.size());
+    if (comma == from) throw world::InputError("--by", 0, "", "expected varied keys separated by commas, got '" + o.by + "'");
+    by.push_back(o.by.substr(from, comma - from));
+    from = comma + 1;
+  }
   if (found.runs.empty())
     throw world::InputError(o.inputs.front(), 0, "",
                             "no complete run folder to merge (" + std::to_string(found.missing.size()) +
                                 " planned or given are not complete)");
+  if (!by.empty()) experiments::group_by_keys(found.runs, by);
   std::vector<experiments::RunData> runs;
   for (const auto& r : found.runs) runs.push_back(experiments::read_run_folder(r.folder));
   const experiments::Aggregate a = experiments::aggregate(runs, found.runs, metric);
@@ -51,11 +60,17 @@ int run_plot_command(const PlotCommandOptions& o) {
   experiments::FigureOptions fo;
   fo.out_file = o.out;
   fo.y_label = experiments::axis_label(metric);
-  fo.title = o.title.empty() ? default_title(a) : o.title;
+  fo.title = o.title.empty() ? default_title(a, !by.empty()) : o.title;
   fo.log_y = o.log_y;
   experiments::draw_figure(a.curves, fo);
   const fs::path stem = out.parent_path() / out.stem();
-  const std::string md = experiments::table_markdown(a);
+  std::string md = experiments::table_markdown(a);
+  if (!by.empty()) {
+    std::string keys;
+    for (const std::string& k : by) keys += (keys.empty() ? "" : ", ") + k;
+    md += "\nGrouped by " + keys + ": a row merges every run with its values, whatever the other varied keys (its "
+          "\"seeds\" counts those runs).\n";
+  }
   world::write_file_atomically(stem.string() + ".csv", experiments::table_csv(a));
   world::write_file_atomically(stem.string() + ".md", md);
 
@@ -78,6 +93,9 @@ Command plot_command() {
       .show_default();
   c.flag("--log-y", o->log_y, "Logarithmic y axis");
   c.option("--title", o->title, "Title above the figure (default: scenario and seed count)");
+  c.option("--by", o->by,
+           "Group by these varied keys only (comma-separated): runs that differ only in the other varied keys "
+           "(start poses, say) are merged into one curve and row");
   return c;
 }
 

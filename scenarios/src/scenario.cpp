@@ -21,7 +21,8 @@ using world::YamlNode;
 // Top-level keys: ours, and the simulator's (sim::parse_simulator_config reads those).
 const std::vector<std::string> kTopLevelKeys{"name",      "seed",   "duration", "world",   "robot",
                                              "laser",     "odometry", "controller", "obstacles", "events",
-                                             "physics_hz", "cameras", "localizers", "init",   "outputs"};
+                                             "physics_hz", "cameras", "localizers", "init",   "outputs",
+                                             "camera_layouts", "camera_layout", "camera_calibration"};
 
 struct LoadedWorld {
   world::WorldGeometry geometry;
@@ -110,10 +111,52 @@ std::string camera_list(const std::vector<sim::CameraConfig>& cams) {
   return s.empty() ? "none" : s;
 }
 
+// `camera_layouts` names subsets of `cameras` and `camera_layout` picks the
+// one this run uses, so a study varies the cameras with one key
+// (`--vary camera_layout=0,1,2,4,8`). Without `camera_layout`, every camera.
+std::vector<sim::CameraConfig> select_camera_layout(const YamlNode& root, std::vector<sim::CameraConfig> all) {
+  const auto layouts = root.child("camera_layouts");
+  const auto chosen = root.child("camera_layout");
+  if (!layouts) {
+    if (chosen) chosen->fail("expected camera_layouts (named lists of camera ids) beside camera_layout");
+    return all;
+  }
+  layouts->expect_map();
+  if (layouts->size() == 0) layouts->fail("expected at least one named layout");
+  std::map<std::string, std::vector<std::string>> named;
+  for (const std::string& name : layouts->keys()) {
+    const YamlNode list = (*layouts)[name];
+    list.expect_sequence();
+    std::vector<std::string>& ids = named[name];
+    for (const auto& e : list.elements()) {
+      const std::string id = e.as_string();
+      if (std::none_of(all.begin(), all.end(), [&](const auto& c) { return c.id == id; }))
+        e.fail("expected the id of a camera in cameras (" + camera_list(all) + "), got '" + id + "'");
+      if (std::find(ids.begin(), ids.end(), id) != ids.end()) e.fail("camera '" + id + "' is listed twice");
+      ids.push_back(id);
+    }
+  }
+  if (!chosen) return all;
+  const std::string name = chosen->as_string();
+  const auto it = named.find(name);
+  if (it == named.end()) {
+    std::string known;
+    for (const auto& [n, ids] : named) known += (known.empty() ? "" : ", ") + n;
+    chosen->fail("expected one of camera_layouts' names (" + known + "), got '" + name + "'");
+  }
+  std::vector<sim::CameraConfig> used;
+  for (auto& c : all)  // in the order of `cameras`, whatever the layout's order
+    if (std::find(it->second.begin(), it->second.end(), c.id) != it->second.end()) used.push_back(std::move(c));
+  return used;
+}
+
 // The calibration files the cameras name (or `all_file` for every camera):
 // each loaded once; it must hold every camera that names it, and every
 // camera it holds must be one of the scenario's.
-void load_calibrations(const YamlNode& root, Scenario& s, const std::string& all_file) {
+// `all_cameras` is the whole `cameras` list: a file for every camera serves
+// every layout.
+void load_calibrations(const YamlNode& root, Scenario& s, const std::vector<sim::CameraConfig>& all_cameras,
+                       const std::string& all_file) {
   std::map<std::string, cameras::CalibrationFile> files;
   for (std::size_t i = 0; i < s.cameras.size(); ++i) {
     sim::CameraConfig& cam = s.cameras[i];
@@ -121,16 +164,18 @@ void load_calibrations(const YamlNode& root, Scenario& s, const std::string& all
     if (cam.calibration_file.empty()) continue;
     auto blame = [&](const std::string& what) -> world::InputError {
       if (!all_file.empty()) return world::InputError(all_file, 0, "", what);
-      const YamlNode key = root["cameras"].at(i)["calibration"];
+      std::size_t j = 0;  // its entry in the file (a layout may have dropped others before it)
+      while (all_cameras[j].id != cam.id) ++j;
+      const YamlNode key = root["cameras"].at(j)["calibration"];
       return world::InputError(key.file(), key.line(), key.key_path(), what);
     };
     auto it = files.find(cam.calibration_file);
     if (it == files.end()) {
       cameras::CalibrationFile f = cameras::load_calibration_file(cam.calibration_file);
       for (const auto& c : f.cameras)
-        if (std::none_of(s.cameras.begin(), s.cameras.end(), [&](const auto& sc) { return sc.id == c.name; }))
+        if (std::none_of(all_cameras.begin(), all_cameras.end(), [&](const auto& sc) { return sc.id == c.name; }))
           throw blame("calibration file names camera '" + c.name + "', which the scenario lacks (it has " +
-                      camera_list(s.cameras) + ")");
+                      camera_list(all_cameras) + ")");
       it = files.emplace(cam.calibration_file, std::move(f)).first;
     }
     const cameras::CameraCalibration* c = it->second.find(cam.id);
@@ -169,10 +214,20 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
     s.localizers.push_back(std::move(spec));
   }
   if (auto c = root.child("cameras")) s.cameras = sim::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
+  const std::vector<sim::CameraConfig> all_cameras = s.cameras;
+  s.cameras = select_camera_layout(root, s.cameras);
   sim::check_camera_events(root, s.cameras);
-  if (!calibration_file.empty() && s.cameras.empty())
-    throw world::InputError(calibration_file, 0, "", "the scenario has no cameras to calibrate");
-  load_calibrations(root, s, calibration_file);
+  // `camera_calibration: FILE` is `--calibration FILE` as a key, so a study
+  // can vary it (`truth`: the simulator's cameras); the command line wins.
+  std::string all_file = calibration_file;
+  if (auto c = root.child("camera_calibration"); c && all_file.empty()) {
+    const std::string value = c->as_string();
+    if (value.empty()) c->fail("expected truth or a calibration file from dsmcl calibrate");
+    if (value != "truth") all_file = c->resolve_path(value);
+  }
+  if (!all_file.empty() && s.cameras.empty())
+    throw world::InputError(all_file, 0, "", "the scenario has no cameras to calibrate");
+  load_calibrations(root, s, all_cameras, all_file);
   // An analytic camera reports nothing when it does not see the robot: no
   // frame, so no evidence for a negative update.
   for (std::size_t i = 0; i < s.localizers.size(); ++i)

@@ -74,7 +74,7 @@ CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, 
   n.expect_map();
   n.allow_only({"id", "position", "look_at", "yaw_deg", "pitch_deg", "roll_deg", "width", "height", "hfov_deg", "fx",
                 "fy", "cx", "cy", "k1", "k2", "rate", "latency", "detector", "pixel_noise", "image_noise", "enabled",
-                "calibration"});
+                "calibration", "miss_rate"});
   CameraConfig c;
   const YamlNode id = n["id"];
   c.id = id.as_string();
@@ -93,6 +93,11 @@ CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, 
     // 0 is accepted, so a sweep can switch a camera to analytic with two --set overrides.
     if (c.image_noise > 0.0 && c.detector != CameraConfig::Detector::kRendered)
       v->fail("image_noise goes with detector: rendered (analytic cameras have no pixels; set it to 0)");
+  }
+  if (auto v = n.child("miss_rate")) {
+    c.miss_rate = world::in_range(*v, 0.0, 0.99);
+    if (c.miss_rate > 0.0 && c.detector != CameraConfig::Detector::kAnalytic)
+      v->fail("miss_rate goes with detector: analytic (a rendered camera misses what its detector misses)");
   }
   c.enabled = n.get_bool("enabled", true);
   if (auto v = n.child("calibration")) {

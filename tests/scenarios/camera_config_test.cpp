@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "cameras/calibration_file.h"
 #include "scenarios/scenario.h"
 #include "world/input_error.h"
 #include "scratch_dir.h"
@@ -100,6 +101,57 @@ TEST(CameraConfig, EmptyListMeansNoCameras) {
   EXPECT_TRUE(load(scenario_with("  []\n")).cameras.empty());
 }
 
+// `camera_layout` picks a named subset of `cameras` (the study's one key),
+// in the order of `cameras`; without it every camera runs.
+TEST(CameraConfig, CameraLayoutPicksANamedSubset) {
+  const std::string two = kGood + "  - {id: door, position: [3, -0.9, 2.4], look_at: [3, 0.5, 0]}\n";
+  const std::string layouts = "camera_layouts: {\"0\": [], back: [door, hall], front: [hall]}\n";
+  EXPECT_EQ(load(scenario_with(two, layouts)).cameras.size(), 2u);
+  EXPECT_TRUE(load(scenario_with(two, layouts + "camera_layout: \"0\"\n")).cameras.empty());
+  const auto back = load(scenario_with(two, layouts + "camera_layout: back\n")).cameras;
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].id, "hall");
+  EXPECT_EQ(back[1].id, "door");
+  const auto front = load(scenario_with(two, layouts + "camera_layout: front\n")).cameras;
+  ASSERT_EQ(front.size(), 1u);
+  EXPECT_EQ(front[0].id, "hall");
+}
+
+// `camera_calibration` is --calibration as a key (so a sweep can vary it),
+// relative to the scenario; `truth` is the simulator's cameras.
+TEST(CameraConfig, CameraCalibrationKeyGivesEveryCameraTheFile) {
+  const scenarios::Scenario plain = load(scenario_with(kGood));
+  cameras::CalibrationFile file;
+  file.source = "test";
+  file.pose_source = "truth";
+  cameras::CameraCalibration cal;
+  cal.name = "hall";
+  cal.method = "tsai";
+  cal.pairs = 200;
+  cal.camera = plain.cameras[0].camera();
+  cal.detection_model.kind = cameras::DetectionModel::Kind::kGaussian;
+  cal.detection_model.covariance = Eigen::Matrix2d::Identity() * 0.02 * 0.02;
+  file.cameras.push_back(cal);
+  const fs::path dir = testing_util::scratch_dir("camera_config_test");
+  fs::create_directories(dir);
+  cameras::write_calibration_file((dir / "cal.yaml").string(), file);
+
+  EXPECT_TRUE(load(scenario_with(kGood, "camera_calibration: truth\n")).calibrations.empty());
+  const auto with_file = load(scenario_with(kGood, "camera_calibration: cal.yaml\n")).calibrations;
+  ASSERT_EQ(with_file.count("hall"), 1u);
+  EXPECT_DOUBLE_EQ(with_file.at("hall").detection_model.covariance(0, 0), 0.02 * 0.02);
+  const world::InputError e = error_of(scenario_with(kGood, "camera_calibration: missing.yaml\n"));
+  EXPECT_NE(std::string(e.what()).find("missing.yaml"), std::string::npos) << e.what();
+}
+
+TEST(CameraConfig, MissRateForAnalyticCameras) {
+  const auto cams = load(scenario_with(
+      "  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], detector: analytic, miss_rate: 0.25}\n")).cameras;
+  ASSERT_EQ(cams.size(), 1u);
+  EXPECT_DOUBLE_EQ(cams[0].miss_rate, 0.25);
+  EXPECT_DOUBLE_EQ(load(scenario_with(kGood)).cameras[0].miss_rate, 0.0);
+}
+
 TEST(CameraConfig, BadInputNamesTheKey) {
   struct Case {
     std::string cameras, extra, key, says;
@@ -138,6 +190,20 @@ TEST(CameraConfig, BadInputNamesTheKey) {
       {"  {id: hall}\n", "", "cameras", ""},
       {kGood, "events:\n  - {time: 1, kind: camera_off, camera: hal}\n", "events[0].camera",
        "expected the id of a camera in cameras (hall), got 'hal'"},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], miss_rate: 0.5}\n", "", "cameras[0].miss_rate",
+       "analytic"},
+      {"  - {id: hall, position: [0, -0.9, 2.4], look_at: [0, 0.5, 0], detector: analytic, miss_rate: 1}\n", "",
+       "cameras[0].miss_rate", ""},
+      {kGood, "camera_layout: one\n", "camera_layout", "camera_layouts"},
+      {kGood, "camera_layouts: {one: [hall]}\ncamera_layout: two\n", "camera_layout",
+       "expected one of camera_layouts' names (one), got 'two'"},
+      {kGood, "camera_layouts: {one: [hal]}\n", "camera_layouts.one[0]",
+       "expected the id of a camera in cameras (hall), got 'hal'"},
+      {kGood, "camera_layouts: {one: [hall, hall]}\n", "camera_layouts.one[1]", "listed twice"},
+      {kGood, "camera_layouts: {one: hall}\n", "camera_layouts.one", ""},
+      // An event must name a camera of the layout in use.
+      {kGood, "camera_layouts: {none: []}\ncamera_layout: none\nevents:\n  - {time: 1, kind: camera_off, camera: hall}\n",
+       "events[0].camera", "(none)"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.cameras + c.extra);

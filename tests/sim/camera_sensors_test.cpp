@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <opencv2/core.hpp>
 
 #include "sim/example_scenes.h"
@@ -131,4 +133,32 @@ TEST(AnalyticCamera, DetectionsAtTheTruePositionWhileInView) {
   EXPECT_LE(detections, 61);
   // 0.3 px at about 3 m with f = 160 px is about 6 mm; 5 sigma.
   EXPECT_LT(worst, 0.06);
+}
+
+// miss_rate drops that share of the detections (its own engine: the ones kept
+// are the same detections, the same noise, as without it).
+TEST(AnalyticCamera, MissRateDropsThatShareOfDetections) {
+  auto detections_of = [](double miss_rate) {
+    sim::SimulatorConfig c = sim::office_patrol_config(3, 12.0);
+    sim::Simulator s(c);
+    sim::CameraConfig cam = hall_camera(sim::CameraConfig::Detector::kAnalytic);
+    cam.miss_rate = miss_rate;
+    sim::add_cameras(s, {cam}, nullptr);
+    std::map<double, Eigen::Vector2d> seen;
+    sim_test::run(s, [&](const world::Measurement& m) {
+      if (auto d = std::get_if<world::Detection>(&m)) seen.emplace(d->stamp, d->position);
+    });
+    return seen;
+  };
+  const auto all = detections_of(0.0);
+  const auto kept = detections_of(0.5);
+  ASSERT_GT(all.size(), 20u);
+  // Binomial(n, 0.5): within about 3.5 sigma.
+  const double n = static_cast<double>(all.size());
+  EXPECT_NEAR(static_cast<double>(kept.size()), 0.5 * n, 3.5 * std::sqrt(0.25 * n));
+  EXPECT_LT(kept.size(), all.size());
+  for (const auto& [stamp, position] : kept) {
+    ASSERT_EQ(all.count(stamp), 1u) << stamp;
+    EXPECT_EQ(all.at(stamp), position) << stamp;
+  }
 }

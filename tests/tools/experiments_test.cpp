@@ -187,6 +187,39 @@ TEST(Aggregate, GroupsByConditionAndLocalizerInOrder) {
   EXPECT_NE(md.find("Wilson's score interval"), std::string::npos);
 }
 
+// plot --by: runs that differ only in a key not grouped by (a start pose)
+// fall into one group; the kept keys keep the order given.
+TEST(Aggregate, GroupByKeysMergesTheOtherVariedKeys) {
+  auto ref = [](const std::string& layout, const std::string& start) {
+    return ex::RunRef{"", "camera_layout=" + layout + ",robot.start=" + start,
+                      {{"camera_layout", layout}, {"robot.start", start}}};
+  };
+  std::vector<ex::RunRef> refs = {ref("0", "[1,5,0]"), ref("0", "[9,5,0]"), ref("8", "[1,5,0]"), ref("8", "[9,5,0]")};
+  ex::group_by_keys(refs, {"camera_layout"});
+  EXPECT_EQ(refs[0].condition, "camera_layout=0");
+  EXPECT_EQ(refs[1].condition, "camera_layout=0");
+  EXPECT_EQ(refs[3].condition, "camera_layout=8");
+  EXPECT_EQ(refs[3].values, (std::vector<std::pair<std::string, std::string>>{{"camera_layout", "8"}}));
+  const std::vector<double> t = {0.0, 1.0};
+  const std::vector<ex::RunData> runs = {
+      run("study", 1, t, {{"laser", {2, 2}}}, {{"laser", 9.0}}), run("study", 1, t, {{"laser", {4, 4}}}, {{"laser", 7.0}}),
+      run("study", 1, t, {{"laser", {1, 1}}}, {{"laser", 2.0}}), run("study", 1, t, {{"laser", {1, 1}}}, {{"laser", 4.0}})};
+  const ex::Aggregate a = ex::aggregate(runs, refs, ex::Metric::error);
+  ASSERT_EQ(a.table.size(), 2u);
+  EXPECT_EQ(a.table[0].runs, 2u);
+  EXPECT_DOUBLE_EQ(a.table[0].convergence_time_s.mean, 8.0);
+  EXPECT_DOUBLE_EQ(a.table[1].convergence_time_s.mean, 3.0);
+  EXPECT_EQ(a.curves[0].label, "laser, camera_layout = 0");
+  ASSERT_EQ(a.curves[0].mean.size(), 2u);
+  EXPECT_DOUBLE_EQ(a.curves[0].mean[1], 3.0);  // errors 2 and 4 at t = 1
+
+  std::vector<ex::RunRef> again = {ref("0", "[1,5,0]")};
+  const std::string e = input_error_of([&] { ex::group_by_keys(again, {"camera_layot"}); });
+  EXPECT_NE(e.find("--by"), std::string::npos) << e;
+  EXPECT_NE(e.find("camera_layot"), std::string::npos) << e;
+  EXPECT_NE(e.find("(camera_layout, robot.start)"), std::string::npos) << e;
+}
+
 TEST(Aggregate, SeveralScenariosAreNamedInTheLegend) {
   const std::vector<ex::RunData> runs = {run("a", 1, {0.0}, {{"mcl", {1}}}), run("b", 1, {0.0}, {{"mcl", {2}}})};
   const ex::Aggregate a = ex::aggregate(runs, {{}, {}}, ex::Metric::error);

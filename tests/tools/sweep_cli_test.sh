@@ -153,6 +153,11 @@ expect_code 0 "plot plain run folders" "$dsmcl" plot "A/$c3/seed1" "A/$c3/seed2"
 sed -i 's/"complete": true/"complete": false/' "E/$c6/seed2/summary.json"
 expect_code 0 "plot a sweep with an unfinished run" "$dsmcl" plot E --out part.png
 expect_out_has "plot says what it left out" "left out 1 run folders"
+expect_code 0 "plot --by the varied key" "$dsmcl" plot A --by localizers.0.max_particles --out by.png
+grep -q "| kld | $c3 | 2 | 2/2 = 100%" by.md && grep -q "Grouped by localizers.0.max_particles" by.md \
+  && ok "plot --by: the same rows, and says how they are grouped" || bad "by.md: $(cat by.md)"
+expect_code 2 "plot --by a key no run varies" "$dsmcl" plot A --by duration --out x.png
+expect_err_has "--by names the key and the varied ones" "(localizers.0.max_particles)"
 expect_code 2 "plot bad --metric" "$dsmcl" plot A --metric speed --out x.png
 expect_err_has "bad --metric names it" "--metric"
 expect_code 2 "plot to a .jpg" "$dsmcl" plot A --out x.jpg

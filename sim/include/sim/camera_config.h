@@ -28,6 +28,9 @@ struct CameraConfig {
   // Marker centre error, pixels (1 sigma per image axis): analytic adds this
   // much noise; both paths use it for the detection's covariance.
   double pixel_noise_px = 0.3;
+  // analytic: the share of detections dropped at random (people in the way,
+  // motion blur), to ask how reliable a camera must be to help.
+  double miss_rate = 0.0;
   double image_noise = 0.0;  // rendered: Gaussian noise per pixel and channel, 8-bit levels (0: clean)
   bool enabled = true;       // false: off from the start, until a camera_on event
   // What turns its pixels into floor points: empty for the simulator's true

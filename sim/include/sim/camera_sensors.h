@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <random>
 #include <vector>
 
 #include "cameras/analytic_detector.h"
@@ -64,6 +65,7 @@ class AnalyticCamera : public DetectionSensor {
   cameras::PinholeCamera camera_;
   double marker_height_;  // metres
   cameras::AnalyticDetector detector_;
+  std::mt19937_64 miss_rng_;  // its own engine: a miss rate leaves the pixel noise's draws as they were
 };
 
 // Adds one sensor per camera to `simulator` (switched off when !enabled).

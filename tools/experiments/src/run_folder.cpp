@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <set>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -171,6 +172,31 @@ Collected collect_runs(const std::vector<std::string>& paths) {
     }
   }
   return out;
+}
+
+void group_by_keys(std::vector<RunRef>& runs, const std::vector<std::string>& keys) {
+  for (const std::string& key : keys) {
+    const bool varied = std::any_of(runs.begin(), runs.end(), [&](const RunRef& r) {
+      return std::any_of(r.values.begin(), r.values.end(), [&](const auto& kv) { return kv.first == key; });
+    });
+    if (!varied) {
+      std::set<std::string> seen;
+      std::string known;
+      for (const RunRef& r : runs)
+        for (const auto& kv : r.values)
+          if (seen.insert(kv.first).second) known += (known.empty() ? "" : ", ") + kv.first;
+      throw world::InputError("--by", 0, key, "expected a key the sweeps vary (" + (known.empty() ? "none" : known) + ")");
+    }
+  }
+  for (RunRef& r : runs) {
+    std::vector<std::pair<std::string, std::string>> kept;
+    for (const std::string& key : keys)
+      for (const auto& kv : r.values)
+        if (kv.first == key) kept.push_back(kv);
+    r.condition.clear();
+    for (const auto& [key, value] : kept) r.condition += (r.condition.empty() ? "" : ",") + key + "=" + value;
+    r.values = std::move(kept);
+  }
 }
 
 }  // namespace experiments

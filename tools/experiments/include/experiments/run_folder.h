@@ -65,4 +65,10 @@ struct Collected {
 };
 Collected collect_runs(const std::vector<std::string>& paths);
 
+// `dsmcl plot --by KEY,...`: keeps only these varied keys in every run's
+// condition (in the order given), so runs that differ only in the others
+// (a start pose, say) fall into one group. Throws world::InputError at
+// `--by` for a key that no run varies.
+void group_by_keys(std::vector<RunRef>& runs, const std::vector<std::string>& keys);
+
 }  // namespace experiments
