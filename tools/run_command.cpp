@@ -58,47 +58,12 @@ void print_summary(const scenarios::RunResult& r) {
   std::printf("peak memory (RSS): %.0f MB\n", usage.ru_maxrss / 1024.0);  // Linux: ru_maxrss in KiB
 }
 
-// Keeps in `frames_dir` only the frame each camera showed at each of `times`
-// (its latest at or before that time, if no older than 1.5 of its frame
-// intervals: none while a camera is off) and removes the others; returns
-// how many are kept. Frame files are <camera>_<seconds, %08.2f>.png
-// (RunRecorder::frame_path). The runner writes every frame of the run; a
-// RunOptions list of frame times there would spare writing them at all.
-std::size_t keep_frames_at(const std::string& frames_dir, const std::vector<double>& times) {
-  namespace fs = std::filesystem;
-  std::map<std::string, std::vector<std::pair<double, fs::path>>> by_camera;
+// The frame files in `frames_dir` (none when it does not exist).
+std::size_t count_frames(const std::string& frames_dir) {
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(frames_dir, ec)) {
-    const std::string stem = e.path().stem().string();
-    const auto underscore = stem.find_last_of('_');
-    if (e.path().extension() != ".png" || underscore == std::string::npos) continue;
-    try {
-      by_camera[stem.substr(0, underscore)].emplace_back(std::stod(stem.substr(underscore + 1)), e.path());
-    } catch (const std::logic_error&) {
-      continue;  // not a frame of ours
-    }
-  }
-  std::size_t kept = 0;
-  for (auto& [camera, frames] : by_camera) {
-    std::sort(frames.begin(), frames.end());
-    std::vector<double> gaps;
-    for (std::size_t i = 1; i < frames.size(); ++i) gaps.push_back(frames[i].first - frames[i - 1].first);
-    std::nth_element(gaps.begin(), gaps.begin() + static_cast<long>(gaps.size() / 2), gaps.end());
-    const double interval = gaps.empty() ? 0.0 : gaps[gaps.size() / 2];
-    std::set<std::size_t> keep;
-    for (double t : times) {
-      // The names hold the stamp to 0.01 s: a frame named 12.00 may be from 11.995 s on.
-      const auto after = std::upper_bound(frames.begin(), frames.end(), t + 0.005,
-                                          [](double v, const auto& f) { return v < f.first; });
-      if (after == frames.begin()) continue;
-      const auto i = static_cast<std::size_t>(after - frames.begin()) - 1;
-      if (t - frames[i].first <= 1.5 * interval + 0.005) keep.insert(i);
-    }
-    for (std::size_t i = 0; i < frames.size(); ++i)
-      if (!keep.count(i)) fs::remove(frames[i].second, ec);
-    kept += keep.size();
-  }
-  return kept;
+  std::size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(frames_dir, ec)) n += e.path().extension() == ".png";
+  return n;
 }
 
 }  // namespace
@@ -146,12 +111,13 @@ int run_render_command(const RenderCommandOptions& o) {
   ro.snapshot_times = times;
   ro.stop_at_s = *std::max_element(times.begin(), times.end()) + 1e-6;
   ro.write_frames = true;
+  ro.frame_times = times;
   ro.progress = false;
   const scenarios::RunResult r = scenarios::run_scenario(s, ro);
   std::printf("dsmcl render: snapshots at %zu times in %s/snapshots/\n", times.size(), r.out_dir.c_str());
   if (!s.cameras.empty()) {
-    const std::size_t kept = keep_frames_at(r.out_dir + "/frames", times);
-    std::printf("camera frames at those times: %zu in %s/frames/\n", kept, r.out_dir.c_str());
+    std::printf("camera frames at those times: %zu in %s/frames/\n", count_frames(r.out_dir + "/frames"),
+                r.out_dir.c_str());
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "scenarios/runner.h"
 
 #include <algorithm>
+#include <map>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -74,6 +75,36 @@ class SnapshotSchedule {
  private:
   std::vector<double> times_;
   std::size_t next_ = 0;
+};
+
+// Which camera frames go to frames/ (outputs.frames or RunOptions::write_frames):
+// every one, or with RunOptions::frame_times only the frame each camera shows
+// at each of those times (the last at or before it, while the next is not yet
+// due: none while the camera is off). Times from the start, as snapshots'.
+class FrameWriter {
+ public:
+  FrameWriter(const Scenario& sc, const RunOptions& opt)
+      : on_(sc.outputs.frames || opt.write_frames), times_(opt.frame_times) {
+    for (const auto& c : sc.cameras) period_s_[c.id] = 1.0 / c.rate_hz;
+    if (on_) fs::create_directories(fs::path(opt.out_dir) / "frames");
+  }
+  void on_frame(const world::CameraFrame& frame, double stamp, double rel, const RunRecorder& rec) const {
+    if (!on_ || !wanted(frame.camera_id, rel)) return;
+    world::write_image_atomically(rec.frame_path(frame.camera_id, stamp), frame.image);
+  }
+
+ private:
+  bool wanted(const std::string& camera, double rel) const {
+    if (times_.empty()) return true;
+    const auto period = period_s_.find(camera);
+    const double next = period == period_s_.end() ? 0.0 : period->second;
+    // Frame names hold 0.01 s: a frame named 12.00 may be from 11.995 s on.
+    return std::any_of(times_.begin(), times_.end(),
+                       [&](double t) { return rel <= t + 0.005 && t + 0.005 < rel + next; });
+  }
+  bool on_;
+  std::vector<double> times_;
+  std::map<std::string, double> period_s_;
 };
 
 // Detections of the last 2 s, for the snapshots.
@@ -220,8 +251,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   const world::DistanceField fit_field(*sc.map, 1.0);
   const double end_s = opt.stop_at_s >= 0 ? opt.stop_at_s : sc.duration_s;
   SnapshotSchedule snapshots(sc, opt, end_s);
-  const bool frames = sc.outputs.frames || opt.write_frames;
-  if (frames) fs::create_directories(fs::path(opt.out_dir) / "frames");
+  const FrameWriter frames(sc, opt);
 
   std::optional<world::Pose2> truth;
   std::vector<Eigen::Vector2d> true_path;
@@ -279,7 +309,7 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       if (cameras) camera_input.on_frame(det->camera_id, det->stamp, cameras::MarkerDetection{det->pixel, 0.0, 1.0}, stamp, rel);
       else camera_input.on_detection(*det, stamp, rel);
     } else if (auto* fr = std::get_if<world::CameraFrame>(&*m)) {
-      if (frames) world::write_image_atomically(rec.frame_path(fr->camera_id, stamp), fr->image);
+      frames.on_frame(*fr, stamp, rel, rec);
       // A frame arrives only while its camera is on: without the robot, it is evidence too.
       if (cameras) camera_input.on_frame(fr->camera_id, fr->stamp, cameras->find_marker(*fr), stamp, rel);
     } else if (auto* scan = std::get_if<world::LaserScan>(&*m)) {

@@ -22,6 +22,9 @@ struct RunOptions {
   std::vector<double> snapshot_times;  // besides the scenario's own
   double stop_at_s = -1.0;             // < 0: the scenario's duration
   bool write_frames = false;           // besides outputs.frames
+  // Frames written: with times here, only the frame each camera shows at
+  // each (seconds from the start; `dsmcl render --at`); empty: every frame.
+  std::vector<double> frame_times;
   bool progress = true;                // a progress line on stderr
   std::map<std::string, double> summary_numbers;  // added to summary.json (a log player's counters)
   // Also write the run's stream as a CARMEN log (sim::CarmenLogWriter: odometry,
