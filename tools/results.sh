@@ -16,12 +16,14 @@ for a in "$@"; do
 done
 
 tools/build.sh >/dev/null
-dsmcl="$PWD/build/tools/dsmcl"
 work=runs/results
 figures=docs/results
 jobs="${DSMCL_JOBS:-$(nproc)}"
 [ "$resume" = 1 ] || rm -rf "$work"
 mkdir -p "$work" "$figures"
+# A copy of the binary: a rebuild while the study runs changes nothing in it.
+cp build/tools/dsmcl "$work/dsmcl"
+dsmcl="$PWD/$work/dsmcl"
 report="$work/results.md"
 started=$(date +%s)
 
