@@ -30,16 +30,34 @@ started=$(date +%s)
 # The corridor starts the camera studies average over (study_cameras.yaml).
 starts='robot.start=[10,5,0],[18,5,0],[26,5,0],[34,5,0],[42,5,0]'
 
-say() { printf '%s\n' "$*" >>"$report"; }
-# run_cmd CMD...: runs it, and quotes it in the report as the reader would type it.
+# say LINE...: each argument a line of the report.
+say() { printf '%s\n' "$@" >>"$report"; }
+# A command as the reader would type it: dsmcl for our copy, arguments quoted where the shell needs it.
+typed() {
+  local a out=""
+  for a in "$@"; do
+    [ "$a" = "$dsmcl" ] && a=dsmcl
+    a="${a#"$PWD/"}"
+    if [[ "$a" =~ ^[A-Za-z0-9_./=:,+-]+$ ]]; then out+="$a "; else out+="'$a' "; fi
+  done
+  printf '%s\n' "${out% }"
+}
+# run_cmd CMD...: runs it and lists it in the report.
 run_cmd() {
-  printf '  %s\n' "$*" | sed "s|$dsmcl|dsmcl|g; s|$PWD/||g" >>"$commands"
+  printf '  %s\n' "$(typed "$@")" >>"$commands"
   "$@"
 }
-# section TITLE QUESTION: a new section, its commands collected until `figure`.
+# The runs' own wall time in the folders given (timing.json), in minutes:
+# the cost of a section even when --resume skipped its runs here.
+run_minutes() {
+  find "$@" -name timing.json -exec grep -h '"wall_seconds"' {} + 2>/dev/null |
+    awk -F'[:,]' '{ s += $2 } END { printf "%.1f", s / 60 }'
+}
+# section TITLE QUESTION: a new section, its commands and run folders collected until `figure`.
 section() {
   say "" "## $1" "" "$2" ""
   commands=$(mktemp)
+  section_dirs=()
   section_start=$(date +%s)
 }
 # figure NAME CAPTION: the section's commands, then the figure and the table
@@ -47,15 +65,19 @@ section() {
 figure() {
   say '```'
   cat "$commands" >>"$report"
-  say '```' "" "![$2](results/$1.png)" "" "*$2* ($(( $(date +%s) - section_start )) s wall for this section.)" ""
+  say '```' "" "![$2](results/$1.png)" "" \
+    "*$2.* Runs: $(run_minutes "${section_dirs[@]}") min of their own wall time; this script: $(( $(date +%s) - section_start )) s wall ($jobs workers)." ""
   cat "$figures/$1.md" >>"$report"
   rm -f "$figures/$1.md" "$commands"
   commands=$(mktemp)
+  section_dirs=()
   section_start=$(date +%s)
 }
 # Sweeps' progress and the runs' failures go to $work/sweeps.log.
 sweep() {
   echo "+ dsmcl sweep $*" >&2
+  local prev="" a
+  for a in "$@"; do [ "$prev" = --out ] && section_dirs+=("$a"); prev="$a"; done
   run_cmd "$dsmcl" sweep "$@" --jobs "$jobs" 2>>"$work/sweeps.log" >/dev/null ||
     { echo "tools/results.sh: a sweep failed; see $work/sweeps.log" >&2; exit 1; }
 }
@@ -82,7 +104,7 @@ plot "$work/paper_office" --metric sample_error --out "$figures/fig7.png" \
 figure fig7 "Fig. 7 analogue: error of all samples against time"
 
 section "2. How many cameras?" \
-  "scenarios/study_cameras.yaml: 0, 1, 2, 4 or 8 wall cameras spread evenly along the 56 m corridor; the robot starts at one of five places along it (robot.start) not knowing where, and drives east into the lobby. Analytic cameras (no pixels: 250 runs). Each row merges the five starts and the seeds. Asserted (fewer runs) by StudyCameras.MoreCamerasLocalizeSoonerUpToAPoint."
+  "scenarios/study_cameras.yaml: 0, 1, 2, 4 or 8 wall cameras spread evenly along the 56 m corridor; the robot starts at one of five places along it (robot.start) not knowing where, and drives east into the lobby. Analytic cameras (the true marker centre projected, with pixel noise: many runs, no pixels). Each row merges the five starts and the seeds. Asserted (fewer runs) by StudyCameras.MoreCamerasLocalizeSoonerUpToAPoint."
 sweep scenarios/study_cameras.yaml --seeds 1-2 --vary camera_layout=0,1,2,4,8 --vary "$starts" --out "$work/count"
 plot "$work/count" --by camera_layout --out "$figures/camera_count.png" \
   --title "study_cameras: error against time by number of cameras, 5 starts x 2 seeds" >/dev/null
@@ -110,12 +132,21 @@ sweep scenarios/office_kidnap.yaml --seeds 1-10 --out "$work/kidnap"
 plot "$work/kidnap" --out "$figures/kidnap.png" --title "office_kidnap: error against time, 10 seeds" >/dev/null
 figure kidnap "Kidnapping at 25 s: recovery with and without cameras"
 
-section "6. Calibration: from the true pose, from the robot's own estimate, online" \
+section "6. Calibration: from the true pose and from the robot's own estimate" \
   "paper_office's two cameras calibrated by the robot (dsmcl calibrate: a drive through each view, 200 marker/position pairs, Tsai) from the true pose and from its own MCL estimate, then the experiment of section 1 with the detections going through the simulator's cameras (camera_calibration = truth) or each calibration. The calibrations' own figures follow the table."
-run_cmd "$dsmcl" calibrate scenarios/paper_office.yaml --seed 1 --out "$work/cal_truth.yaml" --overwrite --quiet \
-  >"$work/cal_truth.txt"
-run_cmd "$dsmcl" calibrate scenarios/paper_office.yaml --seed 1 --pose-source estimate --out "$work/cal_estimate.yaml" \
-  --overwrite --quiet >"$work/cal_estimate.txt"
+# calibrate SOURCE: paper_office's cameras from that pose source (kept with --resume).
+calibrate() {
+  if [ "$resume" = 1 ] && [ -s "$work/cal_$1.yaml" ] && [ -s "$work/cal_$1.txt" ]; then
+    printf '  %s\n' "$(typed "$dsmcl" calibrate scenarios/paper_office.yaml --seed 1 --pose-source "$1" \
+      --out "$work/cal_$1.yaml" --overwrite --quiet)" >>"$commands"
+    return
+  fi
+  echo "+ dsmcl calibrate --pose-source $1" >&2
+  run_cmd "$dsmcl" calibrate scenarios/paper_office.yaml --seed 1 --pose-source "$1" --out "$work/cal_$1.yaml" \
+    --overwrite --quiet >"$work/cal_$1.txt"
+}
+calibrate truth
+calibrate estimate
 # camera_calibration's values are relative to the scenario's folder.
 sweep scenarios/paper_office.yaml --seeds 1-10 \
   --vary "camera_calibration=truth,../$work/cal_truth.yaml,../$work/cal_estimate.yaml" --out "$work/calibration"
@@ -139,7 +170,7 @@ for s in 1 2; do
   grep -E '^[^,]*,calibrat' "$work/online/base/seed$s/events.csv" |
     sed -E "s/^([^,]*),([a-z_]+),([^,]*),[^,]*,[^,]*,\"?([^\"]*)\"?$/| $s | \3 | \1 | \2: \4 |/" >>"$report"
 done
-say ""
+say "" "Runs: $(run_minutes "${section_dirs[@]}") min of their own wall time; this script: $(( $(date +%s) - section_start )) s wall ($jobs workers)." ""
 
 section "7. How fast and how reliable must a camera be?" \
   "study_cameras.yaml with one camera (layout 1, at 28 m) and the two starts west of it, so the robot passes it: its detections arriving late (latency; the filter weighs each at the particles' poses at its capture stamp, with 5 s of odometry kept), at a lower frame rate, or missed at random (miss_rate)."
