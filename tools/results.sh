@@ -109,6 +109,15 @@ sweep scenarios/study_cameras.yaml --seeds 1-2 --vary camera_layout=0,1,2,4,8 --
 plot "$work/count" --by camera_layout --out "$figures/camera_count.png" \
   --title "study_cameras: error against time by number of cameras, 5 starts x 2 seeds" >/dev/null
 figure camera_count "Error of the estimate against time, by camera count"
+# Where more cameras stop paying: the mean convergence time per camera count
+# (laser alone for none), and what each added camera saved on average.
+awk -F, 'NR > 1 && $2 == "laser" && $4 == "0" { t[0] = $10 }
+         NR > 1 && $2 == "laser+cameras" && $4 != "0" { t[$4] = $10 }
+         END { printf "Mean convergence time (of the converged runs: the table has the shares): no camera (laser alone) %.1f s", t[0]; prev = 0
+               for (n = 1; n <= 8; n *= 2) if (n in t) {
+                 printf "; %d: %.1f s (%.1f s saved per added camera)", n, t[n], (t[prev] - t[n]) / (n - prev); prev = n }
+               print "." }' "$figures/camera_count.csv" >>"$report"
+say ""
 
 section "3. Which cameras: lens, mounting, layout" \
   "The same file: two cameras at 14 m and 42 m, wall-mounted with a 90 degree lens (layout 2) against the same places with 50 (narrow) or 120 degree lenses (wide), or on the ceiling looking down; and four cameras spread evenly (layout 4) against four 2.5 m apart in the middle (clustered)."
