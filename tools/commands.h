@@ -75,7 +75,8 @@ struct PlotCommandOptions {
   std::string metric = "error";     // error | sample_error | particles
   bool log_y = false;
   std::string title;
-  std::string by;  // comma-separated varied keys to group by (empty: every varied key)
+  std::string by;          // comma-separated varied keys to group by (empty: every varied key)
+  std::string localizers;  // comma-separated localizers to draw (empty: all)
 };
 int run_plot_command(const PlotCommandOptions& options);
 Command plot_command();

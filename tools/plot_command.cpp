@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 #include "experiments/aggregate.h"
@@ -31,6 +33,18 @@ std::string default_title(const experiments::Aggregate& a, bool merged) {
   return names + ": mean and 95% confidence band over " + seeds + unit;
 }
 
+// "a,b" -> {a, b}; "" -> {}; an empty item is an error at `option`.
+std::vector<std::string> comma_list(const std::string& text, const char* option, const std::string& what) {
+  std::vector<std::string> items;
+  for (std::size_t from = 0; !text.empty() && from <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    if (comma == from) throw world::InputError(option, 0, "", "expected " + what + " separated by commas, got '" + text + "'");
+    items.push_back(text.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return items;
+}
+
 }  // namespace
 
 int run_plot_command(const PlotCommandOptions& o) {
@@ -41,13 +55,8 @@ int run_plot_command(const PlotCommandOptions& o) {
   if (o.inputs.empty()) throw world::InputError("plot", 0, "", "expected sweep folders or run folders to merge");
 
   experiments::Collected found = experiments::collect_runs(o.inputs);
-  std::vector<std::string> by;
-  for (std::size_t from = 0; !o.by.empty() && from <= o.by.size();) {
-    const std::size_t comma = std::min(o.by.find(',', from), o.by.size());
-    if (comma == from) throw world::InputError("--by", 0, "", "expected varied keys separated by commas, got '" + o.by + "'");
-    by.push_back(o.by.substr(from, comma - from));
-    from = comma + 1;
-  }
+  const std::vector<std::string> by = comma_list(o.by, "--by", "varied keys");
+  const std::vector<std::string> localizers = comma_list(o.localizers, "--localizers", "localizer names");
   if (found.runs.empty())
     throw world::InputError(o.inputs.front(), 0, "",
                             "no complete run folder to merge (" + std::to_string(found.missing.size()) +
@@ -55,6 +64,7 @@ int run_plot_command(const PlotCommandOptions& o) {
   if (!by.empty()) experiments::group_by_keys(found.runs, by);
   std::vector<experiments::RunData> runs;
   for (const auto& r : found.runs) runs.push_back(experiments::read_run_folder(r.folder));
+  if (!localizers.empty()) experiments::keep_localizers(runs, localizers);
   const experiments::Aggregate a = experiments::aggregate(runs, found.runs, metric);
 
   experiments::FigureOptions fo;
@@ -96,6 +106,7 @@ Command plot_command() {
   c.option("--by", o->by,
            "Group by these varied keys only (comma-separated): runs that differ only in the other varied keys "
            "(start poses, say) are merged into one curve and row");
+  c.option("--localizers", o->localizers, "Draw and tabulate only these localizers (comma-separated)");
   return c;
 }
 

@@ -104,16 +104,15 @@ plot "$work/paper_office" --metric sample_error --out "$figures/fig7.png" \
 figure fig7 "Fig. 7 analogue: error of all samples against time"
 
 section "2. How many cameras?" \
-  "scenarios/study_cameras.yaml: 0, 1, 2, 4 or 8 wall cameras spread evenly along the 56 m corridor; the robot starts at one of five places along it (robot.start) not knowing where, and drives east into the lobby. Analytic cameras (the true marker centre projected, with pixel noise: many runs, no pixels). Each row merges the five starts and the seeds. Asserted (fewer runs) by StudyCameras.MoreCamerasLocalizeSoonerUpToAPoint."
+  "scenarios/study_cameras.yaml: 0, 1, 2, 4 or 8 wall cameras spread evenly along the 56 m corridor; the robot starts at one of five places along it (robot.start) not knowing where, and drives east into the lobby. Analytic cameras (the true marker centre projected, with pixel noise: many runs, no pixels). Each row merges the five starts and the seeds; the figure draws the camera localizer only (with no camera it is laser alone). Asserted (fewer runs) by StudyCameras.MoreCamerasLocalizeSoonerUpToAPoint."
 sweep scenarios/study_cameras.yaml --seeds 1-2 --vary camera_layout=0,1,2,4,8 --vary "$starts" --out "$work/count"
-plot "$work/count" --by camera_layout --out "$figures/camera_count.png" \
+plot "$work/count" --by camera_layout --localizers laser+cameras --out "$figures/camera_count.png" \
   --title "study_cameras: error against time by number of cameras, 5 starts x 2 seeds" >/dev/null
 figure camera_count "Error of the estimate against time, by camera count"
-# Where more cameras stop paying: the mean convergence time per camera count
-# (laser alone for none), and what each added camera saved on average.
-awk -F, 'NR > 1 && $2 == "laser" && $4 == "0" { t[0] = $10 }
-         NR > 1 && $2 == "laser+cameras" && $4 != "0" { t[$4] = $10 }
-         END { printf "Mean convergence time (of the converged runs: the table has the shares): no camera (laser alone) %.1f s", t[0]; prev = 0
+# Where more cameras stop paying: the mean convergence time per camera count,
+# and what each added camera saved on average.
+awk -F, 'NR > 1 && $2 == "laser+cameras" { t[$4] = $10 }
+         END { printf "Mean convergence time (of the converged runs: the table has the shares): no camera %.1f s", t[0]; prev = 0
                for (n = 1; n <= 8; n *= 2) if (n in t) {
                  printf "; %d: %.1f s (%.1f s saved per added camera)", n, t[n], (t[prev] - t[n]) / (n - prev); prev = n }
                print "." }' "$figures/camera_count.csv" >>"$report"
@@ -123,7 +122,7 @@ section "3. Which cameras: lens, mounting, layout" \
   "The same file: two cameras at 14 m and 42 m, wall-mounted with a 90 degree lens (layout 2) against the same places with 50 (narrow) or 120 degree lenses (wide), or on the ceiling looking down; and four cameras spread evenly (layout 4) against four 2.5 m apart in the middle (clustered)."
 sweep scenarios/study_cameras.yaml --seeds 1-2 --vary camera_layout=2,narrow,wide,ceiling,4,clustered --vary "$starts" \
   --out "$work/layouts"
-plot "$work/layouts" --by camera_layout --out "$figures/camera_layouts.png" \
+plot "$work/layouts" --by camera_layout --localizers laser+cameras --out "$figures/camera_layouts.png" \
   --title "study_cameras: error against time by camera layout, 5 starts x 2 seeds" >/dev/null
 figure camera_layouts "Error of the estimate against time, by camera layout"
 
@@ -185,17 +184,17 @@ section "7. How fast and how reliable must a camera be?" \
   "study_cameras.yaml with one camera (layout 1, at 28 m) and the two starts west of it, so the robot passes it: its detections arriving late (latency; the filter weighs each at the particles' poses at its capture stamp, with 5 s of odometry kept), at a lower frame rate, or missed at random (miss_rate)."
 sweep scenarios/study_cameras.yaml --seeds 1-3 --set camera_layout=1 --vary cameras.0.latency=0,1,2,4,8 \
   --vary 'robot.start=[10,5,0],[18,5,0]' --out "$work/latency"
-plot "$work/latency" --by cameras.0.latency --out "$figures/latency.png" \
+plot "$work/latency" --by cameras.0.latency --localizers laser+cameras --out "$figures/latency.png" \
   --title "one camera: error against time by detection latency, 2 starts x 3 seeds" >/dev/null
 figure latency "Detection latency"
 sweep scenarios/study_cameras.yaml --seeds 1-3 --set camera_layout=1 --vary cameras.0.rate=0.5,1,2,10 \
   --vary 'robot.start=[10,5,0],[18,5,0]' --out "$work/rate"
-plot "$work/rate" --by cameras.0.rate --out "$figures/rate.png" \
+plot "$work/rate" --by cameras.0.rate --localizers laser+cameras --out "$figures/rate.png" \
   --title "one camera: error against time by frame rate (Hz), 2 starts x 3 seeds" >/dev/null
 figure rate "Camera frame rate"
 sweep scenarios/study_cameras.yaml --seeds 1-3 --set camera_layout=1 --vary cameras.0.miss_rate=0,0.5,0.9,0.97 \
   --vary 'robot.start=[10,5,0],[18,5,0]' --out "$work/miss"
-plot "$work/miss" --by cameras.0.miss_rate --out "$figures/miss_rate.png" \
+plot "$work/miss" --by cameras.0.miss_rate --localizers laser+cameras --out "$figures/miss_rate.png" \
   --title "one camera: error against time by share of detections missed, 2 starts x 3 seeds" >/dev/null
 figure miss_rate "Detections missed at random"
 

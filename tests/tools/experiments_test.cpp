@@ -220,6 +220,24 @@ TEST(Aggregate, GroupByKeysMergesTheOtherVariedKeys) {
   EXPECT_NE(e.find("(camera_layout, robot.start)"), std::string::npos) << e;
 }
 
+// plot --localizers: the others are dropped from every run.
+TEST(Aggregate, KeepLocalizersDropsTheOthers) {
+  const std::vector<double> t = {0.0, 1.0};
+  std::vector<ex::RunData> runs = {run("study", 1, t, {{"laser", {2, 2}}, {"laser+cameras", {1, 1}}}),
+                                   run("study", 2, t, {{"laser", {2, 2}}, {"laser+cameras", {1, 1}}})};
+  ex::keep_localizers(runs, {"laser+cameras"});
+  for (const ex::RunData& r : runs) {
+    EXPECT_EQ(r.localizers, (std::vector<std::string>{"laser+cameras"}));
+    EXPECT_EQ(r.series.count("laser"), 0u);
+    EXPECT_EQ(r.figures.count("laser"), 0u);
+  }
+  const ex::RunRef ref{"", "", {}};
+  EXPECT_EQ(ex::aggregate(runs, {ref, ref}, ex::Metric::error).curves.size(), 1u);
+  const std::string e = input_error_of([&] { ex::keep_localizers(runs, {"lazer"}); });
+  EXPECT_NE(e.find("--localizers"), std::string::npos) << e;
+  EXPECT_NE(e.find("(laser+cameras)"), std::string::npos) << e;
+}
+
 TEST(Aggregate, SeveralScenariosAreNamedInTheLegend) {
   const std::vector<ex::RunData> runs = {run("a", 1, {0.0}, {{"mcl", {1}}}), run("b", 1, {0.0}, {{"mcl", {2}}})};
   const ex::Aggregate a = ex::aggregate(runs, {{}, {}}, ex::Metric::error);

@@ -156,6 +156,11 @@ expect_out_has "plot says what it left out" "left out 1 run folders"
 expect_code 0 "plot --by the varied key" "$dsmcl" plot A --by localizers.0.max_particles --out by.png
 grep -q "| kld | $c3 | 2 | 2/2 = 100%" by.md && grep -q "Grouped by localizers.0.max_particles" by.md \
   && ok "plot --by: the same rows, and says how they are grouped" || bad "by.md: $(cat by.md)"
+expect_code 0 "plot --localizers" "$dsmcl" plot A --localizers kld --out one.png
+[ "$(wc -l < one.csv)" -eq 3 ] && ! grep -q fixed_2000 one.csv && ok "plot --localizers: only its rows" \
+  || bad "one.csv: $(cat one.csv)"
+expect_code 2 "plot --localizers an unknown one" "$dsmcl" plot A --localizers kdl --out x.png
+expect_err_has "--localizers names the known ones" "expected a localizer of the runs"
 expect_code 2 "plot --by a key no run varies" "$dsmcl" plot A --by duration --out x.png
 expect_err_has "--by names the key and the varied ones" "(localizers.0.max_particles)"
 expect_code 2 "plot bad --metric" "$dsmcl" plot A --metric speed --out x.png

@@ -199,4 +199,26 @@ void group_by_keys(std::vector<RunRef>& runs, const std::vector<std::string>& ke
   }
 }
 
+void keep_localizers(std::vector<RunData>& runs, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    const bool present = std::any_of(runs.begin(), runs.end(), [&](const RunData& r) { return r.figures.count(name); });
+    if (!present) {
+      std::set<std::string> seen;
+      std::string known;
+      for (const RunData& r : runs)
+        for (const std::string& l : r.localizers)
+          if (seen.insert(l).second) known += (known.empty() ? "" : ", ") + l;
+      throw world::InputError("--localizers", 0, name, "expected a localizer of the runs (" + known + ")");
+    }
+  }
+  const std::set<std::string> wanted(names.begin(), names.end());
+  for (RunData& r : runs) {
+    std::vector<std::string> kept;
+    for (const std::string& l : r.localizers)
+      if (wanted.count(l)) kept.push_back(l);
+      else r.figures.erase(l), r.series.erase(l);
+    r.localizers = std::move(kept);
+  }
+}
+
 }  // namespace experiments

@@ -71,4 +71,8 @@ Collected collect_runs(const std::vector<std::string>& paths);
 // `--by` for a key that no run varies.
 void group_by_keys(std::vector<RunRef>& runs, const std::vector<std::string>& keys);
 
+// `dsmcl plot --localizers NAME,...`: drops every other localizer from the
+// runs. Throws world::InputError at `--localizers` for a name no run has.
+void keep_localizers(std::vector<RunData>& runs, const std::vector<std::string>& names);
+
 }  // namespace experiments
