@@ -38,7 +38,7 @@ typed() {
   for a in "$@"; do
     [ "$a" = "$dsmcl" ] && a=dsmcl
     a="${a#"$PWD/"}"
-    if [[ "$a" =~ ^[A-Za-z0-9_./=:,+-]+$ ]]; then out+="$a "; else out+="'$a' "; fi
+    if [[ "$a" =~ ^[A-Za-z0-9_./=:,+-]+$ ]]; then out+="$a "; else out+="'${a//\'/\'\\\'\'}' "; fi
   done
   printf '%s\n' "${out% }"
 }
