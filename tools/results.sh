@@ -135,7 +135,7 @@ plot "$work/symmetric_corridor" "$work/symmetric_unseen" --out "$figures/symmetr
 figure symmetric "Symmetric worlds: laser only, with detections, with negative detections"
 
 section "5. Kidnapping" \
-  "scenarios/office_kidnap.yaml: the robot is carried across the office at 25 s without being told. Augmented MCL (laser), without recovery, and with the two cameras (the kidnap lands in the east camera's view). Convergence here is the last time the error went below 0.3 m: minus 25 s, the recovery time. Asserted over 20 seeds by CameraFusion.KidnapRecoveryWithAndWithoutCameras."
+  "scenarios/office_kidnap.yaml: the robot is carried across the office at 25 s without being told. Augmented MCL (laser), without recovery, and with the two cameras (the kidnap lands in the east camera's view). The robot starts with its pose known, so the table's last two columns are the figures: kidnaps recovered from and the time it took. Asserted over 20 seeds by CameraFusion.KidnapRecoveryWithAndWithoutCameras."
 sweep scenarios/office_kidnap.yaml --seeds 1-10 --out "$work/kidnap"
 plot "$work/kidnap" --out "$figures/kidnap.png" --title "office_kidnap: error against time, 10 seeds" >/dev/null
 figure kidnap "Kidnapping at 25 s: recovery with and without cameras"

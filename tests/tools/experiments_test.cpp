@@ -172,12 +172,13 @@ TEST(Aggregate, GroupsByConditionAndLocalizerInOrder) {
             "scenario,localizer,condition,localizers.0.max_particles,runs,converged,converged_share,"
             "converged_share_low,converged_share_high,convergence_time_s,convergence_time_low_s,"
             "convergence_time_high_s,error_after_convergence_m,error_after_convergence_low_m,"
-            "error_after_convergence_high_m");
+            "error_after_convergence_high_m,kidnaps,recovered,recovered_share,recovery_time_s,recovery_time_low_s,"
+            "recovery_time_high_s");
   EXPECT_NE(csv.find("\noffice,kld,localizers.0.max_particles=3000,3000,3,2,0.6667,0.2077,0.9385,3.000,-9.706,15.706,"
                      "0.0300,"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\noffice,fixed,localizers.0.max_particles=3000,3000,3,1,0.3333,0.0615,0.7923,1.000,,,0.0100,,\n"),
+  EXPECT_NE(csv.find("\noffice,fixed,localizers.0.max_particles=3000,3000,3,1,0.3333,0.0615,0.7923,1.000,,,0.0100,,,0,0,,,,\n"),
             std::string::npos)
       << csv;
   const std::string md = ex::table_markdown(a);
@@ -185,6 +186,29 @@ TEST(Aggregate, GroupsByConditionAndLocalizerInOrder) {
             std::string::npos)
       << md;
   EXPECT_NE(md.find("Wilson's score interval"), std::string::npos);
+  EXPECT_EQ(md.find("kidnaps recovered"), std::string::npos);  // no kidnap: no such columns
+}
+
+// A kidnapping scenario's table: the share of kidnaps recovered from and the
+// mean recovery time over those (summary.json's recoveries).
+TEST(Aggregate, RecoveriesFromKidnaps) {
+  const std::vector<double> t = {0.0, 1.0};
+  std::vector<ex::RunData> runs = {run("kidnap", 1, t, {{"laser", {1, 1}}}, {{"laser", 0.0}}),
+                                   run("kidnap", 2, t, {{"laser", {1, 1}}}, {{"laser", 0.0}}),
+                                   run("kidnap", 3, t, {{"laser", {1, 1}}}, {{"laser", 0.0}})};
+  runs[0].figures["laser"].recovery_times_s = {10.0};
+  runs[1].figures["laser"].recovery_times_s = {14.0};
+  runs[2].figures["laser"].recovery_times_s = {std::nullopt};
+  const ex::RunRef ref{"", "", {}};
+  const ex::Aggregate a = ex::aggregate(runs, {ref, ref, ref}, ex::Metric::error);
+  ASSERT_EQ(a.table.size(), 1u);
+  EXPECT_EQ(a.table[0].recovered.k, 2u);
+  EXPECT_EQ(a.table[0].recovered.n, 3u);
+  EXPECT_DOUBLE_EQ(a.table[0].recovery_time_s.mean, 12.0);
+  const std::string md = ex::table_markdown(a);
+  EXPECT_NE(md.find("| kidnaps recovered | recovery time (s) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2/3 = 67% [21, 94] | 12.00 ["), std::string::npos) << md;
+  EXPECT_NE(ex::table_csv(a).find(",3,2,0.6667,12.000,"), std::string::npos) << ex::table_csv(a);
 }
 
 // plot --by: runs that differ only in a key not grouped by (a start pose)

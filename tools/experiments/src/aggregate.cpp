@@ -110,6 +110,15 @@ TableRow make_row(const GroupKey& key, const std::vector<const LocalizerFigures*
     times.push_back(*f->converged_at_s);
     errors.push_back(f->rmse_after_convergence_m.value_or(kNaN));
   }
+  std::vector<double> recoveries;
+  std::size_t kidnaps = 0;
+  for (const LocalizerFigures* f : figures)
+    for (const auto& r : f->recovery_times_s) {
+      ++kidnaps;
+      if (r) recoveries.push_back(*r);
+    }
+  row.recovered = wilson_interval(recoveries.size(), kidnaps);
+  row.recovery_time_s = mean_t_interval(recoveries);
   row.converged = wilson_interval(times.size(), figures.size());
   row.convergence_time_s = mean_t_interval(times);
   row.error_after_convergence_m = mean_t_interval(errors);
@@ -212,7 +221,8 @@ std::string table_csv(const Aggregate& a) {
   for (const std::string& k : a.varied_keys) out << ',' << scenarios::csv_field(k);
   out << ",runs,converged,converged_share,converged_share_low,converged_share_high,"
          "convergence_time_s,convergence_time_low_s,convergence_time_high_s,"
-         "error_after_convergence_m,error_after_convergence_low_m,error_after_convergence_high_m\n";
+         "error_after_convergence_m,error_after_convergence_low_m,error_after_convergence_high_m,"
+         "kidnaps,recovered,recovered_share,recovery_time_s,recovery_time_low_s,recovery_time_high_s\n";
   for (const TableRow& r : a.table) {
     out << scenarios::csv_field(r.key.scenario) << ',' << scenarios::csv_field(r.key.localizer) << ',' << scenarios::csv_field(r.key.condition);
     for (const std::string& k : a.varied_keys) out << ',' << scenarios::csv_field(value_of(r.key, k));
@@ -221,7 +231,9 @@ std::string table_csv(const Aggregate& a) {
         << fmt(r.convergence_time_s.mean, "%.3f") << ',' << fmt(r.convergence_time_s.low, "%.3f") << ','
         << fmt(r.convergence_time_s.high, "%.3f") << ',' << fmt(r.error_after_convergence_m.mean, "%.4f") << ','
         << fmt(r.error_after_convergence_m.low, "%.4f") << ',' << fmt(r.error_after_convergence_m.high, "%.4f")
-        << '\n';
+        << ',' << r.recovered.n << ',' << r.recovered.k << ',' << fmt(r.recovered.share, "%.4f") << ','
+        << fmt(r.recovery_time_s.mean, "%.3f") << ',' << fmt(r.recovery_time_s.low, "%.3f") << ','
+        << fmt(r.recovery_time_s.high, "%.3f") << '\n';
   }
   return out.str();
 }
@@ -229,9 +241,11 @@ std::string table_csv(const Aggregate& a) {
 std::string table_markdown(const Aggregate& a) {
   std::ostringstream out;
   const bool scenario_column = a.scenarios.size() > 1, condition_column = !a.varied_keys.empty();
+  const bool kidnaps = std::any_of(a.table.begin(), a.table.end(), [](const TableRow& r) { return r.recovered.n > 0; });
   out << '|' << (scenario_column ? " scenario |" : "") << " localizer |" << (condition_column ? " condition |" : "")
-      << " seeds | converged | convergence time (s) | RMS error after convergence (m) |\n|"
-      << (scenario_column ? "---|" : "") << "---|" << (condition_column ? "---|" : "") << "---:|---:|---:|---:|\n";
+      << " seeds | converged | convergence time (s) | RMS error after convergence (m) |"
+      << (kidnaps ? " kidnaps recovered | recovery time (s) |" : "") << "\n|" << (scenario_column ? "---|" : "")
+      << "---|" << (condition_column ? "---|" : "") << "---:|---:|---:|---:|" << (kidnaps ? "---:|---:|" : "") << '\n';
   for (const TableRow& r : a.table) {
     out << '|';
     if (scenario_column) out << ' ' << md_field(r.key.scenario) << " |";
@@ -240,12 +254,20 @@ std::string table_markdown(const Aggregate& a) {
     out << ' ' << r.runs << " | " << r.converged.k << '/' << r.converged.n << " = "
         << fmt(100.0 * r.converged.share, "%.0f") << "% [" << fmt(100.0 * r.converged.low, "%.0f") << ", "
         << fmt(100.0 * r.converged.high, "%.0f") << "] | " << interval_text(r.convergence_time_s, "%.2f", "")
-        << " | " << interval_text(r.error_after_convergence_m, "%.3f", "") << " |\n";
+        << " | " << interval_text(r.error_after_convergence_m, "%.3f", "") << " |";
+    if (kidnaps)
+      out << ' ' << r.recovered.k << '/' << r.recovered.n << " = " << fmt(100.0 * r.recovered.share, "%.0f") << "% ["
+          << fmt(100.0 * r.recovered.low, "%.0f") << ", " << fmt(100.0 * r.recovered.high, "%.0f") << "] | "
+          << interval_text(r.recovery_time_s, "%.2f", "") << " |";
+    out << '\n';
   }
   out << "\nMeans with 95% confidence intervals in brackets: Student's t over the converged seeds for the "
          "convergence time and the RMS position error after convergence (no interval with fewer than 2), "
          "Wilson's score interval for the share of seeds converged. Converged: the position error stays below "
       << fmt(scenarios::kConvergedBelowM, "%.1f") << " m from then on (scenarios/metrics.h).\n";
+  if (kidnaps)
+    out << "Kidnaps: summary.json's recoveries (recovered: converged again after the kidnap, scenarios/metrics.h); "
+           "the share with Wilson's interval, the mean recovery time over the recovered ones with Student's t.\n";
   return out.str();
 }
 

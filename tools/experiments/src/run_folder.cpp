@@ -145,6 +145,10 @@ RunData read_run_folder(const std::string& folder, bool with_metrics) {
         optional_number(kv.second["rmse_after_convergence_m"], file, key + ".rmse_after_convergence_m");
     f.final_error_m = optional_number(kv.second["final_error_m"], file, key + ".final_error_m").value_or(NAN);
     f.mean_particles = optional_number(kv.second["mean_particles"], file, key + ".mean_particles").value_or(NAN);
+    if (const YAML::Node rec = kv.second["recoveries"]; rec && rec.IsSequence())
+      for (std::size_t k = 0; k < rec.size(); ++k)
+        f.recovery_times_s.push_back(
+            optional_number(rec[k]["recovery_time_s"], file, key + ".recoveries[" + std::to_string(k) + "].recovery_time_s"));
     run.localizers.push_back(name);
     run.figures[name] = f;
   }

@@ -42,6 +42,8 @@ struct TableRow {
   Share converged;                     // seeds with converged_at_s, Wilson 95%
   Estimate convergence_time_s;         // converged_at_s over the converged seeds, t 95%
   Estimate error_after_convergence_m;  // rmse_after_convergence_m over the converged seeds, t 95%
+  Share recovered;                     // kidnaps (summary.json recoveries) recovered from, Wilson 95%
+  Estimate recovery_time_s;            // over the recovered kidnaps, t 95%
 };
 
 struct Aggregate {

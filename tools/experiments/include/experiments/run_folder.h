@@ -18,6 +18,7 @@ struct LocalizerFigures {
   std::optional<double> rmse_after_convergence_m;  // null: never converged
   double final_error_m = 0.0;
   double mean_particles = 0.0;
+  std::vector<std::optional<double>> recovery_times_s;  // one per kidnap; null: never recovered
 };
 
 // One localizer's time series from metrics.csv, one entry per laser scan.
