@@ -198,6 +198,8 @@ plot "$work/miss" --by cameras.0.miss_rate --localizers laser+cameras --out "$fi
   --title "one camera: error against time by share of detections missed, 2 starts x 3 seeds" >/dev/null
 figure miss_rate "Detections missed at random"
 
-say "" "---" "" "Whole script: $(( ($(date +%s) - started) / 60 )) min wall."
+resumed=""
+[ "$resume" = 1 ] && resumed=" (with --resume: runs finished before were kept, so the sections' script times are short; their run times are the runs' own)"
+say "" "---" "" "Whole script: $(( ($(date +%s) - started) / 60 )) min wall$resumed."
 cp "$report" docs/results.md
 echo "tools/results.sh: wrote docs/results.md and $figures/*.png ($(( ($(date +%s) - started) / 60 )) min)"
