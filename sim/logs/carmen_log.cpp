@@ -42,6 +42,7 @@ bool looks_corrected(const std::vector<CarmenRecord>& records) {
 }
 
 constexpr double kMaxScanStepBackS = 10.0;
+constexpr std::size_t kMaxScansAtOneStamp = 10;
 
 std::string read_whole_file(const std::string& path) {
   return world::read_input_file(path, "a CARMEN log file");
@@ -121,9 +122,12 @@ CarmenLogPlayer::CarmenLogPlayer(const std::string& path, const CarmenLogOptions
   const std::vector<bool> is_reset = corrected ? odometry_resets(records) : std::vector<bool>(records.size(), false);
   // The stamp rule absorbs jitter (the Intel log's scans step back by up to
   // 0.86 s); a clock that runs backwards for longer would freeze the stream
-  // at one stamp for that long: refused, at the line where it went back.
+  // at one stamp for that long: refused, at the line where it went back. So
+  // is a clock that stopped (more than kMaxScansAtOneStamp scans in a row at
+  // one stamp; the Intel log has at most 1), which freezes it the same way.
   double latest_scan = -std::numeric_limits<double>::infinity();
   int latest_line = 0;
+  std::size_t scans_at_latest = 0;
   for (const CarmenRecord& r : records) {
     if (!r.is_laser()) continue;
     if (r.stamp < latest_scan - kMaxScanStepBackS) {
@@ -134,7 +138,15 @@ CarmenLogPlayer::CarmenLogPlayer(const std::string& path, const CarmenLogOptions
                     latest_scan - r.stamp, latest_line, kMaxScanStepBackS);
       throw world::InputError(path, r.line, "", what);
     }
-    if (r.stamp > latest_scan) latest_scan = r.stamp, latest_line = r.line;
+    if (r.stamp == latest_scan && ++scans_at_latest > kMaxScansAtOneStamp) {
+      char what[200];
+      std::snprintf(what, sizeof what,
+                    "expected scan stamps that advance, the clock stops at %.3f s from line %d (at most %zu scans in "
+                    "a row share a stamp)",
+                    r.stamp, latest_line, kMaxScansAtOneStamp);
+      throw world::InputError(path, r.line, "", what);
+    }
+    if (r.stamp > latest_scan) latest_scan = r.stamp, latest_line = r.line, scans_at_latest = 1;
   }
   std::vector<double> stamps;
   std::vector<bool> is_scan;

@@ -112,24 +112,41 @@ RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : pa
   laser_offset_ = offset.value_or(world::Pose2());
   // 3. Time order, odometry at the scans.
   // Sorting absorbs messages a little out of order; a clock that ran backwards
-  // for longer would interleave two stretches of the drive: refused.
+  // for longer would interleave two stretches of the drive: refused. So is a
+  // clock that stopped while the robot drove (a paused /clock): the sort puts
+  // the odometry of the whole stall before its scans, which the filter would
+  // then weigh all at the stall's last pose.
   constexpr double kMaxStepBackS = 10.0;
+  constexpr std::size_t kMaxScansAtOneStamp = 10;
   double newest = -1.0;
-  std::size_t index = 0;
+  std::size_t scans_so_far = 0;
+  double stalled_stamp = -1.0;
+  std::size_t stalled_first = 0;  // the first scan (counted from 1) at stalled_stamp
   for (world::Measurement& m : in_file_order) {
     if (auto* s = std::get_if<world::LaserScan>(&m)) s->sensor_pose = laser_offset_;
-    if (std::holds_alternative<world::OdometryReading>(m)) ++stats_.odometry;
+    const bool is_scan = std::holds_alternative<world::LaserScan>(m);
+    // The message named below is the n-th of its kind, counted from 1.
+    const std::size_t nth = is_scan ? ++scans_so_far : ++stats_.odometry;
     const double t = world::stamp_of(m);
     if (t < newest - kMaxStepBackS) {
       char what[240];
       std::snprintf(what, sizeof what,
                     "expected header stamps in time order: %s %zu (in file order) is stamped %.1f s before one "
                     "earlier in the file (at most %.0f s is sorted out)",
-                    std::holds_alternative<world::LaserScan>(m) ? "scan" : "odometry reading", index, newest - t,
-                    kMaxStepBackS);
+                    is_scan ? "scan" : "odometry reading", nth, newest - t, kMaxStepBackS);
       throw world::InputError(path, 0, "", what);
     }
-    ++index;
+    if (is_scan && t != stalled_stamp) {
+      stalled_stamp = t;
+      stalled_first = nth;
+    } else if (is_scan && nth - stalled_first + 1 > kMaxScansAtOneStamp) {
+      char what[240];
+      std::snprintf(what, sizeof what,
+                    "expected header stamps that advance: scans %zu to %zu (in file order) are all stamped %.3f s "
+                    "(at most %zu in a row share a stamp)",
+                    stalled_first, nth, t, kMaxScansAtOneStamp);
+      throw world::InputError(path, 0, "", what);
+    }
     if (t < newest) ++stats_.reordered;
     newest = std::max(newest, t);
   }

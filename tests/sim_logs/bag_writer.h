@@ -166,4 +166,20 @@ inline std::string make_bag(const std::vector<Connection>& connections, const st
   return out;
 }
 
+// A robot driving east at 1 cm per stamp: for each header stamp, the
+// odom -> base_link transform on /tf and a five-beam scan on /base_scan,
+// both received at that stamp, in chunks of 200 messages. The stamps are the
+// log's clock: the caller makes it run backwards, stall or jump.
+inline std::string drive_bag(const std::vector<double>& stamps) {
+  const std::vector<Connection> connections = {{0, "/tf", "tf/tfMessage"}, {1, "/base_scan", "sensor_msgs/LaserScan"}};
+  std::vector<std::vector<Message>> chunks(1);
+  for (std::size_t i = 0; i < stamps.size(); ++i) {
+    if (chunks.back().size() >= 200) chunks.emplace_back();
+    const double x = 2.0 + 0.01 * static_cast<double>(i);
+    chunks.back().push_back({0, stamps[i], tf_message({{stamps[i], "odom", "base_link", x, 5.4, 0.0}})});
+    chunks.back().push_back({1, stamps[i], laser_scan(stamps[i], "base_link", {1.0f, 1.0f, 1.0f, 1.0f, 1.0f})});
+  }
+  return make_bag(connections, chunks);
+}
+
 }  // namespace bag_test

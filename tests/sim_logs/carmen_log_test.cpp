@@ -214,6 +214,32 @@ TEST(CarmenLogPlayer, CountsBackwardStamps) {
   }
 }
 
+// Issue 16: a clock that stops while the robot drives freezes the stream at
+// one stamp, as one that runs backwards would: past 10 scans at one stamp it
+// is refused at the line of the 11th.
+TEST(CarmenLogPlayer, AClockThatStallsIsRefused) {
+  const TempDir dir;
+  auto log = [](int scans_at_five) {
+    std::string text;
+    for (int i = 0; i < 5 + scans_at_five; ++i) {
+      const std::string t = i < 5 ? std::to_string(1 + i) : "5";
+      text += "ODOM " + std::to_string(0.1 * i) + " 0 0 0 0 0 " + t + " h " + t + "\n";
+      text += "FLASER 1 1 0 0 0 0 0 0 " + t + " h " + t + "\n";
+    }
+    return text;
+  };
+  EXPECT_EQ(sim::CarmenLogPlayer(dir.write("ten.log", log(9))).stats().front_scans, 14u);  // 10 scans at 5 s
+  const std::string path = dir.write("stalled.log", log(10));
+  try {
+    sim::CarmenLogPlayer p(path);
+    ADD_FAILURE() << "a stalled clock was accepted";
+  } catch (const world::InputError& e) {
+    EXPECT_EQ(e.line(), 30);
+    EXPECT_THAT(e.what(), testing::HasSubstr(path + ":30: expected scan stamps that advance, the clock stops at 5.000 s "
+                                                    "from line 10 (at most 10 scans in a row share a stamp)"));
+  }
+}
+
 const char* kCorruptLog =
     "ODOM 0 0 0 0 0 0 1.0 h 1.0\n"
     "ODOM 1 x 0 0 0 0 2.0 h 2.0\n"

@@ -163,6 +163,63 @@ TEST(RosBagPlayer, WrongOrMissingScanTopicIsAnInputError) {
   EXPECT_THROW(sim::RosBagPlayer(path, o), world::InputError);
 }
 
+// Issue 16: a clock that runs backwards for minutes would interleave two
+// stretches of the drive once sorted; it is refused, naming the bag, the
+// message and the step. A few seconds back is sorted out.
+TEST(RosBagPlayer, AClockThatRunsBackwardsForMinutesIsRefused) {
+  const logs_test::TempDir dir;
+  std::vector<double> stamps;
+  for (int i = 0; i < 3000; ++i) stamps.push_back(1000.0 + 0.1 * i - (i < 1000 ? 0.0 : 300.0));
+  const std::string path = dir.write("back.bag", drive_bag(stamps));
+  try {
+    sim::RosBagPlayer p(path);
+    ADD_FAILURE() << "a clock 5 minutes back was accepted";
+  } catch (const world::InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    // Message 1001 of each kind goes back 299.9 s; the odometry reading comes first.
+    EXPECT_THAT(e.what(), testing::HasSubstr("expected header stamps in time order: odometry reading 1001 (in file "
+                                             "order) is stamped 299.9 s before one earlier in the file"));
+  }
+  stamps.assign({100.0, 100.1, 100.2, 95.0, 100.3});  // 5.2 s back: sorted
+  const sim::RosBagPlayer p(dir.write("jitter.bag", drive_bag(stamps)));
+  EXPECT_EQ(p.stats().scans, 5u);
+  EXPECT_EQ(p.stats().reordered, 2u);  // the 95 s scan and odometry
+  EXPECT_NEAR(world::stamp_of(p.measurements().front()), 95.0, 1e-9);
+}
+
+// A clock that stops while the robot drives (a paused /clock) is refused
+// past 10 scans at one stamp: sorted, the odometry of the whole stall would
+// come before its scans. One that leaps ahead plays in file order.
+TEST(RosBagPlayer, AClockThatStallsIsRefusedOneThatJumpsAheadPlays) {
+  const logs_test::TempDir dir;
+  std::vector<double> stamps;
+  for (int i = 0; i < 300; ++i) stamps.push_back(i < 100 ? 10.0 + 0.1 * i : 20.0);
+  const std::string path = dir.write("stalled.bag", drive_bag(stamps));
+  try {
+    sim::RosBagPlayer p(path);
+    ADD_FAILURE() << "a stalled clock was accepted";
+  } catch (const world::InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_THAT(e.what(), testing::HasSubstr("expected header stamps that advance: scans 101 to 111 (in file order) "
+                                             "are all stamped 20.000 s (at most 10 in a row share a stamp)"));
+  }
+  stamps.resize(110);  // 10 scans at 20 s: accepted
+  EXPECT_EQ(sim::RosBagPlayer(dir.write("short_stall.bag", drive_bag(stamps))).stats().scans, 110u);
+
+  std::vector<double> jump;
+  for (int i = 0; i < 300; ++i) jump.push_back(10.0 + 0.1 * i + (i < 100 ? 0.0 : 1e6));
+  const sim::RosBagPlayer p(dir.write("jump.bag", drive_bag(jump)));
+  EXPECT_EQ(p.stats().scans, 300u);
+  EXPECT_EQ(p.stats().reordered, 0u);
+  double x = -1.0;
+  for (const world::Measurement& m : p.measurements())
+    if (const auto* od = std::get_if<world::OdometryReading>(&m)) {
+      EXPECT_GT(od->pose.x, x);  // the drive in its order
+      x = od->pose.x;
+    }
+  EXPECT_NEAR(x, 2.0 + 0.01 * 299, 1e-9);
+}
+
 TEST(RosBag, Bz2AndLz4ChunksReadLikeUncompressedOnes) {
   const std::string plain = make_bag({kConnections[0], kConnections[1]}, tf_messages());
   const sim::RosBag reference = sim::RosBag::read_bytes(plain, "plain.bag");
