@@ -12,8 +12,9 @@ gtest_discover_tests(real_logs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow
 
 # Every class of bad input (tests/README.md's table) through the dsmcl binary:
 # exit 2, one line naming file, line or key, no output written (~15 s).
+# Its bags come from write_test_bag (tests/sim_logs).
 add_test(NAME dsmcl_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:dsmcl>
-         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_work)
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_work $<TARGET_FILE:write_test_bag>)
 # About 40 s on an idle machine, 0.2 s of CPU per case; each case is a process
 # start, so a loaded machine (ctest -j2 beside a build) took 300 s for 78 of them.
 set_tests_properties(dsmcl_bad_input PROPERTIES TIMEOUT 900)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: bad_input_test.sh DSMCL SOURCE_DIR WORK_DIR
+# Usage: bad_input_test.sh DSMCL SOURCE_DIR WORK_DIR WRITE_TEST_BAG
 # Issue 16, "bad input gets a clear error, never a crash": every class of bad
 # input in tests/README.md's table that the dsmcl command reads, each checked
 # for exit code 2, exactly one line on stderr naming the file, line or key
@@ -7,7 +7,7 @@
 # would not give one), and nothing written where the output was to go.
 # Each check prints "ok: ..." or "FAIL: ..."; the last line counts them.
 set -u
-dsmcl=$1 src=$2 work=$3
+dsmcl=$1 src=$2 work=$3 write_bag=$4
 rm -rf "$work" && mkdir -p "$work"
 passed=0 failed=0
 ok() { echo "ok: $1"; passed=$((passed + 1)); }
@@ -186,6 +186,12 @@ awk 'BEGIN { for (i = 0; i < 3000; i++) { t = (i < 1000) ? 1000 + i * 0.1 : 700 
   printf "FLASER 3 1.0 1.0 1.0 %.3f 5.4 0 %.3f 5.4 0 %.3f h %.3f\n", x, x, t, t } }' > "$l/backwards.log"
 refused "CARMEN: clock runs backwards for 5 minutes" "backwards.log:2002: expected scan stamps in time order, the clock goes back" \
   replay "$l/backwards.log" --init global
+awk 'BEGIN { for (i = 0; i < 3000; i++) { t = (i < 1000) ? 1000 + i * 0.1 : 1100; x = 2 + 0.001 * i;
+  printf "ODOM %.3f 5.4 0 0 0 0 %.3f h %.3f\n", x, t, t;
+  printf "FLASER 3 1.0 1.0 1.0 %.3f 5.4 0 %.3f 5.4 0 %.3f h %.3f\n", x, x, t, t } }' > "$l/stalled.log"
+refused "CARMEN: clock stalls while the robot drives" \
+  "stalled.log:2022: expected scan stamps that advance, the clock stops at 1100.000 s from line 2002" \
+  replay "$l/stalled.log" --init global
 printf 'FLASER 3 1 1 1 2 5 0 2 5 0 nan h 0\nODOM 2 5 0 0 0 0 1 h 1\n' > "$l/nan.log"
 refused "CARMEN: NaN stamp, fatal policy" "nan.log:1" replay "$l/nan.log" --log-option corrupt_lines=fatal
 printf 'CAMDET cam 10 200 -3 1 0.1 h 0.1\n' > "$l/camdet.log"
@@ -216,6 +222,14 @@ head -c 5000 /dev/urandom > "$l/random.bag"
 refused "bag: random bytes" "random.bag" replay "$l/random.bag"
 mkdir -p "$l/dir.bag"
 refused "bag: a folder" "is a folder" replay "$l/dir.bag"
+"$write_bag" backwards "$l/backwards.bag"
+refused "bag: clock runs backwards for 5 minutes" \
+  "backwards.bag: expected header stamps in time order: odometry reading 1001 (in file order) is stamped 299.9 s before" \
+  replay "$l/backwards.bag" --init global
+"$write_bag" stalled "$l/stalled.bag"
+refused "bag: clock stalls while the robot drives" \
+  "stalled.bag: expected header stamps that advance: scans 1001 to 1011 (in file order) are all stamped 1100.000 s" \
+  replay "$l/stalled.bag" --init global
 
 echo "dsmcl_bad_input: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
