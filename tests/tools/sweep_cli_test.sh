@@ -22,16 +22,15 @@ expect_code() {
 expect_err_has() { if grep -qF -- "$2" err.txt; then ok "$1"; else bad "$1: stderr lacks '$2': $(cat err.txt)"; fi; }
 expect_out_has() { if grep -qF -- "$2" out.txt; then ok "$1"; else bad "$1: stdout lacks '$2': $(cat out.txt)"; fi; }
 
-# Two run folders hold the same run: every file byte for byte but
-# timing.json (wall-clock figures), and summary.json but for any wall-clock
-# figures (wall_seconds, realtime_factor, ms_per_update, ns_per_particle_beam).
-timeless() { sed -E 's/"(wall_seconds|realtime_factor|ms_per_update|ns_per_particle_beam)": [-0-9.e+]+//g' "$1"; }
+# Two run folders hold the same run (issue 16, "results that survive"): the
+# same files, each byte for byte (metrics.csv and summary.json included) but
+# timing.json, which holds the wall-clock figures.
 same_run() {
   local a=$1 b=$2 f
-  [ -f "$a/summary.json" ] && [ -f "$b/summary.json" ] || return 1
+  [ -f "$a/summary.json" ] && [ -f "$b/summary.json" ] && [ -f "$a/metrics.csv" ] || return 1
+  grep -q '"complete": true' "$a/summary.json" || return 1
   [ "$(cd "$a" && find . -type f | sort)" = "$(cd "$b" && find . -type f | sort)" ] || return 1
-  for f in $(cd "$a" && find . -type f ! -name summary.json ! -name timing.json); do cmp -s "$a/$f" "$b/$f" || return 1; done
-  [ "$(timeless "$a/summary.json")" = "$(timeless "$b/summary.json")" ]
+  for f in $(cd "$a" && find . -type f ! -name timing.json); do cmp -s "$a/$f" "$b/$f" || return 1; done
 }
 same_sweep() {  # every planned run folder of $1 equals $2's
   local r
@@ -72,12 +71,22 @@ grep -q '"seeds": \[1, 2\]' A/sweep.json && grep -q "\"folder\": \"$c6/seed2\"" 
   && ok "sweep.json lists seeds, conditions and run folders" || bad "sweep.json: $(cat A/sweep.json)"
 [ -s "A/logs/$c3/seed1.log" ] && ok "each run's output is kept" || bad "no run log"
 
-# Each run, made on 2 workers, is the `dsmcl run` a user would type alone.
-"$dsmcl" run "$scen" --seed 2 --set duration=3 --set localizers.0.max_particles=6000 --out alone6 --quiet > /dev/null 2>&1
-"$dsmcl" run "$scen" --seed 1 --set duration=3 --set localizers.0.max_particles=3000 --out alone3 --quiet > /dev/null 2>&1
-same_run alone6 "A/$c6/seed2" && same_run alone3 "A/$c3/seed1" && ok "a sweep's run folders are the same as dsmcl run alone" \
-  || bad "run folder differs from dsmcl run alone"
-same_run alone6 "A/$c6/seed1" && bad "same_run cannot tell two seeds apart" || ok "same_run tells two seeds apart"
+# Each run, made on 2 workers, is the `dsmcl run` a user would type alone,
+# and the run made by a sweep on 1 worker: metrics.csv and summary.json bit
+# for bit (issue 16).
+alone_ok=0
+for n in 3000 6000; do
+  for seed in 1 2; do
+    "$dsmcl" run "$scen" --seed $seed --set duration=3 --set localizers.0.max_particles=$n --out "alone$n-$seed" --quiet \
+      > /dev/null 2>&1
+    same_run "alone$n-$seed" "A/localizers.0.max_particles=$n/seed$seed" && alone_ok=$((alone_ok + 1))
+  done
+done
+[ $alone_ok -eq 4 ] && ok "a sweep's run folders (--jobs 2) are the same as dsmcl run alone" \
+  || bad "$((4 - alone_ok)) of 4 run folders differ from dsmcl run alone"
+same_run alone6000-2 "A/$c6/seed1" && bad "same_run cannot tell two seeds apart" || ok "same_run tells two seeds apart"
+expect_code 0 "sweep --jobs 1" "$dsmcl" sweep "$scen" --seeds 1-2 "${vary[@]}" --jobs 1 --out B
+same_sweep A B && same_sweep B A && ok "--jobs 2 and --jobs 1 make the same run folders" || bad "--jobs 2 and --jobs 1 differ"
 
 # A rerun has nothing to do and changes nothing; another plan is refused.
 cp "A/$c3/seed1/summary.json" summary.before
