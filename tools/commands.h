@@ -37,6 +37,7 @@ struct RunCommandOptions {
   bool overwrite = false;
   bool frames = false;
   bool quiet = false;
+  bool profile = false;                // print where the time went; also into summary.json
 };
 int run_run_command(const RunCommandOptions& options);
 Command run_command();

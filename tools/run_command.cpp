@@ -58,6 +58,28 @@ void print_summary(const scenarios::RunResult& r) {
   std::printf("peak memory (RSS): %.0f MB\n", usage.ru_maxrss / 1024.0);  // Linux: ru_maxrss in KiB
 }
 
+// --profile: wall seconds per stage, their share of the run, and the
+// whole run's simulated seconds per wall second (setup included).
+void print_profile(const scenarios::RunResult& r) {
+  const scenarios::RunProfile& p = r.profile;
+  const double total = std::max(p.total_s, 1e-9);
+  auto line = [&](const std::string& stage, double s) {
+    std::printf("  %-28s %9.3f s %6.1f%%\n", stage.c_str(), s, 100.0 * s / total);
+  };
+  std::printf("profile (wall seconds):\n");
+  line("setup", p.setup_s);
+  line("simulation", p.simulation_s);
+  line("rendering", p.rendering_s);
+  line("detection", p.detection_s);
+  for (const auto& l : p.localizers) line("update " + l.name, l.update_s);
+  line("bookkeeping", p.bookkeeping_s);
+  line("writing", p.writing_s);
+  line("total", p.total_s);
+  for (const auto& l : p.localizers)
+    if (l.setup_s > 0.0) std::printf("  (setup of %s: %.3f s)\n", l.name.c_str(), l.setup_s);
+  std::printf("%.1f simulated seconds per wall second, setup included\n", r.sim_seconds / total);
+}
+
 // Keeps in `frames_dir` only the frame each camera showed at each of `times`
 // (its latest at or before that time, if no older than 1.5 of its frame
 // intervals: none while a camera is off) and removes the others; returns
@@ -111,6 +133,7 @@ int run_run_command(const RunCommandOptions& o) {
   ro.write_frames = o.frames;
   ro.progress = !o.quiet;
   ro.record_log = o.record_log;
+  ro.profile_in_summary = o.profile;
   std::printf("dsmcl run: %s (seed %llu, %.0f s simulated, %zu localizers) -> %s\n", s.name.c_str(),
               static_cast<unsigned long long>(s.seed), s.duration_s, s.localizers.size(), ro.out_dir.c_str());
   std::fflush(stdout);
@@ -118,6 +141,7 @@ int run_run_command(const RunCommandOptions& o) {
   const scenarios::RunResult r = scenarios::run_scenario(s, ro);
   if (r.interrupted) return report_interrupted(r);
   print_summary(r);
+  if (o.profile) print_profile(r);
   std::printf("run folder: %s (summary.json, metrics.csv, trajectory_*.tum, events.csv, snapshots/)\n",
               r.out_dir.c_str());
   if (!o.record_log.empty()) std::printf("log: %s\n", o.record_log.c_str());
@@ -168,6 +192,7 @@ Command run_command() {
   c.flag("--overwrite", o->overwrite, "Replace an existing run folder");
   c.flag("--frames", o->frames, "Write camera frames to frames/");
   c.flag("--quiet", o->quiet, "No progress line");
+  c.flag("--profile", o->profile, "Print where the wall time went (per stage); also into summary.json");
   return c;
 }
 

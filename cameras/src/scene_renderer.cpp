@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <chrono>
 #include <cstddef>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -296,6 +297,7 @@ void draw_scene(const RendererParams& params, const DynamicScene& scene, Pass pa
 }  // namespace
 
 cv::Mat SceneRenderer::render(const PinholeCamera& camera, const DynamicScene& scene) {
+  const auto start = std::chrono::steady_clock::now();
   const CameraIntrinsics& k = camera.intrinsics();
   const Target& t = impl_->target_for(k);
   impl_->bind(t);
@@ -323,6 +325,7 @@ cv::Mat SceneRenderer::render(const PinholeCamera& camera, const DynamicScene& s
     const cv::Mat noise(bgr.rows, bgr.cols, CV_16SC3, const_cast<std::int16_t*>(table.ptr<std::int16_t>()) + offset);
     cv::add(bgr, noise, bgr, cv::noArray(), CV_8U);  // saturating
   }
+  render_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return bgr;
 }
 

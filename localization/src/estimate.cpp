@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
+#include <cstdint>
 
 #include "localization/particles.h"
 
@@ -49,10 +49,46 @@ struct BinKey {
   long x, y, t;
   bool operator==(const BinKey& o) const { return x == o.x && y == o.y && t == o.t; }
 };
-struct BinHash {
-  std::size_t operator()(const BinKey& k) const {
-    return std::hash<long>()(k.x * 73856093L ^ k.y * 19349663L ^ k.t * 83492791L);
+
+// Bin -> index, open addressing with linear probing: std::unordered_map
+// allocated a node per bin and was most of the clustering's time. Only
+// lookups depend on the hash, never the clusters or their order.
+class BinIndex {
+ public:
+  explicit BinIndex(std::size_t expected) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * expected) capacity *= 2;
+    slots_.assign(capacity, kEmpty);
+    mask_ = capacity - 1;
   }
+  // The index of `k`, adding it as keys.size() when new.
+  std::size_t insert(const BinKey& k, std::vector<BinKey>& keys) {
+    for (std::size_t s = slot(k);; s = (s + 1) & mask_) {
+      if (slots_[s] == kEmpty) {
+        slots_[s] = keys.size();
+        keys.push_back(k);
+        return slots_[s];
+      }
+      if (keys[slots_[s]] == k) return slots_[s];
+    }
+  }
+  // The index of `k`, or kEmpty.
+  std::size_t find(const BinKey& k, const std::vector<BinKey>& keys) const {
+    for (std::size_t s = slot(k);; s = (s + 1) & mask_) {
+      if (slots_[s] == kEmpty || keys[slots_[s]] == k) return slots_[s];
+    }
+  }
+  static constexpr std::size_t kEmpty = static_cast<std::size_t>(-1);
+
+ private:
+  std::size_t slot(const BinKey& k) const {
+    std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9E3779B97F4A7C15ULL;
+    h ^= static_cast<std::uint64_t>(k.y) * 0xC2B2AE3D27D4EB4FULL;
+    h ^= static_cast<std::uint64_t>(k.t) * 0x165667B19E3779F9ULL;
+    return static_cast<std::size_t>(h ^ (h >> 29)) & mask_;
+  }
+  std::vector<std::size_t> slots_;
+  std::size_t mask_ = 0;
 };
 
 std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
@@ -67,15 +103,13 @@ Estimate estimate_from_particles(const ParticleSet& p, double bin_xy, double bin
   if (p.size() == 0) return e;
   const std::vector<double> w = p.weights();
   const long theta_bins = std::max(1L, static_cast<long>(std::ceil(2.0 * M_PI / bin_theta - 1e-9)));
-  std::unordered_map<BinKey, std::size_t, BinHash> bin_of_key;
+  BinIndex bin_of_key(p.size());
   std::vector<BinKey> keys;
   std::vector<std::size_t> bin_of_particle(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const long t = static_cast<long>(std::floor((p.theta[i] + M_PI) / bin_theta)) % theta_bins;
     const BinKey k{static_cast<long>(std::floor(p.x[i] / bin_xy)), static_cast<long>(std::floor(p.y[i] / bin_xy)), t};
-    auto [it, inserted] = bin_of_key.emplace(k, keys.size());
-    if (inserted) keys.push_back(k);
-    bin_of_particle[i] = it->second;
+    bin_of_particle[i] = bin_of_key.insert(k, keys);
   }
   // Join each bin with its occupied neighbours (union-find).
   std::vector<std::size_t> parent(keys.size());
@@ -85,18 +119,21 @@ Estimate estimate_from_particles(const ParticleSet& p, double bin_xy, double bin
       for (long dy = -1; dy <= 1; ++dy)
         for (long dt = -1; dt <= 1; ++dt) {
           const BinKey n{keys[b].x + dx, keys[b].y + dy, (keys[b].t + dt + theta_bins) % theta_bins};
-          const auto it = bin_of_key.find(n);
-          if (it == bin_of_key.end()) continue;
-          const std::size_t ra = find_root(parent, b), rb = find_root(parent, it->second);
+          const std::size_t other = bin_of_key.find(n, keys);
+          if (other == BinIndex::kEmpty) continue;
+          const std::size_t ra = find_root(parent, b), rb = find_root(parent, other);
           if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
         }
-  std::unordered_map<std::size_t, std::size_t> cluster_of_root;
+  // Clusters in the order of their first particle, members in index order.
+  std::vector<std::size_t> cluster_of_root(keys.size(), BinIndex::kEmpty);
   std::vector<std::vector<std::size_t>> members;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::size_t root = find_root(parent, bin_of_particle[i]);
-    auto [it, inserted] = cluster_of_root.emplace(root, members.size());
-    if (inserted) members.emplace_back();
-    members[it->second].push_back(i);
+    if (cluster_of_root[root] == BinIndex::kEmpty) {
+      cluster_of_root[root] = members.size();
+      members.emplace_back();
+    }
+    members[cluster_of_root[root]].push_back(i);
   }
   for (const auto& m : members) e.clusters.push_back(weighted_statistics(p, w, m));
   // Stable: equal weights keep their order of first appearance (deterministic).

@@ -473,8 +473,10 @@ void Mcl::resample() {
   particles_ = std::move(next);
 }
 
+double Mcl::setup_seconds() const { return beam_ ? beam_->setup_seconds() : 0.0; }
+
 Estimate Mcl::estimate() const {
-  Estimate e = estimate_from_particles(particles_, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);
+  Estimate e = summary_.estimate(particles_, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);
   const world::Pose2 since = odometry_since_update();
   for (Cluster& c : e.clusters) c.mean = c.mean.compose(since);
   if (!e.clusters.empty()) e.pose = e.clusters.front().mean;
@@ -482,13 +484,7 @@ Estimate Mcl::estimate() const {
 }
 
 double Mcl::mean_sample_distance(const Eigen::Vector2d& reference) const {
-  const world::Pose2 since = odometry_since_update();
-  double sum = 0.0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const Eigen::Vector2d p = particles_.pose(i).transform_point(since.translation());
-    sum += std::exp(particles_.log_weight[i]) * (p - reference).norm();
-  }
-  return sum;
+  return summary_.mean_sample_distance(particles_, odometry_since_update(), reference);
 }
 
 }  // namespace localization

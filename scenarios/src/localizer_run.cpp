@@ -11,12 +11,15 @@ namespace {
 // Position standard deviation of a confident estimate (FitFigures).
 constexpr double kConfidentStdM = 0.3;
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
-LocalizerRun::LocalizerRun(const LocalizerSpec& spec, const Scenario& sc)
-    : name_(spec.name),
-      cameras_(spec.cameras),
-      mcl_(std::make_unique<localization::Mcl>(spec.config, sc.map, sim::derive_seed(sc.seed, "localizer:" + spec.name))) {
+LocalizerRun::LocalizerRun(const LocalizerSpec& spec, const Scenario& sc) : name_(spec.name), cameras_(spec.cameras) {
+  const auto t0 = std::chrono::steady_clock::now();
+  mcl_ = std::make_unique<localization::Mcl>(spec.config, sc.map, sim::derive_seed(sc.seed, "localizer:" + spec.name));
   if (cameras_.positive) detection_model_.emplace(cameras_.model, *sc.map);
   if (spec.init.mode == InitSpec::Mode::kGlobal) {
     mcl_->initialize_global();
@@ -24,13 +27,16 @@ LocalizerRun::LocalizerRun(const LocalizerSpec& spec, const Scenario& sc)
     const Eigen::Vector3d var = spec.init.sigma.cwiseProduct(spec.init.sigma);
     mcl_->initialize_gaussian(spec.init.pose, var.asDiagonal());
   }
+  construction_seconds_ = seconds_since(t0);
 }
 
 MetricsRow LocalizerRun::on_scan(const world::LaserScan& scan, double stamp, double rel,
                                  const std::optional<world::Pose2>& truth, const world::DistanceField& fit_field) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double setup_before = mcl_->setup_seconds();
   if (mcl_->on_laser(scan)) {
-    update_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // One-time work (the beam model's ray table) is setup, not update time.
+    update_seconds_ += seconds_since(t0) - (mcl_->setup_seconds() - setup_before);
     ++updates_;
     // Particles after the update (it resamples first, and KLD may change the
     // count) times the beams the model weighed (invalid and max-range
@@ -71,8 +77,10 @@ void LocalizerRun::on_detection(const world::Detection& d, bool learned, double 
   if (!detection_model_) return;
   localization::DetectionObservation obs{d.stamp, d.camera_id, d.position, d.covariance};
   if (!learned) obs.covariance = cameras_.sigma_m * cameras_.sigma_m * Eigen::Matrix2d::Identity();
+  const auto t0 = std::chrono::steady_clock::now();
   const bool applied = cameras_.resetting ? mcl_->apply_detection(*detection_model_, obs, *cameras_.resetting)
                                           : mcl_->apply_detection(*detection_model_, obs);
+  camera_seconds_ += seconds_since(t0);
   if (!applied) return;  // older than the odometry kept
   ++detections_applied_;
   if (!first_detection_s_) first_detection_s_ = rel;
@@ -80,7 +88,13 @@ void LocalizerRun::on_detection(const world::Detection& d, bool learned, double 
 
 void LocalizerRun::on_empty_frames(const std::vector<const localization::VisibilityRaster*>& rasters, double stamp) {
   if (!cameras_.negative || rasters.empty()) return;
+  const auto t0 = std::chrono::steady_clock::now();
   if (mcl_->apply_negative_detections(rasters, stamp)) negative_frames_applied_ += rasters.size();
+  camera_seconds_ += seconds_since(t0);
+}
+
+LocalizerProfile LocalizerRun::profile() const {
+  return {name_, construction_seconds_ + mcl_->setup_seconds(), update_seconds_ + camera_seconds_};
 }
 
 SnapshotInput LocalizerRun::snapshot(const SnapshotScene& scene) const {

@@ -13,6 +13,7 @@
 
 #include "localization/mcl.h"
 #include "scenarios/metrics.h"
+#include "scenarios/run_profile.h"
 #include "scenarios/scenario.h"
 #include "scenarios/snapshot.h"
 #include "world/distance_field.h"
@@ -60,6 +61,10 @@ class LocalizerRun {
   SnapshotInput snapshot(const SnapshotScene& scene) const;
   // Cost per update and the reference-free fit figures (LocalizerSummary's runner fields).
   LocalizerSummary figures() const;
+  // Its wall time: setup (construction, one-time work in the updates) and updates.
+  LocalizerProfile profile() const;
+  // The part of the setup done inside the updates (Mcl::setup_seconds).
+  double setup_seconds_in_updates() const { return mcl_->setup_seconds(); }
 
  private:
   std::string name_;
@@ -70,7 +75,9 @@ class LocalizerRun {
   std::optional<double> first_detection_s_;
   localization::Estimate last_estimate_;
   std::vector<Eigen::Vector2d> path_;
-  double update_seconds_ = 0.0;
+  double update_seconds_ = 0.0;  // laser updates, one-time work left out
+  double camera_seconds_ = 0.0;  // camera updates
+  double construction_seconds_ = 0.0;
   std::size_t updates_ = 0;
   double particle_beams_ = 0.0;
   // Per scan: time from the start, beams within 10 cm at the estimate, confident.

@@ -161,6 +161,21 @@ std::vector<LocalizerSummary> RunRecorder::finish(double sim_seconds, double wal
   return out;
 }
 
+// {"setup_s": ..., "localizers": {"<name>": {"setup_s", "update_s"}}, ..., "total_s"}
+static std::string profile_json(const RunProfile& p, const std::vector<std::string>& names, const std::string& indent) {
+  std::ostringstream j;
+  j << "{\"setup_s\": " << json_num(p.setup_s) << ", \"simulation_s\": " << json_num(p.simulation_s)
+    << ", \"rendering_s\": " << json_num(p.rendering_s) << ", \"detection_s\": " << json_num(p.detection_s)
+    << ", \"localizers\": {";
+  for (std::size_t i = 0; i < p.localizers.size(); ++i)
+    j << (i ? "," : "") << "\n" << indent << "  \"" << json_escape(i < names.size() ? names[i] : p.localizers[i].name)
+      << "\": {\"setup_s\": " << json_num(p.localizers[i].setup_s) << ", \"update_s\": " << json_num(p.localizers[i].update_s)
+      << "}";
+  j << (p.localizers.empty() ? "}" : "\n" + indent + "}") << ", \"bookkeeping_s\": " << json_num(p.bookkeeping_s)
+    << ", \"writing_s\": " << json_num(p.writing_s) << ", \"total_s\": " << json_num(p.total_s) << "}";
+  return j.str();
+}
+
 // Wall-clock figures differ from run to run: they go to timing.json, so that
 // summary.json is the same bit for bit for the same scenario, seed and binary.
 static bool is_timing_number(const std::string& key) { return key == "realtime_factor"; }
@@ -171,11 +186,17 @@ void RunRecorder::write_timing(double wall_s, const std::vector<LocalizerSummary
   j << "{\n  \"wall_seconds\": " << json_num(wall_s);
   for (const auto& [k, v] : extra)
     if (is_timing_number(k)) j << ",\n  \"" << json_escape(k) << "\": " << json_num(v);
+  if (profile_) j << ",\n  \"setup_seconds\": " << json_num(profile_->setup_s);
   j << ",\n  \"localizers\": {";
-  for (std::size_t i = 0; i < s.size(); ++i)
+  for (std::size_t i = 0; i < s.size(); ++i) {
     j << (i ? "," : "") << "\n    \"" << json_escape(info_.localizers[i]) << "\": {\"ms_per_update\": "
-      << json_num(s[i].ms_per_update) << ", \"ns_per_particle_beam\": " << json_num(s[i].ns_per_particle_beam) << "}";
-  j << (s.empty() ? "}" : "\n  }") << "\n}\n";
+      << json_num(s[i].ms_per_update) << ", \"ns_per_particle_beam\": " << json_num(s[i].ns_per_particle_beam);
+    if (profile_ && i < profile_->localizers.size()) j << ", \"setup_seconds\": " << json_num(profile_->localizers[i].setup_s);
+    j << "}";
+  }
+  j << (s.empty() ? "}" : "\n  }");
+  if (profile_) j << ",\n  \"profile\": " << profile_json(*profile_, info_.localizers, "  ");
+  j << "\n}\n";
   world::write_file_atomically(out_dir_ + "/timing.json", j.str());
 }
 
@@ -214,7 +235,10 @@ void RunRecorder::write_summary(bool complete, double sim_s, const std::vector<L
     }
     j << "]}";
   }
-  j << (s.empty() ? "}" : "\n  }") << "\n}\n";
+  j << (s.empty() ? "}" : "\n  }");
+  // Asked for (dsmcl run --profile): wall-clock figures, so this summary.json differs from run to run.
+  if (profile_ && profile_in_summary_) j << ",\n  \"profile\": " << profile_json(*profile_, info_.localizers, "  ");
+  j << "\n}\n";
   world::write_file_atomically(out_dir_ + "/summary.json", j.str());
 }
 

@@ -15,6 +15,7 @@
 #include "online_calibration.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/recorder.h"
+#include "scenarios/run_profile.h"
 #include "scenarios/snapshot.h"
 #include "sim/logs/carmen_writer.h"
 #include "sim/simulator.h"
@@ -188,6 +189,21 @@ class CameraInput {
   std::set<std::string> empty_;  // cameras whose latest frame showed no robot
 };
 
+// Charges the wall time since its previous lap to one stage of the profile,
+// so every second of the run lands in exactly one.
+class StageClock {
+ public:
+  explicit StageClock(std::chrono::steady_clock::time_point start) : last_(start) {}
+  void lap(double& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    stage += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_;
+};
+
 void print_progress(double rel, double end_s, const std::vector<LocalizerRun>& locs, const RunRecorder& rec,
                     bool have_truth) {
   std::fprintf(stderr, "\r  t = %6.1f / %.1f s", rel, end_s);
@@ -205,11 +221,16 @@ void print_progress(double rel, double end_s, const std::vector<LocalizerRun>& l
 
 // The run loop: next measurement -> every localizer. `cameras` (may be null)
 // turns frames into detections and supplies the cameras' views; `lines` (may
-// be null) are a log's camera lines, merged in by stamp.
+// be null) are a log's camera lines, merged in by stamp. `setup_s`: the
+// caller's setup before (the simulator, the cameras' detector training).
 RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt,
-                     CameraPipeline* cameras, const std::vector<sim::PixelDetection>* lines) {
+                     CameraPipeline* cameras, const std::vector<sim::PixelDetection>* lines, double setup_s) {
   prepare_out_dir(opt);
   const auto wall_start = std::chrono::steady_clock::now();
+  RunProfile profile;
+  profile.setup_s = setup_s;
+  StageClock clock(wall_start);
+  double localizers_s = 0.0;  // every call into the localizers: updates, then bookkeeping
   std::vector<LocalizerRun> locs;
   RunInfo info{sc.name, sc.file, sc.seed, source.description(), {}, 0.0};
   for (const auto& spec : sc.localizers) {
@@ -245,8 +266,13 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
   result.localizers = info.localizers;
   double last_stamp = 0.0, next_progress = 0.0;
   bool first = true;
+  const double rendered_before = cameras ? cameras->render_seconds() : 0.0;
+  clock.lap(profile.setup_s);
 
-  while (auto m = source.next()) {
+  for (;;) {
+    const std::optional<world::Measurement> m = source.next();
+    clock.lap(profile.simulation_s);
+    if (!m) break;
     if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
       result.interrupted = true;
       break;
@@ -266,11 +292,14 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
     feed_lines(stamp);
     // Empty frames wait for the other cameras' frames of their stamp only.
     if (!std::holds_alternative<world::CameraFrame>(*m)) camera_input.flush();
+    clock.lap(localizers_s);
     if (recorder) recorder->write(*m);
+    clock.lap(profile.writing_s);
     if (auto* gt = std::get_if<world::GroundTruth>(&*m)) {
       truth = gt->pose;
     } else if (auto* od = std::get_if<world::OdometryReading>(&*m)) {
       for (auto& l : locs) l.on_odometry(*od);
+      clock.lap(localizers_s);
     } else if (auto* ev = std::get_if<world::Event>(&*m)) {
       rec.add_event(*ev);
       if (cameras) cameras->on_event(*ev);
@@ -280,12 +309,23 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
       else camera_input.on_detection(*det, stamp, rel);
     } else if (auto* fr = std::get_if<world::CameraFrame>(&*m)) {
       if (frames) world::write_image_atomically(rec.frame_path(fr->camera_id, stamp), fr->image);
+      clock.lap(profile.writing_s);
       // A frame arrives only while its camera is on: without the robot, it is evidence too.
-      if (cameras) camera_input.on_frame(fr->camera_id, fr->stamp, cameras->find_marker(*fr), stamp, rel);
+      if (cameras) {
+        const std::optional<cameras::MarkerDetection> marker = cameras->find_marker(*fr);
+        clock.lap(profile.detection_s);
+        camera_input.on_frame(fr->camera_id, fr->stamp, marker, stamp, rel);
+        clock.lap(localizers_s);
+      }
     } else if (auto* scan = std::get_if<world::LaserScan>(&*m)) {
       ++result.laser_scans;
       if (truth) true_path.push_back(truth->translation());
-      for (std::size_t i = 0; i < locs.size(); ++i) rec.add_row(i, locs[i].on_scan(*scan, stamp, rel, truth, fit_field));
+      for (std::size_t i = 0; i < locs.size(); ++i) {
+        const MetricsRow row = locs[i].on_scan(*scan, stamp, rel, truth, fit_field);
+        clock.lap(localizers_s);
+        rec.add_row(i, row);
+        clock.lap(profile.writing_s);
+      }
       if (snapshots.due(rel)) {
         SnapshotScene scene{rel, &sc, scan, truth, &true_path, camera_input.recent(stamp), {}, {}, camera_input.empty_cameras()};
         if (cameras) scene.cameras = cameras->views();
@@ -294,22 +334,41 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
         for (const auto& l : locs)
           world::write_image_atomically(rec.snapshot_path(l.name(), rel),
                                         draw_snapshot(l.snapshot(scene), sc.outputs.pixels_per_metre));
+        clock.lap(profile.writing_s);
       }
       if (opt.progress && rel >= next_progress) {
         print_progress(rel, end_s, locs, rec, truth.has_value());
         next_progress = rel + std::max(1.0, 0.05 * end_s);
       }
+      clock.lap(profile.bookkeeping_s);
     }
   }
   feed_lines(std::nextafter(last_stamp, HUGE_VAL));  // those of the last stamp
   camera_input.flush();
+  clock.lap(localizers_s);
   if (opt.progress) std::fprintf(stderr, "\n");
   result.sim_seconds = last_stamp - info.start_stamp;
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  profile.rendering_s = cameras ? cameras->render_seconds() - rendered_before : 0.0;
+  profile.simulation_s -= profile.rendering_s;  // the simulator renders the frames in next()
+  for (const auto& l : locs) {
+    profile.localizers.push_back(l.profile());
+    // Their one-time work inside the updates (ray tables) counts as setup;
+    // what they did besides updating (estimates, metrics rows) as bookkeeping.
+    profile.setup_s += l.setup_seconds_in_updates();
+    localizers_s -= l.setup_seconds_in_updates() + l.profile().update_s;
+  }
+  profile.bookkeeping_s += localizers_s;
+  profile.total_s = profile.setup_s + profile.simulation_s + profile.rendering_s + profile.detection_s +
+                    profile.bookkeeping_s + profile.writing_s;
+  for (const auto& l : profile.localizers) profile.total_s += l.update_s;
+  result.profile = profile;
   std::vector<LocalizerSummary> figures;
   for (const auto& l : locs) figures.push_back(l.figures());
   std::map<std::string, double> numbers = opt.summary_numbers;
+  // From the first measurement's preparation on, without the caller's setup (the profile has it).
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   numbers["realtime_factor"] = result.sim_seconds / std::max(result.wall_seconds, 1e-9);
+  rec.set_profile(profile, opt.profile_in_summary);
   result.summaries = rec.finish(result.sim_seconds, result.wall_seconds, numbers, figures, !result.interrupted);
   if (recorder && !result.interrupted) world::write_file_atomically(opt.record_log, log.str());
   // The cameras the run calibrated itself, as `dsmcl calibrate` writes them.
@@ -322,15 +381,17 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
 
 RunResult run_source(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt,
                      CameraPipeline* cameras, const std::vector<sim::PixelDetection>* camera_lines) {
-  return run_stream(source, sc, opt, cameras, camera_lines);
+  return run_stream(source, sc, opt, cameras, camera_lines, 0.0);
 }
 
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
   sim::Simulator simulator(sc.sim);
   // Built before the run (renderer, detector training: a few tenths of a second per camera).
   CameraPipeline cameras(sc);
   cameras.attach(simulator);
-  return run_stream(simulator, sc, opt, &cameras, nullptr);
+  const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run_stream(simulator, sc, opt, &cameras, nullptr, setup_s);
 }
 
 }  // namespace scenarios

@@ -85,6 +85,7 @@ localization::ParticleSet clustered(std::size_t n) {
 void BM_LikelihoodField(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
+  model.set_use_avx2(state.range(2) == 0);
   model.set_scan(big_office_scan(30.0));  // every beam returns: 60 used
   const localization::ParticleSet p = state.range(1) ? clustered(kParticles) : scattered(*big_office(), kParticles);
   std::vector<double> out(kParticles);
@@ -94,12 +95,40 @@ void BM_LikelihoodField(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["beams"] = static_cast<double>(model.beam_count());
+  state.counters["avx2"] = model.uses_avx2();
   // Shown in seconds per particle-beam: "2.5n" reads 2.5 ns.
   state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
                                                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-// Args: threads, particles clustered (1: tracking, within 0.5 m) or scattered (0: global).
-BENCHMARK(BM_LikelihoodField)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+// Args: threads, particles clustered (1: tracking, within 0.5 m) or
+// scattered (0: global), and the kernel: 0 as chosen at run time (AVX2 when
+// the CPU has it), 1 the portable one.
+BENCHMARK(BM_LikelihoodField)
+    ->ArgsProduct({{1, 2}, {0, 1}, {0}})
+    ->Args({1, 0, 1})
+    ->Args({1, 1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The likelihood field's cost in beams: 10 000 clustered particles, one
+// thread, 15 to 181 of the scan's 181 beams.
+void BM_LikelihoodFieldBeams(benchmark::State& state) {
+  localization::LikelihoodFieldParams params;
+  params.max_beams = static_cast<int>(state.range(0));
+  localization::LikelihoodFieldModel model(params, *big_office());
+  model.set_scan(big_office_scan(30.0));
+  constexpr std::size_t n = 10000;
+  const localization::ParticleSet p = clustered(n);
+  std::vector<double> out(n);
+  for (auto _ : state) {
+    model.log_likelihoods(p, 0, n, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(model.beam_count()));
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(n * model.beam_count()),
+                                                           benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_LikelihoodFieldBeams)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Arg(181)->Complexity(benchmark::oN)->Unit(benchmark::kMicrosecond);
 
 void BM_BeamModel(benchmark::State& state) {
   localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
@@ -159,7 +188,15 @@ void whole_update(benchmark::State& state, bool odometry_check) {
 }
 void BM_WholeUpdate(benchmark::State& state) { whole_update(state, true); }
 void BM_WholeUpdateWithoutOdometryCheck(benchmark::State& state) { whole_update(state, false); }
-BENCHMARK(BM_WholeUpdate)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oN)->Unit(benchmark::kMillisecond);
+// 2000 and 5000: the counts of issue 17's targets (0.25 and 0.6 ms).
+BENCHMARK(BM_WholeUpdate)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(5000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Complexity(benchmark::oN)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WholeUpdateWithoutOdometryCheck)
     ->RangeMultiplier(10)
     ->Range(1000, 100000)

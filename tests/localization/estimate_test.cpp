@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "matchers.h"
+#include "localization/particle_summary.h"
 #include "localization/particles.h"
 #include "world/random.h"
 
@@ -67,6 +69,46 @@ TEST(Estimate, WrappedNormalHeadingVariance) {
 
 TEST(Estimate, EmptySetGivesNoClusters) {
   EXPECT_TRUE(estimate_from_particles(ParticleSet{}, 0.5, 0.5).clusters.empty());
+}
+
+// The summary kept between scans gives a fresh computation's bits, and
+// follows any change of the particles (none has to be announced).
+TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
+  std::mt19937_64 rng(5);
+  ParticleSet p;
+  for (int i = 0; i < 3000; ++i)
+    add(p, (i % 3) * 4.0 + 0.3 * world::standard_normal(rng), 0.3 * world::standard_normal(rng),
+        world::normalize_angle(0.2 * world::standard_normal(rng) + (i % 3)), 0.0);
+  p.normalize();
+  ParticleSummary summary;
+  const world::Pose2 motion(0.12, -0.03, 0.05);
+  const Eigen::Vector2d reference(3.9, 0.1);
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  auto check = [&] {
+    const Estimate fresh = estimate_from_particles(p, 0.5, 0.2);
+    const Estimate& kept = summary.estimate(p, 0.5, 0.2);
+    ASSERT_EQ(kept.clusters.size(), fresh.clusters.size());
+    for (std::size_t c = 0; c < fresh.clusters.size(); ++c) {
+      EXPECT_TRUE(same(kept.clusters[c].weight, fresh.clusters[c].weight));
+      EXPECT_TRUE(same(kept.clusters[c].mean.x, fresh.clusters[c].mean.x));
+      EXPECT_TRUE(same(kept.clusters[c].mean.theta, fresh.clusters[c].mean.theta));
+      EXPECT_TRUE(kept.clusters[c].covariance == fresh.clusters[c].covariance);
+    }
+    double sum = 0.0;  // Mcl::mean_sample_distance as it was written before the summary
+    for (std::size_t i = 0; i < p.size(); ++i)
+      sum += std::exp(p.log_weight[i]) * (p.pose(i).transform_point(motion.translation()) - reference).norm();
+    EXPECT_TRUE(same(summary.mean_sample_distance(p, motion, reference), sum));
+  };
+  check();
+  check();  // kept
+  p.log_weight[17] -= 1.0;  // a weight changes
+  p.normalize();
+  check();
+  p.theta[5] = world::normalize_angle(p.theta[5] + 1.0);  // a heading changes
+  check();
+  add(p, 20.0, 20.0, 0.0, -1.0);  // the set grows
+  p.normalize();
+  check();
 }
 
 }  // namespace

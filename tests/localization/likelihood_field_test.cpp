@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "localization/particles.h"
 #include "localization/sensor/laser_beams.h"
+#include "office_driver.h"
 
 namespace localization {
 namespace {
@@ -84,6 +87,44 @@ TEST(LikelihoodField, ProductOfBeamsIsTheSumOfLogs) {
   m.log_likelihoods(p, 0, 2, out);
   EXPECT_EQ(out[0], m.log_likelihood(0.5, 0.5, 0.0));
   EXPECT_EQ(out[1], out[0]);
+}
+
+// The AVX2 kernel (chosen at run time) against the portable one, bit for
+// bit: particles on and off the office map, every beam count from 0 to 70
+// (each tail length of the 8-beam loop), beams past the map's edges.
+TEST(LikelihoodField, Avx2KernelGivesThePortableKernelsBits) {
+  if (!LikelihoodFieldModel::avx2_available()) GTEST_SKIP() << "no AVX2 on this CPU";
+  const auto grid = localization_test::office_grid();
+  LikelihoodFieldModel model(LikelihoodFieldParams{}, *grid);
+  ASSERT_TRUE(model.uses_avx2());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> x(grid->origin().x() - 2.0, grid->origin().x() + grid->width() * grid->resolution() + 2.0);
+  std::uniform_real_distribution<double> y(grid->origin().y() - 2.0, grid->origin().y() + grid->height() * grid->resolution() + 2.0);
+  std::uniform_real_distribution<double> heading(-M_PI, M_PI);
+  ParticleSet p;
+  p.resize(500);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] = x(rng);
+    p.y[i] = y(rng);
+    p.theta[i] = heading(rng);
+  }
+  std::uniform_real_distribution<float> range(0.05f, 12.0f);
+  std::size_t compared = 0;
+  for (int beams = 0; beams <= 70; ++beams) {
+    std::vector<float> ranges(static_cast<std::size_t>(std::max(beams, 1)));
+    for (float& r : ranges) r = range(rng);
+    world::LaserScan s = scan(ranges, -M_PI / 2, beams > 1 ? M_PI / (beams - 1) : 0.0);
+    s.range_max = 30.0;
+    if (beams == 0) s.ranges = {std::nanf("")};
+    model.set_scan(s);
+    std::vector<double> fast(p.size()), portable(p.size());
+    model.log_likelihoods(p, 0, p.size(), fast.data());
+    for (std::size_t i = 0; i < p.size(); ++i) portable[i] = model.log_likelihood(p.x[i], p.y[i], p.theta[i]);
+    for (std::size_t i = 0; i < p.size(); ++i, ++compared)
+      ASSERT_EQ(std::memcmp(&fast[i], &portable[i], sizeof(double)), 0)
+          << beams << " beams, particle " << i << ": " << fast[i] << " against " << portable[i];
+  }
+  EXPECT_EQ(compared, 71u * 500u);
 }
 
 TEST(LaserBeams, SubsamplesEvenlyKeepingFirstAndLast) {

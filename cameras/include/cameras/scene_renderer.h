@@ -58,6 +58,8 @@ class SceneRenderer {
   cv::Mat render_marker_mask(const PinholeCamera& camera, const DynamicScene& scene, bool occlusion = true);
 
   const RendererParams& params() const { return params_; }
+  // Wall seconds spent in render() so far (a run's profile).
+  double render_seconds() const { return render_seconds_; }
   // The OpenGL renderer string ("llvmpipe (LLVM 15.0.6, 256 bits)").
   std::string gl_renderer() const;
 
@@ -65,6 +67,7 @@ class SceneRenderer {
   struct Impl;
   RendererParams params_;
   std::unique_ptr<Impl> impl_;
+  double render_seconds_ = 0.0;
 };
 
 }  // namespace cameras

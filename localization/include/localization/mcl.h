@@ -19,6 +19,7 @@
 #include "localization/config.h"
 #include "localization/estimate.h"
 #include "localization/odometry_history.h"
+#include "localization/particle_summary.h"
 #include "localization/particles.h"
 #include "localization/sensor/detection_model.h"
 #include "localization/sensor/visibility_raster.h"
@@ -121,6 +122,9 @@ class Mcl {
   // odometry (config odometry_check), and updates that searched for one.
   std::size_t odometry_rejection_count() const { return odometry_rejections_; }
   std::size_t odometry_check_count() const { return odometry_checks_; }
+  // Wall seconds of one-time work inside the updates so far (the beam
+  // model's ray table, built at the first scan): setup, not update time.
+  double setup_seconds() const;
 
  private:
   // Uniform weights and a clean filter state after the particles were (re)drawn.
@@ -210,6 +214,9 @@ class Mcl {
   std::size_t odometry_rejections_ = 0, odometry_checks_ = 0;
   double last_tempering_ = 1.0;
   std::size_t last_beam_count_ = 0;
+  // estimate() and mean_sample_distance() between updates, when the
+  // particles are as they were (a run asks for both at every scan).
+  mutable ParticleSummary summary_;
 };
 
 }  // namespace localization

@@ -1,10 +1,13 @@
 #include "localization/sensor/beam_model.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "localization/particles.h"
 #include "localization/sensor/laser_beams.h"
+#include "localization/thread_pool.h"
 
 namespace localization {
 
@@ -25,9 +28,19 @@ double BeamModel::probability(double z, double expected) const {
 }
 
 void BeamModel::build_tables(double max_range) {
+  const auto start = std::chrono::steady_clock::now();
   max_range_ = max_range;
+  // One-time work: on every core even when the filter runs on one (each
+  // table row is cast on its own, so the table is the same for any count).
+  std::unique_ptr<ThreadPool> cores;
+  ThreadPool* pool = pool_;
+  const int available = static_cast<int>(std::thread::hardware_concurrency());
+  if (available > (pool ? pool->threads() : 1)) {
+    cores = std::make_unique<ThreadPool>(std::min(available, 64));
+    pool = cores.get();
+  }
   table_ = std::make_unique<RayTable>(*grid_, max_range, params_.table_angles,
-                                      params_.table_max_megabytes * 1024.0 * 1024.0, pool_);
+                                      params_.table_max_megabytes * 1024.0 * 1024.0, pool);
   quantum_ = std::max(0.01, max_range / 1000.0);
   bins_ = static_cast<int>(std::ceil(max_range / quantum_)) + 1;  // last bin: the maximum range itself
   log_p_.resize(static_cast<std::size_t>(bins_) * bins_);
@@ -36,6 +49,7 @@ void BeamModel::build_tables(double max_range) {
     for (int x = 0; x < bins_; ++x)
       log_p_[static_cast<std::size_t>(m) * bins_ + x] = static_cast<float>(std::log(probability(z, std::min(x * quantum_, max_range))));
   }
+  setup_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void BeamModel::set_scan(const world::LaserScan& scan) {

@@ -9,6 +9,88 @@
 
 namespace localization {
 
+// What the kernel reads of the model.
+struct FieldKernel {
+  const float* bx;  // selected beams' end points, robot frame, in cells
+  const float* by;
+  std::size_t n;
+  const std::uint8_t* code;  // per cell, then the off-map code
+  const float* log_p_of_code;
+  double origin_x, origin_y, inverse_resolution;
+  int width, height;
+};
+
+namespace {
+
+// Float, in cell units: exact enough for cell lookups on maps up to 4096
+// cells a side, and 4 beams per SSE2 instruction (8 per AVX2 one). The index
+// loop has no branch and no reduction, so GCC vectorizes it (this file is
+// built with loop vectorization, see CMakeLists.txt); the sums stay scalar,
+// in order, so every instruction set gives the same bits.
+__attribute__((always_inline)) inline double field_log_likelihood(const FieldKernel& f, double x, double y, double theta) {
+  const float c = static_cast<float>(std::cos(theta)), s = static_cast<float>(std::sin(theta));
+  const float x0 = static_cast<float>((x - f.origin_x) * f.inverse_resolution);
+  const float y0 = static_cast<float>((y - f.origin_y) * f.inverse_resolution);
+  const float w = static_cast<float>(f.width), h = static_cast<float>(f.height);
+  const std::int32_t outside = f.width * f.height;  // coded 255
+  const std::size_t n = f.n;
+  const float* bx = f.bx;
+  const float* by = f.by;
+  const std::uint8_t* code = f.code;
+  const float* log_p_of_code = f.log_p_of_code;
+  const std::int32_t width = f.width;
+  double sum0 = 0.0, sum1 = 0.0, sum2 = 0.0, sum3 = 0.0;
+  constexpr std::size_t kBlock = 64;
+  std::int32_t cell[kBlock];
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t count = std::min(kBlock, n - first);
+    for (std::size_t k = 0; k < count; ++k) {
+      const float fx = x0 + c * bx[first + k] - s * by[first + k];
+      const float fy = y0 + s * bx[first + k] + c * by[first + k];
+      // The comparisons also reject NaN.
+      // Bitwise &: no branch, so the loop vectorizes.
+      const bool inside = (fx >= 0.0f) & (fy >= 0.0f) & (fx < w) & (fy < h);
+      // Clamped first so the conversion is defined for any end point.
+      const float cx = std::min(std::max(fx, 0.0f), w - 1.0f), cy = std::min(std::max(fy, 0.0f), h - 1.0f);
+      const std::int32_t index = static_cast<std::int32_t>(cy) * width + static_cast<std::int32_t>(cx);
+      cell[k] = inside ? index : outside;
+    }
+    // Four sums: one running sum is a chain of dependent adds (4 cycles
+    // each) that costs more than the rest of the loop.
+    std::size_t k = 0;
+    for (; k + 4 <= count; k += 4) {
+      sum0 += log_p_of_code[code[cell[k]]];
+      sum1 += log_p_of_code[code[cell[k + 1]]];
+      sum2 += log_p_of_code[code[cell[k + 2]]];
+      sum3 += log_p_of_code[code[cell[k + 3]]];
+    }
+    for (; k < count; ++k) sum0 += log_p_of_code[code[cell[k]]];
+  }
+  return (sum0 + sum1) + (sum2 + sum3);
+}
+
+double field_log_likelihood_portable(const FieldKernel& f, double x, double y, double theta) {
+  return field_log_likelihood(f, x, y, theta);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DSMCL_LIKELIHOOD_FIELD_AVX2 1
+// The same code for CPUs with AVX2, chosen at run time: the build stays
+// x86-64 baseline (no -march), and with -ffp-contract=off the float
+// arithmetic is the same operations in either instruction set.
+__attribute__((target("avx2"))) void field_log_likelihoods_avx2(const FieldKernel& f, const double* x, const double* y,
+                                                                const double* theta, std::size_t n, double* out) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = field_log_likelihood(f, x[i], y[i], theta[i]);
+}
+
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+#endif
+
+}  // namespace
+
 LikelihoodFieldModel::LikelihoodFieldModel(const LikelihoodFieldParams& params, const world::OccupancyGrid& grid)
     : params_(params) {
   // Distance of free cells to the nearest occupied one, and of occupied cells
@@ -38,6 +120,16 @@ LikelihoodFieldModel::LikelihoodFieldModel(const LikelihoodFieldParams& params, 
   inverse_resolution_ = 1.0 / grid.resolution();
   width_ = grid.width();
   height_ = grid.height();
+  use_avx2_ = avx2_available();
+}
+
+bool LikelihoodFieldModel::avx2_available() {
+#ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
+  static const bool available = cpu_has_avx2();
+  return available;
+#else
+  return false;
+#endif
 }
 
 double LikelihoodFieldModel::log_p_at_distance(double d) const {
@@ -64,53 +156,25 @@ void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
   }
 }
 
+FieldKernel LikelihoodFieldModel::kernel() const {
+  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(), log_p_of_code_,
+          origin_x_, origin_y_, inverse_resolution_, width_, height_};
+}
+
 double LikelihoodFieldModel::log_likelihood(double x, double y, double theta) const {
-  // Float, in cell units: exact enough for cell lookups on maps up to 4096
-  // cells a side, and 4 beams per SSE2 instruction. The index loop has no
-  // branch and no reduction, so GCC vectorizes it (this file is built with
-  // loop vectorization, see CMakeLists.txt); the sums stay scalar, in order.
-  const float c = static_cast<float>(std::cos(theta)), s = static_cast<float>(std::sin(theta));
-  const float x0 = static_cast<float>((x - origin_x_) * inverse_resolution_);
-  const float y0 = static_cast<float>((y - origin_y_) * inverse_resolution_);
-  const float w = static_cast<float>(width_), h = static_cast<float>(height_);
-  const std::int32_t outside = static_cast<std::int32_t>(distance_code_.size() - 1);  // coded 255
-  const std::size_t n = end_x_.size();
-  const float* bx = end_x_.data();
-  const float* by = end_y_.data();
-  const std::uint8_t* code = distance_code_.data();
-  double sum0 = 0.0, sum1 = 0.0, sum2 = 0.0, sum3 = 0.0;
-  constexpr std::size_t kBlock = 64;
-  std::int32_t cell[kBlock];
-  for (std::size_t first = 0; first < n; first += kBlock) {
-    const std::size_t count = std::min(kBlock, n - first);
-    for (std::size_t k = 0; k < count; ++k) {
-      const float fx = x0 + c * bx[first + k] - s * by[first + k];
-      const float fy = y0 + s * bx[first + k] + c * by[first + k];
-      // The comparisons also reject NaN.
-      // Bitwise &: no branch, so the loop vectorizes.
-      const bool inside = (fx >= 0.0f) & (fy >= 0.0f) & (fx < w) & (fy < h);
-      // Clamped first so the conversion is defined for any end point.
-      const float cx = std::min(std::max(fx, 0.0f), w - 1.0f), cy = std::min(std::max(fy, 0.0f), h - 1.0f);
-      const std::int32_t index = static_cast<std::int32_t>(cy) * width_ + static_cast<std::int32_t>(cx);
-      cell[k] = inside ? index : outside;
-    }
-    // Four sums: one running sum is a chain of dependent adds (4 cycles
-    // each) that costs more than the rest of the loop.
-    std::size_t k = 0;
-    for (; k + 4 <= count; k += 4) {
-      sum0 += log_p_of_code_[code[cell[k]]];
-      sum1 += log_p_of_code_[code[cell[k + 1]]];
-      sum2 += log_p_of_code_[code[cell[k + 2]]];
-      sum3 += log_p_of_code_[code[cell[k + 3]]];
-    }
-    for (; k < count; ++k) sum0 += log_p_of_code_[code[cell[k]]];
-  }
-  return (sum0 + sum1) + (sum2 + sum3);
+  return field_log_likelihood_portable(kernel(), x, y, theta);
 }
 
 void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end,
                                            double* out) const {
-  for (std::size_t i = begin; i < end; ++i) out[i - begin] = log_likelihood(p.x[i], p.y[i], p.theta[i]);
+  const FieldKernel f = kernel();
+#ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
+  if (use_avx2_) {
+    field_log_likelihoods_avx2(f, p.x.data() + begin, p.y.data() + begin, p.theta.data() + begin, end - begin, out);
+    return;
+  }
+#endif
+  for (std::size_t i = begin; i < end; ++i) out[i - begin] = field_log_likelihood_portable(f, p.x[i], p.y[i], p.theta[i]);
 }
 
 }  // namespace localization

@@ -65,6 +65,8 @@ class CameraPipeline {
 
   // The marker in a rendered camera's frame (pixels only); nothing when not found.
   std::optional<cameras::MarkerDetection> find_marker(const world::CameraFrame& frame) const;
+  // Wall seconds its renderer spent rendering so far (training frames included).
+  double render_seconds() const { return renderer_ ? renderer_->render_seconds() : 0.0; }
   // The marker detection in a rendered camera's frame, as a floor detection
   // stamped with the frame's time; nothing when the marker is not found.
   std::optional<world::Detection> detect(const world::CameraFrame& frame) const;

@@ -12,10 +12,12 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "scenarios/metrics.h"
+#include "scenarios/run_profile.h"
 #include "world/measurements.h"
 
 namespace scenarios {
@@ -53,6 +55,12 @@ class RunRecorder {
   // ("complete": `complete`; false for a run stopped early by a signal).
   // `runner_figures` (one per localizer, may be empty) carries the runner's
   // ms_per_update, ns_per_particle_beam and beams_within_10cm into the summaries.
+  // Where the run's time went, for finish to write into timing.json (and
+  // into summary.json too with `in_summary`).
+  void set_profile(const RunProfile& profile, bool in_summary) {
+    profile_ = profile;
+    profile_in_summary_ = in_summary;
+  }
   std::vector<LocalizerSummary> finish(double sim_seconds, double wall_seconds,
                                        const std::map<std::string, double>& extra_numbers = {},
                                        const std::vector<LocalizerSummary>& runner_figures = {}, bool complete = true);
@@ -70,6 +78,8 @@ class RunRecorder {
   std::vector<double> kidnaps_;
   std::map<std::string, int> event_counts_;
   bool finished_ = false;
+  std::optional<RunProfile> profile_;
+  bool profile_in_summary_ = false;
 };
 
 // Exposed for tests and for readers of run folders (tools/experiments): JSON

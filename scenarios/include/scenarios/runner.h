@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scenarios/metrics.h"
+#include "scenarios/run_profile.h"
 #include "scenarios/scenario.h"
 #include "sim/logs/camera_detections.h"
 #include "sim/source.h"
@@ -32,6 +33,9 @@ struct RunOptions {
   // its folder is closed with "complete": false (tools/interrupt.h sets it on
   // SIGINT / SIGTERM). The record_log is then not written. Null: never.
   const std::atomic<bool>* stop = nullptr;
+  // Also write the profile (RunResult::profile) into summary.json, which
+  // then differs from run to run; timing.json always has it.
+  bool profile_in_summary = false;
 };
 
 struct RunResult {
@@ -42,6 +46,7 @@ struct RunResult {
   double wall_seconds = 0.0;
   std::size_t laser_scans = 0;
   bool interrupted = false;  // stopped by RunOptions::stop before the end
+  RunProfile profile;        // where the wall time went, setup included
 };
 
 // Throws world::InputError when the run folder exists and is not empty (and

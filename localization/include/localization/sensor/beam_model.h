@@ -47,6 +47,9 @@ class BeamModel {
   // Expected range of the selected beam `beam` for a robot at (x, y, theta).
   double expected_range(double x, double y, double theta, std::size_t beam) const;
   const RayTable* table() const { return table_.get(); }
+  // Wall seconds spent building the tables (one-time work, done by the
+  // first set_scan and again when the maximum range changes).
+  double setup_seconds() const { return setup_seconds_; }
 
  private:
   void build_tables(double max_range);
@@ -64,6 +67,7 @@ class BeamModel {
   std::vector<int> ranges_;
   std::vector<double> angles_;
   double sensor_x_ = 0.0, sensor_y_ = 0.0;
+  double setup_seconds_ = 0.0;
 };
 
 }  // namespace localization

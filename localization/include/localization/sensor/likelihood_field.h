@@ -24,6 +24,7 @@
 namespace localization {
 
 struct ParticleSet;
+struct FieldKernel;
 
 struct LikelihoodFieldParams {
   double hit_weight = 0.95;            // z_hit, weight of the Gaussian around the nearest obstacle
@@ -42,10 +43,17 @@ class LikelihoodFieldModel {
   void set_scan(const world::LaserScan& scan);
   std::size_t beam_count() const { return end_x_.size(); }
 
-  // Sum over the selected beams of log p, for a robot at (x, y, theta).
+  // Sum over the selected beams of log p, for a robot at (x, y, theta):
+  // the portable kernel (x86-64 baseline, SSE2).
   double log_likelihood(double x, double y, double theta) const;
-  // out[i - begin] = log_likelihood of particle i, for i in [begin, end).
+  // out[i - begin] = log_likelihood of particle i, for i in [begin, end):
+  // on CPUs with AVX2 by the same code built for AVX2, the same bits.
   void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out) const;
+  // Whether log_likelihoods uses the AVX2 build of the kernel (chosen at
+  // construction); false makes it use the portable one (tests compare them).
+  bool uses_avx2() const { return use_avx2_; }
+  void set_use_avx2(bool use) { use_avx2_ = use && avx2_available(); }
+  static bool avx2_available();
 
   // log p for an end point at distance `distance_m` from the nearest obstacle
   // (exact; the filter reads it quantised to max_obstacle_distance / 255).
@@ -55,6 +63,7 @@ class LikelihoodFieldModel {
 
  private:
   void build_table(double max_range);
+  FieldKernel kernel() const;
 
   LikelihoodFieldParams params_;
   std::vector<float> surface_distance_;  // per cell, row-major as the grid
@@ -64,6 +73,7 @@ class LikelihoodFieldModel {
   double origin_x_ = 0.0, origin_y_ = 0.0, inverse_resolution_ = 1.0;
   int width_ = 0, height_ = 0;
   std::vector<float> end_x_, end_y_;  // selected beams' end points, robot frame, in cells
+  bool use_avx2_ = false;
 };
 
 }  // namespace localization

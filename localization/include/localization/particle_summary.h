@@ -1,0 +1,47 @@
+#pragma once
+// What a run reads from the particles at every scan (the clustered
+// estimate, the paper's error), kept between the scans that leave the
+// particles as they were. A filter update comes every few scans (update_min_d,
+// update_min_a), and clustering 2000 particles cost more than the rest of a
+// scan's bookkeeping (issue 17's profile: 12.7% of an office_tracking run).
+//
+// The figures are kept with a copy of the set they came from and recomputed
+// when the set differs from it bit for bit: no caller has to say when the
+// particles changed, and the figures are exactly what a fresh computation
+// gives. The comparison reads the four arrays once (a few microseconds at
+// 2000 particles).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "localization/estimate.h"
+#include "localization/particles.h"
+#include "world/pose2.h"
+
+namespace localization {
+
+class ParticleSummary {
+ public:
+  // estimate_from_particles(particles, bin_xy, bin_theta), the same bits.
+  const Estimate& estimate(const ParticleSet& particles, double bin_xy, double bin_theta);
+  // Sum of w_i * |p_i (+) motion - reference| (metres): each particle moved
+  // by `motion` (robot frame), as particles.pose(i).transform_point(motion's
+  // translation) gives it, the same bits.
+  double mean_sample_distance(const ParticleSet& particles, const world::Pose2& motion, const Eigen::Vector2d& reference);
+
+ private:
+  // Compares `particles` with the copy; on a difference copies them and
+  // drops every figure.
+  void follow(const ParticleSet& particles);
+
+  ParticleSet of_;  // the set the figures below came from
+  bool have_estimate_ = false;
+  double bin_xy_ = 0.0, bin_theta_ = 0.0;
+  Estimate estimate_;
+  // Per particle: linear weight, cos and sin of the heading (as Pose2 normalises it).
+  bool have_poses_ = false;
+  std::vector<double> weight_, cos_, sin_;
+  std::vector<double> distance_;  // scratch
+};
+
+}  // namespace localization

@@ -1,0 +1,66 @@
+#include "localization/particle_summary.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace localization {
+
+namespace {
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+}  // namespace
+
+void ParticleSummary::follow(const ParticleSet& p) {
+  if (same_bits(p.x, of_.x) && same_bits(p.y, of_.y) && same_bits(p.theta, of_.theta) &&
+      same_bits(p.log_weight, of_.log_weight))
+    return;
+  of_ = p;
+  have_estimate_ = have_poses_ = false;
+}
+
+const Estimate& ParticleSummary::estimate(const ParticleSet& p, double bin_xy, double bin_theta) {
+  follow(p);
+  if (!have_estimate_ || bin_xy != bin_xy_ || bin_theta != bin_theta_) {
+    estimate_ = estimate_from_particles(p, bin_xy, bin_theta);
+    bin_xy_ = bin_xy;
+    bin_theta_ = bin_theta;
+    have_estimate_ = true;
+  }
+  return estimate_;
+}
+
+double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::Pose2& motion,
+                                             const Eigen::Vector2d& reference) {
+  follow(p);
+  const std::size_t n = p.size();
+  if (!have_poses_) {
+    weight_ = p.weights();
+    cos_.resize(n);
+    sin_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double theta = world::normalize_angle(p.theta[i]);  // as p.pose(i) holds it
+      cos_[i] = std::cos(theta);
+      sin_[i] = std::sin(theta);
+    }
+    have_poses_ = true;
+  }
+  // Pose2::transform_point and Eigen's norm written out, term for term;
+  // the distances in a loop of their own, which vectorizes (this file is
+  // built without errno for sqrt, see CMakeLists.txt: the same correctly
+  // rounded square roots), and the sum in order.
+  const double tx = motion.x, ty = motion.y, rx = reference.x(), ry = reference.y();
+  distance_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = (p.x[i] + cos_[i] * tx - sin_[i] * ty) - rx;
+    const double dy = (p.y[i] + sin_[i] * tx + cos_[i] * ty) - ry;
+    distance_[i] = std::sqrt(dx * dx + dy * dy);
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += weight_[i] * distance_[i];
+  return sum;
+}
+
+}  // namespace localization
