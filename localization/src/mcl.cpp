@@ -405,7 +405,7 @@ double Mcl::reweigh(const std::vector<double>& log_likelihoods) {
     return kMinusInf;
   }
   lw.swap(updated);
-  particles_.normalize();
+  particles_.subtract_log_total(log_marginal);  // normalize() without summing again
   weights_changed_ = true;
   linear_weights_valid_ = false;
   return log_marginal;

@@ -42,8 +42,12 @@ void ParticleSet::set_uniform_weights() {
 double ParticleSet::normalize() {
   const double total = log_sum_exp(log_weight);
   if (!std::isfinite(total)) return kMinusInf;
-  for (double& l : log_weight) l = std::isnan(l) ? kMinusInf : l - total;
+  subtract_log_total(total);
   return total;
+}
+
+void ParticleSet::subtract_log_total(double total) {
+  for (double& l : log_weight) l = std::isnan(l) ? kMinusInf : l - total;
 }
 
 std::vector<double> ParticleSet::weights() const {

@@ -29,6 +29,14 @@ cmp -s "$work/same1/metrics.csv" "$work/same2/metrics.csv" && [ "$(rows "$work/s
 cmp -s "$work/same1/summary.json" "$work/same2/summary.json" && grep -q '"complete": true' "$work/same1/summary.json" \
   && ok "same scenario and seed: summary.json identical" || bad "summary.json differs: $(diff "$work/same1/summary.json" "$work/same2/summary.json" | head -5)"
 grep -q '"wall_seconds"' "$work/same1/timing.json" && ok "wall-clock figures in timing.json" || bad "timing.json missing"
+grep -q '"profile"' "$work/same1/timing.json" && grep -q '"setup_seconds"' "$work/same1/timing.json" \
+  && ! grep -q '"profile"' "$work/same1/summary.json" && ok "profile and setup time in timing.json, not in summary.json" \
+  || bad "timing.json lacks the profile, or summary.json has it unasked"
+# --profile (issue 17): where the time went, printed and also in summary.json.
+"$dsmcl" run "$cams" --seed 3 --set duration=4 --out "$work/profiled" --quiet --profile > "$work/profiled.stdout" 2>&1
+grep -q "profile (wall seconds)" "$work/profiled.stdout" && grep -q "update likelihood_field" "$work/profiled.stdout" \
+  && grep -q '"profile": {"setup_s"' "$work/profiled/summary.json" && ok "--profile: printed and in summary.json" \
+  || bad "--profile: $(head -c 600 "$work/profiled.stdout")"
 "$dsmcl" run "$cams" --seed 4 --set duration=4 --out "$work/other" --quiet > /dev/null 2>&1
 cmp -s "$work/same1/metrics.csv" "$work/other/metrics.csv" && bad "another seed gave the same metrics.csv" \
   || ok "another seed: another metrics.csv"

@@ -42,6 +42,9 @@ struct ParticleSet {
   // value (the log of the total weight before). Returns -inf and leaves the
   // weights untouched when every weight is -inf or NaN (a collapse).
   double normalize();
+  // normalize() when the caller has log_sum_exp(log_weight) already (finite):
+  // the same bits without a second pass of exp.
+  void subtract_log_total(double log_total);
 
   // Normalised weights (linear), summing to one.
   std::vector<double> weights() const;
