@@ -4,6 +4,7 @@ add_library(localization
   src/particles.cpp
   src/motion/odometry_model.cpp
   src/sensor/laser_beams.cpp
+  src/sensor/occluded_beams.cpp
   src/sensor/likelihood_field.cpp
   src/sensor/ray_table.cpp
   src/sensor/beam_model.cpp

@@ -135,7 +135,8 @@ MclConfig parse_mcl_config(const world::YamlNode& node) {
                {{"selective", &c.selective_resampling}, {"neff_fraction", &c.selective_resampling_fraction}});
   RecoveryParams& r = c.recovery;
   read_section(node, "recovery",
-               {{"alpha_slow", &r.alpha_slow}, {"alpha_fast", &r.alpha_fast}, {"random_fraction", &r.random_fraction}});
+               {{"alpha_slow", &r.alpha_slow}, {"alpha_fast", &r.alpha_fast}, {"random_fraction", &r.random_fraction},
+                {"occlusion_margin", &r.occlusion_margin}});
   OdometryCheckParams& oc = c.odometry_check;
   read_section(node, "odometry_check",
                {{"enabled", &oc.enabled}, {"trigger_drop", &oc.trigger_drop}, {"accept_drop", &oc.accept_drop}, {"margin_xy", &oc.margin_xy},
@@ -215,6 +216,7 @@ void validate(const MclConfig& c) {
   // At most half: "a few random samples" (the paper); above that the random
   // samples would outnumber the resampled ones at every step.
   in_range(r.random_fraction, 0.0, 0.5, "recovery.random_fraction");
+  non_negative(r.occlusion_margin, "recovery.occlusion_margin");
 
   const OdometryCheckParams& oc = c.odometry_check;
   positive(oc.trigger_drop, "odometry_check.trigger_drop");

@@ -1,6 +1,7 @@
 #include "localization/mcl.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -9,8 +10,11 @@
 #include "localization/motion/odometry_model.h"
 #include "localization/resampling.h"
 #include "localization/sensor/beam_model.h"
+#include "localization/sensor/laser_beams.h"
 #include "localization/sensor/likelihood_field.h"
+#include "localization/sensor/occluded_beams.h"
 #include "localization/thread_pool.h"
+#include "world/distance_field.h"
 #include "world/random.h"
 
 namespace localization {
@@ -32,6 +36,31 @@ std::uint64_t mix(std::uint64_t x) {
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
   return x ^ (x >> 31);
 }
+
+// The weighted mean pose of `set`'s first `kept` samples when their
+// position spread (root of the summed x and y variances) is below
+// `max_spread`: one compact hypothesis.
+std::optional<world::Pose2> compact_mean(const ParticleSet& set, std::size_t kept, double max_spread) {
+  double max_lw = kMinusInf;
+  for (std::size_t i = 0; i < kept; ++i) max_lw = std::max(max_lw, set.log_weight[i]);
+  if (!std::isfinite(max_lw)) return std::nullopt;
+  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sc = 0.0, ss = 0.0;
+  for (std::size_t i = 0; i < kept; ++i) {
+    const double w = std::exp(set.log_weight[i] - max_lw);
+    const double x = set.x[i], y = set.y[i];
+    sw += w;
+    sx += w * x;
+    sy += w * y;
+    sxx += w * x * x;
+    syy += w * y * y;
+    sc += w * std::cos(set.theta[i]);
+    ss += w * std::sin(set.theta[i]);
+  }
+  const double mx = sx / sw, my = sy / sw;
+  const double spread = std::sqrt(std::max(0.0, sxx / sw - mx * mx + syy / sw - my * my));
+  if (spread >= max_spread) return std::nullopt;
+  return world::Pose2(mx, my, std::atan2(ss, sc));
+}
 }  // namespace
 
 
@@ -49,6 +78,11 @@ Mcl::Mcl(MclConfig config, std::shared_ptr<const world::OccupancyGrid> map, std:
     beam_ = std::make_unique<BeamModel>(config_.beam, map_, pool_.get());
   else
     likelihood_field_ = std::make_unique<LikelihoodFieldModel>(config_.likelihood_field, *map_);
+  // Far enough that a cast jumps through open space (cast_ray skips the
+  // clearance less 1.5 cells); the jumps never change its answer.
+  constexpr double kClearanceCap = 5.0;
+  if (likelihood_field_ && config_.recovery.occlusion_margin > 0.0)
+    clearance_ = std::make_unique<world::DistanceField>(*map_, kClearanceCap);
 }
 
 Mcl::~Mcl() = default;
@@ -179,7 +213,13 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
   std::vector<double> joint(particles_.size());
   for (std::size_t i = 0; i < joint.size(); ++i) joint[i] = particles_.log_weight[i] + log_likelihoods_[i];
   double log_marginal = log_sum_exp(joint);
-  if (check) check_odometry(reversed, beams, joint, log_marginal);
+  // Classified at the pose the motion predicts (the moved samples under the
+  // old weights): occlusion there is no evidence against the odometry or
+  // the track; a wrong prediction shows in the beams that are not short.
+  double unoccluded = unoccluded_log_per_beam(scan, joint, log_marginal, beams);
+  if (check && check_odometry(scan, reversed, beams, joint, log_marginal))
+    unoccluded = unoccluded_log_per_beam(scan, joint, log_marginal, beams);
+  if (last_occluded_beams_ > 0) ++occluded_updates_;
   if (!std::isfinite(log_marginal)) {
     reweigh(log_likelihoods_);  // records the collapse
     return;
@@ -208,16 +248,58 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
   const RecoveryParams& r = config_.recovery;
   if (r.alpha_slow > 0.0 && r.alpha_fast > 0.0) {
     if (!recovery_started_) {
-      log_w_slow_ = log_w_fast_ = log_w_avg;
+      log_w_slow_ = log_w_fast_ = unoccluded;
       recovery_started_ = true;
     } else {
-      log_w_slow_ = log_add_exp(std::log1p(-r.alpha_slow) + log_w_slow_, std::log(r.alpha_slow) + log_w_avg);
-      log_w_fast_ = log_add_exp(std::log1p(-r.alpha_fast) + log_w_fast_, std::log(r.alpha_fast) + log_w_avg);
+      log_w_slow_ = log_add_exp(std::log1p(-r.alpha_slow) + log_w_slow_, std::log(r.alpha_slow) + unoccluded);
+      log_w_fast_ = log_add_exp(std::log1p(-r.alpha_fast) + log_w_fast_, std::log(r.alpha_fast) + unoccluded);
     }
   }
 }
 
-bool Mcl::check_odometry(bool reversed, std::size_t beams, std::vector<double>& joint, double& log_marginal) {
+double Mcl::unoccluded_log_per_beam(const world::LaserScan& scan, const std::vector<double>& joint, double log_marginal,
+                                    std::size_t beams) {
+  last_occluded_beams_ = 0;
+  const double all = log_marginal / static_cast<double>(beams);
+  if (!clearance_ || !std::isfinite(log_marginal)) return all;
+  // Only around one compact hypothesis (the tracked samples, not the
+  // uniform ones just injected): lost, there is no pose to ask the map from.
+  const std::size_t kept = particles_.size() - std::min(injected_, particles_.size());
+  const std::optional<world::Pose2> tracked = compact_mean(particles_, kept, config_.tempering_min_spread);
+  if (!tracked) return all;
+  const LikelihoodFieldParams& lf = config_.likelihood_field;
+  const std::vector<ClassifiedBeam> classes =
+      classify_beams(*map_, clearance_.get(), scan, *tracked, lf.max_beams, effective_max_range(scan, lf.max_range),
+                     config_.recovery.occlusion_margin);
+  const std::size_t n_short = count_fit(classes, BeamFit::kShort);
+  // All short is no pose's evidence either way (a wall of people, a wrong
+  // pose facing a wall): the whole scan counts.
+  if (n_short == 0 || n_short >= beams) return all;
+  occluded_classes_ = classes;
+  last_occluded_beams_ = n_short;
+  const double log_rest = unoccluded_log_marginal(scan, keep_only(scan, classes, BeamFit::kShort), particles_, joint);
+  if (!std::isfinite(log_rest)) {
+    last_occluded_beams_ = 0;
+    return all;
+  }
+  return log_rest / static_cast<double>(beams - n_short);
+}
+
+double Mcl::unoccluded_log_marginal(const world::LaserScan& scan, const world::LaserScan& occluded, const ParticleSet& set,
+                                    const std::vector<double>& set_joint) {
+  // The short beams' share of each sample's log-likelihood, taken out of
+  // the joint: the marginal of the other beams under the same weights.
+  likelihood_field_->set_scan(occluded);
+  std::vector<double> short_part;
+  scan_log_likelihoods(set, short_part);
+  likelihood_field_->set_scan(scan);
+  std::vector<double> rest(set_joint.size());
+  for (std::size_t i = 0; i < rest.size(); ++i) rest[i] = set_joint[i] - short_part[i];
+  return log_sum_exp(rest);
+}
+
+bool Mcl::check_odometry(const world::LaserScan& scan, bool reversed, std::size_t beams, std::vector<double>& joint,
+                         double& log_marginal) {
   const OdometryCheckParams& p = config_.odometry_check;
   const double n_beams = static_cast<double>(beams);
   // A scan that the moved particles explain much worse than the recent ones
@@ -278,9 +360,33 @@ bool Mcl::check_odometry(bool reversed, std::size_t beams, std::vector<double>& 
   // started the check per beam: a total over 512 correlated beams (the UoB
   // bag) overstates the evidence, and there a crowd made matches 5 cm off
   // win by 9-19 nats, 0.03-0.05 nats per beam (80.7% within 10 cm against 81.9%).
+  // Both without the beams that are short at the odometry's pose and at
+  // the match alike: people in front of the laser are in front of it
+  // from either pose. In a crowd they made a match a little off, fitting
+  // people to the map, win (UoB bag, localization/README.md "A crowd is
+  // not a kidnapping"); a beam short only at the odometry's pose is
+  // evidence of its error and counts.
+  double odometry_rest = log_marginal, hypothesis_rest = hypothesis_marginal;
+  std::size_t rest_beams = beams;
+  if (last_occluded_beams_ > 0) {
+    const LikelihoodFieldParams& lf = config_.likelihood_field;
+    std::vector<ClassifiedBeam> both = occluded_classes_;
+    const std::vector<ClassifiedBeam> at_match =
+        classify_beams(*map_, clearance_.get(), scan, best, lf.max_beams, effective_max_range(scan, lf.max_range),
+                       config_.recovery.occlusion_margin);
+    for (std::size_t k = 0; k < both.size() && k < at_match.size(); ++k)
+      if (at_match[k].fit != BeamFit::kShort) both[k].fit = BeamFit::kAsMapped;
+    const std::size_t n_both = count_fit(both, BeamFit::kShort);
+    if (n_both > 0 && n_both < beams) {
+      const world::LaserScan occluded = keep_only(scan, both, BeamFit::kShort);
+      odometry_rest = unoccluded_log_marginal(scan, occluded, particles_, joint);
+      hypothesis_rest = unoccluded_log_marginal(scan, occluded, hypothesis, hypothesis_joint);
+      rest_beams = beams - n_both;
+    }
+  }
   const bool better = !std::isfinite(log_marginal) ||
-                      (hypothesis_marginal - log_marginal >= p.min_log_ratio &&
-                       (hypothesis_marginal - log_marginal) / n_beams >= p.trigger_drop);
+                      (hypothesis_rest - odometry_rest >= p.min_log_ratio &&
+                       (hypothesis_rest - odometry_rest) / static_cast<double>(rest_beams) >= p.trigger_drop);
   if (!explains || !better) return false;
   // Taken, the samples are drawn around the match with half the search's
   // coarse step (what the match is sure of), not with the motion model's

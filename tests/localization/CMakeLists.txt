@@ -7,6 +7,7 @@ add_executable(localization_tests
   particles_test.cpp
   odometry_model_test.cpp
   likelihood_field_test.cpp
+  occluded_beams_test.cpp
   beam_model_test.cpp
   resampling_test.cpp
   estimate_test.cpp

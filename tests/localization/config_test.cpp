@@ -54,7 +54,7 @@ likelihood_field: {hit_weight: 0.9, random_weight: 0.1, hit_stddev: 0.2, max_obs
 beam: {hit_weight: 0.7, short_weight: 0.1, max_weight: 0.1, random_weight: 0.1, hit_stddev: 0.3, short_decay: 0.2,
        max_beams: 40, max_range: 7, table_angles: 180, table_max_megabytes: 50}
 resampling: {selective: true, neff_fraction: 0.4}
-recovery: {alpha_slow: 0.002, alpha_fast: 0.2, random_fraction: 0.01}
+recovery: {alpha_slow: 0.002, alpha_fast: 0.2, random_fraction: 0.01, occlusion_margin: 0.4}
 odometry_check: {enabled: false, trigger_drop: 0.3, accept_drop: 0.6, margin_xy: 0.4, margin_theta: 0.2, min_log_ratio: 3}
 kld: {enabled: false, error: 0.02, quantile: 3, bin_size_xy: 0.25, bin_size_theta: 0.2}
 cluster: {bin_size_xy: 0.3, bin_size_theta: 0.4}
@@ -94,6 +94,7 @@ cluster: {bin_size_xy: 0.3, bin_size_theta: 0.4}
   EXPECT_EQ(c.recovery.alpha_slow, 0.002);
   EXPECT_EQ(c.recovery.alpha_fast, 0.2);
   EXPECT_EQ(c.recovery.random_fraction, 0.01);
+  EXPECT_EQ(c.recovery.occlusion_margin, 0.4);
   EXPECT_FALSE(c.odometry_check.enabled);
   EXPECT_EQ(c.odometry_check.trigger_drop, 0.3);
   EXPECT_EQ(c.odometry_check.accept_drop, 0.6);
@@ -155,6 +156,7 @@ TEST(MclConfig, CodeAndYamlGetTheSameChecks) {
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.threads = 65; }), "threads");
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.alpha_fast = 0.0005; }), "recovery.alpha_fast");
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.random_fraction = 0.6; }), "recovery.random_fraction");
+  EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.occlusion_margin = -0.1; }), "recovery.occlusion_margin");
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.likelihood_field.hit_weight = 1.5; }), "likelihood_field.hit_weight");
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.recovery.random_fraction = 0.5; }), "accepted");
   EXPECT_EQ(rejected_in_code([](MclConfig& c) { c.odometry_check.accept_drop = 0.1; }), "odometry_check.accept_drop");

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "matchers.h"
 #include "office_driver.h"
@@ -211,6 +213,46 @@ TEST(Mcl, CollapseIsDetectedAndRecoveredByUniformSamples) {
   for (double x : mcl.xs()) min_x = std::min(min_x, x), max_x = std::max(max_x, x);
   EXPECT_LT(min_x, 3.0);
   EXPECT_GT(max_x, 15.0);
+}
+
+// A crowd is not a kidnapping (RecoveryParams::occlusion_margin): turning
+// in place at a known pose, then scans with people 0.4 m in front of the
+// laser on a third of the beams, then scans from elsewhere in the office.
+// Augmented MCL reads the crowd as a kidnapping only when every beam counts.
+TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
+  auto run = [](double margin, bool crowd) {
+    MclConfig c = small_config();
+    c.recovery.occlusion_margin = margin;
+    Mcl mcl(c, office_grid(), 9);
+    const world::Pose2 start(7, 2, 0);
+    mcl.initialize_gaussian(start, Eigen::Matrix3d::Identity() * 1e-4);
+    double heading = 0.0;
+    auto turn_and_scan = [&](const world::LaserScan& scan) {
+      heading += 0.2;
+      mcl.on_odometry(odom(0, 0, heading));
+      mcl.on_laser(scan);
+    };
+    mcl.on_odometry(odom(0, 0, 0));
+    mcl.on_laser(office_scan(start));
+    for (int k = 0; k < 20; ++k) turn_and_scan(office_scan(world::Pose2(7, 2, heading + 0.2)));
+    EXPECT_EQ(mcl.random_sample_probability(), 0.0);
+    double worst = 0.0;
+    for (int k = 0; k < 10; ++k) {
+      world::LaserScan scan = crowd ? office_scan(world::Pose2(7, 2, heading + 0.2))
+                                    : office_scan(world::Pose2(14, 6, heading + 0.2));
+      if (crowd)
+        for (std::size_t i = 0; i < scan.ranges.size(); i += 3)
+          if (scan.ranges[i] > 1.0f) scan.ranges[i] = 0.4f;
+      turn_and_scan(scan);
+      worst = std::max(worst, mcl.random_sample_probability());
+    }
+    return std::make_pair(worst, mcl.occluded_update_count());
+  };
+  const auto crowd = run(0.3, true);
+  EXPECT_EQ(crowd.first, 0.0);
+  EXPECT_GE(crowd.second, 10u);  // every crowded scan left its short beams out
+  EXPECT_GT(run(0.0, true).first, 0.05) << "with every beam counted the crowd reads as a kidnapping";
+  EXPECT_GT(run(0.3, false).first, 0.05) << "a wrong pose must still start recovery";
 }
 
 TEST(Mcl, SameSeedSameParticlesBitForBit) {

@@ -160,6 +160,29 @@ TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
   }
 }
 
+// Issue 16's UoB target with augmented MCL on: the occluded-beams rule
+// (recovery.occlusion_margin 0.3, localization/README.md "A crowd is not a
+// kidnapping") with a sharper field (hit_stddev 0.08, random_weight 0.5),
+// the default 60 beams and motion noise. Measured, seeds 1-10: confident
+// from 5.0-5.7 s, 81.4-81.7% after, 79.1-79.5% over the run; the same field
+// with every beam counted (occlusion_margin 0): confident only from
+// 135.6-151.4 s in every seed. Not the defaults: on the Intel log this
+// field slows global localization (localization/README.md).
+TEST(UobLgfloor, OccludedBeamsKeepTheTrackWithRecoveryOn) {
+  if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
+  const std::string settings =
+      " --set recovery.occlusion_margin=0.3 --set likelihood_field.hit_stddev=0.08 --set likelihood_field.random_weight=0.5";
+  for (int seed = 1; seed <= 10; ++seed) {
+    const fs::path out = work_dir() / ("uob_occluded_" + std::to_string(seed));
+    dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --init global --seed " + std::to_string(seed) +
+          settings + " --out " + out.string() + " --overwrite --quiet");
+    const YAML::Node s = localizer_summary(out);
+    ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
+    EXPECT_LE(s["confident_from_s"].as<double>(), 15.0) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.80) << "seed " << seed;
+  }
+}
+
 // A regression guard, not evidence that dense_laser.yaml suits other robots:
 // the file was tuned on this one bag, and this checks it on the same bag.
 // Bounds: the issue's target (>= 80% after convergence); convergence within

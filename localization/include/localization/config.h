@@ -32,6 +32,16 @@ struct RecoveryParams {
   // A fixed share of uniform random samples at every resampling (the paper's
   // "a few random samples"); 0 disables.
   double random_fraction = 0.0;
+  // Metres: with the likelihood field, while one compact hypothesis is
+  // tracked, the beams ending more than this short of the map's range at its
+  // mean (a crowd, furniture the map lacks) are left out of the averages
+  // above, so that occlusion alone does not read as a kidnapping, and out of
+  // the odometry check's comparison where they are short at both motions'
+  // poses. 0 (the default): every beam counts, as before. 0.3 with
+  // likelihood_field {hit_stddev: 0.08, random_weight: 0.5} is what reaches
+  // issue 16's UoB target; with the default field it does not help
+  // (localization/README.md "A crowd is not a kidnapping").
+  double occlusion_margin = 0.0;
 };
 
 // Odometry that lies (issue 16): when a scan's likelihood collapses right

@@ -21,9 +21,14 @@
 #include "localization/odometry_history.h"
 #include "localization/particles.h"
 #include "localization/sensor/detection_model.h"
+#include "localization/sensor/occluded_beams.h"
 #include "localization/sensor/visibility_raster.h"
 #include "world/measurements.h"
 #include "world/occupancy_grid.h"
+
+namespace world {
+class DistanceField;
+}
 
 namespace localization {
 
@@ -121,6 +126,10 @@ class Mcl {
   // odometry (config odometry_check), and updates that searched for one.
   std::size_t odometry_rejection_count() const { return odometry_rejections_; }
   std::size_t odometry_check_count() const { return odometry_checks_; }
+  // Beams of the last update that augmented MCL left out as occluded
+  // (RecoveryParams::occlusion_margin), and updates that left any out.
+  std::size_t last_occluded_beam_count() const { return last_occluded_beams_; }
+  std::size_t occluded_update_count() const { return occluded_updates_; }
 
  private:
   // Uniform weights and a clean filter state after the particles were (re)drawn.
@@ -134,10 +143,23 @@ class Mcl {
   // the reported motion (or the odometry reversed), moves before_motion_ by the laser's own motion
   // instead; when that explains the scan, it replaces particles_,
   // log_likelihoods_, `joint` and `log_marginal`. Returns whether it did.
-  bool check_odometry(bool reversed, std::size_t beams, std::vector<double>& joint, double& log_marginal);
+  bool check_odometry(const world::LaserScan& scan, bool reversed, std::size_t beams, std::vector<double>& joint,
+                      double& log_marginal);
   // The pose near `centre` (within radius_xy metres, radius_theta radians)
   // whose scan log-likelihood is largest: a coarse grid, refined twice.
   world::Pose2 match_scan(const world::Pose2& centre, double radius_xy, double radius_theta);
+  // The per-beam log marginal that augmented MCL averages: of the beams
+  // that are not short at the mean of the tracked hypothesis
+  // (occlusion_margin), or of all `beams` when there is none (joint: the
+  // samples' log-weights plus this scan's untempered log-likelihoods,
+  // log_marginal its log_sum_exp). Keeps those short beams for the
+  // odometry check's comparison.
+  double unoccluded_log_per_beam(const world::LaserScan& scan, const std::vector<double>& joint, double log_marginal,
+                                 std::size_t beams);
+  // log_sum_exp of `set_joint` less the log-likelihoods of `occluded`'s
+  // beams (a copy of `scan` with only those; the model is given `scan` back).
+  double unoccluded_log_marginal(const world::LaserScan& scan, const world::LaserScan& occluded, const ParticleSet& set,
+                                 const std::vector<double>& set_joint);
   // Adds per-particle log-likelihoods; returns the log of the average
   // likelihood (the marginal), -inf on collapse (weights untouched).
   double reweigh(const std::vector<double>& log_likelihoods);
@@ -210,6 +232,10 @@ class Mcl {
   std::size_t odometry_rejections_ = 0, odometry_checks_ = 0;
   double last_tempering_ = 1.0;
   std::size_t last_beam_count_ = 0;
+  // Ray casts for the occluded beams: the map's clearance (world::cast_ray).
+  std::unique_ptr<world::DistanceField> clearance_;
+  std::size_t last_occluded_beams_ = 0, occluded_updates_ = 0;
+  std::vector<ClassifiedBeam> occluded_classes_;  // the last scan's beams at the tracked mean
 };
 
 }  // namespace localization

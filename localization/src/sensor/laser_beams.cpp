@@ -28,6 +28,7 @@ std::vector<LaserBeam> select_beams(const world::LaserScan& scan, int max_beams,
     if (b.max_range && !keep_max_range) continue;
     if (b.max_range) r = max_range;
     b.range = r;
+    b.index = i;
     b.angle = s.theta + scan.beam_angle(i);
     b.end_x = s.x + r * std::cos(b.angle);
     b.end_y = s.y + r * std::sin(b.angle);

@@ -2,6 +2,7 @@
 // The beams of one scan that a laser model uses: evenly subsampled, invalid
 // readings dropped, each with its angle and end point in the robot frame.
 
+#include <cstddef>
 #include <vector>
 
 #include "world/measurements.h"
@@ -14,6 +15,7 @@ struct LaserBeam {
   double end_x = 0.0;   // metres, beam end point in the robot frame
   double end_y = 0.0;
   bool max_range = false;  // no return: the reading was >= the effective maximum range
+  std::size_t index = 0;   // the reading's index in the scan
 };
 
 // The maximum range a model uses: `configured` when > 0 and below the scan's,
