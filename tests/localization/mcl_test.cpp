@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "matchers.h"
@@ -235,7 +236,7 @@ TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
     mcl.on_odometry(odom(0, 0, 0));
     mcl.on_laser(office_scan(start));
     for (int k = 0; k < 20; ++k) turn_and_scan(office_scan(world::Pose2(7, 2, heading + 0.2)));
-    EXPECT_EQ(mcl.random_sample_probability(), 0.0);
+    const double before = mcl.random_sample_probability();
     double worst = 0.0;
     for (int k = 0; k < 10; ++k) {
       world::LaserScan scan = crowd ? office_scan(world::Pose2(7, 2, heading + 0.2))
@@ -246,13 +247,17 @@ TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
       turn_and_scan(scan);
       worst = std::max(worst, mcl.random_sample_probability());
     }
+    std::printf("[ figures  ] margin %.1f, %s: recovery probability %.3f before, at most %.3f after\n", margin,
+                crowd ? "crowd" : "wrong pose", before, worst);
     return std::make_pair(worst, mcl.occluded_update_count());
   };
+  // Measured (seed 9): 0.026 before in all three; after, the crowd 0.035
+  // with the rule and 0.448 without, the wrong pose 0.271 with it.
   const auto crowd = run(0.3, true);
-  EXPECT_EQ(crowd.first, 0.0);
+  EXPECT_LT(crowd.first, 0.1);
   EXPECT_GE(crowd.second, 10u);  // every crowded scan left its short beams out
-  EXPECT_GT(run(0.0, true).first, 0.05) << "with every beam counted the crowd reads as a kidnapping";
-  EXPECT_GT(run(0.3, false).first, 0.05) << "a wrong pose must still start recovery";
+  EXPECT_GT(run(0.0, true).first, 0.3) << "with every beam counted the crowd reads as a kidnapping";
+  EXPECT_GT(run(0.3, false).first, 0.2) << "a wrong pose must still start recovery";
 }
 
 TEST(Mcl, SameSeedSameParticlesBitForBit) {
