@@ -313,26 +313,10 @@ bool Mcl::check_odometry(const world::LaserScan& scan, bool reversed, std::size_
   // no check (there is no "previous estimate" to search around).
   const std::size_t kept = before_motion_.size() - std::min(injected_, before_motion_.size());
   if (kept == 0) return false;
-  double max_lw = kMinusInf;
-  for (std::size_t i = 0; i < kept; ++i) max_lw = std::max(max_lw, before_motion_.log_weight[i]);
-  if (!std::isfinite(max_lw)) return false;
-  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sc = 0.0, ss = 0.0;
-  for (std::size_t i = 0; i < kept; ++i) {
-    const double w = std::exp(before_motion_.log_weight[i] - max_lw);
-    const double x = before_motion_.x[i], y = before_motion_.y[i];
-    sw += w;
-    sx += w * x;
-    sy += w * y;
-    sxx += w * x * x;
-    syy += w * y * y;
-    sc += w * std::cos(before_motion_.theta[i]);
-    ss += w * std::sin(before_motion_.theta[i]);
-  }
-  const double mx = sx / sw, my = sy / sw;
-  const double spread = std::sqrt(std::max(0.0, sxx / sw - mx * mx + syy / sw - my * my));
-  if (spread >= config_.tempering_min_spread) return false;
+  const std::optional<world::Pose2> compact = compact_mean(before_motion_, kept, config_.tempering_min_spread);
+  if (!compact) return false;
   ++odometry_checks_;
-  const world::Pose2 previous(mx, my, std::atan2(ss, sc));
+  const world::Pose2 previous = *compact;
   const world::Pose2 best = match_scan(previous, odometry_path_xy_ + p.margin_xy,
                                        std::min(M_PI, odometry_path_theta_ + p.margin_theta));
   const world::Pose2 matched = previous.between(best);
