@@ -46,13 +46,17 @@ TEST(StudyCameras, MoreCamerasLocalizeSoonerUpToAPoint) {
   for (const std::string layout : {"0", "1", "2", "4", "8"}) mean[layout] = mean_convergence_s(layout, dir);
   for (const auto& [layout, s] : mean) std::printf("%s cameras: %.1f s on average\n", layout.c_str(), s);
 
-  // Every doubling helps (measured: 88, 44, 30, 15, 3.8 s).
+  // Every doubling helps (measured: 88, 44, 30, 15, 3.8 s). One camera must
+  // save at least 20 s: a third of the laser-only time at the best start
+  // (53 s), well above the 1-2 s the seed alone moves a mean of five runs.
   EXPECT_LT(mean["1"], mean["0"] - 20.0);
   EXPECT_LT(mean["2"], mean["1"]);
   EXPECT_LT(mean["4"], mean["2"]);
   EXPECT_LT(mean["8"], mean["4"]);
   // Up to a point: the first camera saves more than ten times what each of
-  // cameras five to eight saves.
+  // cameras five to eight saves (measured 44 s against 2.8 s, 16x). Ten is a
+  // choice, not the issue's: an order of magnitude is what "diminishing" means
+  // here, and it leaves room for the seed.
   const double first = mean["0"] - mean["1"];
   const double each_of_last_four = (mean["4"] - mean["8"]) / 4.0;
   EXPECT_GT(first, 10.0 * each_of_last_four);
