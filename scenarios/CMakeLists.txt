@@ -5,6 +5,8 @@ add_library(scenarios
   src/snapshot.cpp
   src/scenario.cpp
   src/runner.cpp
+  src/run_outputs.cpp
+  src/camera_input.cpp
   src/localizer_run.cpp
   src/camera_pipeline.cpp
   src/online_calibration.cpp

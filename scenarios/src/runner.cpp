@@ -1,19 +1,18 @@
 #include "scenarios/runner.h"
 
 #include <algorithm>
-#include <map>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
-#include <iostream>
-#include <limits>
-#include <set>
+#include <map>
+#include <optional>
 #include <sstream>
 
+#include "camera_input.h"
 #include "localizer_run.h"
 #include "online_calibration.h"
+#include "run_outputs.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/recorder.h"
 #include "scenarios/run_profile.h"
@@ -55,171 +54,6 @@ void prepare_out_dir(const RunOptions& o) {
   if (fs::exists(o.out_dir, ec) && !fs::is_empty(o.out_dir, ec)) fs::remove_all(o.out_dir, ec);
 }
 
-// When to draw belief snapshots: the scenario's times, the run's, and every
-// snapshot_interval, in seconds from the start.
-class SnapshotSchedule {
- public:
-  SnapshotSchedule(const Scenario& sc, const RunOptions& opt, double end_s) {
-    times_ = sc.outputs.snapshot_times;
-    times_.insert(times_.end(), opt.snapshot_times.begin(), opt.snapshot_times.end());
-    if (sc.outputs.snapshot_interval_s > 0)
-      for (double t = 0.0; t <= end_s + 1e-9; t += sc.outputs.snapshot_interval_s) times_.push_back(t);
-    std::sort(times_.begin(), times_.end());
-  }
-  // True once for each scan at or after a due time (several due times: one snapshot).
-  bool due(double rel) {
-    if (next_ >= times_.size() || rel + 1e-9 < times_[next_]) return false;
-    while (next_ < times_.size() && rel + 1e-9 >= times_[next_]) ++next_;
-    return true;
-  }
-
- private:
-  std::vector<double> times_;
-  std::size_t next_ = 0;
-};
-
-// Which camera frames go to frames/ (outputs.frames or RunOptions::write_frames):
-// every one, or with RunOptions::frame_times only the frame each camera shows
-// at each of those times (the last at or before it, while the next is not yet
-// due: none while the camera is off). Times from the start, as snapshots'.
-class FrameWriter {
- public:
-  FrameWriter(const Scenario& sc, const RunOptions& opt)
-      : on_(sc.outputs.frames || opt.write_frames), times_(opt.frame_times) {
-    for (const auto& c : sc.cameras) period_s_[c.id] = 1.0 / c.rate_hz;
-    if (on_) fs::create_directories(fs::path(opt.out_dir) / "frames");
-  }
-  void on_frame(const world::CameraFrame& frame, double stamp, double rel, const RunRecorder& rec) const {
-    if (!on_ || !wanted(frame.camera_id, rel)) return;
-    world::write_image_atomically(rec.frame_path(frame.camera_id, stamp), frame.image);
-  }
-
- private:
-  bool wanted(const std::string& camera, double rel) const {
-    if (times_.empty()) return true;
-    const auto period = period_s_.find(camera);
-    const double next = period == period_s_.end() ? 0.0 : period->second;
-    // Frame names hold 0.01 s: a frame named 12.00 may be from 11.995 s on.
-    return std::any_of(times_.begin(), times_.end(),
-                       [&](double t) { return rel <= t + 0.005 && t + 0.005 < rel + next; });
-  }
-  bool on_;
-  std::vector<double> times_;
-  std::map<std::string, double> period_s_;
-};
-
-// Detections of the last 2 s, for the snapshots.
-class RecentDetections {
- public:
-  void add(const world::Detection& d, double stamp) {
-    recent_.push_back(d);
-    drop_before(stamp - kSeconds);
-  }
-  // Those of the kSeconds before `stamp` (none once the cameras stopped seeing the robot).
-  std::vector<world::Detection> list(double stamp) {
-    drop_before(stamp - kSeconds);
-    return {recent_.begin(), recent_.end()};
-  }
-
- private:
-  static constexpr double kSeconds = 2.0;
-  void drop_before(double t) {
-    while (!recent_.empty() && recent_.front().stamp < t) recent_.pop_front();
-  }
-  std::deque<world::Detection> recent_;
-};
-
-// What the cameras saw, to every localizer: a marker found (through the
-// camera's model, a floor detection) or a frame without it (negative
-// evidence), from a rendered frame, an analytic camera or a log's line.
-// Also recorded: events.csv, the snapshots' recent detections and which
-// cameras saw nothing last, and the recorded log's camera line.
-class CameraInput {
- public:
-  CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec, sim::CarmenLogWriter* log,
-              OnlineCalibration* online)
-      : cameras_(cameras), locs_(locs), rec_(rec), log_(log), online_(online) {
-    // Online calibration pairs come from the first localizer that weighs
-    // camera detections (the one the cameras are for), else the first.
-    for (std::size_t i = 0; i < locs.size(); ++i)
-      if (locs[i].weighs_detections()) {
-        calibrating_localizer_ = i;
-        break;
-      }
-  }
-
-  // Camera `camera` processed a frame captured at `capture`; it arrived at
-  // `stamp` (`rel` seconds from the start).
-  void on_frame(const std::string& camera, double capture, const std::optional<cameras::MarkerDetection>& marker,
-                double stamp, double rel) {
-    record_line(camera, capture, marker);
-    if (!cameras_) return;
-    if (marker && online_ && online_->collecting(camera)) {
-      calibrate_online(camera, capture, marker->centre, stamp);
-      return;  // an unknown camera: its frames are no evidence yet
-    }
-    if (marker) empty_.erase(camera);
-    else empty_.insert(camera);
-    if (marker) {
-      flush();
-      if (auto d = cameras_->to_detection(camera, *marker, capture)) on_detection(*d, stamp, rel);
-    } else if (const auto* raster = cameras_->raster(camera)) {
-      // Frames of several cameras captured at one stamp: one pass (flush).
-      if (!empty_rasters_.empty() && empty_stamp_ != capture) flush();
-      empty_rasters_.push_back(raster);
-      empty_stamp_ = capture;
-    }
-  }
-  // The empty frames held back to be weighed together: before any other
-  // measurement, and at the end.
-  void flush() {
-    if (empty_rasters_.empty()) return;
-    for (auto& l : locs_) l.on_empty_frames(empty_rasters_, empty_stamp_);
-    empty_rasters_.clear();
-  }
-  // A floor detection with no camera model to go through (a source without cameras).
-  void on_detection(const world::Detection& d, double stamp, double rel) {
-    rec_.add_detection(d, stamp);
-    recent_.add(d, stamp);
-    const bool learned = cameras_ && cameras_->learned_model(d.camera_id);
-    for (auto& l : locs_) l.on_detection(d, learned, rel);
-  }
-  std::vector<world::Detection> recent(double stamp) { return recent_.list(stamp); }
-  const std::set<std::string>& empty_cameras() const { return empty_; }
-
- private:
-  void calibrate_online(const std::string& camera, double capture, const Eigen::Vector2d& pixel, double stamp) {
-    if (locs_.empty()) return;
-    const auto outcome =
-        online_->on_marker(camera, capture, pixel, locs_[calibrating_localizer_].filter().estimate());
-    if (!outcome) return;
-    if (outcome->calibration) cameras_->set_calibration(camera, *outcome->calibration);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    rec_.add_event({stamp, outcome->calibration ? "calibrated" : "calibration_failed", camera, nan, nan, outcome->message});
-  }
-  // What a camera's detector saw, as a log's camera line.
-  void record_line(const std::string& camera, double at, const std::optional<cameras::MarkerDetection>& mk) {
-    if (!log_) return;
-    sim::PixelDetection p;
-    p.stamp = at;
-    p.camera_id = camera;
-    p.detected = mk.has_value();
-    if (mk) p.u = mk->centre.x(), p.v = mk->centre.y(), p.size_px = std::max(mk->size_px, 1.0), p.confidence = mk->confidence;
-    log_->write_detection(p);
-  }
-
-  CameraPipeline* cameras_;
-  std::vector<LocalizerRun>& locs_;
-  RunRecorder& rec_;
-  sim::CarmenLogWriter* log_;
-  OnlineCalibration* online_;
-  std::size_t calibrating_localizer_ = 0;
-  std::vector<const localization::VisibilityRaster*> empty_rasters_;
-  double empty_stamp_ = 0.0;
-  RecentDetections recent_;
-  std::set<std::string> empty_;  // cameras whose latest frame showed no robot
-};
-
 // Charges the wall time since its previous lap to one stage of the profile,
 // so every second of the run lands in exactly one.
 class StageClock {
@@ -250,161 +84,237 @@ void print_progress(double rel, double end_s, const std::vector<LocalizerRun>& l
   std::fflush(stderr);
 }
 
+std::vector<LocalizerRun> make_localizers(const Scenario& sc) {
+  std::vector<LocalizerRun> locs;
+  for (const auto& spec : sc.localizers) locs.emplace_back(spec, sc);
+  return locs;
+}
+
+RunInfo make_run_info(const Scenario& sc, const sim::MeasurementSource& source) {
+  RunInfo info{sc.name, sc.file, sc.seed, source.description(), {}, 0.0};
+  for (const auto& spec : sc.localizers) info.localizers.push_back(spec.name);
+  return info;
+}
+
 // The run loop: next measurement -> every localizer. `cameras` (may be null)
 // turns frames into detections and supplies the cameras' views; `lines` (may
 // be null) are a log's camera lines, merged in by stamp. `setup_s`: the
 // caller's setup before (the simulator, the cameras' detector training).
-RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt,
-                     CameraPipeline* cameras, const std::vector<sim::PixelDetection>* lines, double setup_s) {
-  prepare_out_dir(opt);
-  const auto wall_start = std::chrono::steady_clock::now();
-  RunProfile profile;
-  profile.setup_s = setup_s;
-  StageClock clock(wall_start);
-  double localizers_s = 0.0;  // every call into the localizers: updates, then bookkeeping
-  std::vector<LocalizerRun> locs;
-  RunInfo info{sc.name, sc.file, sc.seed, source.description(), {}, 0.0};
-  for (const auto& spec : sc.localizers) {
-    locs.emplace_back(spec, sc);
-    info.localizers.push_back(spec.name);
+// Each kind of measurement has its own step; the profile's clock charges
+// every second to one stage.
+class RunLoop {
+ public:
+  RunLoop(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt, CameraPipeline* cameras,
+          const std::vector<sim::PixelDetection>* lines, double setup_s)
+      : source_(source),
+        sc_(sc),
+        opt_(opt),
+        cameras_(cameras),
+        lines_(lines),
+        wall_start_(std::chrono::steady_clock::now()),
+        clock_(wall_start_),
+        locs_(make_localizers(sc)),
+        info_(make_run_info(sc, source)),
+        rec_(opt.out_dir, info_),
+        fit_field_(*sc.map, 1.0),
+        end_s_(opt.stop_at_s >= 0 ? opt.stop_at_s : sc.duration_s),
+        snapshots_(sc, opt, end_s_),
+        frames_(sc, opt),
+        camera_input_(cameras, locs_, rec_, start_log_recorder(), start_online_calibration()),
+        rendered_before_(cameras ? cameras->render_seconds() : 0.0) {
+    profile_.setup_s = setup_s;
+    result_.out_dir = opt.out_dir;
+    result_.localizers = info_.localizers;
+    clock_.lap(profile_.setup_s);
   }
-  RunRecorder rec(opt.out_dir, info);
-  const world::DistanceField fit_field(*sc.map, 1.0);
-  const double end_s = opt.stop_at_s >= 0 ? opt.stop_at_s : sc.duration_s;
-  SnapshotSchedule snapshots(sc, opt, end_s);
-  const FrameWriter frames(sc, opt);
 
-  std::optional<world::Pose2> truth;
-  std::vector<Eigen::Vector2d> true_path;
-  std::ostringstream log;
-  std::optional<sim::CarmenLogWriter> recorder;
-  if (!opt.record_log.empty()) recorder.emplace(log);
-  std::optional<OnlineCalibration> online;
-  if (cameras) online.emplace(sc);
-  CameraInput camera_input(cameras, locs, rec, recorder ? &*recorder : nullptr, online ? &*online : nullptr);
-  std::size_t next_line = 0;
-  const auto feed_lines = [&](double before) {
-    for (; lines && next_line < lines->size() && (*lines)[next_line].stamp < before; ++next_line) {
-      const sim::PixelDetection& p = (*lines)[next_line];
-      std::optional<cameras::MarkerDetection> marker;
-      if (p.detected) marker = cameras::MarkerDetection{{p.u, p.v}, p.size_px, p.confidence};
-      camera_input.on_frame(p.camera_id, p.stamp, marker, p.stamp, p.stamp - info.start_stamp);
+  RunResult run() {
+    for (;;) {
+      const std::optional<world::Measurement> m = source_.next();
+      clock_.lap(profile_.simulation_s);
+      if (!m) break;
+      if (opt_.stop && opt_.stop->load(std::memory_order_relaxed)) {
+        result_.interrupted = true;
+        break;
+      }
+      if (!step(*m)) break;
     }
-  };
-  RunResult result;
-  result.out_dir = opt.out_dir;
-  result.localizers = info.localizers;
-  double last_stamp = 0.0, next_progress = 0.0;
-  bool first = true;
-  const double rendered_before = cameras ? cameras->render_seconds() : 0.0;
-  clock.lap(profile.setup_s);
+    feed_lines(std::nextafter(last_stamp_, HUGE_VAL));  // those of the last stamp
+    camera_input_.flush();
+    clock_.lap(localizers_s_);
+    if (opt_.progress) std::fprintf(stderr, "\n");
+    return finish();
+  }
 
-  for (;;) {
-    const std::optional<world::Measurement> m = source.next();
-    clock.lap(profile.simulation_s);
-    if (!m) break;
-    if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
-      result.interrupted = true;
-      break;
-    }
-    const double stamp = world::stamp_of(*m);
-    if (first) {
-      info.start_stamp = stamp;
-      rec.set_start_stamp(stamp);
-      first = false;
+ private:
+  sim::CarmenLogWriter* start_log_recorder() {
+    if (!opt_.record_log.empty()) log_writer_.emplace(log_);
+    return log_writer_ ? &*log_writer_ : nullptr;
+  }
+  OnlineCalibration* start_online_calibration() {
+    if (cameras_) online_.emplace(sc_);
+    return online_ ? &*online_ : nullptr;
+  }
+
+  // One measurement to the localizers; false: past the stop time.
+  bool step(const world::Measurement& m) {
+    const double stamp = world::stamp_of(m);
+    if (first_) {
+      info_.start_stamp = stamp;
+      rec_.set_start_stamp(stamp);
+      first_ = false;
     }
     // Snapshot, progress and stop times count from the first stamp (a log's are epoch seconds).
-    const double rel = stamp - info.start_stamp;
-    if (rel > end_s + 1e-9 && opt.stop_at_s >= 0) break;
-    last_stamp = std::max(last_stamp, stamp);  // a late camera's frame carries its capture stamp
+    const double rel = stamp - info_.start_stamp;
+    if (rel > end_s_ + 1e-9 && opt_.stop_at_s >= 0) return false;
+    last_stamp_ = std::max(last_stamp_, stamp);  // a late camera's frame carries its capture stamp
     // A log's camera lines of earlier stamps, after everything else of their
     // stamp (as the simulator's frames come after its odometry and scan).
     feed_lines(stamp);
     // Empty frames wait for the other cameras' frames of their stamp only.
-    if (!std::holds_alternative<world::CameraFrame>(*m)) camera_input.flush();
-    clock.lap(localizers_s);
-    if (recorder) recorder->write(*m);
-    clock.lap(profile.writing_s);
-    if (auto* gt = std::get_if<world::GroundTruth>(&*m)) {
-      truth = gt->pose;
-    } else if (auto* od = std::get_if<world::OdometryReading>(&*m)) {
-      for (auto& l : locs) l.on_odometry(*od);
-      clock.lap(localizers_s);
-    } else if (auto* ev = std::get_if<world::Event>(&*m)) {
-      rec.add_event(*ev);
-      if (cameras) cameras->on_event(*ev);
-    } else if (auto* det = std::get_if<world::Detection>(&*m)) {
+    if (!std::holds_alternative<world::CameraFrame>(m)) camera_input_.flush();
+    clock_.lap(localizers_s_);
+    if (log_writer_) log_writer_->write(m);
+    clock_.lap(profile_.writing_s);
+    if (auto* gt = std::get_if<world::GroundTruth>(&m)) {
+      truth_ = gt->pose;
+    } else if (auto* od = std::get_if<world::OdometryReading>(&m)) {
+      for (auto& l : locs_) l.on_odometry(*od);
+      clock_.lap(localizers_s_);
+    } else if (auto* ev = std::get_if<world::Event>(&m)) {
+      rec_.add_event(*ev);
+      if (cameras_) cameras_->on_event(*ev);
+    } else if (auto* det = std::get_if<world::Detection>(&m)) {
       // An analytic camera's pixel goes through the camera's model like a frame's.
-      if (cameras) camera_input.on_frame(det->camera_id, det->stamp, cameras::MarkerDetection{det->pixel, 0.0, 1.0}, stamp, rel);
-      else camera_input.on_detection(*det, stamp, rel);
-    } else if (auto* fr = std::get_if<world::CameraFrame>(&*m)) {
-      frames.on_frame(*fr, stamp, rel, rec);
-      clock.lap(profile.writing_s);
-      // A frame arrives only while its camera is on: without the robot, it is evidence too.
-      if (cameras) {
-        const std::optional<cameras::MarkerDetection> marker = cameras->find_marker(*fr);
-        clock.lap(profile.detection_s);
-        camera_input.on_frame(fr->camera_id, fr->stamp, marker, stamp, rel);
-        clock.lap(localizers_s);
-      }
-    } else if (auto* scan = std::get_if<world::LaserScan>(&*m)) {
-      ++result.laser_scans;
-      if (truth) true_path.push_back(truth->translation());
-      for (std::size_t i = 0; i < locs.size(); ++i) {
-        const MetricsRow row = locs[i].on_scan(*scan, stamp, rel, truth, fit_field);
-        clock.lap(localizers_s);
-        rec.add_row(i, row);
-        clock.lap(profile.writing_s);
-      }
-      if (snapshots.due(rel)) {
-        SnapshotScene scene{rel, &sc, scan, truth, &true_path, camera_input.recent(stamp), {}, {}, camera_input.empty_cameras()};
-        if (cameras) scene.cameras = cameras->views();
-        for (const auto& v : scene.cameras)
-          if (cameras->learned_model(v.id)) scene.learned_cameras.insert(v.id);
-        for (const auto& l : locs)
-          world::write_image_atomically(rec.snapshot_path(l.name(), rel),
-                                        draw_snapshot(l.snapshot(scene), sc.outputs.pixels_per_metre));
-        clock.lap(profile.writing_s);
-      }
-      if (opt.progress && rel >= next_progress) {
-        print_progress(rel, end_s, locs, rec, truth.has_value());
-        next_progress = rel + std::max(1.0, 0.05 * end_s);
-      }
-      clock.lap(profile.bookkeeping_s);
+      if (cameras_)
+        camera_input_.on_frame(det->camera_id, det->stamp, cameras::MarkerDetection{det->pixel, 0.0, 1.0}, stamp, rel);
+      else
+        camera_input_.on_detection(*det, stamp, rel);
+    } else if (auto* fr = std::get_if<world::CameraFrame>(&m)) {
+      on_frame(*fr, stamp, rel);
+    } else if (auto* scan = std::get_if<world::LaserScan>(&m)) {
+      on_scan(*scan, stamp, rel);
+    }
+    return true;
+  }
+
+  // A frame arrives only while its camera is on: without the robot, it is evidence too.
+  void on_frame(const world::CameraFrame& fr, double stamp, double rel) {
+    frames_.on_frame(fr, stamp, rel, rec_);
+    clock_.lap(profile_.writing_s);
+    if (!cameras_) return;
+    const std::optional<cameras::MarkerDetection> marker = cameras_->find_marker(fr);
+    clock_.lap(profile_.detection_s);
+    camera_input_.on_frame(fr.camera_id, fr.stamp, marker, stamp, rel);
+    clock_.lap(localizers_s_);
+  }
+
+  void on_scan(const world::LaserScan& scan, double stamp, double rel) {
+    ++result_.laser_scans;
+    if (truth_) true_path_.push_back(truth_->translation());
+    for (std::size_t i = 0; i < locs_.size(); ++i) {
+      const MetricsRow row = locs_[i].on_scan(scan, stamp, rel, truth_, fit_field_);
+      clock_.lap(localizers_s_);
+      rec_.add_row(i, row);
+      clock_.lap(profile_.writing_s);
+    }
+    if (snapshots_.due(rel)) {
+      write_snapshots(scan, stamp, rel);
+      clock_.lap(profile_.writing_s);
+    }
+    if (opt_.progress && rel >= next_progress_) {
+      print_progress(rel, end_s_, locs_, rec_, truth_.has_value());
+      next_progress_ = rel + std::max(1.0, 0.05 * end_s_);
+    }
+    clock_.lap(profile_.bookkeeping_s);
+  }
+
+  void write_snapshots(const world::LaserScan& scan, double stamp, double rel) {
+    SnapshotScene scene{rel, &sc_, &scan, truth_, &true_path_, camera_input_.recent(stamp), {}, {},
+                        camera_input_.empty_cameras()};
+    if (cameras_) scene.cameras = cameras_->views();
+    for (const auto& v : scene.cameras)
+      if (cameras_->learned_model(v.id)) scene.learned_cameras.insert(v.id);
+    for (const auto& l : locs_)
+      world::write_image_atomically(rec_.snapshot_path(l.name(), rel),
+                                    draw_snapshot(l.snapshot(scene), sc_.outputs.pixels_per_metre));
+  }
+
+  // A log's camera lines stamped before `before`, as frames' detector output.
+  void feed_lines(double before) {
+    for (; lines_ && next_line_ < lines_->size() && (*lines_)[next_line_].stamp < before; ++next_line_) {
+      const sim::PixelDetection& p = (*lines_)[next_line_];
+      std::optional<cameras::MarkerDetection> marker;
+      if (p.detected) marker = cameras::MarkerDetection{{p.u, p.v}, p.size_px, p.confidence};
+      camera_input_.on_frame(p.camera_id, p.stamp, marker, p.stamp, p.stamp - info_.start_stamp);
     }
   }
-  feed_lines(std::nextafter(last_stamp, HUGE_VAL));  // those of the last stamp
-  camera_input.flush();
-  clock.lap(localizers_s);
-  if (opt.progress) std::fprintf(stderr, "\n");
-  result.sim_seconds = last_stamp - info.start_stamp;
-  profile.rendering_s = cameras ? cameras->render_seconds() - rendered_before : 0.0;
-  profile.simulation_s -= profile.rendering_s;  // the simulator renders the frames in next()
-  for (const auto& l : locs) {
-    profile.localizers.push_back(l.profile());
-    // Their one-time work inside the updates (ray tables) counts as setup;
-    // what they did besides updating (estimates, metrics rows) as bookkeeping.
-    profile.setup_s += l.setup_seconds_in_updates();
-    localizers_s -= l.setup_seconds_in_updates() + l.profile().update_s;
+
+  // The profile's totals, summary.json and the other files of the run's end.
+  RunResult finish() {
+    result_.sim_seconds = last_stamp_ - info_.start_stamp;
+    profile_.rendering_s = cameras_ ? cameras_->render_seconds() - rendered_before_ : 0.0;
+    profile_.simulation_s -= profile_.rendering_s;  // the simulator renders the frames in next()
+    for (const auto& l : locs_) {
+      profile_.localizers.push_back(l.profile());
+      // Their one-time work inside the updates (ray tables) counts as setup;
+      // what they did besides updating (estimates, metrics rows) as bookkeeping.
+      profile_.setup_s += l.setup_seconds_in_updates();
+      localizers_s_ -= l.setup_seconds_in_updates() + l.profile().update_s;
+    }
+    profile_.bookkeeping_s += localizers_s_;
+    profile_.total_s = profile_.setup_s + profile_.simulation_s + profile_.rendering_s + profile_.detection_s +
+                       profile_.bookkeeping_s + profile_.writing_s;
+    for (const auto& l : profile_.localizers) profile_.total_s += l.update_s;
+    result_.profile = profile_;
+    std::vector<LocalizerSummary> figures;
+    for (const auto& l : locs_) figures.push_back(l.figures());
+    std::map<std::string, double> numbers = opt_.summary_numbers;
+    // From the first measurement's preparation on, without the caller's setup (the profile has it).
+    result_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    numbers["realtime_factor"] = result_.sim_seconds / std::max(result_.wall_seconds, 1e-9);
+    rec_.set_profile(profile_, opt_.profile_in_summary);
+    result_.summaries = rec_.finish(result_.sim_seconds, result_.wall_seconds, numbers, figures, !result_.interrupted);
+    if (log_writer_ && !result_.interrupted) world::write_file_atomically(opt_.record_log, log_.str());
+    // The cameras the run calibrated itself, as `dsmcl calibrate` writes them.
+    if (online_ && !online_->calibrated().cameras.empty())
+      cameras::write_calibration_file((fs::path(opt_.out_dir) / "calibration.yaml").string(), online_->calibrated());
+    return result_;
   }
-  profile.bookkeeping_s += localizers_s;
-  profile.total_s = profile.setup_s + profile.simulation_s + profile.rendering_s + profile.detection_s +
-                    profile.bookkeeping_s + profile.writing_s;
-  for (const auto& l : profile.localizers) profile.total_s += l.update_s;
-  result.profile = profile;
-  std::vector<LocalizerSummary> figures;
-  for (const auto& l : locs) figures.push_back(l.figures());
-  std::map<std::string, double> numbers = opt.summary_numbers;
-  // From the first measurement's preparation on, without the caller's setup (the profile has it).
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  numbers["realtime_factor"] = result.sim_seconds / std::max(result.wall_seconds, 1e-9);
-  rec.set_profile(profile, opt.profile_in_summary);
-  result.summaries = rec.finish(result.sim_seconds, result.wall_seconds, numbers, figures, !result.interrupted);
-  if (recorder && !result.interrupted) world::write_file_atomically(opt.record_log, log.str());
-  // The cameras the run calibrated itself, as `dsmcl calibrate` writes them.
-  if (online && !online->calibrated().cameras.empty())
-    cameras::write_calibration_file((fs::path(opt.out_dir) / "calibration.yaml").string(), online->calibrated());
-  return result;
+
+  sim::MeasurementSource& source_;
+  const Scenario& sc_;
+  const RunOptions& opt_;
+  CameraPipeline* cameras_;
+  const std::vector<sim::PixelDetection>* lines_;
+  const std::chrono::steady_clock::time_point wall_start_;
+  RunProfile profile_;
+  StageClock clock_;
+  double localizers_s_ = 0.0;  // every call into the localizers: updates, then bookkeeping
+  std::vector<LocalizerRun> locs_;
+  RunInfo info_;
+  RunRecorder rec_;
+  const world::DistanceField fit_field_;
+  const double end_s_;
+  SnapshotSchedule snapshots_;
+  const FrameWriter frames_;
+  std::ostringstream log_;                         // the recorded CARMEN log, written at the end
+  std::optional<sim::CarmenLogWriter> log_writer_;  // with RunOptions::record_log
+  std::optional<OnlineCalibration> online_;        // with cameras
+  CameraInput camera_input_;
+  const double rendered_before_;
+  std::optional<world::Pose2> truth_;
+  std::vector<Eigen::Vector2d> true_path_;
+  RunResult result_;
+  std::size_t next_line_ = 0;
+  double last_stamp_ = 0.0, next_progress_ = 0.0;
+  bool first_ = true;
+};
+
+RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt,
+                     CameraPipeline* cameras, const std::vector<sim::PixelDetection>* lines, double setup_s) {
+  prepare_out_dir(opt);
+  return RunLoop(source, sc, opt, cameras, lines, setup_s).run();
 }
 
 }  // namespace

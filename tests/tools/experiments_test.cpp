@@ -66,6 +66,20 @@ TEST(Statistics, MeanWithTInterval) {
   EXPECT_TRUE(std::isnan(ex::mean_t_interval({}).mean));
 }
 
+TEST(Statistics, AFloorCutsTheIntervalNotTheMean) {
+  // symmetric_corridor's camera localizer: nine seeds at 0 s, one late.
+  const std::vector<double> times = {0, 0, 0, 0, 0, 0, 0, 0, 0, 3.1};
+  const ex::Estimate free = ex::mean_t_interval(times);
+  ASSERT_TRUE(free.low && free.high);
+  EXPECT_LT(*free.low, 0.0);
+  const ex::Estimate cut = ex::mean_t_interval(times, 0.0);
+  EXPECT_DOUBLE_EQ(cut.mean, free.mean);
+  EXPECT_DOUBLE_EQ(*cut.low, 0.0);
+  EXPECT_DOUBLE_EQ(*cut.high, *free.high);
+  // A floor below the interval changes nothing.
+  EXPECT_DOUBLE_EQ(*ex::mean_t_interval({10, 11, 12}, 0.0).low, *ex::mean_t_interval({10, 11, 12}).low);
+}
+
 TEST(Statistics, WilsonScoreInterval) {
   const ex::Share half = ex::wilson_interval(5, 10);
   EXPECT_DOUBLE_EQ(half.share, 0.5);
@@ -174,15 +188,15 @@ TEST(Aggregate, GroupsByConditionAndLocalizerInOrder) {
             "convergence_time_high_s,error_after_convergence_m,error_after_convergence_low_m,"
             "error_after_convergence_high_m,kidnaps,recovered,recovered_share,recovery_time_s,recovery_time_low_s,"
             "recovery_time_high_s");
-  EXPECT_NE(csv.find("\noffice,kld,localizers.0.max_particles=3000,3000,3,2,0.6667,0.2077,0.9385,3.000,-9.706,15.706,"
-                     "0.0300,"),
+  EXPECT_NE(csv.find("\noffice,kld,localizers.0.max_particles=3000,3000,3,2,0.6667,0.2077,0.9385,3.000,0.000,15.706,"
+                     "0.0300,0.0000,0.1571,"),  // intervals cut at 0 (mean_t_interval floor)
             std::string::npos)
       << csv;
   EXPECT_NE(csv.find("\noffice,fixed,localizers.0.max_particles=3000,3000,3,1,0.3333,0.0615,0.7923,1.000,,,0.0100,,,0,0,,,,\n"),
             std::string::npos)
       << csv;
   const std::string md = ex::table_markdown(a);
-  EXPECT_NE(md.find("| kld | localizers.0.max_particles=3000 | 3 | 2/3 = 67% [21, 94] | 3.00 [-9.71, 15.71] |"),
+  EXPECT_NE(md.find("| kld | localizers.0.max_particles=3000 | 3 | 2/3 = 67% [21, 94] | 3.00 [0.00, 15.71] | 0.030 [0.000, 0.157] |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("Wilson's score interval"), std::string::npos);

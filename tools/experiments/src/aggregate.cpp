@@ -118,10 +118,10 @@ TableRow make_row(const GroupKey& key, const std::vector<const LocalizerFigures*
       if (r) recoveries.push_back(*r);
     }
   row.recovered = wilson_interval(recoveries.size(), kidnaps);
-  row.recovery_time_s = mean_t_interval(recoveries);
+  row.recovery_time_s = mean_t_interval(recoveries, 0.0);
   row.converged = wilson_interval(times.size(), figures.size());
-  row.convergence_time_s = mean_t_interval(times);
-  row.error_after_convergence_m = mean_t_interval(errors);
+  row.convergence_time_s = mean_t_interval(times, 0.0);
+  row.error_after_convergence_m = mean_t_interval(errors, 0.0);
   return row;
 }
 
@@ -262,7 +262,7 @@ std::string table_markdown(const Aggregate& a) {
     out << '\n';
   }
   out << "\nMeans with 95% confidence intervals in brackets: Student's t over the converged seeds for the "
-         "convergence time and the RMS position error after convergence (no interval with fewer than 2), "
+         "convergence time and the RMS position error after convergence (no interval with fewer than 2; cut at 0), "
          "Wilson's score interval for the share of seeds converged. Converged: the position error stays below "
       << fmt(scenarios::kConvergedBelowM, "%.1f") << " m from then on (scenarios/metrics.h).\n";
   if (kidnaps)

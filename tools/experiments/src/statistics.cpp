@@ -71,7 +71,7 @@ double t_quantile(double p, double df) {
   return 0.5 * (lo + hi);
 }
 
-Estimate mean_t_interval(const std::vector<double>& values) {
+Estimate mean_t_interval(const std::vector<double>& values, double floor) {
   Estimate e;
   double sum = 0.0;
   for (double v : values)
@@ -87,7 +87,7 @@ Estimate mean_t_interval(const std::vector<double>& values) {
     if (std::isfinite(v)) ss += (v - e.mean) * (v - e.mean);
   const double n = static_cast<double>(e.n);
   const double half = t_quantile(0.975, n - 1.0) * std::sqrt(ss / (n - 1.0)) / std::sqrt(n);
-  e.low = e.mean - half;
+  e.low = std::max(e.mean - half, floor);
   e.high = e.mean + half;
   return e;
 }

@@ -4,6 +4,7 @@
 // Wilson's score interval for shares.
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -23,8 +24,12 @@ struct Estimate {
 };
 
 // Mean and t interval mean +- t(0.975, n-1) s / sqrt(n) of the finite
-// values (NaN and infinities left out). n = 0: mean NaN.
-Estimate mean_t_interval(const std::vector<double>& values);
+// values (NaN and infinities left out). n = 0: mean NaN. For a quantity
+// that cannot go below `floor` (a time, an error: 0) the interval is cut
+// there, as the figure's band is: skewed samples (most seeds at 0 s, one
+// late) otherwise give a low end below 0.
+Estimate mean_t_interval(const std::vector<double>& values,
+                         double floor = -std::numeric_limits<double>::infinity());
 
 // A share k/n with Wilson's 95% score interval (Wilson 1927; Agresti & Coull
 // 1998): unlike the normal approximation it stays inside [0, 1] and does not

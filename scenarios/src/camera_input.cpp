@@ -1,0 +1,88 @@
+#include "camera_input.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace scenarios {
+
+void RecentDetections::add(const world::Detection& d, double stamp) {
+  recent_.push_back(d);
+  drop_before(stamp - kSeconds);
+}
+
+std::vector<world::Detection> RecentDetections::list(double stamp) {
+  drop_before(stamp - kSeconds);
+  return {recent_.begin(), recent_.end()};
+}
+
+void RecentDetections::drop_before(double t) {
+  while (!recent_.empty() && recent_.front().stamp < t) recent_.pop_front();
+}
+
+CameraInput::CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec,
+                         sim::CarmenLogWriter* log, OnlineCalibration* online)
+    : cameras_(cameras), locs_(locs), rec_(rec), log_(log), online_(online) {
+  // Online calibration pairs come from the first localizer that weighs
+  // camera detections (the one the cameras are for), else the first.
+  for (std::size_t i = 0; i < locs.size(); ++i)
+    if (locs[i].weighs_detections()) {
+      calibrating_localizer_ = i;
+      break;
+    }
+}
+
+void CameraInput::on_frame(const std::string& camera, double capture,
+                           const std::optional<cameras::MarkerDetection>& marker, double stamp, double rel) {
+  record_line(camera, capture, marker);
+  if (!cameras_) return;
+  if (marker && online_ && online_->collecting(camera)) {
+    calibrate_online(camera, capture, marker->centre, stamp);
+    return;  // an unknown camera: its frames are no evidence yet
+  }
+  if (marker) empty_.erase(camera);
+  else empty_.insert(camera);
+  if (marker) {
+    flush();
+    if (auto d = cameras_->to_detection(camera, *marker, capture)) on_detection(*d, stamp, rel);
+  } else if (const auto* raster = cameras_->raster(camera)) {
+    // Frames of several cameras captured at one stamp: one pass (flush).
+    if (!empty_rasters_.empty() && empty_stamp_ != capture) flush();
+    empty_rasters_.push_back(raster);
+    empty_stamp_ = capture;
+  }
+}
+
+void CameraInput::flush() {
+  if (empty_rasters_.empty()) return;
+  for (auto& l : locs_) l.on_empty_frames(empty_rasters_, empty_stamp_);
+  empty_rasters_.clear();
+}
+
+void CameraInput::on_detection(const world::Detection& d, double stamp, double rel) {
+  rec_.add_detection(d, stamp);
+  recent_.add(d, stamp);
+  const bool learned = cameras_ && cameras_->learned_model(d.camera_id);
+  for (auto& l : locs_) l.on_detection(d, learned, rel);
+}
+
+void CameraInput::calibrate_online(const std::string& camera, double capture, const Eigen::Vector2d& pixel,
+                                   double stamp) {
+  if (locs_.empty()) return;
+  const auto outcome = online_->on_marker(camera, capture, pixel, locs_[calibrating_localizer_].filter().estimate());
+  if (!outcome) return;
+  if (outcome->calibration) cameras_->set_calibration(camera, *outcome->calibration);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  rec_.add_event({stamp, outcome->calibration ? "calibrated" : "calibration_failed", camera, nan, nan, outcome->message});
+}
+
+void CameraInput::record_line(const std::string& camera, double at, const std::optional<cameras::MarkerDetection>& mk) {
+  if (!log_) return;
+  sim::PixelDetection p;
+  p.stamp = at;
+  p.camera_id = camera;
+  p.detected = mk.has_value();
+  if (mk) p.u = mk->centre.x(), p.v = mk->centre.y(), p.size_px = std::max(mk->size_px, 1.0), p.confidence = mk->confidence;
+  log_->write_detection(p);
+}
+
+}  // namespace scenarios
