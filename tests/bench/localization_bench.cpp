@@ -18,6 +18,7 @@
 #include "localization/thread_pool.h"
 #include "office_driver.h"
 #include "world/generators.h"
+#include "world/random.h"
 
 namespace {
 
@@ -155,6 +156,18 @@ void BM_RayTableBuild(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RayTableBuild)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The normal samplers, in ns per normal (the motion model draws three per
+// particle per update).
+template <double (*sampler)(std::mt19937_64&)>
+void normal_sampler(benchmark::State& state) {
+  std::mt19937_64 rng(1);
+  for (auto _ : state) benchmark::DoNotOptimize(sampler(rng));
+}
+void BM_NormalPolar(benchmark::State& state) { normal_sampler<world::standard_normal>(state); }
+void BM_NormalZiggurat(benchmark::State& state) { normal_sampler<world::standard_normal_ziggurat>(state); }
+BENCHMARK(BM_NormalPolar);
+BENCHMARK(BM_NormalZiggurat);
 
 // Motion + likelihood-field sensor update + low-variance resampling at a
 // fixed count (KLD off), tracking in the default office; and the same without the odometry check (issue 16; on by default). The 50

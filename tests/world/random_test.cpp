@@ -58,4 +58,57 @@ TEST(Random, SameNumbersOnEveryStandardLibrary) {
   EXPECT_EQ(k, 136u);
 }
 
+// The ziggurat against the closed form: moments to the fourth (a wrong
+// layer or wedge shows in the kurtosis), and the CDF at points that fall in
+// the fast path, the wedges and the tail beyond 3.654.
+TEST(Random, ZigguratMomentsAreTheNormals) {
+  std::mt19937_64 rng(7);
+  const int n = 1000000;
+  double s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = world::standard_normal_ziggurat(rng);
+    s1 += z, s2 += z * z, s3 += z * z * z, s4 += z * z * z * z;
+  }
+  // Standard errors over 10^6: mean 0.001, E z^2 0.0014, E z^3 0.0039, E z^4 0.0096.
+  EXPECT_NEAR(s1 / n, 0.0, 0.005);
+  EXPECT_NEAR(s2 / n, 1.0, 0.007);
+  EXPECT_NEAR(s3 / n, 0.0, 0.02);
+  EXPECT_NEAR(s4 / n, 3.0, 0.05);
+}
+
+TEST(Random, ZigguratFollowsTheNormalCdf) {
+  std::mt19937_64 rng(11);
+  const int n = 1000000;
+  const std::vector<double> at = {-3.8, -3.0, -2.0, -1.0, -0.3, 0.0, 0.2, 1.0, 2.5, 3.654, 4.0};
+  std::vector<int> below(at.size(), 0);
+  for (int i = 0; i < n; ++i) {
+    const double z = world::standard_normal_ziggurat(rng);
+    for (std::size_t k = 0; k < at.size(); ++k) below[k] += z < at[k];
+  }
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const double p = 0.5 * std::erfc(-at[k] / std::sqrt(2.0));
+    const double sd = std::sqrt(p * (1.0 - p) / n);
+    EXPECT_NEAR(below[k] / static_cast<double>(n), p, 5.0 * sd + 1e-6) << "at " << at[k];
+  }
+}
+
+TEST(Random, ZigguratReachesFarIntoTheTail) {
+  // P(|z| > 4.5) = 6.8e-6: 27 expected in 4 million (sd 5.2).
+  std::mt19937_64 rng(5);
+  int beyond = 0;
+  for (int i = 0; i < 4000000; ++i) beyond += std::abs(world::standard_normal_ziggurat(rng)) > 4.5;
+  EXPECT_GT(beyond, 10);
+  EXPECT_LT(beyond, 50);
+}
+
+TEST(Random, ZigguratGivesTheSameNumbersOnEveryStandardLibrary) {
+  // Pinned like the polar method's: the tables come from std::exp and
+  // std::log, so the last bit may differ outside glibc.
+  std::mt19937_64 rng(42);
+  const double expected[] = {0x1.63484f0f8dd2fp-1,    // 0.693911047600443
+                             0x1.9e550f30f76ccp-1,    // 0.809242701270443
+                             -0x1.16a15bb1abfaap+1};  // -2.176799260858350
+  for (double e : expected) EXPECT_NEAR(world::standard_normal_ziggurat(rng), e, 1e-15);
+}
+
 }  // namespace

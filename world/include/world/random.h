@@ -17,6 +17,17 @@ double uniform01(std::mt19937_64& rng);
 // Standard normal N(0, 1) by Marsaglia's polar method (one value per call).
 double standard_normal(std::mt19937_64& rng);
 
+// Standard normal N(0, 1) by the ziggurat method with 256 layers (Marsaglia
+// and Tsang 2000, with Doornik's 2005 fix: the layer index and the uniform
+// come from disjoint bits of one 64-bit draw). 98.8% of calls take one draw,
+// a multiply and a compare; the polar method takes 2.5 draws, a log, a sqrt
+// and a division (BM_NormalZiggurat, BM_NormalPolar). The tables are
+// computed once with std::exp and std::log (correctly rounded in glibc, as
+// above). Not yet drawn by the filter: the motion model on it makes a
+// 2000-particle update 40% cheaper, and changes every run's realisation,
+// which some per-seed accuracy tests pin (localization/README.md, "Measured").
+double standard_normal_ziggurat(std::mt19937_64& rng);
+
 // Uniform integer in [0, count); count 0 throws std::invalid_argument
 // (count < 2^53: the bias is below 2^-53 x count).
 std::size_t uniform_index(std::mt19937_64& rng, std::size_t count);
