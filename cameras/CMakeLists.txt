@@ -21,4 +21,4 @@ add_library(cameras
 target_include_directories(cameras PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cameras
   PUBLIC world Eigen3::Eigen opencv_core opencv_imgproc opencv_ml
-  PRIVATE opencv_imgcodecs opencv_calib3d PkgConfig::OSMESA)
+  PRIVATE opencv_calib3d PkgConfig::OSMESA)

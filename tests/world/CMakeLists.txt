@@ -11,6 +11,7 @@ add_executable(world_tests
   atomic_file_test.cpp
   mapping_test.cpp
   random_test.cpp
+  png_encoder_test.cpp
 )
-target_link_libraries(world_tests PRIVATE world test_common GTest::gtest_main GTest::gmock)
+target_link_libraries(world_tests PRIVATE world test_common opencv_imgcodecs GTest::gtest_main GTest::gmock)
 gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 60)

@@ -5,9 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <stdexcept>
 #include <vector>
+
+#include "image_codecs.h"
+#include "world/png_encoder.h"
 
 namespace world {
 
@@ -33,13 +36,11 @@ void write_file_atomically(const std::string& path, const std::string& contents)
 
 void write_image_atomically(const std::string& path, const cv::Mat& image) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  std::vector<unsigned char> buf;
-  bool ok = false;
-  try {
-    ok = !ext.empty() && cv::imencode(ext, image, buf);
-  } catch (const cv::Exception&) {
-    ok = false;  // no encoder for that extension
+  if (ext == ".png" || ext == ".PNG") {
+    if (std::optional<std::string> png = encode_png(image)) return write_file_atomically(path, *png);
   }
+  std::vector<unsigned char> buf;
+  const bool ok = !ext.empty() && image_codecs::encode(ext, image, buf);
   if (!ok) throw std::runtime_error(path + ": cannot encode image as '" + ext + "'");
   write_file_atomically(path, std::string(buf.begin(), buf.end()));
 }

@@ -6,10 +6,10 @@
 #include <cstring>
 #include <fstream>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <unistd.h>
 
+#include "image_codecs.h"
 #include "world/atomic_file.h"
 #include "world/grid_limits.h"
 #include "world/input_error.h"
@@ -40,7 +40,7 @@ cv::Mat imread_quietly(const std::string& path, std::string& complaints) {
   std::FILE* capture = std::tmpfile();
   const int saved = capture ? ::dup(STDERR_FILENO) : -1;
   if (saved >= 0) ::dup2(::fileno(capture), STDERR_FILENO);
-  cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  cv::Mat img = image_codecs::read_grayscale(path);
   if (saved >= 0) {
     std::fflush(stderr);
     ::dup2(saved, STDERR_FILENO);

@@ -1,0 +1,19 @@
+#pragma once
+// OpenCV's image codecs (cv::imencode, cv::imread), loaded on first use from
+// the module image_codecs_module.cpp builds. Linked directly,
+// libopencv_imgcodecs brings about 137 shared libraries (GDAL among them)
+// that cost every process about 0.14 CPU s at start-up, and most processes
+// (a sweep's runs without snapshots, the tests) never touch an image file.
+
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+namespace world::image_codecs {
+
+// cv::imencode; false when OpenCV has no encoder for `ext` (".png").
+bool encode(const std::string& ext, const cv::Mat& image, std::vector<unsigned char>& out);
+// cv::imread(path, cv::IMREAD_GRAYSCALE); empty when it cannot.
+cv::Mat read_grayscale(const std::string& path);
+
+}  // namespace world::image_codecs
