@@ -40,6 +40,8 @@ const Module& module() {
 
 }  // namespace
 
+void load() { module(); }
+
 bool encode(const std::string& ext, const cv::Mat& image, std::vector<unsigned char>& out) {
   return module().encode(ext, image, out);
 }

@@ -11,6 +11,9 @@
 
 namespace world::image_codecs {
 
+// Loads the module now; throws std::runtime_error when it cannot (the other
+// two load it on first use).
+void load();
 // cv::imencode; false when OpenCV has no encoder for `ext` (".png").
 bool encode(const std::string& ext, const cv::Mat& image, std::vector<unsigned char>& out);
 // cv::imread(path, cv::IMREAD_GRAYSCALE); empty when it cannot.

@@ -36,6 +36,7 @@ struct ImageSize {
 // stderr, which would make a second line beside ours: captured here instead
 // and returned in `complaints` (one line) for the message.
 cv::Mat imread_quietly(const std::string& path, std::string& complaints) {
+  image_codecs::load();  // a failure to load must not leave stderr captured
   std::fflush(stderr);
   std::FILE* capture = std::tmpfile();
   const int saved = capture ? ::dup(STDERR_FILENO) : -1;
