@@ -19,7 +19,7 @@ double standard_normal(std::mt19937_64& rng);
 
 // Standard normal N(0, 1) by the ziggurat method with 256 layers (Marsaglia
 // and Tsang 2000, with Doornik's 2005 fix: the layer index and the uniform
-// come from disjoint bits of one 64-bit draw). 98.8% of calls take one draw,
+// come from disjoint bits of one 64-bit draw). 98.5% of calls take one draw,
 // a multiply and a compare; the polar method takes 2.5 draws, a log, a sqrt
 // and a division (BM_NormalZiggurat, BM_NormalPolar). The tables are
 // computed once with std::exp and std::log (correctly rounded in glibc, as
