@@ -3,7 +3,8 @@
 // the module image_codecs_module.cpp builds. Linked directly,
 // libopencv_imgcodecs brings about 137 shared libraries (GDAL among them)
 // that cost every process about 0.14 CPU s at start-up, and most processes
-// (a sweep's runs without snapshots, the tests) never touch an image file.
+// never read a map image or write anything but PNG (world/png_encoder.h
+// writes that without OpenCV).
 
 #include <opencv2/core/mat.hpp>
 #include <string>
