@@ -1,7 +1,14 @@
+# The script tests run the dsmcl binary many times: a sanitizer build runs it
+# 3-10x slower (dsmcl_cli: 61 s normally, past 300 s under ASan at load 8).
+if(DSMCL_SANITIZE)
+  set(DSMCL_SCRIPT_TIMEOUT 1500)
+else()
+  set(DSMCL_SCRIPT_TIMEOUT 300)
+endif()
 # End-to-end checks of the dsmcl command: exit codes, one-line errors, outputs.
 add_test(NAME dsmcl_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:dsmcl>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-set_tests_properties(dsmcl_cli PROPERTIES TIMEOUT 300)
+set_tests_properties(dsmcl_cli PROPERTIES TIMEOUT ${DSMCL_SCRIPT_TIMEOUT})
 
 # Issue 6's figures on the shipped real logs, through the dsmcl binary (~50 s).
 add_executable(real_logs_tests real_logs_test.cpp)
@@ -33,9 +40,9 @@ gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60)
 # dsmcl sweep, plot and render --at end to end on short laser-only runs (~40 s).
 add_test(NAME dsmcl_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh $<TARGET_FILE:dsmcl>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_work)
-set_tests_properties(dsmcl_sweep PROPERTIES TIMEOUT 300)
+set_tests_properties(dsmcl_sweep PROPERTIES TIMEOUT ${DSMCL_SCRIPT_TIMEOUT})
 
 # A real single-node Slurm cluster on localhost runs a small sweep (~15 s);
 # skipped (77) without Slurm, failed without it when CI is set.
 add_test(NAME dsmcl_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:dsmcl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(dsmcl_slurm PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(dsmcl_slurm PROPERTIES TIMEOUT ${DSMCL_SCRIPT_TIMEOUT} SKIP_RETURN_CODE 77)
