@@ -124,7 +124,10 @@ MclConfig parse_mcl_config(const world::YamlNode& node) {
   read_section(node, "likelihood_field", {{"hit_weight", &l.hit_weight}, {"random_weight", &l.random_weight},
                                           {"hit_stddev", &l.hit_stddev},
                                           {"max_obstacle_distance", &l.max_obstacle_distance},
-                                          {"max_beams", &l.max_beams}, {"max_range", &l.max_range}});
+                                          {"max_beams", &l.max_beams}, {"max_range", &l.max_range},
+                                          {"tracking_hit_stddev", &l.tracking_hit_stddev},
+                                          {"tracking_random_weight", &l.tracking_random_weight},
+                                          {"tracking_min_ess_fraction", &l.tracking_min_ess_fraction}});
   BeamModelParams& b = c.beam;
   read_section(node, "beam", {{"hit_weight", &b.hit_weight}, {"short_weight", &b.short_weight},
                               {"max_weight", &b.max_weight}, {"random_weight", &b.random_weight},
@@ -191,6 +194,11 @@ void validate(const MclConfig& c) {
   positive(l.max_obstacle_distance, "likelihood_field.max_obstacle_distance");
   int_at_least(l.max_beams, 0, "likelihood_field.max_beams");
   non_negative(l.max_range, "likelihood_field.max_range");
+  non_negative(l.tracking_hit_stddev, "likelihood_field.tracking_hit_stddev");
+  in_range(l.tracking_random_weight, 0.0, 1.0, "likelihood_field.tracking_random_weight");
+  in_range(l.tracking_min_ess_fraction, 0.0, 1.0, "likelihood_field.tracking_min_ess_fraction");
+  require(l.tracking_hit_stddev == 0.0 || l.hit_weight + l.tracking_random_weight > 0.0, "likelihood_field",
+          "expected hit_weight + tracking_random_weight > 0");
 
   const BeamModelParams& b = c.beam;
   in_range(b.hit_weight, 0.0, 1.0, "beam.hit_weight");

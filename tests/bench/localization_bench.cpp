@@ -110,6 +110,25 @@ BENCHMARK(BM_LikelihoodField)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// Both fields in one pass (Mcl::choose_field, while a compact hypothesis is
+// tracked): 100 000 particles around one pose, one thread; arg: the kernel
+// as above (0 chosen at run time, 1 portable).
+void BM_LikelihoodFieldWithTrackingField(benchmark::State& state) {
+  localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
+  model.set_use_avx2(state.range(0) == 0);
+  model.set_scan(big_office_scan(30.0));
+  const localization::ParticleSet p = clustered(kParticles);
+  std::vector<double> out(kParticles), tracking(kParticles);
+  for (auto _ : state) {
+    model.log_likelihoods(p, 0, kParticles, out.data(), tracking.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(tracking.data());
+  }
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+                                                           benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_LikelihoodFieldWithTrackingField)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The likelihood field's cost in beams: 10 000 clustered particles, one
 // thread, 15 to 181 of the scan's 181 beams.
 void BM_LikelihoodFieldBeams(benchmark::State& state) {

@@ -127,6 +127,51 @@ TEST(LikelihoodField, Avx2KernelGivesThePortableKernelsBits) {
   EXPECT_EQ(compared, 71u * 500u);
 }
 
+// The tracking field read in the same pass as the default one: each sum has
+// the bits of a model with that field alone, in both kernels.
+TEST(LikelihoodField, PairOfFieldsGivesEachFieldsOwnBits) {
+  const auto grid = localization_test::office_grid();
+  const LikelihoodFieldParams both;  // the defaults: 0.15 / 0.05, tracking 0.08 / 0.5
+  LikelihoodFieldParams wide = both;
+  wide.tracking_hit_stddev = 0.0;
+  LikelihoodFieldParams sharp = wide;
+  sharp.hit_stddev = both.tracking_hit_stddev;
+  sharp.random_weight = both.tracking_random_weight;
+  LikelihoodFieldModel pair(both, *grid), alone(wide, *grid), sharp_alone(sharp, *grid);
+  ASSERT_TRUE(pair.has_tracking_field());
+  ASSERT_FALSE(alone.has_tracking_field());
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-1.0, grid->width() * grid->resolution() + 1.0);
+  std::uniform_real_distribution<double> y(-1.0, grid->height() * grid->resolution() + 1.0);
+  std::uniform_real_distribution<double> heading(-M_PI, M_PI);
+  ParticleSet p;
+  p.resize(300);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] = grid->origin().x() + x(rng);
+    p.y[i] = grid->origin().y() + y(rng);
+    p.theta[i] = heading(rng);
+  }
+  std::uniform_real_distribution<float> range(0.05f, 12.0f);
+  std::vector<float> ranges(67);  // 16 blocks of 4 and a tail of 3
+  for (float& r : ranges) r = range(rng);
+  world::LaserScan s = scan(ranges, -M_PI / 2, M_PI / 66);
+  s.range_max = 30.0;
+  for (LikelihoodFieldModel* m : {&pair, &alone, &sharp_alone}) m->set_scan(s);
+  EXPECT_NE(pair.tracking_log_p_at_distance(0.1), pair.log_p_at_distance(0.1));
+  for (bool avx2 : {false, true}) {
+    if (avx2 && !LikelihoodFieldModel::avx2_available()) continue;
+    for (LikelihoodFieldModel* m : {&pair, &alone, &sharp_alone}) m->set_use_avx2(avx2);
+    std::vector<double> out(p.size()), tracking(p.size()), want(p.size()), want_sharp(p.size());
+    pair.log_likelihoods(p, 0, p.size(), out.data(), tracking.data());
+    alone.log_likelihoods(p, 0, p.size(), want.data());
+    sharp_alone.log_likelihoods(p, 0, p.size(), want_sharp.data());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_EQ(std::memcmp(&out[i], &want[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
+      ASSERT_EQ(std::memcmp(&tracking[i], &want_sharp[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
+    }
+  }
+}
+
 TEST(LaserBeams, SubsamplesEvenlyKeepingFirstAndLast) {
   world::LaserScan s = scan(std::vector<float>(181, 2.0f), -M_PI / 2, M_PI / 180);
   const std::vector<LaserBeam> b = select_beams(s, 60, 10.0, false);

@@ -16,6 +16,7 @@ struct FieldKernel {
   std::size_t n;
   const std::uint8_t* code;  // per cell, then the off-map code
   const float* log_p_of_code;
+  const float* tracking_log_p_of_code;
   double origin_x, origin_y, inverse_resolution;
   int width, height;
 };
@@ -27,46 +28,77 @@ namespace {
 // loop has no branch and no reduction, so GCC vectorizes it (this file is
 // built with loop vectorization, see CMakeLists.txt); the sums stay scalar,
 // in order, so every instruction set gives the same bits.
-__attribute__((always_inline)) inline double field_log_likelihood(const FieldKernel& f, double x, double y, double theta) {
+// The cells of end points [first, first + count) for a robot at (x0, y0)
+// in cells, heading (c, s); off-map end points get the off-map cell.
+__attribute__((always_inline)) inline void end_point_cells(const FieldKernel& f, float x0, float y0, float c, float s,
+                                                           std::size_t first, std::size_t count, std::int32_t* cell) {
+  const float w = static_cast<float>(f.width), h = static_cast<float>(f.height);
+  const std::int32_t outside = f.width * f.height;  // coded 255
+  const float* bx = f.bx;
+  const float* by = f.by;
+  const std::int32_t width = f.width;
+  for (std::size_t k = 0; k < count; ++k) {
+    const float fx = x0 + c * bx[first + k] - s * by[first + k];
+    const float fy = y0 + s * bx[first + k] + c * by[first + k];
+    // The comparisons also reject NaN.
+    // Bitwise &: no branch, so the loop vectorizes.
+    const bool inside = (fx >= 0.0f) & (fy >= 0.0f) & (fx < w) & (fy < h);
+    // Clamped first so the conversion is defined for any end point.
+    const float cx = std::min(std::max(fx, 0.0f), w - 1.0f), cy = std::min(std::max(fy, 0.0f), h - 1.0f);
+    const std::int32_t index = static_cast<std::int32_t>(cy) * width + static_cast<std::int32_t>(cx);
+    cell[k] = inside ? index : outside;
+  }
+}
+
+// Sums of log p over the beams by one table (kPair false) or by two read
+// at the same codes (kPair: the tracking field's into *tracking_sum). Each
+// table's sum is the same four running sums in the same order either way,
+// so a pair gives each table's single bits.
+template <bool kPair>
+__attribute__((always_inline)) inline double field_sums(const FieldKernel& f, double x, double y, double theta,
+                                                        double* tracking_sum) {
   const float c = static_cast<float>(std::cos(theta)), s = static_cast<float>(std::sin(theta));
   const float x0 = static_cast<float>((x - f.origin_x) * f.inverse_resolution);
   const float y0 = static_cast<float>((y - f.origin_y) * f.inverse_resolution);
-  const float w = static_cast<float>(f.width), h = static_cast<float>(f.height);
-  const std::int32_t outside = f.width * f.height;  // coded 255
   const std::size_t n = f.n;
-  const float* bx = f.bx;
-  const float* by = f.by;
   const std::uint8_t* code = f.code;
-  const float* log_p_of_code = f.log_p_of_code;
-  const std::int32_t width = f.width;
+  const float* log_p = f.log_p_of_code;
+  const float* tracking_log_p = f.tracking_log_p_of_code;
   double sum0 = 0.0, sum1 = 0.0, sum2 = 0.0, sum3 = 0.0;
+  double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
   constexpr std::size_t kBlock = 64;
   std::int32_t cell[kBlock];
   for (std::size_t first = 0; first < n; first += kBlock) {
     const std::size_t count = std::min(kBlock, n - first);
-    for (std::size_t k = 0; k < count; ++k) {
-      const float fx = x0 + c * bx[first + k] - s * by[first + k];
-      const float fy = y0 + s * bx[first + k] + c * by[first + k];
-      // The comparisons also reject NaN.
-      // Bitwise &: no branch, so the loop vectorizes.
-      const bool inside = (fx >= 0.0f) & (fy >= 0.0f) & (fx < w) & (fy < h);
-      // Clamped first so the conversion is defined for any end point.
-      const float cx = std::min(std::max(fx, 0.0f), w - 1.0f), cy = std::min(std::max(fy, 0.0f), h - 1.0f);
-      const std::int32_t index = static_cast<std::int32_t>(cy) * width + static_cast<std::int32_t>(cx);
-      cell[k] = inside ? index : outside;
-    }
+    end_point_cells(f, x0, y0, c, s, first, count, cell);
     // Four sums: one running sum is a chain of dependent adds (4 cycles
     // each) that costs more than the rest of the loop.
     std::size_t k = 0;
     for (; k + 4 <= count; k += 4) {
-      sum0 += log_p_of_code[code[cell[k]]];
-      sum1 += log_p_of_code[code[cell[k + 1]]];
-      sum2 += log_p_of_code[code[cell[k + 2]]];
-      sum3 += log_p_of_code[code[cell[k + 3]]];
+      const std::uint8_t c0 = code[cell[k]], c1 = code[cell[k + 1]], c2 = code[cell[k + 2]], c3 = code[cell[k + 3]];
+      sum0 += log_p[c0];
+      sum1 += log_p[c1];
+      sum2 += log_p[c2];
+      sum3 += log_p[c3];
+      if constexpr (kPair) {
+        t0 += tracking_log_p[c0];
+        t1 += tracking_log_p[c1];
+        t2 += tracking_log_p[c2];
+        t3 += tracking_log_p[c3];
+      }
     }
-    for (; k < count; ++k) sum0 += log_p_of_code[code[cell[k]]];
+    for (; k < count; ++k) {
+      const std::uint8_t ck = code[cell[k]];
+      sum0 += log_p[ck];
+      if constexpr (kPair) t0 += tracking_log_p[ck];
+    }
   }
+  if constexpr (kPair) *tracking_sum = (t0 + t1) + (t2 + t3);
   return (sum0 + sum1) + (sum2 + sum3);
+}
+
+__attribute__((always_inline)) inline double field_log_likelihood(const FieldKernel& f, double x, double y, double theta) {
+  return field_sums<false>(f, x, y, theta, nullptr);
 }
 
 double field_log_likelihood_portable(const FieldKernel& f, double x, double y, double theta) {
@@ -81,6 +113,12 @@ double field_log_likelihood_portable(const FieldKernel& f, double x, double y, d
 __attribute__((target("avx2"))) void field_log_likelihoods_avx2(const FieldKernel& f, const double* x, const double* y,
                                                                 const double* theta, std::size_t n, double* out) {
   for (std::size_t i = 0; i < n; ++i) out[i] = field_log_likelihood(f, x[i], y[i], theta[i]);
+}
+
+__attribute__((target("avx2"))) void field_log_likelihood_pairs_avx2(const FieldKernel& f, const double* x,
+                                                                     const double* y, const double* theta,
+                                                                     std::size_t n, double* out, double* tracking_out) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = field_sums<true>(f, x[i], y[i], theta[i], tracking_out + i);
 }
 
 bool cpu_has_avx2() {
@@ -139,10 +177,22 @@ double LikelihoodFieldModel::log_p_at_distance(double d) const {
   return std::log(params_.hit_weight * std::exp(-d * d / (2.0 * s * s)) + params_.random_weight / table_max_range_);
 }
 
+double LikelihoodFieldModel::tracking_log_p_at_distance(double d) const {
+  assert(table_max_range_ > 0.0 && has_tracking_field());
+  d = std::min(d, params_.max_obstacle_distance);
+  const double s = params_.tracking_hit_stddev;
+  return std::log(params_.hit_weight * std::exp(-d * d / (2.0 * s * s)) +
+                  params_.tracking_random_weight / table_max_range_);
+}
+
 void LikelihoodFieldModel::build_table(double max_range) {
   table_max_range_ = max_range;
   for (int code = 0; code < 256; ++code)
     log_p_of_code_[code] = static_cast<float>(log_p_at_distance(code / 255.0 * params_.max_obstacle_distance));
+  if (has_tracking_field())
+    for (int code = 0; code < 256; ++code)
+      tracking_log_p_of_code_[code] =
+          static_cast<float>(tracking_log_p_at_distance(code / 255.0 * params_.max_obstacle_distance));
 }
 
 void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
@@ -157,8 +207,8 @@ void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
 }
 
 FieldKernel LikelihoodFieldModel::kernel() const {
-  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(), log_p_of_code_,
-          origin_x_, origin_y_, inverse_resolution_, width_, height_};
+  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(),
+          use_tracking_field_ ? tracking_log_p_of_code_ : log_p_of_code_, tracking_log_p_of_code_, origin_x_, origin_y_, inverse_resolution_, width_, height_};
 }
 
 double LikelihoodFieldModel::log_likelihood(double x, double y, double theta) const {
@@ -175,6 +225,22 @@ void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t beg
   }
 #endif
   for (std::size_t i = begin; i < end; ++i) out[i - begin] = field_log_likelihood_portable(f, p.x[i], p.y[i], p.theta[i]);
+}
+
+void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out,
+                                           double* tracking_out) const {
+  assert(has_tracking_field());
+  FieldKernel f = kernel();
+  f.log_p_of_code = log_p_of_code_;
+#ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
+  if (use_avx2_) {
+    field_log_likelihood_pairs_avx2(f, p.x.data() + begin, p.y.data() + begin, p.theta.data() + begin, end - begin, out,
+                                    tracking_out);
+    return;
+  }
+#endif
+  for (std::size_t i = begin; i < end; ++i)
+    out[i - begin] = field_sums<true>(f, p.x[i], p.y[i], p.theta[i], tracking_out + (i - begin));
 }
 
 }  // namespace localization

@@ -33,6 +33,16 @@ struct LikelihoodFieldParams {
   double max_obstacle_distance = 2.0;  // metres; farther end points count as this far
   int max_beams = 60;                  // beams used per scan, evenly spaced (0: all)
   double max_range = 0.0;              // metres; 0 uses the scan's range_max
+  // The tracking field: the same form with these sigma_hit and z_rand,
+  // which Mcl weighs by while it tracks one compact hypothesis (the field
+  // above stays for global localization, recovery and every alarm;
+  // localization/README.md "One field to find the robot, a sharper one to
+  // track it"). 0: no tracking field.
+  double tracking_hit_stddev = 0.08;   // metres
+  double tracking_random_weight = 0.5;  // z_rand of the tracking field
+  // Mcl weighs by it only while the moving average of its effective sample
+  // size, as a fraction of the count, is at least this.
+  double tracking_min_ess_fraction = 0.03;
 };
 
 class LikelihoodFieldModel {
@@ -49,6 +59,16 @@ class LikelihoodFieldModel {
   // out[i - begin] = log_likelihood of particle i, for i in [begin, end):
   // on CPUs with AVX2 by the same code built for AVX2, the same bits.
   void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out) const;
+  // out by the field above and tracking_out[i - begin] by the tracking
+  // field, whichever is in use, in one pass
+  // (the end points' cells are found once; the distance codes are shared).
+  void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out,
+                       double* tracking_out) const;
+  bool has_tracking_field() const { return params_.tracking_hit_stddev > 0.0; }
+  // Which field log_likelihood and the one-output log_likelihoods read: the
+  // tracking one (has_tracking_field()) or, by default, the one above.
+  void use_tracking_field(bool use) { use_tracking_field_ = use && has_tracking_field(); }
+  bool uses_tracking_field() const { return use_tracking_field_; }
   // Whether log_likelihoods uses the AVX2 build of the kernel (chosen at
   // construction); false makes it use the portable one (tests compare them).
   bool uses_avx2() const { return use_avx2_; }
@@ -58,6 +78,8 @@ class LikelihoodFieldModel {
   // log p for an end point at distance `distance_m` from the nearest obstacle
   // (exact; the filter reads it quantised to max_obstacle_distance / 255).
   double log_p_at_distance(double distance_m) const;
+  // The same by the tracking field (has_tracking_field()).
+  double tracking_log_p_at_distance(double distance_m) const;
   // d of the cell (col, row) in metres (see above).
   double surface_distance(int col, int row) const { return surface_distance_[static_cast<std::size_t>(row) * width_ + col]; }
 
@@ -69,11 +91,13 @@ class LikelihoodFieldModel {
   std::vector<float> surface_distance_;  // per cell, row-major as the grid
   std::vector<std::uint8_t> distance_code_;  // per cell: round(d / max_obstacle_distance * 255); then 255 for off-map
   float log_p_of_code_[256] = {};            // log p at each coded distance
+  float tracking_log_p_of_code_[256] = {};   // the same by the tracking field
   double table_max_range_ = -1.0;
   double origin_x_ = 0.0, origin_y_ = 0.0, inverse_resolution_ = 1.0;
   int width_ = 0, height_ = 0;
   std::vector<float> end_x_, end_y_;  // selected beams' end points, robot frame, in cells
   bool use_avx2_ = false;
+  bool use_tracking_field_ = false;
 };
 
 }  // namespace localization
