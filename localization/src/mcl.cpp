@@ -109,6 +109,7 @@ void Mcl::start_from_new_particles() {
   heading_cache_valid_ = false;
   linear_weights_valid_ = false;
   recent_valid_ = false;
+  tracking_ess_valid_ = false;
 }
 
 void Mcl::initialize_global() {
@@ -206,8 +207,13 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
     beams = likelihood_field_->beam_count();
   }
   last_beam_count_ = beams;
+  if (likelihood_field_) likelihood_field_->use_tracking_field(false);
+  tracking_field_weighs_ = precise_track_ = false;
   if (beams == 0) return;  // nothing to weigh by (every reading invalid or at max range)
-  scan_log_likelihoods(particles_, log_likelihoods_);
+  if (likelihood_field_ && likelihood_field_->has_tracking_field())
+    choose_field(beams);
+  else
+    scan_log_likelihoods(particles_, log_likelihoods_);
   // The untempered marginal feeds the recovery averages; the tempered
   // likelihoods the weights.
   std::vector<double> joint(particles_.size());
@@ -216,9 +222,9 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
   // Classified at the pose the motion predicts (the moved samples under the
   // old weights): occlusion there is no evidence against the odometry or
   // the track; a wrong prediction shows in the beams that are not short.
-  double unoccluded = unoccluded_log_per_beam(scan, joint, log_marginal, beams);
+  double unoccluded = alarm_log_per_beam(scan, joint, log_marginal, beams, true);
   if (check && check_odometry(scan, reversed, beams, joint, log_marginal))
-    unoccluded = unoccluded_log_per_beam(scan, joint, log_marginal, beams);
+    unoccluded = alarm_log_per_beam(scan, joint, log_marginal, beams, false);
   if (last_occluded_beams_ > 0) ++occluded_updates_;
   if (!std::isfinite(log_marginal)) {
     reweigh(log_likelihoods_);  // records the collapse
@@ -257,11 +263,88 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
   }
 }
 
+void Mcl::choose_field(std::size_t beams) {
+  const std::size_t n = particles_.size();
+  log_likelihoods_.resize(n);
+  other_field_log_likelihoods_.resize(n);
+  double* out = log_likelihoods_.data();
+  double* tracking = other_field_log_likelihoods_.data();
+  const auto chunk = [&](std::size_t b, std::size_t e) {
+    likelihood_field_->log_likelihoods(particles_, b, e, out + b, tracking + b);
+  };
+  if (pool_)
+    pool_->parallel_for(n, chunk);
+  else
+    chunk(0, n);
+  // A precise track: one compact hypothesis of the tracked samples whose
+  // tracking-field weights, on average over the recent updates that could
+  // use it, keep tracking_min_ess_fraction of them effective. A likelihood
+  // narrower than the motion spreads the samples leaves a handful carrying
+  // all the weight (Intel log: 0.1-2% of them, against 10-36% on the UoB
+  // bag and 5-24% in the simulated office).
+  const std::size_t kept = n - std::min(injected_, n);
+  const bool compact = compact_mean(particles_, kept, config_.tempering_min_spread).has_value();
+  if (compact && injected_ == 0) {
+    const double ess = tempered_effective_sample_size(particles_.log_weight, other_field_log_likelihoods_, 1.0) /
+                       static_cast<double>(n);
+    tracking_ess_average_ = tracking_ess_valid_ ? tracking_ess_average_ + kRecentRate * (ess - tracking_ess_average_) : ess;
+    tracking_ess_valid_ = true;
+  }
+  precise_track_ = compact && tracking_ess_valid_ &&
+                   tracking_ess_average_ >= config_.likelihood_field.tracking_min_ess_fraction;
+  // It weighs only when no uniform samples were just injected: a recovery
+  // weighs them by the default field, which reaches a sample 0.2-0.3 m off
+  // (office_kidnap seeds 1-8, the tracking field weighing during recovery
+  // too: recovered 16.2-34.1 s after the kidnapping, against 11.1-19.8 s;
+  // localization/README.md).
+  const bool use = precise_track_ && injected_ == 0;
+  if (use != recent_on_tracking_field_) {
+    // The odometry check's recent level is of the weighing field's
+    // marginals: carried to the other field's scale by the two marginals of
+    // this scan under the same weights, so the switch alone starts no check.
+    std::vector<double> by_default(n), by_tracking(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      by_default[i] = particles_.log_weight[i] + log_likelihoods_[i];
+      by_tracking[i] = particles_.log_weight[i] + other_field_log_likelihoods_[i];
+    }
+    const double shift = (log_sum_exp(by_tracking) - log_sum_exp(by_default)) / static_cast<double>(beams);
+    if (std::isfinite(shift)) log_w_recent_ += use ? shift : -shift;
+    recent_on_tracking_field_ = use;
+  }
+  likelihood_field_->use_tracking_field(use);
+  tracking_field_weighs_ = use;
+  if (use) {
+    log_likelihoods_.swap(other_field_log_likelihoods_);  // the other one now holds the default field's
+    ++tracking_field_updates_;
+  }
+}
+
+double Mcl::alarm_log_per_beam(const world::LaserScan& scan, const std::vector<double>& joint, double log_marginal,
+                               std::size_t beams, bool default_values_current) {
+  if (!tracking_field_weighs_) return unoccluded_log_per_beam(scan, joint, log_marginal, beams);
+  // Augmented MCL reads the default field whichever weighs: one scale for
+  // its long-term average (rate 0.001, a thousand updates to forget), and
+  // the scale its kidnapping figures were measured on.
+  likelihood_field_->use_tracking_field(false);
+  if (!default_values_current) scan_log_likelihoods(particles_, other_field_log_likelihoods_);
+  std::vector<double> by_default(particles_.size());
+  for (std::size_t i = 0; i < by_default.size(); ++i)
+    by_default[i] = particles_.log_weight[i] + other_field_log_likelihoods_[i];
+  const double per_beam = unoccluded_log_per_beam(scan, by_default, log_sum_exp(by_default), beams);
+  likelihood_field_->use_tracking_field(true);
+  return per_beam;
+}
+
 double Mcl::unoccluded_log_per_beam(const world::LaserScan& scan, const std::vector<double>& joint, double log_marginal,
                                     std::size_t beams) {
   last_occluded_beams_ = 0;
   const double all = log_marginal / static_cast<double>(beams);
   if (!clearance_ || !std::isfinite(log_marginal)) return all;
+  // With a tracking field, only on a precise track (choose_field): a beam
+  // 0.3 m short at 5 m is short only at a mean the scan pins down (on the
+  // Intel log, whose track is never precise, the rule moved the p95 error
+  // from 13.3 to 13.9 cm).
+  if (likelihood_field_->has_tracking_field() && !precise_track_) return all;
   // Only around one compact hypothesis (the tracked samples, not the
   // uniform ones just injected): lost, there is no pose to ask the map from.
   const std::size_t kept = particles_.size() - std::min(injected_, particles_.size());

@@ -5,7 +5,8 @@
 # the map"): global localization converges 5.0-7.2 s into the log, then
 # 81.7-81.9% of beams end within 10 cm of a map obstacle in each of seeds
 # 1-80 (the best pose near each estimate reaches about 82%), against 60-69%
-# with the defaults.
+# with the defaults of the time (80.9-81.7% with today's, seeds 1-10, which
+# weigh by a field this sharp once tracking).
 # Limitation: tuned and evaluated on that one bag (no ground truth there, and
 # the fit measure rewards what a sharp likelihood field optimizes); "good
 # odometry" is what the tuning found, not a measurement of the robot.
@@ -18,6 +19,9 @@ likelihood_field:
   # of the beams). With alpha3 0.03, seeds 1-40: 81.7-81.9% at 0.5,
   # 80.8-81.6% at 0.2 (a margin, not what makes every seed pass).
   random_weight: 0.5
+  # As tuned, before the defaults had a tracking field (the same 0.08 / 0.5
+  # here) and the occluded-beams rule: the figures above are this file's.
+  tracking_hit_stddev: 0
 motion:
   # Odometry this good is trusted more than the default alpha3 0.1: with it,
   # people walking ahead along the corridor at 125-145 s pulled the estimate
@@ -29,3 +33,4 @@ recovery:
   # Augmented MCL reads a crowd passing the laser as a kidnapping and
   # scatters uniform samples; off, the filter keeps its one hypothesis.
   alpha_slow: 0
+  occlusion_margin: 0

@@ -260,6 +260,45 @@ TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
   EXPECT_GT(run(0.3, false).first, 0.2) << "a wrong pose must still start recovery";
 }
 
+// The tracking field (LikelihoodFieldParams::tracking_hit_stddev) weighs
+// only while one compact hypothesis is tracked and its weights keep enough
+// samples effective: a global start is weighed as by the default field
+// alone, a tracked one as by the sharp field alone, bit for bit, and one
+// whose sharp weights would fall on too few samples as by the default one.
+TEST(Mcl, TheTrackingFieldWeighsOnlyATrackedHypothesis) {
+  const MclConfig both = small_config();  // the default field and the tracking one
+  MclConfig wide = both;
+  wide.likelihood_field.tracking_hit_stddev = 0.0;
+  MclConfig sharp = wide;
+  sharp.likelihood_field.hit_stddev = both.likelihood_field.tracking_hit_stddev;
+  sharp.likelihood_field.random_weight = both.likelihood_field.tracking_random_weight;
+  const world::Pose2 start(7, 2, 0);
+  auto first_update = [&](const MclConfig& c, bool global) {
+    Mcl mcl(c, office_grid(), 4);
+    if (global)
+      mcl.initialize_global();
+    else
+      mcl.initialize_gaussian(start, Eigen::Matrix3d::Identity() * 1e-3);
+    mcl.on_odometry(odom(0, 0, 0));
+    EXPECT_TRUE(mcl.on_laser(office_scan(start)));
+    return std::make_pair(mcl.weights(), mcl.last_update_used_tracking_field());
+  };
+  const auto global = first_update(both, true);
+  EXPECT_FALSE(global.second);
+  EXPECT_EQ(global.first, first_update(wide, true).first);
+  EXPECT_NE(global.first, first_update(sharp, true).first);
+  const auto tracked = first_update(both, false);
+  EXPECT_TRUE(tracked.second);
+  EXPECT_EQ(tracked.first, first_update(sharp, false).first);
+  EXPECT_NE(tracked.first, first_update(wide, false).first);
+  EXPECT_FALSE(first_update(wide, false).second) << "no tracking field, none used";
+  MclConfig strict = both;
+  strict.likelihood_field.tracking_min_ess_fraction = 1.0;  // more effective samples than its weights leave
+  const auto impoverished = first_update(strict, false);
+  EXPECT_FALSE(impoverished.second);
+  EXPECT_EQ(impoverished.first, first_update(wide, false).first);
+}
+
 TEST(Mcl, SameSeedSameParticlesBitForBit) {
   auto run = [](std::uint64_t seed, int threads) {
     MclConfig c = small_config();

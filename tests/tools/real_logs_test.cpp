@@ -3,11 +3,10 @@
 // - Intel lab: tracking from the first reference pose with the raw odometry,
 //   median <= 6 cm, p95 <= 17 cm and never diverging, in every seed; global
 //   localization from a uniform start converges;
-// - UoB lgfloor bag: global localization converges, then >= 80% of the beams
-//   end within 10 cm of a map obstacle, in every seed, with the localizer for
-//   such a laser (scenarios/localizers/dense_laser.yaml, tuned on this bag:
-//   a regression guard); the defaults, which miss that target, against
-//   bounds derived from the fit the map allows (below).
+// - UoB lgfloor bag: global localization converges within 15 s, then >= 80%
+//   of the beams end within 10 cm of a map obstacle, in every seed, with the
+//   defaults (issue 16) and with the localizer tuned on this bag
+//   (scenarios/localizers/dense_laser.yaml: a regression guard).
 // Skipped, and said so, when ../shared/data is absent.
 
 #include <gtest/gtest.h>
@@ -129,57 +128,37 @@ TEST_F(IntelLab, GlobalLocalizationConverges) {
   }
 }
 
-// The fit the map allows on this bag: at the best pose near each estimate
-// (a local search of +-0.3 m, +-8 deg), 82% of the valid beams end within
-// 10 cm of a map obstacle over the run; people and furniture the map lacks
-// hold back the rest (sim/logs/README.md "Fit to the map").
-constexpr double kUobFitCeiling = 0.82;
+// The fit the map allows on this bag is about 82% of the valid beams within
+// 10 cm of a map obstacle (the best pose near each estimate; people and
+// furniture the map lacks hold back the rest, sim/logs/README.md "Fit to
+// the map"), so 80% needs near-perfect tracking.
 constexpr double kUobLogSeconds = 163.0;
-constexpr double kUobScanRateHz = 10.0;  // 1,640 scans in 163 s
 
-// The defaults do not meet the issue's target (>= 80% after convergence):
-// they settle for good only 135-151 s into the log (sim/logs/README.md). The
-// bounds say what they must still do, each from the ceiling or the log:
-// - confident at all, with at least 8 s (80 scans) of the log left, so that
-//   the figure after convergence is a mean over a run, not over a few scans;
-// - from then on, three quarters of the fit the map allows;
-// - over the whole run, the time before convergence included, two thirds of
-//   it: the filter is near the robot for most of the run, not lost.
-TEST(UobLgfloor, GlobalLocalizationConvergesAndBeamsFitTheMap) {
+// Issue 16's UoB target with the defaults, augmented MCL on: confident
+// within 15 s, then >= 80% of the beams within 10 cm of the map, in each of
+// seeds 1-10. What does it: the tracking field (sigma 0.08, z_rand 0.5)
+// weighs once the track is precise, and the occluded-beams rule keeps a
+// crowd from reading as a kidnapping (localization/README.md "One field to
+// find the robot, a sharper one to track it"). Measured: confident from
+// 5.0-5.7 s, 80.9-81.7% after, 78.9-79.5% over the run; before these
+// defaults 135.6-148.3 s and 67.6-70.5%. Over the whole run, the target
+// less what 15 s of an unconverged start can cost (as the dense_laser guard
+// below): 0.80 * (1 - 15/163).
+TEST(UobLgfloor, TheDefaultsConvergeWithin15sThenBeamsFitTheMap) {
   if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
-  for (int seed = 1; seed <= 3; ++seed) {
+  constexpr double kTarget = 0.80;
+  constexpr double kConvergedBy = 15.0;
+  for (int seed = 1; seed <= 10; ++seed) {
     const fs::path out = work_dir() / ("uob_" + std::to_string(seed));
     dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --init global --seed " + std::to_string(seed) +
           " --out " + out.string() + " --overwrite --quiet");
     const YAML::Node s = localizer_summary(out);
     ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
-    EXPECT_LE(s["confident_from_s"].as<double>(), kUobLogSeconds - 80 / kUobScanRateHz) << "seed " << seed;
+    EXPECT_LE(s["confident_from_s"].as<double>(), kConvergedBy) << "seed " << seed;
     // beams_within_10cm: from confident_from_s on.
-    EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.75 * kUobFitCeiling) << "seed " << seed;
-    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), 2.0 / 3.0 * kUobFitCeiling) << "seed " << seed;
-  }
-}
-
-// Issue 16's UoB target with augmented MCL on: the occluded-beams rule
-// (recovery.occlusion_margin 0.3, localization/README.md "A crowd is not a
-// kidnapping") with a sharper field (hit_stddev 0.08, random_weight 0.5),
-// the default 60 beams and motion noise. Measured, seeds 1-10: confident
-// from 5.0-5.7 s, 81.4-81.7% after, 79.1-79.5% over the run; the same field
-// with every beam counted (occlusion_margin 0): confident only from
-// 135.6-151.4 s in every seed. Not the defaults: on the Intel log this
-// field slows global localization (localization/README.md).
-TEST(UobLgfloor, OccludedBeamsKeepTheTrackWithRecoveryOn) {
-  if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
-  const std::string settings =
-      " --set recovery.occlusion_margin=0.3 --set likelihood_field.hit_stddev=0.08 --set likelihood_field.random_weight=0.5";
-  for (int seed = 1; seed <= 10; ++seed) {
-    const fs::path out = work_dir() / ("uob_occluded_" + std::to_string(seed));
-    dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --init global --seed " + std::to_string(seed) +
-          settings + " --out " + out.string() + " --overwrite --quiet");
-    const YAML::Node s = localizer_summary(out);
-    ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
-    EXPECT_LE(s["confident_from_s"].as<double>(), 15.0) << "seed " << seed;
-    EXPECT_GE(s["beams_within_10cm"].as<double>(), 0.80) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm"].as<double>(), kTarget) << "seed " << seed;
+    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), kTarget * (1.0 - kConvergedBy / kUobLogSeconds))
+        << "seed " << seed;
   }
 }
 

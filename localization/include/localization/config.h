@@ -37,11 +37,11 @@ struct RecoveryParams {
   // mean (a crowd, furniture the map lacks) are left out of the averages
   // above, so that occlusion alone does not read as a kidnapping, and out of
   // the odometry check's comparison where they are short at both motions'
-  // poses. 0 (the default): every beam counts, as before. 0.3 with
-  // likelihood_field {hit_stddev: 0.08, random_weight: 0.5} is what reaches
-  // issue 16's UoB target; with the default field it does not help
-  // (localization/README.md "A crowd is not a kidnapping").
-  double occlusion_margin = 0.0;
+  // poses. 0: every beam counts. With the tracking field
+  // (LikelihoodFieldParams::tracking_hit_stddev) it is what reaches issue
+  // 16's UoB target with these defaults; with the default field alone it
+  // does not help (localization/README.md "A crowd is not a kidnapping").
+  double occlusion_margin = 0.3;
 };
 
 // Odometry that lies (issue 16): when a scan's likelihood collapses right

@@ -134,6 +134,9 @@ class Mcl {
   // (RecoveryParams::occlusion_margin), and updates that left any out.
   std::size_t last_occluded_beam_count() const { return last_occluded_beams_; }
   std::size_t occluded_update_count() const { return occluded_updates_; }
+  // Updates weighed by the likelihood field's tracking field (LikelihoodFieldParams::tracking_hit_stddev).
+  std::size_t tracking_field_update_count() const { return tracking_field_updates_; }
+  bool last_update_used_tracking_field() const { return tracking_field_weighs_; }
 
  private:
   // Uniform weights and a clean filter state after the particles were (re)drawn.
@@ -143,6 +146,17 @@ class Mcl {
   void sensor_update(const world::LaserScan& scan, bool check, bool reversed);
   // The scan's log-likelihood of each of `set`'s poses (set_scan done).
   void scan_log_likelihoods(const ParticleSet& set, std::vector<double>& out);
+  // With a tracking field: weighs the particles by both fields in one pass,
+  // picks the one this update weighs by (the tracking one while one compact
+  // hypothesis is tracked, no recovery is under way and its weights keep
+  // enough samples effective) into log_likelihoods_ and the model, and
+  // carries log_w_recent_ to its scale when it changes.
+  void choose_field(std::size_t beams);
+  // What augmented MCL averages: unoccluded_log_per_beam by the default
+  // field, whichever weighs (`default_values_current`: other_field_log_likelihoods_
+  // holds the default field's values of particles_).
+  double alarm_log_per_beam(const world::LaserScan& scan, const std::vector<double>& joint, double log_marginal,
+                            std::size_t beams, bool default_values_current);
   // The odometry check (OdometryCheckParams): when the scan does not support
   // the reported motion (or the odometry reversed), moves before_motion_ by the laser's own motion
   // instead; when that explains the scan, it replaces particles_,
@@ -188,6 +202,19 @@ class Mcl {
   std::mt19937_64 rng_;
   ParticleSet particles_;
   std::vector<double> log_likelihoods_;  // scratch, one per particle
+  // With a tracking field, the same particles by the field that does not
+  // weigh (choose_field); after an update weighed by the tracking field,
+  // the default field's values of the particles before any odometry check.
+  std::vector<double> other_field_log_likelihoods_;
+  // Whether log_w_recent_ is of the tracking field's marginals; the moving
+  // average (kRecentRate) of the tracking field's effective sample size
+  // fraction over the updates that could use it.
+  bool recent_on_tracking_field_ = false;
+  bool tracking_field_weighs_ = false;  // in the update under way, or the last one
+  bool precise_track_ = false;          // the same update's (choose_field): the occlusion rule applies
+  double tracking_ess_average_ = 0.0;
+  bool tracking_ess_valid_ = false;
+  std::size_t tracking_field_updates_ = 0;
   std::vector<std::size_t> free_cells_;  // row-major indices of the map's free cells
   std::unique_ptr<ThreadPool> pool_;
   std::unique_ptr<LikelihoodFieldModel> likelihood_field_;
