@@ -207,8 +207,9 @@ void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
 }
 
 FieldKernel LikelihoodFieldModel::kernel() const {
-  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(),
-          use_tracking_field_ ? tracking_log_p_of_code_ : log_p_of_code_, tracking_log_p_of_code_, origin_x_, origin_y_, inverse_resolution_, width_, height_};
+  const float* selected = use_tracking_field_ ? tracking_log_p_of_code_ : log_p_of_code_;
+  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(), selected, tracking_log_p_of_code_,
+          origin_x_, origin_y_, inverse_resolution_, width_, height_};
 }
 
 double LikelihoodFieldModel::log_likelihood(double x, double y, double theta) const {

@@ -34,8 +34,8 @@ struct LikelihoodFieldParams {
   int max_beams = 60;                  // beams used per scan, evenly spaced (0: all)
   double max_range = 0.0;              // metres; 0 uses the scan's range_max
   // The tracking field: the same form with these sigma_hit and z_rand,
-  // which Mcl weighs by while it tracks one compact hypothesis (the field
-  // above stays for global localization, recovery and every alarm;
+  // which Mcl weighs by on a precise track (the field above stays for
+  // global localization, recovery and augmented MCL's averages;
   // localization/README.md "One field to find the robot, a sharper one to
   // track it"). 0: no tracking field.
   double tracking_hit_stddev = 0.08;   // metres
@@ -59,9 +59,9 @@ class LikelihoodFieldModel {
   // out[i - begin] = log_likelihood of particle i, for i in [begin, end):
   // on CPUs with AVX2 by the same code built for AVX2, the same bits.
   void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out) const;
-  // out by the field above and tracking_out[i - begin] by the tracking
-  // field, whichever is in use, in one pass
-  // (the end points' cells are found once; the distance codes are shared).
+  // out[i - begin] by the field above and tracking_out[i - begin] by the
+  // tracking field, whichever use_tracking_field() chose, in one pass (the
+  // end points' cells are found once; the distance codes are shared).
   void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out,
                        double* tracking_out) const;
   bool has_tracking_field() const { return params_.tracking_hit_stddev > 0.0; }
