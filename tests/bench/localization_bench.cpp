@@ -157,6 +157,17 @@ void BM_RayTableBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_RayTableBuild)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The table of scenarios/office_global.yaml's beam localizer (the default
+// 20 m x 12 m office, 8 m laser, 360 directions) on one thread: CPU time.
+void BM_RayTableOffice(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  for (auto _ : state) {
+    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024, nullptr);
+    benchmark::DoNotOptimize(t.angles());
+  }
+}
+BENCHMARK(BM_RayTableOffice)->Iterations(3)->Unit(benchmark::kMillisecond);
+
 // The normal samplers, in ns per normal (the motion model draws three per
 // particle per update).
 template <double (*sampler)(std::mt19937_64&)>

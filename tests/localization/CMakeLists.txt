@@ -9,6 +9,7 @@ add_executable(localization_tests
   likelihood_field_test.cpp
   occluded_beams_test.cpp
   beam_model_test.cpp
+  ray_table_exact_test.cpp
   resampling_test.cpp
   estimate_test.cpp
   config_test.cpp
