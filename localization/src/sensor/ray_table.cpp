@@ -100,16 +100,27 @@ RayTable::RayTable(const world::OccupancyGrid& grid, double max_range, int angle
   }
   const Caster caster{clear.data(), grid.width(), grid.height(), max_range / grid.resolution(), 1.0 / grid.resolution(),
                       grid.resolution()};
+  // In blocks of neighbouring cells, one direction at a time: their rays
+  // take similar paths, which the branch predictor learns (the same casts,
+  // in another order, so the same table).
   auto fill = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t r = begin; r < end; ++r) {
-      const int col = static_cast<int>(free_cells[r] % width_), row = static_cast<int>(free_cells[r] / width_);
-      const Eigen::Vector2d c = grid.cell_center(col, row);
-      const double px = (c.x() - grid.origin().x()) / grid.resolution(),
-                   py = (c.y() - grid.origin().y()) / grid.resolution();
-      for (int a = 0; a < angles_; ++a) {
-        const double range = caster.cast(px, py, col, row, dirs[a], max_range);
-        ranges_mm_[r * angles_ + a] = static_cast<std::uint16_t>(std::lround(std::min(range, max_range) * 1000.0));
+    constexpr std::size_t kBlock = 32;
+    double px[kBlock], py[kBlock];
+    int cols[kBlock], rows[kBlock];
+    for (std::size_t b = begin; b < end; b += kBlock) {
+      const std::size_t n = std::min(kBlock, end - b);
+      for (std::size_t k = 0; k < n; ++k) {
+        cols[k] = static_cast<int>(free_cells[b + k] % width_);
+        rows[k] = static_cast<int>(free_cells[b + k] / width_);
+        const Eigen::Vector2d c = grid.cell_center(cols[k], rows[k]);
+        px[k] = (c.x() - grid.origin().x()) / grid.resolution();
+        py[k] = (c.y() - grid.origin().y()) / grid.resolution();
       }
+      for (int a = 0; a < angles_; ++a)
+        for (std::size_t k = 0; k < n; ++k) {
+          const double range = caster.cast(px[k], py[k], cols[k], rows[k], dirs[a], max_range);
+          ranges_mm_[(b + k) * angles_ + a] = static_cast<std::uint16_t>(std::lround(std::min(range, max_range) * 1000.0));
+        }
     }
   };
   if (pool != nullptr)
