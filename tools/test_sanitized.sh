@@ -16,5 +16,7 @@ fi
 cmake --build "$build_dir" -j "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-export LSAN_OPTIONS="suppressions=$PWD/tests/cameras/lsan.supp"
+# print_suppressions=0: the list of suppressions used would be a second
+# stderr line, and the script tests check for one.
+export LSAN_OPTIONS="suppressions=$PWD/tests/cameras/lsan.supp:print_suppressions=0"
 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" -LE "slow|scenario"
