@@ -20,9 +20,19 @@ LocalizerSummary summarize(const std::vector<MetricsRow>& rows, const std::vecto
     const double seg_end = seg < cuts.size() ? cuts[seg] : INFINITY;
     std::size_t end = begin;
     while (end < rows.size() && rows[end].t < seg_end) ++end;
-    // Walk back from the end of the segment while the error stays low.
+    // Walk back from the end of the segment while the error stays low. A
+    // lone row above the threshold between two below it (one estimate that
+    // jumped for one update) does not end the stretch: on the Intel log one
+    // such row at 2539 s of 2700 made a filter that had converged at 51 s
+    // read "converged at 2543 s". The row still counts in the RMSE.
+    auto low = [&](std::size_t i) { return rows[i].error_m < threshold; };
     std::size_t first_good = end;
-    while (first_good > begin && rows[first_good - 1].error_m < threshold) --first_good;
+    while (first_good > begin) {
+      const std::size_t i = first_good - 1;
+      const bool lone_excursion = i + 1 < end && i > begin && low(i - 1);  // row i + 1 is already in the stretch
+      if (!low(i) && !lone_excursion) break;
+      --first_good;
+    }
     std::optional<double> converged;
     if (first_good < end) {
       converged = rows[first_good].t;

@@ -76,7 +76,8 @@ FitFigures summarize_fit(const std::vector<double>& t, const std::vector<double>
 constexpr double kConvergedBelowM = 0.3;
 
 // `kidnaps_s` split the run into segments; in each, convergence is the first
-// row from which every later row of the segment is below the threshold.
+// row from which every later row of the segment is below the threshold,
+// except lone rows above it between two below (one update's jump).
 LocalizerSummary summarize(const std::vector<MetricsRow>& rows, const std::vector<double>& kidnaps_s,
                            double threshold_m = kConvergedBelowM);
 
