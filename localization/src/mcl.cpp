@@ -207,6 +207,7 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
     beams = likelihood_field_->beam_count();
   }
   last_beam_count_ = beams;
+  tracked_mean_valid_ = false;  // the particles moved
   if (likelihood_field_) likelihood_field_->use_tracking_field(false);
   tracking_field_weighs_ = precise_track_ = false;
   if (beams == 0) return;  // nothing to weigh by (every reading invalid or at max range)
@@ -230,18 +231,32 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
     reweigh(log_likelihoods_);  // records the collapse
     return;
   }
-  if (config_.laser_likelihood_exponent != 1.0)
+  const bool exponent_one = config_.laser_likelihood_exponent == 1.0;
+  if (!exponent_one)
     for (double& l : log_likelihoods_) l *= config_.laser_likelihood_exponent;
   last_tempering_ = 1.0;
   // Clustering costs more than the size check: only when tempering would act.
+  // With the exponent 1 the weights it sizes are `joint`, whose total is
+  // log_marginal (the same sums as tempered_effective_sample_size's).
   const double fraction = config_.tempering_min_ess_fraction;
   if (fraction > 0.0 &&
-      tempered_effective_sample_size(particles_.log_weight, log_likelihoods_, 1.0) < fraction * particles_.size() &&
+      (exponent_one ? effective_sample_size_of(joint, log_marginal)
+                    : tempered_effective_sample_size(particles_.log_weight, log_likelihoods_, 1.0)) <
+          fraction * particles_.size() &&
       (!tracking_one_hypothesis() || injected_samples_win(joint)))
     last_tempering_ = tempering_factor(particles_.log_weight, log_likelihoods_, fraction);
   if (last_tempering_ < 1.0)
     for (double& l : log_likelihoods_) l *= last_tempering_;
-  if (reweigh(log_likelihoods_) == kMinusInf) return;
+  if (exponent_one && last_tempering_ == 1.0) {
+    // The new log-weights are `joint` and their total log_marginal (finite
+    // here): reweigh's sums, done already.
+    particles_.log_weight.swap(joint);
+    particles_.subtract_log_total(log_marginal);
+    weights_changed_ = true;
+    linear_weights_valid_ = false;
+  } else if (reweigh(log_likelihoods_) == kMinusInf) {
+    return;
+  }
   // Augmented MCL on the per-beam geometric mean of the marginal, so that a
   // scan with fewer valid beams does not look like a kidnapping.
   const double log_w_avg = log_marginal / static_cast<double>(beams);
@@ -282,8 +297,7 @@ void Mcl::choose_field(std::size_t beams) {
   // narrower than the motion spreads the samples leaves a handful carrying
   // all the weight (Intel log: 0.1-2% of them, against 10-36% on the UoB
   // bag and 5-24% in the simulated office).
-  const std::size_t kept = n - std::min(injected_, n);
-  const bool compact = compact_mean(particles_, kept, config_.tempering_min_spread).has_value();
+  const bool compact = tracked_mean().has_value();
   if (compact && injected_ == 0) {
     const double ess = tempered_effective_sample_size(particles_.log_weight, other_field_log_likelihoods_, 1.0) /
                        static_cast<double>(n);
@@ -347,8 +361,7 @@ double Mcl::unoccluded_log_per_beam(const world::LaserScan& scan, const std::vec
   if (likelihood_field_->has_tracking_field() && !precise_track_) return all;
   // Only around one compact hypothesis (the tracked samples, not the
   // uniform ones just injected): lost, there is no pose to ask the map from.
-  const std::size_t kept = particles_.size() - std::min(injected_, particles_.size());
-  const std::optional<world::Pose2> tracked = compact_mean(particles_, kept, config_.tempering_min_spread);
+  const std::optional<world::Pose2> tracked = tracked_mean();
   if (!tracked) return all;
   const LikelihoodFieldParams& lf = config_.likelihood_field;
   const std::vector<ClassifiedBeam> classes =
@@ -468,6 +481,7 @@ bool Mcl::check_odometry(const world::LaserScan& scan, bool reversed, std::size_
   }
   hypothesis_marginal = marginal_of(hypothesis, likelihoods, hypothesis_joint);
   particles_ = std::move(hypothesis);
+  tracked_mean_valid_ = false;
   log_likelihoods_.swap(likelihoods);
   joint.swap(hypothesis_joint);
   log_marginal = hypothesis_marginal;
@@ -560,6 +574,15 @@ bool Mcl::tracking_one_hypothesis() const {
   if (e.clusters.empty() || e.clusters.front().weight < kConvergedClusterWeight) return false;
   const Eigen::Matrix3d& c = e.clusters.front().covariance;
   return std::sqrt(std::max(0.0, c(0, 0) + c(1, 1))) < config_.tempering_min_spread;
+}
+
+const std::optional<world::Pose2>& Mcl::tracked_mean() {
+  if (!tracked_mean_valid_) {
+    const std::size_t kept = particles_.size() - std::min(injected_, particles_.size());
+    tracked_mean_ = compact_mean(particles_, kept, config_.tempering_min_spread);
+    tracked_mean_valid_ = true;
+  }
+  return tracked_mean_;
 }
 
 double Mcl::reweigh(const std::vector<double>& log_likelihoods) {

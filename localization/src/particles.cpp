@@ -62,15 +62,18 @@ double ParticleSet::effective_sample_size() const {
   return sum_sq > 0.0 ? 1.0 / sum_sq : 0.0;
 }
 
+double effective_sample_size_of(const std::vector<double>& log_weights, double log_total) {
+  if (!std::isfinite(log_total)) return 0.0;
+  double sum_sq = 0.0;
+  for (double v : log_weights) sum_sq += std::exp(2.0 * (v - log_total));
+  return 1.0 / sum_sq;
+}
+
 double tempered_effective_sample_size(const std::vector<double>& log_weights, const std::vector<double>& log_likelihoods,
                              double factor) {
   std::vector<double> l(log_weights.size());
   for (std::size_t i = 0; i < l.size(); ++i) l[i] = log_weights[i] + factor * log_likelihoods[i];
-  const double total = log_sum_exp(l);
-  if (!std::isfinite(total)) return 0.0;
-  double sum_sq = 0.0;
-  for (double v : l) sum_sq += std::exp(2.0 * (v - total));
-  return 1.0 / sum_sq;
+  return effective_sample_size_of(l, log_sum_exp(l));
 }
 
 double tempering_factor(const std::vector<double>& log_weights, const std::vector<double>& log_likelihoods,

@@ -78,5 +78,19 @@ TEST(Tempering, FactorKeepsTheTargetSampleSize) {
   EXPECT_LT(tempered_effective_sample_size(lw, ll, f * 1.05), 1.8);
 }
 
+TEST(EffectiveSampleSize, OfLogWeightsWithTheirTotalIsTheUntemperedSizeBitForBit) {
+  // The filter sizes its joint log-weights with the total it already has.
+  const std::vector<double> lw{std::log(0.1), std::log(0.2), std::log(0.3), std::log(0.4)};
+  const std::vector<double> ll{-3.0, -1.25, -kInf, -0.5};
+  std::vector<double> joint(lw.size());
+  for (std::size_t i = 0; i < joint.size(); ++i) joint[i] = lw[i] + ll[i];
+  const double size = effective_sample_size_of(joint, log_sum_exp(joint));
+  EXPECT_EQ(size, tempered_effective_sample_size(lw, ll, 1.0));
+  EXPECT_GT(size, 1.0);
+  EXPECT_LT(size, 3.0);
+  EXPECT_DOUBLE_EQ(effective_sample_size_of(std::vector<double>(5, 0.0), std::log(5.0)), 5.0);
+  EXPECT_EQ(effective_sample_size_of(joint, -kInf), 0.0);
+}
+
 }  // namespace
 }  // namespace localization

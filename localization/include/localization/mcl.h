@@ -196,6 +196,10 @@ class Mcl {
   std::optional<world::Pose2> odometry_from_update_to(double stamp) const;
   // cos and sin of every particle's heading, recomputed after the particles moved.
   void update_heading_cache();
+  // compact_mean of particles_' tracked samples (not the injected ones),
+  // computed once per update: choose_field and the occlusion rule ask for
+  // it on the same particles and weights. Forgotten when they change.
+  const std::optional<world::Pose2>& tracked_mean();
 
   MclConfig config_;
   std::shared_ptr<const world::OccupancyGrid> map_;
@@ -212,6 +216,8 @@ class Mcl {
   bool recent_on_tracking_field_ = false;
   bool tracking_field_weighs_ = false;  // in the update under way, or the last one
   bool precise_track_ = false;          // the same update's (choose_field): the occlusion rule applies
+  std::optional<world::Pose2> tracked_mean_;  // tracked_mean()'s, while tracked_mean_valid_
+  bool tracked_mean_valid_ = false;
   double tracking_ess_average_ = 0.0;
   bool tracking_ess_valid_ = false;
   std::size_t tracking_field_updates_ = 0;

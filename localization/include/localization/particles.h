@@ -18,6 +18,9 @@ double log_sum_exp(const std::vector<double>& values);
 // log(exp(a) + exp(b)), exact for -inf operands.
 double log_add_exp(double a, double b);
 
+// Effective sample size of the weights exp(log_weights), normalised by
+// log_total = log_sum_exp(log_weights) (the caller has it); 0 when it is not finite.
+double effective_sample_size_of(const std::vector<double>& log_weights, double log_total);
 // Effective sample size of the weights exp(log_weights + factor * log_likelihoods), normalised.
 double tempered_effective_sample_size(const std::vector<double>& log_weights, const std::vector<double>& log_likelihoods,
                                       double factor);
