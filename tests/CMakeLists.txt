@@ -7,6 +7,14 @@ target_include_directories(test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/com
 target_compile_definitions(test_common INTERFACE
   DSMCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSMCL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
+# Whole runs and real logs (labels scenario and slow): 10 min each, an hour
+# in a sanitizer build (PaperOffice.* took 28 min there, 5 normally).
+if(DSMCL_SANITIZE)
+  set(DSMCL_RUN_TEST_TIMEOUT 3600)
+else()
+  set(DSMCL_RUN_TEST_TIMEOUT 600)
+endif()
+
 # One test folder per library, each added when it exists (sim_logs: the
 # real-log players, the sim_logs library in sim/logs/, built with sim/).
 foreach(dir world localization cameras sim sim_logs scenarios tools)

@@ -28,4 +28,4 @@ gtest_discover_tests(localization_tests DISCOVERY_TIMEOUT 60)
 # Intel lab log: a few seconds each.
 add_executable(localization_slow_tests filter_slow_test.cpp intel_lab_test.cpp)
 target_link_libraries(localization_slow_tests PRIVATE localization_test_driver test_common GTest::gtest_main)
-gtest_discover_tests(localization_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+gtest_discover_tests(localization_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT ${DSMCL_RUN_TEST_TIMEOUT})

@@ -15,7 +15,7 @@ add_executable(real_logs_tests real_logs_test.cpp)
 target_compile_definitions(real_logs_tests PRIVATE DSMCL_BINARY="$<TARGET_FILE:dsmcl>")
 target_link_libraries(real_logs_tests PRIVATE test_common ${DSMCL_YAML} GTest::gtest_main)
 add_dependencies(real_logs_tests dsmcl)
-gtest_discover_tests(real_logs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
+gtest_discover_tests(real_logs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT ${DSMCL_RUN_TEST_TIMEOUT})
 
 # Every class of bad input (tests/README.md's table) through the dsmcl binary:
 # exit 2, one line naming file, line or key, no output written (~15 s).
@@ -30,7 +30,7 @@ set_tests_properties(dsmcl_bad_input PROPERTIES TIMEOUT 900)
 # SIGINT leave an incomplete folder with every row, a second SIGINT ends at once.
 add_test(NAME dsmcl_run_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder_test.sh $<TARGET_FILE:dsmcl>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_folder_work)
-set_tests_properties(dsmcl_run_folder PROPERTIES TIMEOUT 600)
+set_tests_properties(dsmcl_run_folder PROPERTIES TIMEOUT ${DSMCL_RUN_TEST_TIMEOUT})
 
 # The experiments library (tools/experiments): plan, statistics, run folders, workers, figure.
 add_executable(experiments_tests sweep_plan_test.cpp experiments_test.cpp)
