@@ -1,10 +1,3 @@
-// GL_GLEXT_PROTOTYPES before any GL header: the buffer-object entry points
-// are declared only then, and libOSMesa exports them (DEPENDENCIES.md).
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
-#include <GL/gl.h>
-#include <GL/glext.h>
-
 #include "cameras/scene_renderer.h"
 
 #include <algorithm>
@@ -15,10 +8,14 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "osmesa_api.h"
 #include "scene_mesh.h"
 
 namespace cameras {
 namespace {
+
+// Every GL and OSMesa call goes through the loaded library (osmesa_api.h).
+#define GL (osmesa_api())
 
 // One vertex buffer holding a mesh, drawn as triangles.
 struct GpuMesh {
@@ -26,23 +23,23 @@ struct GpuMesh {
   GLsizei count = 0;
 
   void upload(const mesh::Mesh& m) {
-    glGenBuffers(1, &buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, buffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.size() * sizeof(mesh::Vertex)), m.data(), GL_STATIC_DRAW);
+    GL.glGenBuffers(1, &buffer);
+    GL.glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    GL.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.size() * sizeof(mesh::Vertex)), m.data(), GL_STATIC_DRAW);
     count = static_cast<GLsizei>(m.size());
   }
   void draw(bool with_colors) const {
-    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    GL.glBindBuffer(GL_ARRAY_BUFFER, buffer);
     const auto stride = static_cast<GLsizei>(sizeof(mesh::Vertex));
-    glVertexPointer(3, GL_FLOAT, stride, reinterpret_cast<const void*>(offsetof(mesh::Vertex, position)));
-    glNormalPointer(GL_FLOAT, stride, reinterpret_cast<const void*>(offsetof(mesh::Vertex, normal)));
+    GL.glVertexPointer(3, GL_FLOAT, stride, reinterpret_cast<const void*>(offsetof(mesh::Vertex, position)));
+    GL.glNormalPointer(GL_FLOAT, stride, reinterpret_cast<const void*>(offsetof(mesh::Vertex, normal)));
     if (with_colors) {
-      glEnableClientState(GL_COLOR_ARRAY);
-      glColorPointer(4, GL_UNSIGNED_BYTE, stride, reinterpret_cast<const void*>(offsetof(mesh::Vertex, color)));
+      GL.glEnableClientState(GL_COLOR_ARRAY);
+      GL.glColorPointer(4, GL_UNSIGNED_BYTE, stride, reinterpret_cast<const void*>(offsetof(mesh::Vertex, color)));
     } else {
-      glDisableClientState(GL_COLOR_ARRAY);
+      GL.glDisableClientState(GL_COLOR_ARRAY);
     }
-    glDrawArrays(GL_TRIANGLES, 0, count);
+    GL.glDrawArrays(GL_TRIANGLES, 0, count);
   }
 };
 
@@ -109,8 +106,8 @@ void load_projection(double fx, double fy, double cx, double cy, int width, int 
   p[10] = -(f + n) / (f - n);
   p[11] = -1.0;
   p[14] = -2.0 * f * n / (f - n);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(p);
+  GL.glMatrixMode(GL_PROJECTION);
+  GL.glLoadMatrixd(p);
 }
 
 // World -> OpenGL eye frame: OpenCV's camera frame with y and z negated.
@@ -124,14 +121,14 @@ void load_view(const CameraPose& pose) {
     m[12 + row] = sign * t(row);
   }
   m[15] = 1.0;
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(m);
+  GL.glMatrixMode(GL_MODELVIEW);
+  GL.glLoadMatrixd(m);
 }
 
 void push_pose(const world::Pose2& pose) {
-  glPushMatrix();
-  glTranslated(pose.x, pose.y, 0.0);
-  glRotated(pose.theta * 180.0 / M_PI, 0.0, 0.0, 1.0);
+  GL.glPushMatrix();
+  GL.glTranslated(pose.x, pose.y, 0.0);
+  GL.glRotated(pose.theta * 180.0 / M_PI, 0.0, 0.0, 1.0);
 }
 
 }  // namespace
@@ -173,12 +170,12 @@ struct SceneRenderer::Impl {
     if (!context) return;
     // Delete our buffers in our own context, then unbind before destroying it
     // (destroying the current context crashes at exit: DEPENDENCIES.md).
-    OSMesaMakeCurrent(context, bootstrap_buffer.data(), GL_UNSIGNED_BYTE, 16, 16);
+    GL.OSMesaMakeCurrent(context, bootstrap_buffer.data(), GL_UNSIGNED_BYTE, 16, 16);
     for (GpuMesh* m : {&world, &robot_body, &marker_front, &marker_back, &cylinder, &box})
-      if (m->buffer) glDeleteBuffers(1, &m->buffer);
-    glFinish();
-    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(context);
+      if (m->buffer) GL.glDeleteBuffers(1, &m->buffer);
+    GL.glFinish();
+    GL.OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    GL.OSMesaDestroyContext(context);
   }
 
   Target& target_for(const CameraIntrinsics& k) {
@@ -197,15 +194,15 @@ struct SceneRenderer::Impl {
   }
 
   void bind(const Target& t) {
-    if (!canvas_bound || OSMesaGetCurrentContext() != context) {
-      if (!OSMesaMakeCurrent(context, canvas.ptr<std::uint8_t>(), GL_UNSIGNED_BYTE, canvas.cols, canvas.rows))
+    if (!canvas_bound || GL.OSMesaGetCurrentContext() != context) {
+      if (!GL.OSMesaMakeCurrent(context, canvas.ptr<std::uint8_t>(), GL_UNSIGNED_BYTE, canvas.cols, canvas.rows))
         throw std::runtime_error("OSMesaMakeCurrent failed");
-      OSMesaPixelStore(OSMESA_Y_UP, 0);
+      GL.OSMesaPixelStore(OSMESA_Y_UP, 0);
       canvas_bound = true;
       bound = nullptr;
     }
     if (bound == &t) return;
-    glViewport(0, 0, t.width, t.height);
+    GL.glViewport(0, 0, t.width, t.height);
     bound = &t;
   }
 };
@@ -214,13 +211,13 @@ SceneRenderer::SceneRenderer(const world::WorldGeometry& world, const RendererPa
     : params_(params), impl_(std::make_unique<Impl>()) {
   assert(params.near_clip > 0.0 && params.far_clip > params.near_clip && params.image_noise_stddev >= 0.0);
   impl_->noise = cv::RNG(params.noise_seed);
-  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  impl_->context = GL.OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!impl_->context) throw std::runtime_error("OSMesaCreateContextExt failed (is libOSMesa installed?)");
-  if (!OSMesaMakeCurrent(impl_->context, impl_->bootstrap_buffer.data(), GL_UNSIGNED_BYTE, 16, 16))
+  if (!GL.OSMesaMakeCurrent(impl_->context, impl_->bootstrap_buffer.data(), GL_UNSIGNED_BYTE, 16, 16))
     throw std::runtime_error("OSMesaMakeCurrent failed");
-  // NULL here means GL calls went to another library (libGL linked: DEPENDENCIES.md).
-  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  if (!name) throw std::runtime_error("glGetString(GL_RENDERER) returned NULL: is libGL linked ahead of libOSMesa?");
+  // The GL calls come from libOSMesa's own handle (osmesa_api.h); NULL here would be a context not current.
+  const auto* name = reinterpret_cast<const char*>(GL.glGetString(GL_RENDERER));
+  if (!name) throw std::runtime_error("glGetString(GL_RENDERER) returned NULL: OSMesa made no context current");
   impl_->gl_renderer = name;
   impl_->world.upload(mesh::world_mesh(world));
   impl_->robot_body.upload(mesh::robot_body_mesh(params.robot));
@@ -229,22 +226,22 @@ SceneRenderer::SceneRenderer(const world::WorldGeometry& world, const RendererPa
   impl_->cylinder.upload(mesh::unit_cylinder_mesh({255, 255, 255}));
   impl_->box.upload(mesh::unit_box_mesh({255, 255, 255}));
 
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glEnable(GL_NORMALIZE);  // obstacle meshes are scaled
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glShadeModel(GL_FLAT);
-  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-  glEnable(GL_COLOR_MATERIAL);
+  GL.glEnable(GL_DEPTH_TEST);
+  GL.glEnable(GL_CULL_FACE);
+  GL.glEnable(GL_NORMALIZE);  // obstacle meshes are scaled
+  GL.glEnableClientState(GL_VERTEX_ARRAY);
+  GL.glEnableClientState(GL_NORMAL_ARRAY);
+  GL.glShadeModel(GL_FLAT);
+  GL.glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  GL.glEnable(GL_COLOR_MATERIAL);
   const auto a = static_cast<GLfloat>(params.ambient), d = static_cast<GLfloat>(params.diffuse);
   const GLfloat ambient[4] = {a, a, a, 1.0f}, diffuse[4] = {d, d, d, 1.0f}, none[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glLightfv(GL_LIGHT0, GL_AMBIENT, none);
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
-  glLightfv(GL_LIGHT0, GL_SPECULAR, none);
-  glEnable(GL_LIGHT0);
-  glFinish();
+  GL.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  GL.glLightfv(GL_LIGHT0, GL_AMBIENT, none);
+  GL.glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  GL.glLightfv(GL_LIGHT0, GL_SPECULAR, none);
+  GL.glEnable(GL_LIGHT0);
+  GL.glFinish();
 }
 
 SceneRenderer::~SceneRenderer() = default;
@@ -260,37 +257,37 @@ void draw_scene(const RendererParams& params, const DynamicScene& scene, Pass pa
                 const GpuMesh& box) {
   const bool color = pass == Pass::color;
   if (color) {
-    glEnable(GL_LIGHTING);
+    GL.glEnable(GL_LIGHTING);
     const Eigen::Vector3d l = params.light_towards.normalized();
     const GLfloat light[4] = {static_cast<GLfloat>(l.x()), static_cast<GLfloat>(l.y()), static_cast<GLfloat>(l.z()),
                               0.0f};  // w = 0: directional, fixed in the world (view matrix is loaded)
-    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    GL.glLightfv(GL_LIGHT0, GL_POSITION, light);
   } else {
-    glDisable(GL_LIGHTING);
-    glColor4ub(0, 0, 0, 255);  // occluders draw as "not marker"
+    GL.glDisable(GL_LIGHTING);
+    GL.glColor4ub(0, 0, 0, 255);  // occluders draw as "not marker"
   }
   if (pass != Pass::mask_only) {
     world.draw(color);
     for (const MovingObstacle& o : scene.obstacles) {
       push_pose(o.pose);
       if (o.shape == MovingObstacle::Shape::cylinder)
-        glScaled(o.radius, o.radius, o.height);
+        GL.glScaled(o.radius, o.radius, o.height);
       else
-        glScaled(o.size.x(), o.size.y(), o.height);
-      if (color) glColor4ub(o.color.r, o.color.g, o.color.b, 255);
+        GL.glScaled(o.size.x(), o.size.y(), o.height);
+      if (color) GL.glColor4ub(o.color.r, o.color.g, o.color.b, 255);
       (o.shape == MovingObstacle::Shape::cylinder ? cylinder : box).draw(false);
-      if (!color) glColor4ub(0, 0, 0, 255);
-      glPopMatrix();
+      if (!color) GL.glColor4ub(0, 0, 0, 255);
+      GL.glPopMatrix();
     }
   }
   if (scene.robot) {
     push_pose(*scene.robot);
     if (pass != Pass::mask_only) body.draw(color);
-    if (!color) glColor4ub(1, 0, 0, 255);
+    if (!color) GL.glColor4ub(1, 0, 0, 255);
     front.draw(color);
-    if (!color) glColor4ub(2, 0, 0, 255);
+    if (!color) GL.glColor4ub(2, 0, 0, 255);
     back.draw(color);
-    glPopMatrix();
+    GL.glPopMatrix();
   }
 }
 
@@ -302,13 +299,13 @@ cv::Mat SceneRenderer::render(const PinholeCamera& camera, const DynamicScene& s
   const Target& t = impl_->target_for(k);
   impl_->bind(t);
   const world::Color& bg = params_.background;
-  glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  GL.glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+  GL.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   load_projection(k.fx, k.fy, t.cx, t.cy, t.width, t.height, params_.near_clip, params_.far_clip);
   load_view(camera.pose());
   draw_scene(params_, scene, Pass::color, impl_->world, impl_->robot_body, impl_->marker_front, impl_->marker_back,
              impl_->cylinder, impl_->box);
-  glFinish();  // the buffer is complete only after this (otherwise black frames)
+  GL.glFinish();  // the buffer is complete only after this (otherwise black frames)
   cv::Mat bgr;
   if (t.remap) {
     cv::Mat warped;
@@ -333,13 +330,13 @@ cv::Mat SceneRenderer::render_marker_mask(const PinholeCamera& camera, const Dyn
   const CameraIntrinsics& k = camera.intrinsics();
   const Target& t = impl_->target_for(k);
   impl_->bind(t);
-  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  GL.glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  GL.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   load_projection(k.fx, k.fy, t.cx, t.cy, t.width, t.height, params_.near_clip, params_.far_clip);
   load_view(camera.pose());
   draw_scene(params_, scene, occlusion ? Pass::mask_occluded : Pass::mask_only, impl_->world, impl_->robot_body,
              impl_->marker_front, impl_->marker_back, impl_->cylinder, impl_->box);
-  glFinish();
+  GL.glFinish();
   cv::Mat red;
   cv::extractChannel(t.rgba, red, 0);
   if (!t.remap) return red;

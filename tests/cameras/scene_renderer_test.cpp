@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "osmesa_api.h"
 #include "world/generators.h"
 
 namespace {
@@ -31,6 +32,21 @@ Eigen::Vector2d centroid(const cv::Mat& mask, int label = 0) {
   const cv::Mat sel = label == 0 ? mask > 0 : mask == label;
   const cv::Moments m = cv::moments(sel, true);
   return {m.m10 / m.m00, m.m01 / m.m00};
+}
+
+// libOSMesa is loaded by the first renderer, not at start-up: in a fresh
+// process (the death test's child re-runs this binary with this test only)
+// it is absent until a renderer is made.
+TEST(SceneRenderer, LoadsOsmesaOnlyWhenTheFirstRendererIsMade) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        const bool before = osmesa_loaded();
+        SceneRenderer renderer(room());
+        const bool after = osmesa_loaded() && !renderer.render(downward(64, 48), {}).empty();
+        std::exit(!before && after ? 0 : 1 + before);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 TEST(SceneRenderer, RendersBgrAtTheCameraResolution) {
