@@ -99,9 +99,11 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
 }  // namespace
 
 Estimate estimate_from_particles(const ParticleSet& p, double bin_xy, double bin_theta) {
-  Estimate e;
-  if (p.size() == 0) return e;
-  const std::vector<double> w = p.weights();
+  return estimate_from_clusters(p, cluster_members(p, bin_xy, bin_theta));
+}
+
+ClusterMembers cluster_members(const ParticleSet& p, double bin_xy, double bin_theta) {
+  if (p.size() == 0) return {};
   const long theta_bins = std::max(1L, static_cast<long>(std::ceil(2.0 * M_PI / bin_theta - 1e-9)));
   BinIndex bin_of_key(p.size());
   std::vector<BinKey> keys;
@@ -126,7 +128,7 @@ Estimate estimate_from_particles(const ParticleSet& p, double bin_xy, double bin
         }
   // Clusters in the order of their first particle, members in index order.
   std::vector<std::size_t> cluster_of_root(keys.size(), BinIndex::kEmpty);
-  std::vector<std::vector<std::size_t>> members;
+  ClusterMembers members;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::size_t root = find_root(parent, bin_of_particle[i]);
     if (cluster_of_root[root] == BinIndex::kEmpty) {
@@ -135,6 +137,13 @@ Estimate estimate_from_particles(const ParticleSet& p, double bin_xy, double bin
     }
     members[cluster_of_root[root]].push_back(i);
   }
+  return members;
+}
+
+Estimate estimate_from_clusters(const ParticleSet& p, const ClusterMembers& members) {
+  Estimate e;
+  if (p.size() == 0 || members.empty()) return e;
+  const std::vector<double> w = p.weights();
   for (const auto& m : members) e.clusters.push_back(weighted_statistics(p, w, m));
   // Stable: equal weights keep their order of first appearance (deterministic).
   std::stable_sort(e.clusters.begin(), e.clusters.end(),

@@ -570,7 +570,13 @@ bool Mcl::tracking_one_hypothesis() const {
     hypotheses.log_weight[i] = particles_.log_weight[i];
   }
   if (!std::isfinite(hypotheses.normalize())) return false;
-  const Estimate e = estimate_from_particles(hypotheses, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);
+  // Without injected samples these are particles_' poses, which the
+  // estimate after this update groups again: grouped once (summary_).
+  const Estimate e =
+      injected_ == 0
+          ? estimate_from_clusters(hypotheses, summary_.members(particles_, config_.cluster_bin_size_xy,
+                                                                config_.cluster_bin_size_theta))
+          : estimate_from_particles(hypotheses, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);
   if (e.clusters.empty() || e.clusters.front().weight < kConvergedClusterWeight) return false;
   const Eigen::Matrix3d& c = e.clusters.front().covariance;
   return std::sqrt(std::max(0.0, c(0, 0) + c(1, 1))) < config_.tempering_min_spread;

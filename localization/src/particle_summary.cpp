@@ -14,17 +14,28 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 void ParticleSummary::follow(const ParticleSet& p) {
-  if (same_bits(p.x, of_.x) && same_bits(p.y, of_.y) && same_bits(p.theta, of_.theta) &&
-      same_bits(p.log_weight, of_.log_weight))
-    return;
+  const bool same_poses = same_bits(p.x, of_.x) && same_bits(p.y, of_.y) && same_bits(p.theta, of_.theta);
+  if (same_poses && same_bits(p.log_weight, of_.log_weight)) return;
   of_ = p;
   have_estimate_ = have_poses_ = false;
+  if (!same_poses) have_members_ = false;
+}
+
+const ClusterMembers& ParticleSummary::members(const ParticleSet& p, double bin_xy, double bin_theta) {
+  follow(p);
+  if (!have_members_ || bin_xy != members_bin_xy_ || bin_theta != members_bin_theta_) {
+    members_ = cluster_members(p, bin_xy, bin_theta);
+    members_bin_xy_ = bin_xy;
+    members_bin_theta_ = bin_theta;
+    have_members_ = true;
+  }
+  return members_;
 }
 
 const Estimate& ParticleSummary::estimate(const ParticleSet& p, double bin_xy, double bin_theta) {
   follow(p);
   if (!have_estimate_ || bin_xy != bin_xy_ || bin_theta != bin_theta_) {
-    estimate_ = estimate_from_particles(p, bin_xy, bin_theta);
+    estimate_ = estimate_from_clusters(p, members(p, bin_xy, bin_theta));
     bin_xy_ = bin_xy;
     bin_theta_ = bin_theta;
     have_estimate_ = true;

@@ -71,6 +71,31 @@ TEST(Estimate, EmptySetGivesNoClusters) {
   EXPECT_TRUE(estimate_from_particles(ParticleSet{}, 0.5, 0.5).clusters.empty());
 }
 
+// The grouping depends on the poses alone: made under one set of weights,
+// it gives the estimate of other weights of the same poses, bit for bit.
+TEST(Estimate, ClustersOfThePosesServeOtherWeights) {
+  std::mt19937_64 rng(9);
+  ParticleSet p;
+  for (int i = 0; i < 600; ++i)
+    add(p, (i % 2) * 3.0 + 0.3 * world::standard_normal(rng), 0.3 * world::standard_normal(rng),
+        world::normalize_angle(0.3 * world::standard_normal(rng)), 0.0);
+  p.normalize();
+  const ClusterMembers members = cluster_members(p, 0.5, 0.2);
+  ASSERT_GE(members.size(), 2u);  // the two blobs (and a few strays between)
+  for (std::size_t i = 0; i < p.size(); ++i) p.log_weight[i] = -0.01 * static_cast<double>(i % 7) - (i % 2);
+  p.normalize();
+  const Estimate fresh = estimate_from_particles(p, 0.5, 0.2);
+  const Estimate reused = estimate_from_clusters(p, members);
+  ASSERT_EQ(reused.clusters.size(), fresh.clusters.size());
+  for (std::size_t c = 0; c < fresh.clusters.size(); ++c) {
+    EXPECT_EQ(std::memcmp(&reused.clusters[c].weight, &fresh.clusters[c].weight, sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(&reused.clusters[c].mean, &fresh.clusters[c].mean, sizeof(world::Pose2)), 0);
+    EXPECT_TRUE(reused.clusters[c].covariance == fresh.clusters[c].covariance);
+  }
+  EXPECT_GT(fresh.clusters[0].weight, 0.5);  // the even blob weighs more now
+  EXPECT_TRUE(estimate_from_clusters(ParticleSet{}, {}).clusters.empty());
+}
+
 // The summary kept between scans gives a fresh computation's bits, and
 // follows any change of the particles (none has to be announced).
 TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
@@ -98,6 +123,7 @@ TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
     for (std::size_t i = 0; i < p.size(); ++i)
       sum += std::exp(p.log_weight[i]) * (p.pose(i).transform_point(motion.translation()) - reference).norm();
     EXPECT_TRUE(same(summary.mean_sample_distance(p, motion, reference), sum));
+    EXPECT_EQ(summary.members(p, 0.5, 0.2), cluster_members(p, 0.5, 0.2));
   };
   check();
   check();  // kept

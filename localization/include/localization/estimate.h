@@ -35,4 +35,14 @@ Cluster weighted_statistics(const ParticleSet& particles, const std::vector<doub
 // heading wrap-around; an empty set gives an empty estimate.
 Estimate estimate_from_particles(const ParticleSet& particles, double bin_xy, double bin_theta);
 
+// The two halves of estimate_from_particles. Which particles form which
+// cluster depends on the poses alone (clusters in the order of their first
+// particle, members in index order), so one grouping serves two sets of
+// weights of the same poses (the filter's prior and posterior).
+using ClusterMembers = std::vector<std::vector<std::size_t>>;
+ClusterMembers cluster_members(const ParticleSet& particles, double bin_xy, double bin_theta);
+// The estimate from `members` (of these poses) under the particles' weights:
+// estimate_from_particles's bits.
+Estimate estimate_from_clusters(const ParticleSet& particles, const ClusterMembers& members);
+
 }  // namespace localization

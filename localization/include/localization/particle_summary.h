@@ -24,6 +24,10 @@ class ParticleSummary {
  public:
   // estimate_from_particles(particles, bin_xy, bin_theta), the same bits.
   const Estimate& estimate(const ParticleSet& particles, double bin_xy, double bin_theta);
+  // cluster_members(particles, bin_xy, bin_theta), kept while the poses stay
+  // (a reweighing keeps it): the filter's check of its prior and the
+  // estimate of its posterior group the same poses once.
+  const ClusterMembers& members(const ParticleSet& particles, double bin_xy, double bin_theta);
   // Sum of w_i * |p_i (+) motion - reference| (metres): each particle moved
   // by `motion` (robot frame), as particles.pose(i).transform_point(motion's
   // translation) gives it, the same bits.
@@ -31,13 +35,16 @@ class ParticleSummary {
 
  private:
   // Compares `particles` with the copy; on a difference copies them and
-  // drops every figure.
+  // drops every figure (all but the members when only the weights differ).
   void follow(const ParticleSet& particles);
 
   ParticleSet of_;  // the set the figures below came from
   bool have_estimate_ = false;
   double bin_xy_ = 0.0, bin_theta_ = 0.0;
   Estimate estimate_;
+  bool have_members_ = false;  // of of_'s poses, with members_bin_xy_, members_bin_theta_
+  double members_bin_xy_ = 0.0, members_bin_theta_ = 0.0;
+  ClusterMembers members_;
   // Per particle: linear weight, cos and sin of the heading (as Pose2 normalises it).
   bool have_poses_ = false;
   std::vector<double> weight_, cos_, sin_;
