@@ -3,11 +3,84 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+#include <cstring>
 #include <stdexcept>
 
 #include "world/generators.h"
 
 using world::OccupancyGrid;
+
+namespace {
+
+// world::cast_ray_along before world::RayCaster (commit 274c3fc), kept
+// verbatim as the reference the caster must match to the last bit.
+using world::DistanceField;
+std::optional<double> reference_cast_ray_along(const OccupancyGrid& g, const Eigen::Vector2d& origin, double dx, double dy,
+                                     double max_range, const DistanceField* clearance) {
+  if (clearance && (clearance->width() != g.width() || clearance->height() != g.height() ||
+                    clearance->resolution() != g.resolution() || clearance->origin() != g.origin()))
+    throw std::invalid_argument("cast_ray: the clearance field was not built from this grid");
+  const double res = g.resolution();
+  // Position in cell units.
+  const double px = (origin.x() - g.origin().x()) / res, py = (origin.y() - g.origin().y()) / res;
+  const double inf = std::numeric_limits<double>::infinity();
+  const int step_c = dx > 0 ? 1 : -1, step_r = dy > 0 ? 1 : -1;
+  const double t_delta_c = dx != 0 ? std::abs(1.0 / dx) : inf, t_delta_r = dy != 0 ? std::abs(1.0 / dy) : inf;
+  const double t_limit = max_range / res;
+  const double inverse_res = 1.0 / res;
+  const std::vector<std::int8_t>& cells = g.cells();
+  const int w = g.width();
+
+  double t = 0.0;  // ray parameter in cells at which the current cell is entered (or jumped into)
+  int col = static_cast<int>(std::floor(px)), row = static_cast<int>(std::floor(py));
+  double t_max_c, t_max_r;  // parameters at which the ray crosses the next column / row boundary
+  auto boundaries = [&] {
+    const double x = px + t * dx, y = py + t * dy;
+    t_max_c = dx > 0 ? t + (col + 1 - x) * t_delta_c : (dx < 0 ? t + (x - col) * t_delta_c : inf);
+    t_max_r = dy > 0 ? t + (row + 1 - y) * t_delta_r : (dy < 0 ? t + (y - row) * t_delta_r : inf);
+  };
+  boundaries();
+  while (t <= t_limit) {
+    if (!g.in_bounds(col, row)) return std::nullopt;
+    const std::size_t i = static_cast<std::size_t>(row) * w + col;
+    if (cells[i] == OccupancyGrid::kOccupied) return t * res;
+    if (clearance) {
+      // Occupied cell centres are >= this many cells from this cell's centre,
+      // so none comes within that minus sqrt(2) of any point in it.
+      const double cells_clear = clearance->data()[i] * inverse_res;
+      if (cells_clear >= 3.0) {
+        t += cells_clear - 1.5;
+        col = static_cast<int>(std::floor(px + t * dx));
+        row = static_cast<int>(std::floor(py + t * dy));
+        boundaries();
+        continue;
+      }
+    }
+    if (t_max_c < t_max_r) {
+      t = t_max_c;
+      t_max_c += t_delta_c;
+      col += step_c;
+    } else {
+      t = t_max_r;
+      t_max_r += t_delta_r;
+      row += step_r;
+    }
+  }
+  return std::nullopt;
+}
+
+// Bit for bit: the same optional and, when present, the same double.
+::testing::AssertionResult same_bits(const std::optional<double>& got, const std::optional<double>& want) {
+  if (got.has_value() != want.has_value()) return ::testing::AssertionFailure() << "hit differs";
+  if (got && std::memcmp(&*got, &*want, sizeof(double)) != 0)
+    return ::testing::AssertionFailure() << std::hexfloat << *got << " vs reference " << *want;
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace
 
 TEST(RayCast, RobotFacingAWallFourMetresAwayReadsFour) {
   world::WorldGeometry w;
@@ -75,4 +148,67 @@ TEST(RayCast, ClearanceJumpsGiveTheSameAnswerOnTheOffice) {
     }
   EXPECT_GT(compared, 5000);
   EXPECT_GT(jumped_far, 500);  // many rays cross open space longer than 3 m
+}
+
+// RayCaster, cast_ray_along and cast_ray against the old loop, bit for bit,
+// with and without the field, from cell centres and off-centre points, on
+// the office (walls, doors, rays leaving the grid) at several ranges.
+TEST(RayCaster, SameBitsAsTheOldCastOnTheOffice) {
+  const OccupancyGrid g = world::rasterize(world::make_office());
+  const world::DistanceField clearance(g, 8.0);
+  const world::RayCaster plain(g), fast(g, &clearance);
+  int compared = 0;
+  for (int row = 1; row < g.height(); row += 5)
+    for (int col = 2; col < g.width(); col += 7)
+      for (const Eigen::Vector2d& offset : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.013, -0.021)}) {
+        const Eigen::Vector2d p = g.cell_center(col, row) + offset;
+        for (int a = 0; a < 64; ++a) {
+          const double dx = std::cos(2.0 * M_PI * a / 64), dy = std::sin(2.0 * M_PI * a / 64);
+          const world::RayCaster::Direction d(dx, dy);
+          for (double range : {0.7, 8.0, 40.0}) {
+            ASSERT_TRUE(same_bits(fast.cast(p, d, range), reference_cast_ray_along(g, p, dx, dy, range, &clearance)))
+                << col << "," << row << " direction " << a << " range " << range;
+            ASSERT_TRUE(same_bits(plain.cast(p, d, range), reference_cast_ray_along(g, p, dx, dy, range, nullptr)));
+            ASSERT_TRUE(same_bits(world::cast_ray_along(g, p, dx, dy, range, &clearance),
+                                  reference_cast_ray_along(g, p, dx, dy, range, &clearance)));
+            ASSERT_TRUE(same_bits(world::cast_ray_along(g, p, dx, dy, range),
+                                  reference_cast_ray_along(g, p, dx, dy, range, nullptr)));
+            ++compared;
+          }
+        }
+      }
+  EXPECT_GT(compared, 100000);
+}
+
+// Along the axes (t_delta infinite on one of them) and from outside the grid.
+TEST(RayCaster, AxesAndOutsideOriginsMatchTheOldCast) {
+  const OccupancyGrid g = world::rasterize(world::make_office());
+  const world::DistanceField clearance(g, 8.0);
+  const world::RayCaster fast(g, &clearance);
+  const Eigen::Vector2d inside = g.cell_center(g.width() / 2, g.height() / 2);
+  const Eigen::Vector2d outside = g.origin() - Eigen::Vector2d(0.3, 0.3);
+  for (const Eigen::Vector2d& p : {inside, outside})
+    for (const Eigen::Vector2d& dir : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1),
+                                       Eigen::Vector2d(0, -1)})
+      EXPECT_TRUE(same_bits(fast.cast(p, world::RayCaster::Direction(dir.x(), dir.y()), 8.0),
+                            reference_cast_ray_along(g, p, dir.x(), dir.y(), 8.0, &clearance)));
+  EXPECT_FALSE(fast.cast(outside, world::RayCaster::Direction(1, 0), 8.0).has_value());
+}
+
+TEST(RayCaster, FieldOfAnotherGridThrows) {
+  const OccupancyGrid g(10, 10, 0.1, Eigen::Vector2d::Zero());
+  const OccupancyGrid other(10, 10, 0.1, Eigen::Vector2d(0.5, 0.0));
+  const world::DistanceField wrong(other, 1.0);
+  EXPECT_THROW(world::RayCaster(g, &wrong), std::invalid_argument);
+}
+
+// Owns a copy: the grid may go away.
+TEST(RayCaster, OutlivesItsGrid) {
+  std::optional<world::RayCaster> caster;
+  {
+    OccupancyGrid g(10, 1, 0.5, Eigen::Vector2d::Zero());
+    g.set(8, 0, OccupancyGrid::kOccupied);
+    caster.emplace(g);
+  }
+  EXPECT_DOUBLE_EQ(*caster->cast(Eigen::Vector2d(0.25, 0.25), world::RayCaster::Direction(1, 0), 10.0), 3.75);
 }

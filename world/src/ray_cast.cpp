@@ -6,6 +6,90 @@
 
 namespace world {
 
+namespace {
+
+void check_field(const OccupancyGrid& g, const DistanceField* clearance) {
+  if (clearance && (clearance->width() != g.width() || clearance->height() != g.height() ||
+                    clearance->resolution() != g.resolution() || clearance->origin() != g.origin()))
+    throw std::invalid_argument("cast_ray: the clearance field was not built from this grid");
+}
+
+// The one traversal behind cast_ray, cast_ray_along and RayCaster::cast.
+// inverse_res: 1 / res; t_limit: the maximum range in cells (max_range /
+// res). `cell(i)` reads cell i: negative when occupied, else its clearance
+// in metres (0 when there is no field, so no jump).
+template <class Cell>
+std::optional<double> traverse(int w, int h, double res, double inverse_res, const RayCaster::Origin& o,
+                               const RayCaster::Direction& d, double t_limit, const Cell& cell) {
+  const double px = o.px, py = o.py;
+  const double dx = d.dx, dy = d.dy, t_delta_c = d.t_delta_c, t_delta_r = d.t_delta_r;
+
+  double t = 0.0;  // ray parameter in cells at which the current cell is entered (or jumped into)
+  int col = o.col, row = o.row;
+  double t_max_c, t_max_r;  // parameters at which the ray crosses the next column / row boundary
+  // (t_delta is inf along an axis, so the third case reads inf.)
+  auto boundaries = [&] {
+    const double x = px + t * dx, y = py + t * dy;
+    t_max_c = dx > 0 ? t + (col + 1 - x) * t_delta_c : (dx < 0 ? t + (x - col) * t_delta_c : t_delta_c);
+    t_max_r = dy > 0 ? t + (row + 1 - y) * t_delta_r : (dy < 0 ? t + (y - row) * t_delta_r : t_delta_r);
+  };
+  boundaries();
+  while (t <= t_limit) {
+    // One unsigned compare per axis: a negative index wraps to a large one.
+    if (static_cast<unsigned>(col) >= static_cast<unsigned>(w) || static_cast<unsigned>(row) >= static_cast<unsigned>(h))
+      return std::nullopt;
+    const float v = cell(static_cast<std::size_t>(row) * w + col);
+    if (v < 0.0f) return t * res;
+    // Occupied cell centres are >= this many cells from this cell's centre,
+    // so none comes within that minus sqrt(2) of any point in it.
+    const double cells_clear = v * inverse_res;
+    if (cells_clear >= 3.0) {
+      t += cells_clear - 1.5;
+      col = static_cast<int>(std::floor(px + t * dx));
+      row = static_cast<int>(std::floor(py + t * dy));
+      boundaries();
+      continue;
+    }
+    // Branch-free: which boundary comes first is data-dependent and
+    // mispredicts often.
+    const bool along_c = t_max_c < t_max_r;
+    t = along_c ? t_max_c : t_max_r;
+    t_max_c = along_c ? t_max_c + t_delta_c : t_max_c;
+    t_max_r = along_c ? t_max_r : t_max_r + t_delta_r;
+    col += along_c ? d.step_c : 0;
+    row += along_c ? 0 : d.step_r;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+RayCaster::Direction::Direction(double dx_, double dy_) : dx(dx_), dy(dy_) {
+  const double inf = std::numeric_limits<double>::infinity();
+  step_c = dx > 0 ? 1 : -1;
+  step_r = dy > 0 ? 1 : -1;
+  t_delta_c = dx != 0 ? std::abs(1.0 / dx) : inf;
+  t_delta_r = dy != 0 ? std::abs(1.0 / dy) : inf;
+}
+
+RayCaster::RayCaster(const OccupancyGrid& g, const DistanceField* clearance)
+    : width_(g.width()),
+      height_(g.height()),
+      resolution_(g.resolution()),
+      inverse_resolution_(1.0 / g.resolution()),
+      origin_(g.origin()) {
+  check_field(g, clearance);
+  cells_.resize(g.cells().size());
+  for (std::size_t i = 0; i < cells_.size(); ++i)
+    cells_[i] = g.cells()[i] == OccupancyGrid::kOccupied ? -1.0f : (clearance ? clearance->data()[i] : 0.0f);
+}
+
+std::optional<double> RayCaster::cast(const Origin& o, const Direction& d, double max_range) const {
+  const float* v = cells_.data();
+  return traverse(width_, height_, resolution_, inverse_resolution_, o, d, max_range / resolution_,
+                          [v](std::size_t i) { return v[i]; });
+}
+
 std::optional<double> cast_ray(const OccupancyGrid& g, const Eigen::Vector2d& origin, double angle, double max_range,
                                const DistanceField* clearance) {
   return cast_ray_along(g, origin, std::cos(angle), std::sin(angle), max_range, clearance);
@@ -13,56 +97,21 @@ std::optional<double> cast_ray(const OccupancyGrid& g, const Eigen::Vector2d& or
 
 std::optional<double> cast_ray_along(const OccupancyGrid& g, const Eigen::Vector2d& origin, double dx, double dy,
                                      double max_range, const DistanceField* clearance) {
-  if (clearance && (clearance->width() != g.width() || clearance->height() != g.height() ||
-                    clearance->resolution() != g.resolution() || clearance->origin() != g.origin()))
-    throw std::invalid_argument("cast_ray: the clearance field was not built from this grid");
-  const double res = g.resolution();
+  check_field(g, clearance);
+  const std::int8_t* cells = g.cells().data();
+  const RayCaster::Direction d(dx, dy);
+  const double res = g.resolution(), inverse_res = 1.0 / res;
   // Position in cell units.
   const double px = (origin.x() - g.origin().x()) / res, py = (origin.y() - g.origin().y()) / res;
-  const double inf = std::numeric_limits<double>::infinity();
-  const int step_c = dx > 0 ? 1 : -1, step_r = dy > 0 ? 1 : -1;
-  const double t_delta_c = dx != 0 ? std::abs(1.0 / dx) : inf, t_delta_r = dy != 0 ? std::abs(1.0 / dy) : inf;
+  const RayCaster::Origin o{px, py, static_cast<int>(std::floor(px)), static_cast<int>(std::floor(py))};
   const double t_limit = max_range / res;
-  const double inverse_res = 1.0 / res;
-  const std::vector<std::int8_t>& cells = g.cells();
-  const int w = g.width();
-
-  double t = 0.0;  // ray parameter in cells at which the current cell is entered (or jumped into)
-  int col = static_cast<int>(std::floor(px)), row = static_cast<int>(std::floor(py));
-  double t_max_c, t_max_r;  // parameters at which the ray crosses the next column / row boundary
-  auto boundaries = [&] {
-    const double x = px + t * dx, y = py + t * dy;
-    t_max_c = dx > 0 ? t + (col + 1 - x) * t_delta_c : (dx < 0 ? t + (x - col) * t_delta_c : inf);
-    t_max_r = dy > 0 ? t + (row + 1 - y) * t_delta_r : (dy < 0 ? t + (y - row) * t_delta_r : inf);
-  };
-  boundaries();
-  while (t <= t_limit) {
-    if (!g.in_bounds(col, row)) return std::nullopt;
-    const std::size_t i = static_cast<std::size_t>(row) * w + col;
-    if (cells[i] == OccupancyGrid::kOccupied) return t * res;
-    if (clearance) {
-      // Occupied cell centres are >= this many cells from this cell's centre,
-      // so none comes within that minus sqrt(2) of any point in it.
-      const double cells_clear = clearance->data()[i] * inverse_res;
-      if (cells_clear >= 3.0) {
-        t += cells_clear - 1.5;
-        col = static_cast<int>(std::floor(px + t * dx));
-        row = static_cast<int>(std::floor(py + t * dy));
-        boundaries();
-        continue;
-      }
-    }
-    if (t_max_c < t_max_r) {
-      t = t_max_c;
-      t_max_c += t_delta_c;
-      col += step_c;
-    } else {
-      t = t_max_r;
-      t_max_r += t_delta_r;
-      row += step_r;
-    }
-  }
-  return std::nullopt;
+  if (!clearance)
+    return traverse(g.width(), g.height(), res, inverse_res, o, d, t_limit,
+                    [cells](std::size_t i) { return cells[i] == OccupancyGrid::kOccupied ? -1.0f : 0.0f; });
+  const float* field = clearance->data().data();
+  return traverse(g.width(), g.height(), res, inverse_res, o, d, t_limit, [cells, field](std::size_t i) {
+    return cells[i] == OccupancyGrid::kOccupied ? -1.0f : field[i];
+  });
 }
 
 }  // namespace world
