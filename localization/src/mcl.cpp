@@ -187,8 +187,10 @@ void Mcl::scan_log_likelihoods(const ParticleSet& set, std::vector<double>& out_
   out_values.resize(set.size());
   double* out = out_values.data();
   std::function<void(std::size_t, std::size_t)> chunk;
-  if (beam_)
+  if (beam_) {
+    beam_->prepare(set);  // casts the ray-table rows the particles need first
     chunk = [&](std::size_t b, std::size_t e) { beam_->log_likelihoods(set, b, e, out + b); };
+  }
   else
     chunk = [&](std::size_t b, std::size_t e) { likelihood_field_->log_likelihoods(set, b, e, out + b); };
   if (pool_)

@@ -152,8 +152,9 @@ BENCHMARK(BM_LikelihoodFieldBeams)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Arg(181
 
 void BM_BeamModel(benchmark::State& state) {
   localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
-  model.set_scan(big_office_scan(8.0));  // builds the ray table (not timed)
+  model.set_scan(big_office_scan(8.0));
   const localization::ParticleSet p = scattered(*big_office(), kParticles);
+  model.prepare(p);  // casts the particles' ray-table rows (not timed)
   std::vector<double> out(kParticles);
   for (auto _ : state) {
     model.log_likelihoods(p, 0, kParticles, out.data());
@@ -167,10 +168,12 @@ void BM_BeamModel(benchmark::State& state) {
 }
 BENCHMARK(BM_BeamModel)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The whole table (every row cast up front, as before the lazy fill).
 void BM_RayTableBuild(benchmark::State& state) {
   localization::ThreadPool pool(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    localization::RayTable t(*big_office(), 8.0, 360, 200.0 * 1024 * 1024, &pool);
+    localization::RayTable t(*big_office(), 8.0, 360, 200.0 * 1024 * 1024);
+    t.fill_all(&pool);
     benchmark::DoNotOptimize(t.angles());
   }
 }
@@ -178,14 +181,70 @@ BENCHMARK(BM_RayTableBuild)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond
 
 // The table of scenarios/office_global.yaml's beam localizer (the default
 // 20 m x 12 m office, 8 m laser, 360 directions) on one thread: CPU time.
+// Setup: what the beam model's first set_scan does (index, distance field,
+// the caster's copy of the grid), casting nothing.
+void BM_RayTableOfficeSetup(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  for (auto _ : state) {
+    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024);
+    benchmark::DoNotOptimize(t.angles());
+  }
+}
+BENCHMARK(BM_RayTableOfficeSetup)->Unit(benchmark::kMillisecond);
+
+// Every row (fill_all): the full table, the figure of before the lazy fill.
 void BM_RayTableOffice(benchmark::State& state) {
   const auto grid = localization_test::office_grid();
   for (auto _ : state) {
-    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024, nullptr);
+    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024);
+    t.fill_all(nullptr);
     benchmark::DoNotOptimize(t.angles());
   }
 }
 BENCHMARK(BM_RayTableOffice)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+// A global localization's first update in that office: setup, then the rows
+// of n particles uniform over the free cells (Mcl's global start; 20000 is
+// max_particles' default), on one thread: what the table costs a run before
+// its first weights. Later updates cast only the cells particles newly enter.
+void BM_RayTableGlobalFirstUpdate(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  const localization::ParticleSet p = scattered(*grid, static_cast<std::size_t>(state.range(0)));
+  std::size_t filled = 0, rows = 0;
+  for (auto _ : state) {
+    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024);
+    std::vector<std::int32_t> needed(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const world::CellIndex c = grid->cell_of({p.x[i], p.y[i]});
+      needed[i] = t.row_of(c.col, c.row);
+    }
+    t.fill(needed, nullptr);
+    filled = t.filled_rows();
+    rows = t.rows();
+  }
+  state.counters["rows_cast"] = static_cast<double>(filled);
+  state.counters["rows_of_table"] = static_cast<double>(rows);
+}
+BENCHMARK(BM_RayTableGlobalFirstUpdate)->Arg(2000)->Arg(5000)->Arg(20000)->Unit(benchmark::kMillisecond);
+
+// The same through the beam model (set_scan, prepare, weights) as Mcl's
+// first update runs it; the rows are cast on every core, so wall time.
+void BM_BeamModelGlobalFirstUpdate(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  localization_test::OfficeDriver d(grid, localization_test::office_loop(), 0, {}, 2);
+  d.step();
+  const world::LaserScan scan = d.scan();
+  const localization::ParticleSet p = scattered(*grid, static_cast<std::size_t>(state.range(0)));
+  std::vector<double> out(p.size());
+  for (auto _ : state) {
+    localization::BeamModel model(localization::BeamModelParams{}, grid, nullptr);
+    model.set_scan(scan);
+    model.prepare(p);
+    model.log_likelihoods(p, 0, p.size(), out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_BeamModelGlobalFirstUpdate)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The normal samplers, in ns per normal (the motion model draws three per
 // particle per update).

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
+#include "localization/particles.h"
 #include "localization/thread_pool.h"
 #include "office_driver.h"
 #include "world/ray_cast.h"
@@ -29,7 +33,8 @@ world::LaserScan one_beam(float range) {
 
 TEST(RayTable, WallFourMetresAheadReadsFour) {
   const auto g = wall_at_zero();
-  const RayTable t(*g, 10.0, 36, 1e9, nullptr);
+  RayTable t(*g, 10.0, 36, 1e9);
+  t.fill_all(nullptr);
   // Cell (9, 10) has its centre at (-4.05, 0.05): 4.05 m from the face x = 0.
   const std::int32_t row = t.row_of(9, 10);
   ASSERT_GE(row, 0);
@@ -42,7 +47,8 @@ TEST(RayTable, AgreesWithWorldCastRayOnTheOffice) {
   ThreadPool pool(2);
   // 15 directions: no exact diagonal, whose rays from cell centres pass
   // exactly through cell corners (a tie either side of which is right).
-  const RayTable t(*g, 8.0, 15, 1e9, &pool);
+  RayTable t(*g, 8.0, 15, 1e9);
+  t.fill_all(&pool);
   int compared = 0;
   for (int r = 0; r < g->height(); r += 7)
     for (int c = 0; c < g->width(); c += 7) {
@@ -62,14 +68,14 @@ TEST(RayTable, AnglesLoweredToFitTheMemoryBudget) {
   const auto g = wall_at_zero();
   // A 1200-cell index (4800 bytes), then 1000 free cells x 2 bytes per
   // direction: 24 800 bytes hold 10 directions.
-  const RayTable t(*g, 10.0, 360, 24800.0, nullptr);
+  const RayTable t(*g, 10.0, 360, 24800.0);
   EXPECT_EQ(t.angles(), 10);
   EXPECT_LE(t.memory_bytes(), 24800u);
-  EXPECT_THROW(RayTable(*g, 10.0, 360, 4800.0 + 15999.0, nullptr), std::invalid_argument);
+  EXPECT_THROW(RayTable(*g, 10.0, 360, 4800.0 + 15999.0), std::invalid_argument);
 }
 
 TEST(RayTable, AngleIndexWrapsAround) {
-  const RayTable t(*wall_at_zero(), 10.0, 36, 1e9, nullptr);
+  const RayTable t(*wall_at_zero(), 10.0, 36, 1e9);
   EXPECT_EQ(t.angle_index(0.0), 0);
   EXPECT_EQ(t.angle_index(-2.0 * M_PI / 36), 35);
   EXPECT_EQ(t.angle_index(2.0 * M_PI + 0.01), 0);
@@ -112,6 +118,90 @@ TEST(BeamModel, ParticleInsideAWallExpectsZero) {
   m.set_scan(one_beam(4.0f));
   EXPECT_EQ(m.expected_range(0.5, 0.05, 0.0, 0), 0.0);
   EXPECT_NEAR(m.log_likelihood(0.5, 0.05, 0.0), std::log(m.probability(4.0, 0.0)), 1e-5);
+}
+
+// n particles uniform over the office (a global localization's first
+// update), some inside walls and off the map.
+ParticleSet scattered_over(const world::OccupancyGrid& g, std::size_t n) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(g.origin().x() - 0.5, g.origin().x() + g.width() * g.resolution() + 0.5),
+      y(g.origin().y() - 0.5, g.origin().y() + g.height() * g.resolution() + 0.5), theta(-M_PI, M_PI);
+  ParticleSet p;
+  p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x[i] = x(rng);
+    p.y[i] = y(rng);
+    p.theta[i] = theta(rng);
+  }
+  return p;
+}
+
+std::vector<double> weights(BeamModel& m, const ParticleSet& p, ThreadPool* pool) {
+  std::vector<double> out(p.size());
+  m.prepare(p);
+  if (pool)
+    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e) { m.log_likelihoods(p, b, e, out.data() + b); });
+  else
+    m.log_likelihoods(p, 0, p.size(), out.data());
+  return out;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// The lazily filled table weighs every particle as the table filled up
+// front did (the old constructor's), bit for bit, on 1 and 3 threads, with
+// the sensor ahead of the robot's centre; and only the particles' rows are cast.
+TEST(BeamModel, LazyTableGivesTheWeightsOfTheFullTable) {
+  const auto g = localization_test::office_grid();
+  localization_test::OfficeDriver d(g, localization_test::office_loop(), 0, {}, 4);
+  d.step();
+  world::LaserScan scan = d.scan();
+  scan.sensor_pose = world::Pose2(0.2, 0.05, 0.0);
+  const ParticleSet p = scattered_over(*g, 3000);
+  BeamModelParams params;
+  params.table_angles = 90;  // a quarter of the default's casting; the same code
+
+  BeamModel full(params, g, nullptr);
+  full.set_scan(scan);
+  full.fill_table();
+  ASSERT_EQ(full.table()->filled_rows(), full.table()->rows());
+  const std::vector<double> want = weights(full, p, nullptr);
+
+  BeamModel lazy(params, g, nullptr);
+  lazy.set_scan(scan);
+  EXPECT_EQ(lazy.table()->filled_rows(), 0u);
+  EXPECT_TRUE(same_bits(weights(lazy, p, nullptr), want));
+  EXPECT_GT(lazy.table()->filled_rows(), 1000u);
+  EXPECT_LT(lazy.table()->filled_rows(), 3000u);
+  EXPECT_GT(lazy.setup_seconds(), 0.0);
+
+  ThreadPool three(3);
+  BeamModel threaded(params, g, &three);
+  threaded.set_scan(scan);
+  EXPECT_TRUE(same_bits(weights(threaded, p, &three), want));
+  // Half the particles first, then all: the same again.
+  ParticleSet half = p;
+  half.resize(p.size() / 2);
+  BeamModel in_steps(params, g, &three);
+  in_steps.set_scan(scan);
+  weights(in_steps, half, &three);
+  EXPECT_TRUE(same_bits(weights(in_steps, p, &three), want));
+  EXPECT_EQ(in_steps.table()->filled_rows(), lazy.table()->filled_rows());
+}
+
+// The single-pose calls cast their own row.
+TEST(BeamModel, SinglePoseCallsCastTheirRow) {
+  BeamModel m(BeamModelParams{}, wall_at_zero(), nullptr);
+  m.set_scan(one_beam(4.05f));
+  EXPECT_EQ(m.table()->filled_rows(), 0u);
+  m.log_likelihood(-4.05, 0.05, 0.0);
+  EXPECT_EQ(m.table()->filled_rows(), 1u);
+  m.expected_range(-3.05, 0.05, 0.0, 0);
+  EXPECT_EQ(m.table()->filled_rows(), 2u);
+  m.expected_range(0.5, 0.05, 0.0, 0);  // inside the wall: no row
+  EXPECT_EQ(m.table()->filled_rows(), 2u);
 }
 
 }  // namespace

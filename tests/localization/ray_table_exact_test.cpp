@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "localization/sensor/ray_table.h"
@@ -50,7 +51,8 @@ std::vector<std::uint16_t> table_rows(const world::OccupancyGrid& grid, const Ra
 
 void expect_same(const world::OccupancyGrid& g, double max_range, int angles, int threads) {
   ThreadPool pool(threads);
-  const RayTable t(g, max_range, angles, 1e9, threads > 1 ? &pool : nullptr);
+  RayTable t(g, max_range, angles, 1e9);
+  t.fill_all(threads > 1 ? &pool : nullptr);
   ASSERT_EQ(t.angles(), angles);
   const std::vector<std::uint16_t> want = reference_rows(g, max_range, angles), got = table_rows(g, t);
   ASSERT_EQ(got.size(), want.size());
@@ -96,20 +98,93 @@ TEST(RayTableExact, OfficeMatchesTheReference) {
   expect_same(*g, 8.0, 45, 2);
 }
 
-// FNV-1a over the office's table at the scenario's settings (8 m, 360
-// directions), reported so a change of any entry shows; the value is the one
-// the old loop gives (printed, and checked here).
-TEST(RayTableExact, OfficeTableHash) {
-  const auto g = localization_test::office_grid();
-  ThreadPool pool(2);
-  const RayTable t(*g, 8.0, 360, 200.0 * 1024 * 1024, &pool);
+std::uint64_t fnv1a(const std::vector<std::uint16_t>& entries) {
   std::uint64_t h = 1469598103934665603ull;
-  for (std::uint16_t v : table_rows(*g, t)) {
+  for (std::uint16_t v : entries) {
     h = (h ^ (v & 0xff)) * 1099511628211ull;
     h = (h ^ (v >> 8)) * 1099511628211ull;
   }
+  return h;
+}
+
+// Fills `t` lazily as a run would: batches of random rows (repeats, cells
+// that are not free, rows already cast), each batch on another thread
+// count, then whatever is left.
+void fill_in_random_batches(RayTable& t, const world::OccupancyGrid& g, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> col(0, g.width() - 1), row(0, g.height() - 1);
+  ThreadPool two(2), three(3);
+  ThreadPool* pools[] = {nullptr, &two, &three};
+  for (int batch = 0; batch < 6; ++batch) {
+    std::vector<std::int32_t> rows;
+    for (int k = 0; k < (batch % 2 == 0 ? 40 : 3000); ++k) rows.push_back(t.row_of(col(rng), row(rng)));
+    rows.push_back(-1);
+    if (!rows.empty()) rows.push_back(rows.front());
+    t.fill(rows, pools[batch % 3]);
+  }
+  ASSERT_GT(t.filled_rows(), 0u);
+  ASSERT_LT(t.filled_rows(), t.rows());
+  t.fill_all(&two);
+  ASSERT_EQ(t.filled_rows(), t.rows());
+}
+
+// FNV-1a over the office's table at the scenario's settings (8 m, 360
+// directions), reported so a change of any entry shows; the value is the one
+// the old loop gives (printed, and checked here): filled at once, and
+// filled lazily in random batches on 1, 2 and 3 threads.
+TEST(RayTableExact, OfficeTableHash) {
+  const auto g = localization_test::office_grid();
+  ThreadPool pool(2);
+  RayTable t(*g, 8.0, 360, 200.0 * 1024 * 1024);
+  t.fill_all(&pool);
+  const std::uint64_t h = fnv1a(table_rows(*g, t));
   std::printf("office ray table: %d directions, hash %016llx\n", t.angles(), static_cast<unsigned long long>(h));
   EXPECT_EQ(h, kOfficeHash);
+
+  RayTable lazy(*g, 8.0, 360, 200.0 * 1024 * 1024);
+  fill_in_random_batches(lazy, *g, 3);
+  EXPECT_EQ(fnv1a(table_rows(*g, lazy)), kOfficeHash);
+}
+
+// Lazy rows equal eager rows entry by entry, on the odd map: after each
+// batch every filled row already reads its final entries.
+TEST(RayTableExact, LazyRowsEqualEagerRows) {
+  const world::OccupancyGrid g = odd_map();
+  RayTable eager(g, 2.0, 360, 1e9);
+  eager.fill_all(nullptr);
+  RayTable lazy(g, 2.0, 360, 1e9);
+  EXPECT_EQ(lazy.filled_rows(), 0u);
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> col(0, g.width() - 1), row(0, g.height() - 1);
+  ThreadPool two(2);
+  for (int batch = 0; batch < 4; ++batch) {
+    std::vector<std::int32_t> rows;
+    for (int k = 0; k < 500; ++k) rows.push_back(lazy.row_of(col(rng), row(rng)));
+    lazy.fill(rows, batch % 2 ? &two : nullptr);
+    std::size_t filled = 0;
+    for (std::int32_t r = 0; r < static_cast<std::int32_t>(lazy.rows()); ++r) {
+      if (!lazy.filled(r)) continue;
+      ++filled;
+      for (int a = 0; a < lazy.angles(); ++a) ASSERT_EQ(lazy.row_data(r)[a], eager.row_data(r)[a]) << "row " << r << " direction " << a;
+    }
+    EXPECT_EQ(filled, lazy.filled_rows());
+  }
+  EXPECT_LT(lazy.filled_rows(), lazy.rows());
+}
+
+// The constructor casts nothing; fill_all casts every row once.
+TEST(RayTableExact, ConstructorCastsNothing) {
+  const world::OccupancyGrid g = odd_map();
+  RayTable t(g, 2.0, 64, 1e9);
+  EXPECT_EQ(t.filled_rows(), 0u);
+  EXPECT_FALSE(t.filled(0));
+  t.fill({0, 0, -1}, nullptr);
+  EXPECT_TRUE(t.filled(0));
+  EXPECT_EQ(t.filled_rows(), 1u);
+  t.fill_all(nullptr);
+  EXPECT_EQ(t.filled_rows(), t.rows());
+  t.fill_all(nullptr);  // nothing left: a no-op
+  EXPECT_EQ(t.filled_rows(), t.rows());
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ BeamModel::BeamModel(const BeamModelParams& params, std::shared_ptr<const world:
                      ThreadPool* pool)
     : params_(params), grid_(std::move(grid)), pool_(pool) {}
 
+BeamModel::~BeamModel() = default;
+
 double BeamModel::probability(double z, double expected) const {
   const BeamModelParams& p = params_;
   const double zmax = max_range_;
@@ -30,17 +32,13 @@ double BeamModel::probability(double z, double expected) const {
 void BeamModel::build_tables(double max_range) {
   const auto start = std::chrono::steady_clock::now();
   max_range_ = max_range;
-  // One-time work: on every core even when the filter runs on one (each
-  // table row is cast on its own, so the table is the same for any count).
-  std::unique_ptr<ThreadPool> cores;
-  ThreadPool* pool = pool_;
+  // Table rows are cast on every core even when the filter runs on one
+  // (each row is cast on its own, so the table is the same for any count).
   const int available = static_cast<int>(std::thread::hardware_concurrency());
-  if (available > (pool ? pool->threads() : 1)) {
-    cores = std::make_unique<ThreadPool>(std::min(available, 64));
-    pool = cores.get();
-  }
+  if (!cores_ && available > (pool_ ? pool_->threads() : 1)) cores_ = std::make_unique<ThreadPool>(std::min(available, 64));
+  // Casts nothing yet: prepare() casts the rows the particles need.
   table_ = std::make_unique<RayTable>(*grid_, max_range, params_.table_angles,
-                                      params_.table_max_megabytes * 1024.0 * 1024.0, pool);
+                                      params_.table_max_megabytes * 1024.0 * 1024.0);
   quantum_ = std::max(0.01, max_range / 1000.0);
   bins_ = static_cast<int>(std::ceil(max_range / quantum_)) + 1;  // last bin: the maximum range itself
   log_p_.resize(static_cast<std::size_t>(bins_) * bins_);
@@ -67,18 +65,53 @@ void BeamModel::set_scan(const world::LaserScan& scan) {
   sensor_y_ = scan.sensor_pose.y;
 }
 
-double BeamModel::expected_range(double x, double y, double theta, std::size_t beam) const {
+std::int32_t BeamModel::table_row(double x, double y, double theta) const {
   const double c = std::cos(theta), s = std::sin(theta);
   const world::CellIndex cell = grid_->cell_of({x + c * sensor_x_ - s * sensor_y_, y + s * sensor_x_ + c * sensor_y_});
-  if (!grid_->in_bounds(cell.col, cell.row)) return 0.0;
-  const std::int32_t row = table_->row_of(cell.col, cell.row);
-  return row < 0 ? 0.0 : table_->range(row, table_->angle_index(theta + angles_[beam]));
+  return grid_->in_bounds(cell.col, cell.row) ? table_->row_of(cell.col, cell.row) : -1;
 }
 
-double BeamModel::log_likelihood(double x, double y, double theta) const {
-  const double c = std::cos(theta), s = std::sin(theta);
-  const world::CellIndex cell = grid_->cell_of({x + c * sensor_x_ - s * sensor_y_, y + s * sensor_x_ + c * sensor_y_});
-  const std::int32_t row = grid_->in_bounds(cell.col, cell.row) ? table_->row_of(cell.col, cell.row) : -1;
+void BeamModel::fill_rows(const std::vector<std::int32_t>& rows) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t before = table_->filled_rows();
+  table_->fill(rows, cores_ ? cores_.get() : pool_);
+  if (table_->filled_rows() != before)
+    setup_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BeamModel::prepare(const ParticleSet& p) {
+  if (table_->filled_rows() == table_->rows()) return;  // complete: nothing left to cast
+  needed_rows_.resize(p.size());
+  auto rows = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) needed_rows_[i] = table_row(p.x[i], p.y[i], p.theta[i]);
+  };
+  if (pool_)
+    pool_->parallel_for(p.size(), rows);
+  else
+    rows(0, p.size());
+  fill_rows(needed_rows_);
+}
+
+void BeamModel::fill_table() {
+  const auto start = std::chrono::steady_clock::now();
+  table_->fill_all(cores_ ? cores_.get() : pool_);
+  setup_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double BeamModel::expected_range(double x, double y, double theta, std::size_t beam) {
+  const std::int32_t row = table_row(x, y, theta);
+  if (row < 0) return 0.0;
+  fill_rows({row});
+  return table_->range(row, table_->angle_index(theta + angles_[beam]));
+}
+
+double BeamModel::log_likelihood(double x, double y, double theta) {
+  fill_rows({table_row(x, y, theta)});
+  return weigh(x, y, theta);
+}
+
+double BeamModel::weigh(double x, double y, double theta) const {
+  const std::int32_t row = table_row(x, y, theta);
   const std::size_t n = ranges_.size();
   const float* log_p = log_p_.data();
   double sum = 0.0;
@@ -101,7 +134,7 @@ double BeamModel::log_likelihood(double x, double y, double theta) const {
 }
 
 void BeamModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out) const {
-  for (std::size_t i = begin; i < end; ++i) out[i - begin] = log_likelihood(p.x[i], p.y[i], p.theta[i]);
+  for (std::size_t i = begin; i < end; ++i) out[i - begin] = weigh(p.x[i], p.y[i], p.theta[i]);
 }
 
 }  // namespace localization

@@ -1,63 +1,91 @@
 #include "localization/sensor/ray_table.h"
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "localization/thread_pool.h"
-#include "world/ray_cast.h"
+#include "world/distance_field.h"
 
 namespace localization {
 
-RayTable::RayTable(const world::OccupancyGrid& grid, double max_range, int angles, double max_bytes,
-                   ThreadPool* pool)
-    : width_(grid.width()), max_range_(max_range) {
+RayTable::RayTable(const world::OccupancyGrid& grid, double max_range, int angles, double max_bytes)
+    : width_(grid.width()), max_range_(max_range), resolution_(grid.resolution()), origin_(grid.origin()) {
   if (!(max_range > 0.0 && max_range <= kLongestRange)) throw std::invalid_argument("RayTable: max_range must be in (0, 65.5] m");
-  std::vector<std::size_t> free_cells;
   row_of_cell_.assign(grid.cells().size(), -1);
   for (std::size_t i = 0; i < grid.cells().size(); ++i)
     if (grid.cells()[i] == world::OccupancyGrid::kFree) {
-      row_of_cell_[i] = static_cast<std::int32_t>(free_cells.size());
-      free_cells.push_back(i);
+      row_of_cell_[i] = static_cast<std::int32_t>(cell_of_row_.size());
+      cell_of_row_.push_back(static_cast<std::uint32_t>(i));
     }
-  const double per_angle = std::max<double>(1.0, static_cast<double>(free_cells.size()) * sizeof(std::uint16_t));
+  const double per_angle = std::max<double>(1.0, static_cast<double>(cell_of_row_.size()) * sizeof(std::uint16_t));
   // The budget covers the cell index too.
   const double index_bytes = static_cast<double>(row_of_cell_.size() * sizeof(std::int32_t));
   angles_ = std::min(angles, static_cast<int>(std::floor(std::max(0.0, max_bytes - index_bytes) / per_angle)));
   if (angles_ < 8) throw std::invalid_argument("RayTable: memory budget too small for 8 directions on this map");
-  ranges_mm_.resize(free_cells.size() * static_cast<std::size_t>(angles_));
+  ranges_mm_.reset(new std::uint16_t[cell_of_row_.size() * static_cast<std::size_t>(angles_)]);
+  filled_.assign(cell_of_row_.size(), 0);
 
   // The field only needs to see as far as the longest useful jump.
   const world::DistanceField field(grid, max_range);
-  const world::RayCaster caster(grid, &field);
-  std::vector<world::RayCaster::Direction> dirs;
-  for (int a = 0; a < angles_; ++a) dirs.emplace_back(std::cos(2.0 * M_PI * a / angles_), std::sin(2.0 * M_PI * a / angles_));
-  // In blocks of neighbouring cells, one direction at a time: their rays
-  // take similar paths, which the branch predictor learns (the same casts,
-  // in another order, so the same table).
-  auto fill = [&](std::size_t begin, std::size_t end) {
-    constexpr std::size_t kBlock = 32;
-    world::RayCaster::Origin centre[kBlock];
-    for (std::size_t b = begin; b < end; b += kBlock) {
-      const std::size_t n = std::min(kBlock, end - b);
-      for (std::size_t k = 0; k < n; ++k) {
-        centre[k] = caster.origin_of(grid.cell_center(static_cast<int>(free_cells[b + k] % width_), static_cast<int>(free_cells[b + k] / width_)));
-      }
-      for (int a = 0; a < angles_; ++a)
-        for (std::size_t k = 0; k < n; ++k) {
-          const double range = caster.cast(centre[k], dirs[a], max_range).value_or(max_range);
-          ranges_mm_[(b + k) * angles_ + a] = static_cast<std::uint16_t>(std::lround(std::min(range, max_range) * 1000.0));
-        }
+  caster_.emplace(grid, &field);
+  for (int a = 0; a < angles_; ++a)
+    directions_.emplace_back(std::cos(2.0 * M_PI * a / angles_), std::sin(2.0 * M_PI * a / angles_));
+}
+
+void RayTable::cast_rows(const std::int32_t* rows, std::size_t n) {
+  // In blocks of (mostly) neighbouring cells, one direction at a time: their
+  // rays take similar paths, which the branch predictor learns (the same
+  // casts in another order, so the same entries).
+  constexpr std::size_t kBlock = 32;
+  world::RayCaster::Origin centre[kBlock];
+  for (std::size_t b = 0; b < n; b += kBlock) {
+    const std::size_t m = std::min(kBlock, n - b);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::uint32_t cell = cell_of_row_[static_cast<std::size_t>(rows[b + k])];
+      const int col = static_cast<int>(cell % width_), row = static_cast<int>(cell / width_);
+      // OccupancyGrid::cell_center.
+      centre[k] = caster_->origin_of(origin_ + Eigen::Vector2d(col + 0.5, row + 0.5) * resolution_);
     }
-  };
-  if (pool != nullptr)
-    pool->parallel_for(free_cells.size(), fill);
+    for (int a = 0; a < angles_; ++a)
+      for (std::size_t k = 0; k < m; ++k) {
+        const double range = caster_->cast(centre[k], directions_[a], max_range_).value_or(max_range_);
+        ranges_mm_[static_cast<std::size_t>(rows[b + k]) * angles_ + a] =
+            static_cast<std::uint16_t>(std::lround(std::min(range, max_range_) * 1000.0));
+      }
+  }
+}
+
+void RayTable::fill(const std::vector<std::int32_t>& rows, ThreadPool* pool) {
+  std::vector<std::int32_t> todo;
+  for (std::int32_t r : rows) {
+    if (r < 0) continue;
+    assert(static_cast<std::size_t>(r) < filled_.size());
+    if (filled_[static_cast<std::size_t>(r)]) continue;
+    filled_[static_cast<std::size_t>(r)] = 1;  // read only after this call returns
+    todo.push_back(r);
+  }
+  if (todo.empty()) return;
+  // Raster order: neighbouring cells next to each other.
+  std::sort(todo.begin(), todo.end());
+  filled_count_ += todo.size();
+  // Below a few blocks the hand-off costs more than it saves.
+  if (pool != nullptr && pool->threads() > 1 && todo.size() >= 64)
+    pool->parallel_for(todo.size(), [&](std::size_t begin, std::size_t end) { cast_rows(todo.data() + begin, end - begin); });
   else
-    fill(0, free_cells.size());
+    cast_rows(todo.data(), todo.size());
+}
+
+void RayTable::fill_all(ThreadPool* pool) {
+  std::vector<std::int32_t> all(filled_.size());
+  for (std::size_t r = 0; r < all.size(); ++r) all[r] = static_cast<std::int32_t>(r);
+  fill(all, pool);
 }
 
 std::size_t RayTable::memory_bytes() const {
-  return ranges_mm_.size() * sizeof(std::uint16_t) + row_of_cell_.size() * sizeof(std::int32_t);
+  return cell_of_row_.size() * static_cast<std::size_t>(angles_) * sizeof(std::uint16_t) +
+         row_of_cell_.size() * sizeof(std::int32_t);
 }
 
 int RayTable::angle_index(double angle_rad) const {

@@ -4,8 +4,12 @@
 // exponential for short readings (unmodelled obstacles), a point mass at the
 // maximum range and a uniform part; the product over beams, in log space.
 // Expected ranges come from a RayTable; log p(z | z*) from a table quantised
-// in steps of max(1 cm, max_range / 1000).
+// in steps of max(1 cm, max_range / 1000). The RayTable is filled lazily:
+// prepare() casts the rows a particle set needs before it is weighed, so
+// the weights are the same bit for bit as with a full table, for any thread
+// count and any order.
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -34,30 +38,48 @@ struct BeamModelParams {
 class BeamModel {
  public:
   BeamModel(const BeamModelParams& params, std::shared_ptr<const world::OccupancyGrid> grid, ThreadPool* pool);
+  ~BeamModel();
 
   // Selects the beams of `scan`; (re)builds the tables when the maximum range changes.
   void set_scan(const world::LaserScan& scan);
   std::size_t beam_count() const { return ranges_.size(); }
 
-  double log_likelihood(double x, double y, double theta) const;
+  // Casts the table rows of the particles' sensor cells that are not cast
+  // yet (the pre-pass before log_likelihoods; Mcl::scan_log_likelihoods
+  // calls it). Uses the pool, and every core for the casting.
+  void prepare(const ParticleSet& particles);
+  // Casts every row of the ray table now (the up-front table of before).
+  void fill_table();
+  // Reads only: every particle in [begin, end) must have been prepare()d.
+  // Safe to call from several threads at once.
   void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out) const;
+  // One pose, its table row cast first when needed.
+  double log_likelihood(double x, double y, double theta);
 
   // The mixture's p(z | z*) at full precision (no quantisation), for tests.
   double probability(double measured, double expected) const;
-  // Expected range of the selected beam `beam` for a robot at (x, y, theta).
-  double expected_range(double x, double y, double theta, std::size_t beam) const;
+  // Expected range of the selected beam `beam` for a robot at (x, y, theta),
+  // its table row cast first when needed.
+  double expected_range(double x, double y, double theta, std::size_t beam);
   const RayTable* table() const { return table_.get(); }
-  // Wall seconds spent building the tables (one-time work, done by the
-  // first set_scan and again when the maximum range changes).
+  // Wall seconds spent building the tables: setting them up (the first
+  // set_scan, and again when the maximum range changes) and casting the
+  // ray table's rows as particles first need them (prepare).
   double setup_seconds() const { return setup_seconds_; }
 
  private:
   void build_tables(double max_range);
+  // Table row of the cell holding the sensor of a robot at (x, y, theta); -1 when not free or off the map.
+  std::int32_t table_row(double x, double y, double theta) const;
+  double weigh(double x, double y, double theta) const;
+  void fill_rows(const std::vector<std::int32_t>& rows);
 
   BeamModelParams params_;
   std::shared_ptr<const world::OccupancyGrid> grid_;
   ThreadPool* pool_;
+  std::unique_ptr<ThreadPool> cores_;  // every core, for casting table rows, when pool_ has fewer
   std::unique_ptr<RayTable> table_;
+  std::vector<std::int32_t> needed_rows_;  // prepare's scratch: one table row per particle
   double max_range_ = -1.0;
   double quantum_ = 0.01;  // metres per bin of the log-probability table
   int bins_ = 0;
