@@ -5,6 +5,7 @@
 // camera updates (issue 13) per particle per camera beside the laser update:
 //   build-loc/tests/localization_bench --benchmark_filter='Detection|LaserPerParticle'
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <memory>
 #include <string>
@@ -21,6 +22,12 @@
 #include "world/random.h"
 
 namespace {
+
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 // A 30 m x 30 m office at 5 cm (600 x 600 cells plus margin).
 std::shared_ptr<const world::OccupancyGrid> big_office() {
@@ -245,6 +252,30 @@ void BM_BeamModelGlobalFirstUpdate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BeamModelGlobalFirstUpdate)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A beam-model global localization in that office, as office_global.yaml's
+// beam localizer (defaults: KLD, up to 20000 particles, recovery), 1 filter
+// thread, 30 s of driving at 10 Hz: process CPU time of all threads (the
+// rows are cast on every core) and the table's share (setup_s, wall).
+void BM_BeamGlobalRun(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  for (auto _ : state) {
+    localization::MclConfig c;
+    c.laser_model = "beam";
+    localization::Mcl mcl(c, grid, 1);
+    localization_test::OfficeDriver driver(grid, localization_test::office_loop(), 0, {}, 1);
+    const double cpu0 = process_cpu_seconds();
+    mcl.initialize_global();
+    for (int k = 0; k < 300; ++k) {
+      driver.step();
+      mcl.on_odometry(driver.odometry());
+      benchmark::DoNotOptimize(mcl.on_laser(driver.scan()));
+    }
+    state.counters["process_cpu_s"] = process_cpu_seconds() - cpu0;
+    state.counters["setup_s"] = mcl.setup_seconds();
+  }
+}
+BENCHMARK(BM_BeamGlobalRun)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The normal samplers, in ns per normal (the motion model draws three per
 // particle per update).
