@@ -212,3 +212,34 @@ TEST(RayCaster, OutlivesItsGrid) {
   }
   EXPECT_DOUBLE_EQ(*caster->cast(Eigen::Vector2d(0.25, 0.25), world::RayCaster::Direction(1, 0), 10.0), 3.75);
 }
+
+// cast_block (rays interleaved) against the old loop, bit for bit: blocks of
+// every size up to 9 (fewer rays than lanes, and lanes refilled), from cell
+// centres all over the office, so rays of one block end at different steps.
+TEST(RayCaster, CastBlockGivesTheSameBitsAsTheOldCast) {
+  const OccupancyGrid g = world::rasterize(world::make_office());
+  const world::DistanceField clearance(g, 8.0);
+  const world::RayCaster fast(g, &clearance);
+  std::vector<Eigen::Vector2d> points;
+  for (int row = 1; row < g.height(); row += 9)
+    for (int col = 2; col < g.width(); col += 13) points.push_back(g.cell_center(col, row));
+  std::vector<world::RayCaster::Origin> origins;
+  for (const Eigen::Vector2d& p : points) origins.push_back(fast.origin_of(p));
+  int compared = 0;
+  for (int a = 0; a < 45; ++a) {
+    const double dx = std::cos(2.0 * M_PI * a / 45), dy = std::sin(2.0 * M_PI * a / 45);
+    const world::RayCaster::Direction d(dx, dy);
+    for (std::size_t begin = 0, size = 0; begin < origins.size(); begin += size, size = size % 9 + 1) {
+      const std::size_t n = std::min(size, origins.size() - begin);
+      std::vector<std::optional<double>> out(n, -1.0);
+      fast.cast_block(origins.data() + begin, n, d, 8.0, out.data());
+      for (std::size_t k = 0; k < n; ++k) {
+        ASSERT_TRUE(same_bits(out[k], reference_cast_ray_along(g, points[begin + k], dx, dy, 8.0, &clearance)))
+            << "block at " << begin << " of " << n << ", ray " << k << ", direction " << a;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 10000);
+  fast.cast_block(origins.data(), 0, world::RayCaster::Direction(1, 0), 8.0, nullptr);  // nothing to cast
+}

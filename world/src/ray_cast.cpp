@@ -14,32 +14,57 @@ void check_field(const OccupancyGrid& g, const DistanceField* clearance) {
     throw std::invalid_argument("cast_ray: the clearance field was not built from this grid");
 }
 
-// The one traversal behind cast_ray, cast_ray_along and RayCaster::cast.
-// inverse_res: 1 / res; t_limit: the maximum range in cells (max_range /
-// res). `cell(i)` reads cell i: negative when occupied, else its clearance
-// in metres (0 when there is no field, so no jump).
-template <class Cell>
-std::optional<double> traverse(int w, int h, double res, double inverse_res, const RayCaster::Origin& o,
-                               const RayCaster::Direction& d, double t_limit, const Cell& cell) {
-  const double px = o.px, py = o.py;
-  const double dx = d.dx, dy = d.dy, t_delta_c = d.t_delta_c, t_delta_r = d.t_delta_r;
-
-  double t = 0.0;  // ray parameter in cells at which the current cell is entered (or jumped into)
-  int col = o.col, row = o.row;
+// The one traversal behind cast_ray, cast_ray_along, RayCaster::cast and
+// RayCaster::cast_block: one ray's state, stepped a cell (or a jump) at a
+// time. inverse_res: 1 / res; t_limit: the maximum range in cells
+// (max_range / res). `cell(i)` reads cell i: negative when occupied, else
+// its clearance in metres (0 when there is no field, so no jump).
+struct Ray {
+  double px, py, dx, dy, t_delta_c, t_delta_r, t_limit;
+  int step_c, step_r;
+  double t;                 // ray parameter in cells at which the current cell is entered (or jumped into)
   double t_max_c, t_max_r;  // parameters at which the ray crosses the next column / row boundary
+  int col, row;
+
+  void start(const RayCaster::Origin& o, const RayCaster::Direction& d, double limit) {
+    px = o.px;
+    py = o.py;
+    dx = d.dx;
+    dy = d.dy;
+    t_delta_c = d.t_delta_c;
+    t_delta_r = d.t_delta_r;
+    step_c = d.step_c;
+    step_r = d.step_r;
+    t_limit = limit;
+    t = 0.0;
+    col = o.col;
+    row = o.row;
+    boundaries();
+  }
   // (t_delta is inf along an axis, so the third case reads inf.)
-  auto boundaries = [&] {
+  void boundaries() {
     const double x = px + t * dx, y = py + t * dy;
     t_max_c = dx > 0 ? t + (col + 1 - x) * t_delta_c : (dx < 0 ? t + (x - col) * t_delta_c : t_delta_c);
     t_max_r = dy > 0 ? t + (row + 1 - y) * t_delta_r : (dy < 0 ? t + (y - row) * t_delta_r : t_delta_r);
-  };
-  boundaries();
-  while (t <= t_limit) {
+  }
+  // False while the ray goes on; true once it has ended, with `hit` set
+  // (nothing: it left the grid or passed t_limit).
+  template <class Cell>
+  bool step(int w, int h, double res, double inverse_res, const Cell& cell, std::optional<double>& hit) {
+    if (!(t <= t_limit)) {
+      hit = std::nullopt;
+      return true;
+    }
     // One unsigned compare per axis: a negative index wraps to a large one.
-    if (static_cast<unsigned>(col) >= static_cast<unsigned>(w) || static_cast<unsigned>(row) >= static_cast<unsigned>(h))
-      return std::nullopt;
+    if (static_cast<unsigned>(col) >= static_cast<unsigned>(w) || static_cast<unsigned>(row) >= static_cast<unsigned>(h)) {
+      hit = std::nullopt;
+      return true;
+    }
     const float v = cell(static_cast<std::size_t>(row) * w + col);
-    if (v < 0.0f) return t * res;
+    if (v < 0.0f) {
+      hit = t * res;
+      return true;
+    }
     // Occupied cell centres are >= this many cells from this cell's centre,
     // so none comes within that minus sqrt(2) of any point in it.
     const double cells_clear = v * inverse_res;
@@ -48,7 +73,7 @@ std::optional<double> traverse(int w, int h, double res, double inverse_res, con
       col = static_cast<int>(std::floor(px + t * dx));
       row = static_cast<int>(std::floor(py + t * dy));
       boundaries();
-      continue;
+      return false;
     }
     // Branch-free: which boundary comes first is data-dependent and
     // mispredicts often.
@@ -56,10 +81,21 @@ std::optional<double> traverse(int w, int h, double res, double inverse_res, con
     t = along_c ? t_max_c : t_max_r;
     t_max_c = along_c ? t_max_c + t_delta_c : t_max_c;
     t_max_r = along_c ? t_max_r : t_max_r + t_delta_r;
-    col += along_c ? d.step_c : 0;
-    row += along_c ? 0 : d.step_r;
+    col += along_c ? step_c : 0;
+    row += along_c ? 0 : step_r;
+    return false;
   }
-  return std::nullopt;
+};
+
+template <class Cell>
+std::optional<double> traverse(int w, int h, double res, double inverse_res, const RayCaster::Origin& o,
+                               const RayCaster::Direction& d, double t_limit, const Cell& cell) {
+  Ray r;
+  r.start(o, d, t_limit);
+  std::optional<double> hit;
+  while (!r.step(w, h, res, inverse_res, cell, hit)) {
+  }
+  return hit;
 }
 
 }  // namespace
@@ -88,6 +124,40 @@ std::optional<double> RayCaster::cast(const Origin& o, const Direction& d, doubl
   const float* v = cells_.data();
   return traverse(width_, height_, resolution_, inverse_resolution_, o, d, max_range / resolution_,
                           [v](std::size_t i) { return v[i]; });
+}
+
+void RayCaster::cast_block(const Origin* origins, std::size_t n, const Direction& d, double max_range,
+                           std::optional<double>* out) const {
+  // kLanes rays in turn, one step each: their dependency chains (each step
+  // waits for the last) overlap; a lane whose ray ends takes the next.
+  constexpr int kLanes = 4;
+  const float* v = cells_.data();
+  auto cell = [v](std::size_t i) { return v[i]; };
+  const double t_limit = max_range / resolution_;
+  Ray lanes[kLanes];
+  std::size_t index[kLanes];
+  bool live[kLanes];
+  std::size_t next = 0;
+  int active = 0;
+  for (int k = 0; k < kLanes; ++k) {
+    live[k] = next < n;
+    if (live[k]) {
+      lanes[k].start(origins[next], d, t_limit);
+      index[k] = next++;
+      ++active;
+    }
+  }
+  while (active > 0)
+    for (int k = 0; k < kLanes; ++k) {
+      if (!live[k] || !lanes[k].step(width_, height_, resolution_, inverse_resolution_, cell, out[index[k]])) continue;
+      if (next < n) {
+        lanes[k].start(origins[next], d, t_limit);
+        index[k] = next++;
+      } else {
+        live[k] = false;
+        --active;
+      }
+    }
 }
 
 std::optional<double> cast_ray(const OccupancyGrid& g, const Eigen::Vector2d& origin, double angle, double max_range,

@@ -48,12 +48,15 @@ void RayTable::cast_rows(const std::int32_t* rows, std::size_t n) {
       // OccupancyGrid::cell_center.
       centre[k] = caster_->origin_of(origin_ + Eigen::Vector2d(col + 0.5, row + 0.5) * resolution_);
     }
-    for (int a = 0; a < angles_; ++a)
+    std::optional<double> hit[kBlock];
+    for (int a = 0; a < angles_; ++a) {
+      caster_->cast_block(centre, m, directions_[a], max_range_, hit);
       for (std::size_t k = 0; k < m; ++k) {
-        const double range = caster_->cast(centre[k], directions_[a], max_range_).value_or(max_range_);
+        const double range = hit[k].value_or(max_range_);
         ranges_mm_[static_cast<std::size_t>(rows[b + k]) * angles_ + a] =
             static_cast<std::uint16_t>(std::lround(std::min(range, max_range_) * 1000.0));
       }
+    }
   }
 }
 

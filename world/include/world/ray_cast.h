@@ -66,6 +66,10 @@ class RayCaster {
     return cast(origin_of(origin), d, max_range);
   }
   std::optional<double> cast(const Origin& origin, const Direction& d, double max_range) const;
+  // cast(origins[i], d, max_range) into out[i] for i < n: the same ranges,
+  // several rays interleaved.
+  void cast_block(const Origin* origins, std::size_t n, const Direction& d, double max_range,
+                  std::optional<double>* out) const;
 
  private:
   std::vector<float> cells_;  // -1 when occupied, else the clearance in metres (0 without a field)
