@@ -186,13 +186,13 @@ bool Mcl::on_laser(const world::LaserScan& scan) {
 void Mcl::scan_log_likelihoods(const ParticleSet& set, std::vector<double>& out_values) {
   out_values.resize(set.size());
   double* out = out_values.data();
-  std::function<void(std::size_t, std::size_t)> chunk;
   if (beam_) {
-    beam_->prepare(set);  // casts the ray-table rows the particles need first
-    chunk = [&](std::size_t b, std::size_t e) { beam_->log_likelihoods(set, b, e, out + b); };
+    beam_->log_likelihoods(set, out);  // casts the ray-table rows the particles need first, on the pool
+    return;
   }
-  else
-    chunk = [&](std::size_t b, std::size_t e) { likelihood_field_->log_likelihoods(set, b, e, out + b); };
+  std::function<void(std::size_t, std::size_t)> chunk = [&](std::size_t b, std::size_t e) {
+    likelihood_field_->log_likelihoods(set, b, e, out + b);
+  };
   if (pool_)
     pool_->parallel_for(set.size(), chunk);
   else

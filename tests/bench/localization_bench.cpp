@@ -175,6 +175,24 @@ void BM_BeamModel(benchmark::State& state) {
 }
 BENCHMARK(BM_BeamModel)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// BM_BeamModel as Mcl weighs (log_likelihoods of the whole set), the
+// particles' rows cast but the table not complete, so the pre-pass still
+// finds each particle's row first (and the weighing reads the rows found).
+void BM_BeamModelWithPrePass(benchmark::State& state) {
+  localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
+  model.set_scan(big_office_scan(8.0));
+  const localization::ParticleSet p = scattered(*big_office(), kParticles);
+  std::vector<double> out(kParticles);
+  model.log_likelihoods(p, out.data());  // casts the particles' rows (not timed)
+  for (auto _ : state) {
+    model.log_likelihoods(p, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["rows_cast"] = static_cast<double>(model.table()->filled_rows());
+  state.counters["rows_of_table"] = static_cast<double>(model.table()->rows());
+}
+BENCHMARK(BM_BeamModelWithPrePass)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The whole table (every row cast up front, as before the lazy fill).
 void BM_RayTableBuild(benchmark::State& state) {
   localization::ThreadPool pool(static_cast<int>(state.range(0)));

@@ -189,6 +189,21 @@ TEST(BeamModel, LazyTableGivesTheWeightsOfTheFullTable) {
   weights(in_steps, half, &three);
   EXPECT_TRUE(same_bits(weights(in_steps, p, &three), want));
   EXPECT_EQ(in_steps.table()->filled_rows(), lazy.table()->filled_rows());
+
+  // The whole-set call Mcl makes (pre-pass rows reused by the weighing),
+  // with the table incomplete and complete, on 1 and 3 threads.
+  BeamModel whole(params, g, nullptr), whole3(params, g, &three);
+  whole.set_scan(scan);
+  whole3.set_scan(scan);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<double> one(p.size()), three_threads(p.size());
+    whole.log_likelihoods(p, one.data());
+    whole3.log_likelihoods(p, three_threads.data());
+    EXPECT_TRUE(same_bits(one, want)) << "pass " << pass;
+    EXPECT_TRUE(same_bits(three_threads, want)) << "pass " << pass;
+    whole.fill_table();
+    whole3.fill_table();
+  }
 }
 
 // The single-pose calls cast their own row.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <thread>
 
 #include "localization/particles.h"
@@ -79,8 +80,7 @@ void BeamModel::fill_rows(const std::vector<std::int32_t>& rows) {
     setup_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void BeamModel::prepare(const ParticleSet& p) {
-  if (table_->filled_rows() == table_->rows()) return;  // complete: nothing left to cast
+void BeamModel::find_rows(const ParticleSet& p) {
   needed_rows_.resize(p.size());
   auto rows = [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) needed_rows_[i] = table_row(p.x[i], p.y[i], p.theta[i]);
@@ -89,7 +89,30 @@ void BeamModel::prepare(const ParticleSet& p) {
     pool_->parallel_for(p.size(), rows);
   else
     rows(0, p.size());
+}
+
+void BeamModel::prepare(const ParticleSet& p) {
+  if (table_->filled_rows() == table_->rows()) return;  // complete: nothing left to cast
+  find_rows(p);
   fill_rows(needed_rows_);
+}
+
+void BeamModel::log_likelihoods(const ParticleSet& p, double* out) {
+  std::function<void(std::size_t, std::size_t)> chunk;
+  if (table_->filled_rows() == table_->rows()) {
+    // Complete: one pass, each particle's row found as it is weighed.
+    chunk = [&](std::size_t begin, std::size_t end) { log_likelihoods(p, begin, end, out + begin); };
+  } else {
+    find_rows(p);
+    fill_rows(needed_rows_);
+    chunk = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) out[i] = weigh_row(needed_rows_[i], p.theta[i]);
+    };
+  }
+  if (pool_)
+    pool_->parallel_for(p.size(), chunk);
+  else
+    chunk(0, p.size());
 }
 
 void BeamModel::fill_table() {
@@ -110,8 +133,7 @@ double BeamModel::log_likelihood(double x, double y, double theta) {
   return weigh(x, y, theta);
 }
 
-double BeamModel::weigh(double x, double y, double theta) const {
-  const std::int32_t row = table_row(x, y, theta);
+double BeamModel::weigh_row(std::int32_t row, double theta) const {
   const std::size_t n = ranges_.size();
   const float* log_p = log_p_.data();
   double sum = 0.0;

@@ -44,9 +44,12 @@ class BeamModel {
   void set_scan(const world::LaserScan& scan);
   std::size_t beam_count() const { return ranges_.size(); }
 
-  // Casts the table rows of the particles' sensor cells that are not cast
-  // yet (the pre-pass before log_likelihoods; Mcl::scan_log_likelihoods
-  // calls it). Uses the pool, and every core for the casting.
+  // The log likelihood of every particle into out[0, size), on the pool
+  // (what Mcl::scan_log_likelihoods calls): a pre-pass finds each
+  // particle's table row and casts the rows not cast yet (on every core),
+  // then the weighing reads the table and the rows found.
+  void log_likelihoods(const ParticleSet& particles, double* out);
+  // The pre-pass alone, for callers of the ranged log_likelihoods.
   void prepare(const ParticleSet& particles);
   // Casts every row of the ray table now (the up-front table of before).
   void fill_table();
@@ -71,7 +74,10 @@ class BeamModel {
   void build_tables(double max_range);
   // Table row of the cell holding the sensor of a robot at (x, y, theta); -1 when not free or off the map.
   std::int32_t table_row(double x, double y, double theta) const;
-  double weigh(double x, double y, double theta) const;
+  double weigh(double x, double y, double theta) const { return weigh_row(table_row(x, y, theta), theta); }
+  double weigh_row(std::int32_t row, double theta) const;
+  // needed_rows_[i] = table_row of particle i, on the pool.
+  void find_rows(const ParticleSet& particles);
   void fill_rows(const std::vector<std::int32_t>& rows);
 
   BeamModelParams params_;
@@ -79,7 +85,7 @@ class BeamModel {
   ThreadPool* pool_;
   std::unique_ptr<ThreadPool> cores_;  // every core, for casting table rows, when pool_ has fewer
   std::unique_ptr<RayTable> table_;
-  std::vector<std::int32_t> needed_rows_;  // prepare's scratch: one table row per particle
+  std::vector<std::int32_t> needed_rows_;  // the pre-pass's table row per particle
   double max_range_ = -1.0;
   double quantum_ = 0.01;  // metres per bin of the log-probability table
   int bins_ = 0;
