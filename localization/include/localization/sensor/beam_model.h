@@ -5,9 +5,9 @@
 // maximum range and a uniform part; the product over beams, in log space.
 // Expected ranges come from a RayTable; log p(z | z*) from a table quantised
 // in steps of max(1 cm, max_range / 1000). The RayTable is filled lazily:
-// prepare() casts the rows a particle set needs before it is weighed, so
-// the weights are the same bit for bit as with a full table, for any thread
-// count and any order.
+// the rows a particle set needs are cast before it is weighed
+// (log_likelihoods of the whole set, or prepare), so the weights are the
+// same bit for bit as with a full table, for any thread count and order.
 
 #include <cstdint>
 #include <memory>
@@ -67,7 +67,7 @@ class BeamModel {
   const RayTable* table() const { return table_.get(); }
   // Wall seconds spent building the tables: setting them up (the first
   // set_scan, and again when the maximum range changes) and casting the
-  // ray table's rows as particles first need them (prepare).
+  // ray table's rows as particles first need them.
   double setup_seconds() const { return setup_seconds_; }
 
  private:
