@@ -5,6 +5,7 @@
 // camera updates (issue 13) per particle per camera beside the laser update:
 //   build-loc/tests/localization_bench --benchmark_filter='Detection|LaserPerParticle'
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <memory>
 #include <string>
@@ -21,6 +22,12 @@
 #include "world/random.h"
 
 namespace {
+
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 // A 30 m x 30 m office at 5 cm (600 x 600 cells plus margin).
 std::shared_ptr<const world::OccupancyGrid> big_office() {
@@ -152,8 +159,9 @@ BENCHMARK(BM_LikelihoodFieldBeams)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Arg(181
 
 void BM_BeamModel(benchmark::State& state) {
   localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
-  model.set_scan(big_office_scan(8.0));  // builds the ray table (not timed)
+  model.set_scan(big_office_scan(8.0));
   const localization::ParticleSet p = scattered(*big_office(), kParticles);
+  model.prepare(p);  // casts the particles' ray-table rows (not timed)
   std::vector<double> out(kParticles);
   for (auto _ : state) {
     model.log_likelihoods(p, 0, kParticles, out.data());
@@ -167,10 +175,30 @@ void BM_BeamModel(benchmark::State& state) {
 }
 BENCHMARK(BM_BeamModel)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// BM_BeamModel as Mcl weighs (log_likelihoods of the whole set), the
+// particles' rows cast but the table not complete, so the pre-pass still
+// finds each particle's row first (and the weighing reads the rows found).
+void BM_BeamModelWithPrePass(benchmark::State& state) {
+  localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
+  model.set_scan(big_office_scan(8.0));
+  const localization::ParticleSet p = scattered(*big_office(), kParticles);
+  std::vector<double> out(kParticles);
+  model.log_likelihoods(p, out.data());  // casts the particles' rows (not timed)
+  for (auto _ : state) {
+    model.log_likelihoods(p, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["rows_cast"] = static_cast<double>(model.table()->filled_rows());
+  state.counters["rows_of_table"] = static_cast<double>(model.table()->rows());
+}
+BENCHMARK(BM_BeamModelWithPrePass)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The whole table (every row cast up front, as before the lazy fill).
 void BM_RayTableBuild(benchmark::State& state) {
   localization::ThreadPool pool(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    localization::RayTable t(*big_office(), 8.0, 360, 200.0 * 1024 * 1024, &pool);
+    localization::RayTable t(*big_office(), 8.0, 360, 200.0 * 1024 * 1024);
+    t.fill_all(&pool);
     benchmark::DoNotOptimize(t.angles());
   }
 }
@@ -178,14 +206,94 @@ BENCHMARK(BM_RayTableBuild)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond
 
 // The table of scenarios/office_global.yaml's beam localizer (the default
 // 20 m x 12 m office, 8 m laser, 360 directions) on one thread: CPU time.
+// Setup: what the beam model's first set_scan does (index, distance field,
+// the caster's copy of the grid), casting nothing.
+void BM_RayTableOfficeSetup(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  for (auto _ : state) {
+    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024);
+    benchmark::DoNotOptimize(t.angles());
+  }
+}
+BENCHMARK(BM_RayTableOfficeSetup)->Unit(benchmark::kMillisecond);
+
+// Every row (fill_all): the full table, the figure of before the lazy fill.
 void BM_RayTableOffice(benchmark::State& state) {
   const auto grid = localization_test::office_grid();
   for (auto _ : state) {
-    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024, nullptr);
+    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024);
+    t.fill_all(nullptr);
     benchmark::DoNotOptimize(t.angles());
   }
 }
 BENCHMARK(BM_RayTableOffice)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+// A global localization's first update in that office: setup, then the rows
+// of n particles uniform over the free cells (Mcl's global start; 20000 is
+// max_particles' default), on one thread: what the table costs a run before
+// its first weights. Later updates cast only the cells particles newly enter.
+void BM_RayTableGlobalFirstUpdate(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  const localization::ParticleSet p = scattered(*grid, static_cast<std::size_t>(state.range(0)));
+  std::size_t filled = 0, rows = 0;
+  for (auto _ : state) {
+    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024);
+    std::vector<std::int32_t> needed(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const world::CellIndex c = grid->cell_of({p.x[i], p.y[i]});
+      needed[i] = t.row_of(c.col, c.row);
+    }
+    t.fill(needed, nullptr);
+    filled = t.filled_rows();
+    rows = t.rows();
+  }
+  state.counters["rows_cast"] = static_cast<double>(filled);
+  state.counters["rows_of_table"] = static_cast<double>(rows);
+}
+BENCHMARK(BM_RayTableGlobalFirstUpdate)->Arg(2000)->Arg(5000)->Arg(20000)->Unit(benchmark::kMillisecond);
+
+// The same through the beam model (set_scan, prepare, weights) as Mcl's
+// first update runs it; the rows are cast on every core, so wall time.
+void BM_BeamModelGlobalFirstUpdate(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  localization_test::OfficeDriver d(grid, localization_test::office_loop(), 0, {}, 2);
+  d.step();
+  const world::LaserScan scan = d.scan();
+  const localization::ParticleSet p = scattered(*grid, static_cast<std::size_t>(state.range(0)));
+  std::vector<double> out(p.size());
+  for (auto _ : state) {
+    localization::BeamModel model(localization::BeamModelParams{}, grid, nullptr);
+    model.set_scan(scan);
+    model.prepare(p);
+    model.log_likelihoods(p, 0, p.size(), out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_BeamModelGlobalFirstUpdate)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A beam-model global localization in that office, as office_global.yaml's
+// beam localizer (defaults: KLD, up to 20000 particles, recovery), 1 filter
+// thread, 30 s of driving at 10 Hz: process CPU time of all threads (the
+// rows are cast on every core) and the table's share (setup_s, wall).
+void BM_BeamGlobalRun(benchmark::State& state) {
+  const auto grid = localization_test::office_grid();
+  for (auto _ : state) {
+    localization::MclConfig c;
+    c.laser_model = "beam";
+    localization::Mcl mcl(c, grid, 1);
+    localization_test::OfficeDriver driver(grid, localization_test::office_loop(), 0, {}, 1);
+    const double cpu0 = process_cpu_seconds();
+    mcl.initialize_global();
+    for (int k = 0; k < 300; ++k) {
+      driver.step();
+      mcl.on_odometry(driver.odometry());
+      benchmark::DoNotOptimize(mcl.on_laser(driver.scan()));
+    }
+    state.counters["process_cpu_s"] = process_cpu_seconds() - cpu0;
+    state.counters["setup_s"] = mcl.setup_seconds();
+  }
+}
+BENCHMARK(BM_BeamGlobalRun)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The normal samplers, in ns per normal (the motion model draws three per
 // particle per update).
