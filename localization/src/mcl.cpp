@@ -252,10 +252,7 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
   if (exponent_one && last_tempering_ == 1.0) {
     // The new log-weights are `joint` and their total log_marginal (finite
     // here): reweigh's sums, done already.
-    particles_.log_weight.swap(joint);
-    particles_.subtract_log_total(log_marginal);
-    weights_changed_ = true;
-    linear_weights_valid_ = false;
+    take_log_weights(joint, log_marginal);
   } else if (reweigh(log_likelihoods_) == kMinusInf) {
     return;
   }
@@ -608,11 +605,15 @@ double Mcl::reweigh(const std::vector<double>& log_likelihoods) {
     weights_changed_ = true;
     return kMinusInf;
   }
-  lw.swap(updated);
-  particles_.subtract_log_total(log_marginal);  // normalize() without summing again
+  take_log_weights(updated, log_marginal);
+  return log_marginal;
+}
+
+void Mcl::take_log_weights(std::vector<double>& updated, double log_total) {
+  particles_.log_weight.swap(updated);
+  particles_.subtract_log_total(log_total);  // normalize() without summing again
   weights_changed_ = true;
   linear_weights_valid_ = false;
-  return log_marginal;
 }
 
 void Mcl::apply_log_likelihood(const std::function<double(const world::Pose2&)>& log_likelihood) {

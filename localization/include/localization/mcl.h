@@ -181,6 +181,8 @@ class Mcl {
   // Adds per-particle log-likelihoods; returns the log of the average
   // likelihood (the marginal), -inf on collapse (weights untouched).
   double reweigh(const std::vector<double>& log_likelihoods);
+  // Makes `updated` (swapped out) the log-weights, normalised by its log_total.
+  void take_log_weights(std::vector<double>& updated, double log_total);
   // The heaviest cluster holds >= 90% of the weight and is compact
   // (tempering_min_spread), not counting injected uniform samples: no
   // tempering then.

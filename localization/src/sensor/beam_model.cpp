@@ -129,8 +129,9 @@ double BeamModel::expected_range(double x, double y, double theta, std::size_t b
 }
 
 double BeamModel::log_likelihood(double x, double y, double theta) {
-  fill_rows({table_row(x, y, theta)});
-  return weigh(x, y, theta);
+  const std::int32_t row = table_row(x, y, theta);
+  fill_rows({row});
+  return weigh_row(row, theta);
 }
 
 double BeamModel::weigh_row(std::int32_t row, double theta) const {

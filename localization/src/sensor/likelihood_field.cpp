@@ -170,19 +170,20 @@ bool LikelihoodFieldModel::avx2_available() {
 #endif
 }
 
-double LikelihoodFieldModel::log_p_at_distance(double d) const {
+double LikelihoodFieldModel::mixture_log_p(double d, double hit_stddev, double random_weight) const {
   assert(table_max_range_ > 0.0);
   d = std::min(d, params_.max_obstacle_distance);
-  const double s = params_.hit_stddev;
-  return std::log(params_.hit_weight * std::exp(-d * d / (2.0 * s * s)) + params_.random_weight / table_max_range_);
+  const double s = hit_stddev;
+  return std::log(params_.hit_weight * std::exp(-d * d / (2.0 * s * s)) + random_weight / table_max_range_);
+}
+
+double LikelihoodFieldModel::log_p_at_distance(double d) const {
+  return mixture_log_p(d, params_.hit_stddev, params_.random_weight);
 }
 
 double LikelihoodFieldModel::tracking_log_p_at_distance(double d) const {
-  assert(table_max_range_ > 0.0 && has_tracking_field());
-  d = std::min(d, params_.max_obstacle_distance);
-  const double s = params_.tracking_hit_stddev;
-  return std::log(params_.hit_weight * std::exp(-d * d / (2.0 * s * s)) +
-                  params_.tracking_random_weight / table_max_range_);
+  assert(has_tracking_field());
+  return mixture_log_p(d, params_.tracking_hit_stddev, params_.tracking_random_weight);
 }
 
 void LikelihoodFieldModel::build_table(double max_range) {

@@ -84,6 +84,8 @@ class LikelihoodFieldModel {
   double surface_distance(int col, int row) const { return surface_distance_[static_cast<std::size_t>(row) * width_ + col]; }
 
  private:
+  // log(hit_weight N(d; 0, hit_stddev) unnormalised + random_weight / range): either field's mixture.
+  double mixture_log_p(double distance_m, double hit_stddev, double random_weight) const;
   void build_table(double max_range);
   FieldKernel kernel() const;
 
