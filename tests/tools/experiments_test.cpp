@@ -248,6 +248,11 @@ TEST(Aggregate, GroupByKeysMergesTheOtherVariedKeys) {
   EXPECT_DOUBLE_EQ(a.table[0].convergence_time_s.mean, 8.0);
   EXPECT_DOUBLE_EQ(a.table[1].convergence_time_s.mean, 3.0);
   EXPECT_EQ(a.curves[0].label, "laser, camera_layout = 0");
+  // A file's value is shown by its name, not its folders.
+  std::vector<ex::RunRef> files = {{"", "camera_calibration=../runs/cal_truth.yaml",
+                                    {{"camera_calibration", "../runs/cal_truth.yaml"}}}};
+  const ex::Aggregate by_file = ex::aggregate({runs[0]}, files, ex::Metric::error);
+  EXPECT_EQ(by_file.curves[0].label, "laser, camera_calibration = cal_truth.yaml");
   ASSERT_EQ(a.curves[0].mean.size(), 2u);
   EXPECT_DOUBLE_EQ(a.curves[0].mean[1], 3.0);  // errors 2 and 4 at t = 1
 

@@ -35,6 +35,13 @@ std::string last_component(const std::string& key) {
   return dot == std::string::npos ? key : key.substr(dot + 1);
 }
 
+// A value that names a file (a calibration) by its file name: the folders
+// made docs/results.md's calibration legend wider than the figure.
+std::string short_value(const std::string& value) {
+  const std::size_t slash = value.find_last_of('/');
+  return slash == std::string::npos || slash + 1 == value.size() ? value : value.substr(slash + 1);
+}
+
 // Legend text: the localizer, then each varied value under its key's last
 // component (the whole key where two varied keys share it), then the
 // scenario when curves of several are drawn.
@@ -43,7 +50,7 @@ std::string legend(const GroupKey& k, const std::vector<std::string>& keys, bool
   for (const std::string& key : keys) ++shared[last_component(key)];
   std::string s = k.localizer;
   for (const auto& [key, value] : k.values)
-    s += ", " + (shared[last_component(key)] > 1 ? key : last_component(key)) + " = " + value;
+    s += ", " + (shared[last_component(key)] > 1 ? key : last_component(key)) + " = " + short_value(value);
   if (several_scenarios) s = k.scenario + ": " + s;
   return s;
 }
