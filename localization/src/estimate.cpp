@@ -10,7 +10,7 @@
 namespace localization {
 
 Cluster weighted_statistics(const ParticleSet& p, const std::vector<double>& w,
-                            const std::vector<std::size_t>& indices) {
+                            const std::vector<std::size_t>& indices, const Headings* headings) {
   std::vector<std::size_t> all;
   if (indices.empty()) {
     all.resize(p.size());
@@ -23,8 +23,8 @@ Cluster weighted_statistics(const ParticleSet& p, const std::vector<double>& w,
     c.weight += w[i];
     sx += w[i] * p.x[i];
     sy += w[i] * p.y[i];
-    sc += w[i] * std::cos(p.theta[i]);
-    ss += w[i] * std::sin(p.theta[i]);
+    sc += w[i] * (headings ? headings->cos[i] : std::cos(p.theta[i]));
+    ss += w[i] * (headings ? headings->sin[i] : std::sin(p.theta[i]));
   }
   if (!(c.weight > 0.0)) return c;
   const double mx = sx / c.weight, my = sy / c.weight, mt = std::atan2(ss, sc);
@@ -140,11 +140,11 @@ ClusterMembers cluster_members(const ParticleSet& p, double bin_xy, double bin_t
   return members;
 }
 
-Estimate estimate_from_clusters(const ParticleSet& p, const ClusterMembers& members) {
+Estimate estimate_from_clusters(const ParticleSet& p, const ClusterMembers& members, const Headings* headings) {
   Estimate e;
   if (p.size() == 0 || members.empty()) return e;
   const std::vector<double> w = p.weights();
-  for (const auto& m : members) e.clusters.push_back(weighted_statistics(p, w, m));
+  for (const auto& m : members) e.clusters.push_back(weighted_statistics(p, w, m, headings));
   // Stable: equal weights keep their order of first appearance (deterministic).
   std::stable_sort(e.clusters.begin(), e.clusters.end(),
                    [](const Cluster& a, const Cluster& b) { return a.weight > b.weight; });

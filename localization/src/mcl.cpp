@@ -39,8 +39,9 @@ std::uint64_t mix(std::uint64_t x) {
 
 // The weighted mean pose of `set`'s first `kept` samples when their
 // position spread (root of the summed x and y variances) is below
-// `max_spread`: one compact hypothesis.
-std::optional<world::Pose2> compact_mean(const ParticleSet& set, std::size_t kept, double max_spread) {
+// `max_spread`: one compact hypothesis. `headings`: headings_of(set), or none.
+std::optional<world::Pose2> compact_mean(const ParticleSet& set, std::size_t kept, double max_spread,
+                                         const Headings* headings = nullptr) {
   double max_lw = kMinusInf;
   for (std::size_t i = 0; i < kept; ++i) max_lw = std::max(max_lw, set.log_weight[i]);
   if (!std::isfinite(max_lw)) return std::nullopt;
@@ -53,8 +54,8 @@ std::optional<world::Pose2> compact_mean(const ParticleSet& set, std::size_t kep
     sy += w * y;
     sxx += w * x * x;
     syy += w * y * y;
-    sc += w * std::cos(set.theta[i]);
-    ss += w * std::sin(set.theta[i]);
+    sc += w * (headings ? headings->cos[i] : std::cos(set.theta[i]));
+    ss += w * (headings ? headings->sin[i] : std::sin(set.theta[i]));
   }
   const double mx = sx / sw, my = sy / sw;
   const double spread = std::sqrt(std::max(0.0, sxx / sw - mx * mx + syy / sw - my * my));
@@ -190,8 +191,10 @@ void Mcl::scan_log_likelihoods(const ParticleSet& set, std::vector<double>& out_
     beam_->log_likelihoods(set, out);  // casts the ray-table rows the particles need first, on the pool
     return;
   }
+  // The filter's own particles: their headings serve the estimate after.
+  const Headings* headings = &set == &particles_ ? &summary_.headings(particles_) : nullptr;
   std::function<void(std::size_t, std::size_t)> chunk = [&](std::size_t b, std::size_t e) {
-    likelihood_field_->log_likelihoods(set, b, e, out + b);
+    likelihood_field_->log_likelihoods(set, b, e, out + b, headings);
   };
   if (pool_)
     pool_->parallel_for(set.size(), chunk);
@@ -219,15 +222,28 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
     scan_log_likelihoods(particles_, log_likelihoods_);
   // The untempered marginal feeds the recovery averages; the tempered
   // likelihoods the weights.
-  std::vector<double> joint(particles_.size());
-  for (std::size_t i = 0; i < joint.size(); ++i) joint[i] = particles_.log_weight[i] + log_likelihoods_[i];
-  double log_marginal = log_sum_exp(joint);
+  // The joint's effective sample size, while it is the one choose_field sized.
+  std::optional<double> joint_ess;
+  std::vector<double> joint;
+  double log_marginal;
+  if (tracking_field_weighs_ && tracking_sums_.valid) {
+    joint.swap(tracking_sums_.joint);  // the tracking field's, which weighs
+    log_marginal = tracking_sums_.log_total;
+    joint_ess = tracking_sums_.ess;
+    tracking_sums_.valid = false;
+  } else {
+    joint.resize(particles_.size());
+    for (std::size_t i = 0; i < joint.size(); ++i) joint[i] = particles_.log_weight[i] + log_likelihoods_[i];
+    log_marginal = log_sum_exp(joint);
+  }
   // Classified at the pose the motion predicts (the moved samples under the
   // old weights): occlusion there is no evidence against the odometry or
   // the track; a wrong prediction shows in the beams that are not short.
   double unoccluded = alarm_log_per_beam(scan, joint, log_marginal, beams, true);
-  if (check && check_odometry(scan, reversed, beams, joint, log_marginal))
+  if (check && check_odometry(scan, reversed, beams, joint, log_marginal)) {
     unoccluded = alarm_log_per_beam(scan, joint, log_marginal, beams, false);
+    joint_ess.reset();  // the joint of the matched motion now
+  }
   if (last_occluded_beams_ > 0) ++occluded_updates_;
   if (!std::isfinite(log_marginal)) {
     reweigh(log_likelihoods_);  // records the collapse
@@ -242,7 +258,7 @@ void Mcl::sensor_update(const world::LaserScan& scan, bool check, bool reversed)
   // log_marginal (the same sums as tempered_effective_sample_size's).
   const double fraction = config_.tempering_min_ess_fraction;
   if (fraction > 0.0 &&
-      (exponent_one ? effective_sample_size_of(joint, log_marginal)
+      (exponent_one ? (joint_ess ? *joint_ess : effective_sample_size_of(joint, log_marginal))
                     : tempered_effective_sample_size(particles_.log_weight, log_likelihoods_, 1.0)) <
           fraction * particles_.size() &&
       (!tracking_one_hypothesis() || injected_samples_win(joint)))
@@ -283,8 +299,9 @@ void Mcl::choose_field(std::size_t beams) {
   other_field_log_likelihoods_.resize(n);
   double* out = log_likelihoods_.data();
   double* tracking = other_field_log_likelihoods_.data();
+  const Headings* headings = &summary_.headings(particles_);
   const auto chunk = [&](std::size_t b, std::size_t e) {
-    likelihood_field_->log_likelihoods(particles_, b, e, out + b, tracking + b);
+    likelihood_field_->log_likelihoods(particles_, b, e, out + b, tracking + b, headings);
   };
   if (pool_)
     pool_->parallel_for(n, chunk);
@@ -297,9 +314,16 @@ void Mcl::choose_field(std::size_t beams) {
   // all the weight (Intel log: 0.1-2% of them, against 10-36% on the UoB
   // bag and 5-24% in the simulated office).
   const bool compact = tracked_mean().has_value();
+  tracking_sums_.valid = false;
   if (compact && injected_ == 0) {
-    const double ess = tempered_effective_sample_size(particles_.log_weight, other_field_log_likelihoods_, 1.0) /
-                       static_cast<double>(n);
+    // tempered_effective_sample_size(log_weight, tracking, 1.0), its sums kept.
+    JointSums& t = tracking_sums_;
+    t.joint.resize(n);
+    for (std::size_t i = 0; i < n; ++i) t.joint[i] = particles_.log_weight[i] + other_field_log_likelihoods_[i];
+    t.log_total = log_sum_exp(t.joint);
+    t.ess = effective_sample_size_of(t.joint, t.log_total);
+    t.valid = true;
+    const double ess = t.ess / static_cast<double>(n);
     tracking_ess_average_ = tracking_ess_valid_ ? tracking_ess_average_ + kRecentRate * (ess - tracking_ess_average_) : ess;
     tracking_ess_valid_ = true;
   }
@@ -573,8 +597,9 @@ bool Mcl::tracking_one_hypothesis() const {
   // estimate after this update groups again: grouped once (summary_).
   const Estimate e =
       injected_ == 0
-          ? estimate_from_clusters(hypotheses, summary_.members(particles_, config_.cluster_bin_size_xy,
-                                                                config_.cluster_bin_size_theta))
+          ? estimate_from_clusters(hypotheses,
+                                   summary_.members(particles_, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta),
+                                   &summary_.headings(particles_))
           : estimate_from_particles(hypotheses, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);
   if (e.clusters.empty() || e.clusters.front().weight < kConvergedClusterWeight) return false;
   const Eigen::Matrix3d& c = e.clusters.front().covariance;
@@ -584,7 +609,7 @@ bool Mcl::tracking_one_hypothesis() const {
 const std::optional<world::Pose2>& Mcl::tracked_mean() {
   if (!tracked_mean_valid_) {
     const std::size_t kept = particles_.size() - std::min(injected_, particles_.size());
-    tracked_mean_ = compact_mean(particles_, kept, config_.tempering_min_spread);
+    tracked_mean_ = compact_mean(particles_, kept, config_.tempering_min_spread, &summary_.headings(particles_));
     tracked_mean_valid_ = true;
   }
   return tracked_mean_;
@@ -638,7 +663,7 @@ void Mcl::resample() {
   collapsed_ = false;
   injected_ = 0;
   if (config_.selective_resampling && random_probability == 0.0 &&
-      !needs_resampling(particles_.effective_sample_size(), particles_.size(), config_.selective_resampling_fraction))
+      !needs_resampling(effective_sample_size(), particles_.size(), config_.selective_resampling_fraction))
     return;
   const double offset = world::uniform01(rng_);
   const double rounding = world::uniform01(rng_);

@@ -17,8 +17,8 @@ void ParticleSummary::follow(const ParticleSet& p) {
   const bool same_poses = same_bits(p.x, of_.x) && same_bits(p.y, of_.y) && same_bits(p.theta, of_.theta);
   if (same_poses && same_bits(p.log_weight, of_.log_weight)) return;
   of_ = p;
-  have_estimate_ = have_poses_ = false;
-  if (!same_poses) have_members_ = false;
+  have_estimate_ = have_poses_ = have_ess_ = false;
+  if (!same_poses) have_members_ = have_headings_ = false;
 }
 
 const ClusterMembers& ParticleSummary::members(const ParticleSet& p, double bin_xy, double bin_theta) {
@@ -32,15 +32,34 @@ const ClusterMembers& ParticleSummary::members(const ParticleSet& p, double bin_
   return members_;
 }
 
+const Headings& ParticleSummary::headings(const ParticleSet& p) {
+  follow(p);
+  if (!have_headings_) {
+    headings_ = headings_of(p);
+    have_headings_ = true;
+  }
+  return headings_;
+}
+
 const Estimate& ParticleSummary::estimate(const ParticleSet& p, double bin_xy, double bin_theta) {
   follow(p);
   if (!have_estimate_ || bin_xy != bin_xy_ || bin_theta != bin_theta_) {
-    estimate_ = estimate_from_clusters(p, members(p, bin_xy, bin_theta));
+    const ClusterMembers& m = members(p, bin_xy, bin_theta);
+    estimate_ = estimate_from_clusters(p, m, &headings(p));
     bin_xy_ = bin_xy;
     bin_theta_ = bin_theta;
     have_estimate_ = true;
   }
   return estimate_;
+}
+
+double ParticleSummary::effective_sample_size(const ParticleSet& p) {
+  follow(p);
+  if (!have_ess_) {
+    ess_ = p.effective_sample_size();
+    have_ess_ = true;
+  }
+  return ess_;
 }
 
 double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::Pose2& motion,

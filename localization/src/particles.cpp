@@ -56,6 +56,17 @@ std::vector<double> ParticleSet::weights() const {
   return w;
 }
 
+Headings headings_of(const ParticleSet& set) {
+  Headings h;
+  h.cos.resize(set.size());
+  h.sin.resize(set.size());
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    h.cos[i] = std::cos(set.theta[i]);
+    h.sin[i] = std::sin(set.theta[i]);
+  }
+  return h;
+}
+
 double ParticleSet::effective_sample_size() const {
   double sum_sq = 0.0;
   for (double l : log_weight) sum_sq += std::exp(2.0 * l);

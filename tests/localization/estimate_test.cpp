@@ -94,6 +94,15 @@ TEST(Estimate, ClustersOfThePosesServeOtherWeights) {
   }
   EXPECT_GT(fresh.clusters[0].weight, 0.5);  // the even blob weighs more now
   EXPECT_TRUE(estimate_from_clusters(ParticleSet{}, {}).clusters.empty());
+  // The headings' cos and sin handed in: the same bits as taken per particle.
+  const Headings headings = headings_of(p);
+  const Estimate given = estimate_from_clusters(p, members, &headings);
+  const Estimate taken = estimate_from_clusters(p, members);
+  ASSERT_EQ(given.clusters.size(), taken.clusters.size());
+  for (std::size_t c = 0; c < given.clusters.size(); ++c) {
+    EXPECT_EQ(std::memcmp(&given.clusters[c].mean.theta, &taken.clusters[c].mean.theta, sizeof(double)), 0) << c;
+    EXPECT_TRUE(given.clusters[c].covariance == taken.clusters[c].covariance) << c;
+  }
 }
 
 // The summary kept between scans gives a fresh computation's bits, and
@@ -124,6 +133,13 @@ TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
       sum += std::exp(p.log_weight[i]) * (p.pose(i).transform_point(motion.translation()) - reference).norm();
     EXPECT_TRUE(same(summary.mean_sample_distance(p, motion, reference), sum));
     EXPECT_EQ(summary.members(p, 0.5, 0.2), cluster_members(p, 0.5, 0.2));
+    EXPECT_TRUE(same(summary.effective_sample_size(p), p.effective_sample_size()));
+    const Headings& h = summary.headings(p);
+    ASSERT_EQ(h.cos.size(), p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_TRUE(same(h.cos[i], std::cos(p.theta[i]))) << i;
+      ASSERT_TRUE(same(h.sin[i], std::sin(p.theta[i]))) << i;
+    }
   };
   check();
   check();  // kept

@@ -169,6 +169,16 @@ TEST(LikelihoodField, PairOfFieldsGivesEachFieldsOwnBits) {
       ASSERT_EQ(std::memcmp(&out[i], &want[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
       ASSERT_EQ(std::memcmp(&tracking[i], &want_sharp[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
     }
+    // The headings' cos and sin handed in (a range from particle 7 on): the same bits.
+    const Headings headings = headings_of(p);
+    std::vector<double> given(p.size()), given_tracking(p.size());
+    pair.log_likelihoods(p, 7, p.size(), given.data(), given_tracking.data(), &headings);
+    alone.log_likelihoods(p, 7, p.size(), want.data() + 7, &headings);
+    for (std::size_t i = 7; i < p.size(); ++i) {
+      ASSERT_EQ(std::memcmp(&given[i - 7], &out[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
+      ASSERT_EQ(std::memcmp(&given_tracking[i - 7], &tracking[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
+      ASSERT_EQ(std::memcmp(&want[i], &out[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 namespace localization {
 
 struct ParticleSet;
+struct Headings;
 
 struct Cluster {
   world::Pose2 mean;
@@ -27,9 +28,10 @@ struct Estimate {
 };
 
 // Weighted mean and covariance of the particles `indices` (all when empty)
-// with linear weights `weights`; weight is their sum.
+// with linear weights `weights`; weight is their sum. `headings`, when
+// given, are headings_of(particles) (the same bits, without a sincos each).
 Cluster weighted_statistics(const ParticleSet& particles, const std::vector<double>& weights,
-                            const std::vector<std::size_t>& indices);
+                            const std::vector<std::size_t>& indices, const Headings* headings = nullptr);
 
 // Clusters of bins of size bin_xy (m) x bin_theta (rad), 26-connected with
 // heading wrap-around; an empty set gives an empty estimate.
@@ -43,6 +45,7 @@ using ClusterMembers = std::vector<std::vector<std::size_t>>;
 ClusterMembers cluster_members(const ParticleSet& particles, double bin_xy, double bin_theta);
 // The estimate from `members` (of these poses) under the particles' weights:
 // estimate_from_particles's bits.
-Estimate estimate_from_clusters(const ParticleSet& particles, const ClusterMembers& members);
+Estimate estimate_from_clusters(const ParticleSet& particles, const ClusterMembers& members,
+                                const Headings* headings = nullptr);
 
 }  // namespace localization

@@ -102,7 +102,7 @@ class Mcl {
   // follows the robot between updates.
   Estimate estimate() const;
   std::size_t size() const { return particles_.size(); }
-  double effective_sample_size() const { return particles_.effective_sample_size(); }
+  double effective_sample_size() const { return summary_.effective_sample_size(particles_); }
   // Particles as of the last update (not moved by later odometry).
   const std::vector<double>& xs() const { return particles_.x; }
   const std::vector<double>& ys() const { return particles_.y; }
@@ -222,6 +222,15 @@ class Mcl {
   bool tracked_mean_valid_ = false;
   double tracking_ess_average_ = 0.0;
   bool tracking_ess_valid_ = false;
+  // The tracking field's joint (old log-weights plus its log-likelihoods),
+  // its log_sum_exp and effective sample size, as choose_field sized it:
+  // when that field then weighs, the update's own sums are these.
+  struct JointSums {
+    std::vector<double> joint;
+    double log_total = 0.0;
+    double ess = 0.0;
+    bool valid = false;
+  } tracking_sums_;
   std::size_t tracking_field_updates_ = 0;
   std::vector<std::size_t> free_cells_;  // row-major indices of the map's free cells
   std::unique_ptr<ThreadPool> pool_;

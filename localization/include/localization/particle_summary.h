@@ -28,10 +28,15 @@ class ParticleSummary {
   // (a reweighing keeps it): the filter's check of its prior and the
   // estimate of its posterior group the same poses once.
   const ClusterMembers& members(const ParticleSet& particles, double bin_xy, double bin_theta);
+  // headings_of(particles), kept while the poses stay.
+  const Headings& headings(const ParticleSet& particles);
   // Sum of w_i * |p_i (+) motion - reference| (metres): each particle moved
   // by `motion` (robot frame), as particles.pose(i).transform_point(motion's
   // translation) gives it, the same bits.
   double mean_sample_distance(const ParticleSet& particles, const world::Pose2& motion, const Eigen::Vector2d& reference);
+  // particles.effective_sample_size(), the same bits: a run asks at every
+  // scan and the resampling once more, for weights that change once per update.
+  double effective_sample_size(const ParticleSet& particles);
 
  private:
   // Compares `particles` with the copy; on a difference copies them and
@@ -45,7 +50,11 @@ class ParticleSummary {
   bool have_members_ = false;  // of of_'s poses, with members_bin_xy_, members_bin_theta_
   double members_bin_xy_ = 0.0, members_bin_theta_ = 0.0;
   ClusterMembers members_;
+  bool have_headings_ = false;  // of of_'s poses
+  Headings headings_;
   // Per particle: linear weight, cos and sin of the heading (as Pose2 normalises it).
+  bool have_ess_ = false;
+  double ess_ = 0.0;
   bool have_poses_ = false;
   std::vector<double> weight_, cos_, sin_;
   std::vector<double> distance_;  // scratch

@@ -30,6 +30,16 @@ double tempered_effective_sample_size(const std::vector<double>& log_weights, co
 double tempering_factor(const std::vector<double>& log_weights, const std::vector<double>& log_likelihoods,
                         double min_ess_fraction);
 
+struct ParticleSet;
+
+// cos and sin of every particle's heading as stored (std::cos, std::sin of
+// theta): the sensor kernel, the clusters' means and the compactness check
+// all read them for the same poses, once computed.
+struct Headings {
+  std::vector<double> cos, sin;
+};
+Headings headings_of(const ParticleSet& set);
+
 struct ParticleSet {
   std::vector<double> x;           // metres, world frame
   std::vector<double> y;           // metres, world frame

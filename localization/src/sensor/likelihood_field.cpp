@@ -54,10 +54,11 @@ __attribute__((always_inline)) inline void end_point_cells(const FieldKernel& f,
 // at the same codes (kPair: the tracking field's into *tracking_sum). Each
 // table's sum is the same four running sums in the same order either way,
 // so a pair gives each table's single bits.
+// The heading as its cos and sin (double, as std::cos and std::sin give them).
 template <bool kPair>
-__attribute__((always_inline)) inline double field_sums(const FieldKernel& f, double x, double y, double theta,
-                                                        double* tracking_sum) {
-  const float c = static_cast<float>(std::cos(theta)), s = static_cast<float>(std::sin(theta));
+__attribute__((always_inline)) inline double field_sums(const FieldKernel& f, double x, double y, double cos_theta,
+                                                        double sin_theta, double* tracking_sum) {
+  const float c = static_cast<float>(cos_theta), s = static_cast<float>(sin_theta);
   const float x0 = static_cast<float>((x - f.origin_x) * f.inverse_resolution);
   const float y0 = static_cast<float>((y - f.origin_y) * f.inverse_resolution);
   const std::size_t n = f.n;
@@ -98,7 +99,34 @@ __attribute__((always_inline)) inline double field_sums(const FieldKernel& f, do
 }
 
 __attribute__((always_inline)) inline double field_log_likelihood(const FieldKernel& f, double x, double y, double theta) {
-  return field_sums<false>(f, x, y, theta, nullptr);
+  return field_sums<false>(f, x, y, std::cos(theta), std::sin(theta), nullptr);
+}
+
+// Particles [0, n) of arrays that start at the range's first: their
+// headings' cos and sin from `headings` (at the same offset) when given.
+struct ParticleRange {
+  const double* x;
+  const double* y;
+  const double* theta;
+  const double* cos_theta;  // or null
+  const double* sin_theta;
+  std::size_t n;
+};
+
+ParticleRange range_of(const ParticleSet& p, std::size_t begin, std::size_t end, const Headings* headings) {
+  return {p.x.data() + begin, p.y.data() + begin, p.theta.data() + begin,
+          headings ? headings->cos.data() + begin : nullptr, headings ? headings->sin.data() + begin : nullptr,
+          end - begin};
+}
+
+template <bool kPair>
+__attribute__((always_inline)) inline void field_range(const FieldKernel& f, const ParticleRange& r, double* out,
+                                                       double* tracking_out) {
+  for (std::size_t i = 0; i < r.n; ++i) {
+    const double c = r.cos_theta ? r.cos_theta[i] : std::cos(r.theta[i]);
+    const double s = r.cos_theta ? r.sin_theta[i] : std::sin(r.theta[i]);
+    out[i] = field_sums<kPair>(f, r.x[i], r.y[i], c, s, kPair ? tracking_out + i : nullptr);
+  }
 }
 
 double field_log_likelihood_portable(const FieldKernel& f, double x, double y, double theta) {
@@ -110,15 +138,14 @@ double field_log_likelihood_portable(const FieldKernel& f, double x, double y, d
 // The same code for CPUs with AVX2, chosen at run time: the build stays
 // x86-64 baseline (no -march), and with -ffp-contract=off the float
 // arithmetic is the same operations in either instruction set.
-__attribute__((target("avx2"))) void field_log_likelihoods_avx2(const FieldKernel& f, const double* x, const double* y,
-                                                                const double* theta, std::size_t n, double* out) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = field_log_likelihood(f, x[i], y[i], theta[i]);
+__attribute__((target("avx2"))) void field_log_likelihoods_avx2(const FieldKernel& f, const ParticleRange& r,
+                                                                double* out) {
+  field_range<false>(f, r, out, nullptr);
 }
 
-__attribute__((target("avx2"))) void field_log_likelihood_pairs_avx2(const FieldKernel& f, const double* x,
-                                                                     const double* y, const double* theta,
-                                                                     std::size_t n, double* out, double* tracking_out) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = field_sums<true>(f, x[i], y[i], theta[i], tracking_out + i);
+__attribute__((target("avx2"))) void field_log_likelihood_pairs_avx2(const FieldKernel& f, const ParticleRange& r,
+                                                                     double* out, double* tracking_out) {
+  field_range<true>(f, r, out, tracking_out);
 }
 
 bool cpu_has_avx2() {
@@ -217,32 +244,32 @@ double LikelihoodFieldModel::log_likelihood(double x, double y, double theta) co
   return field_log_likelihood_portable(kernel(), x, y, theta);
 }
 
-void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end,
-                                           double* out) const {
+void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out,
+                                           const Headings* headings) const {
   const FieldKernel f = kernel();
+  const ParticleRange r = range_of(p, begin, end, headings);
 #ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
   if (use_avx2_) {
-    field_log_likelihoods_avx2(f, p.x.data() + begin, p.y.data() + begin, p.theta.data() + begin, end - begin, out);
+    field_log_likelihoods_avx2(f, r, out);
     return;
   }
 #endif
-  for (std::size_t i = begin; i < end; ++i) out[i - begin] = field_log_likelihood_portable(f, p.x[i], p.y[i], p.theta[i]);
+  field_range<false>(f, r, out, nullptr);
 }
 
 void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out,
-                                           double* tracking_out) const {
+                                           double* tracking_out, const Headings* headings) const {
   assert(has_tracking_field());
   FieldKernel f = kernel();
   f.log_p_of_code = log_p_of_code_;
+  const ParticleRange r = range_of(p, begin, end, headings);
 #ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
   if (use_avx2_) {
-    field_log_likelihood_pairs_avx2(f, p.x.data() + begin, p.y.data() + begin, p.theta.data() + begin, end - begin, out,
-                                    tracking_out);
+    field_log_likelihood_pairs_avx2(f, r, out, tracking_out);
     return;
   }
 #endif
-  for (std::size_t i = begin; i < end; ++i)
-    out[i - begin] = field_sums<true>(f, p.x[i], p.y[i], p.theta[i], tracking_out + (i - begin));
+  field_range<true>(f, r, out, tracking_out);
 }
 
 }  // namespace localization

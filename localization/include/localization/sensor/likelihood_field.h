@@ -24,6 +24,7 @@
 namespace localization {
 
 struct ParticleSet;
+struct Headings;
 struct FieldKernel;
 
 struct LikelihoodFieldParams {
@@ -58,12 +59,15 @@ class LikelihoodFieldModel {
   double log_likelihood(double x, double y, double theta) const;
   // out[i - begin] = log_likelihood of particle i, for i in [begin, end):
   // on CPUs with AVX2 by the same code built for AVX2, the same bits.
-  void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out) const;
+  // `headings`: headings_of(particles), or none (the kernel takes a sincos
+  // per particle then); the same bits either way.
+  void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out,
+                       const Headings* headings = nullptr) const;
   // out[i - begin] by the field above and tracking_out[i - begin] by the
   // tracking field, whichever use_tracking_field() chose, in one pass (the
   // end points' cells are found once; the distance codes are shared).
   void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out,
-                       double* tracking_out) const;
+                       double* tracking_out, const Headings* headings = nullptr) const;
   bool has_tracking_field() const { return params_.tracking_hit_stddev > 0.0; }
   // Which field log_likelihood and the one-output log_likelihoods read: the
   // tracking one (has_tracking_field()) or, by default, the one above.
