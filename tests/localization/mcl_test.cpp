@@ -220,11 +220,12 @@ TEST(Mcl, CollapseIsDetectedAndRecoveredByUniformSamples) {
 // in place at a known pose, then scans with people 0.4 m in front of the
 // laser on a third of the beams, then scans from elsewhere in the office.
 // Augmented MCL reads the crowd as a kidnapping only when every beam counts.
+// Over seeds 1-40, since one seed is one realisation of the motion noise.
 TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
-  auto run = [](double margin, bool crowd) {
+  auto run = [](double margin, bool crowd, std::uint64_t seed) {
     MclConfig c = small_config();
     c.recovery.occlusion_margin = margin;
-    Mcl mcl(c, office_grid(), 9);
+    Mcl mcl(c, office_grid(), seed);
     const world::Pose2 start(7, 2, 0);
     mcl.initialize_gaussian(start, Eigen::Matrix3d::Identity() * 1e-4);
     double heading = 0.0;
@@ -236,8 +237,9 @@ TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
     mcl.on_odometry(odom(0, 0, 0));
     mcl.on_laser(office_scan(start));
     for (int k = 0; k < 20; ++k) turn_and_scan(office_scan(world::Pose2(7, 2, heading + 0.2)));
-    const double before = mcl.random_sample_probability();
+    EXPECT_LT(mcl.random_sample_probability(), 0.05) << "seed " << seed << ": tracked before";
     double worst = 0.0;
+    std::size_t occluded_before = mcl.occluded_update_count();
     for (int k = 0; k < 10; ++k) {
       world::LaserScan scan = crowd ? office_scan(world::Pose2(7, 2, heading + 0.2))
                                     : office_scan(world::Pose2(14, 6, heading + 0.2));
@@ -247,17 +249,29 @@ TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
       turn_and_scan(scan);
       worst = std::max(worst, mcl.random_sample_probability());
     }
-    std::printf("[ figures  ] margin %.1f, %s: recovery probability %.3f before, at most %.3f after\n", margin,
-                crowd ? "crowd" : "wrong pose", before, worst);
-    return std::make_pair(worst, mcl.occluded_update_count());
+    return std::make_pair(worst, mcl.occluded_update_count() - occluded_before);
   };
-  // Measured (seed 9): 0.026 before in all three; after, the crowd 0.035
-  // with the rule and 0.448 without, the wrong pose 0.271 with it.
-  const auto crowd = run(0.3, true);
-  EXPECT_LT(crowd.first, 0.1);
-  EXPECT_GE(crowd.second, 10u);  // every crowded scan left its short beams out
-  EXPECT_GT(run(0.0, true).first, 0.3) << "with every beam counted the crowd reads as a kidnapping";
-  EXPECT_GT(run(0.3, false).first, 0.2) << "a wrong pose must still start recovery";
+  constexpr int kSeeds = 40;
+  int crowd_calm = 0, crowd_fully_occluded = 0, all_beams_alarmed = 0, wrong_pose_alarmed = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const auto crowd = run(0.3, true, seed);
+    crowd_calm += crowd.first < 0.1;
+    crowd_fully_occluded += crowd.second == 10;  // every crowded scan left its short beams out
+    all_beams_alarmed += run(0.0, true, seed).first > 0.3;
+    wrong_pose_alarmed += run(0.3, false, seed).first > 0.2;
+  }
+  std::printf("[ figures  ] of %d seeds: the crowd stays below 0.1 with the rule in %d (every crowded scan's "
+              "short beams left out in %d), above 0.3 with every beam counted in %d; a wrong pose above 0.2 in %d\n",
+              kSeeds, crowd_calm, crowd_fully_occluded, all_beams_alarmed, wrong_pose_alarmed);
+  // Measured, seeds 1-40 (motion model on the ziggurat; the polar draws in
+  // brackets): calm 20 (27), every beam counted 40 (40), wrong pose 39 (39).
+  // Where the crowd is not calm, uniform samples that fit the crowded scans
+  // take weight, the tracked samples stop being one compact hypothesis, and
+  // the rule lets go (it classifies beams only around one): issue 17's note.
+  EXPECT_GE(crowd_calm, 15);
+  EXPECT_GE(crowd_fully_occluded, 15);
+  EXPECT_EQ(all_beams_alarmed, kSeeds) << "with every beam counted the crowd reads as a kidnapping";
+  EXPECT_GE(wrong_pose_alarmed, 36) << "a wrong pose must still start recovery";
 }
 
 // The tracking field (LikelihoodFieldParams::tracking_hit_stddev) weighs

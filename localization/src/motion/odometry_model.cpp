@@ -32,9 +32,11 @@ void OdometryMotionModel::set_motion(const OdometryDelta& delta) {
 }
 
 void OdometryMotionModel::sample(double& x, double& y, double& theta, std::mt19937_64& rng) const {
-  const double rot1 = delta_.rotation1 - rotation1_stddev_ * world::standard_normal(rng);
-  const double trans = delta_.translation - translation_stddev_ * world::standard_normal(rng);
-  const double rot2 = delta_.rotation2 - rotation2_stddev_ * world::standard_normal(rng);
+  // The ziggurat: three normals per particle per update were a third of
+  // the update with the polar method (one draw each instead of 2.5, no log).
+  const double rot1 = delta_.rotation1 - rotation1_stddev_ * world::standard_normal_ziggurat(rng);
+  const double trans = delta_.translation - translation_stddev_ * world::standard_normal_ziggurat(rng);
+  const double rot2 = delta_.rotation2 - rotation2_stddev_ * world::standard_normal_ziggurat(rng);
   const double heading = theta + rot1;
   x += trans * std::cos(heading);
   y += trans * std::sin(heading);

@@ -23,9 +23,9 @@ double standard_normal(std::mt19937_64& rng);
 // a multiply and a compare; the polar method takes 2.5 draws, a log, a sqrt
 // and a division (BM_NormalZiggurat, BM_NormalPolar). The tables are
 // computed once with std::exp and std::log (correctly rounded in glibc, as
-// above). Not yet drawn by the filter: the motion model on it makes a
-// 2000-particle update 40% cheaper, and changes every run's realisation,
-// which some per-seed accuracy tests pin (localization/README.md, "Measured").
+// above). The filter's motion model draws from it (a 2000-particle update
+// 40% cheaper than with the polar method; localization/README.md, issue 17's
+// fourth pass, has what the switch did to every run's realisation).
 double standard_normal_ziggurat(std::mt19937_64& rng);
 
 // Uniform integer in [0, count); count 0 throws std::invalid_argument
