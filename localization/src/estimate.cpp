@@ -153,4 +153,35 @@ Estimate estimate_from_clusters(const ParticleSet& p, const ClusterMembers& memb
   return e;
 }
 
+HeaviestCluster heaviest_cluster(const ParticleSet& p, const std::vector<double>& w, const ClusterMembers& members) {
+  HeaviestCluster h;
+  const std::vector<std::size_t>* heaviest = nullptr;
+  for (const auto& m : members) {
+    double weight = 0.0;  // weighted_statistics' sum, in its order
+    for (std::size_t i : m) weight += w[i];
+    // The stable sort's front: the first of the largest.
+    if (!heaviest || weight > h.weight) {
+      h.weight = weight;
+      heaviest = &m;
+    }
+  }
+  if (!heaviest || !(h.weight > 0.0)) return h;
+  // weighted_statistics' terms for x and y: its means, and its outer
+  // product's diagonal ((w d) d, accumulated from zero), then divided.
+  double sx = 0.0, sy = 0.0;
+  for (std::size_t i : *heaviest) {
+    sx += w[i] * p.x[i];
+    sy += w[i] * p.y[i];
+  }
+  const double mx = sx / h.weight, my = sy / h.weight;
+  double xx = 0.0, yy = 0.0;
+  for (std::size_t i : *heaviest) {
+    const double dx = p.x[i] - mx, dy = p.y[i] - my;
+    xx += w[i] * dx * dx;
+    yy += w[i] * dy * dy;
+  }
+  h.position_variance = xx / h.weight + yy / h.weight;
+  return h;
+}
+
 }  // namespace localization

@@ -595,15 +595,12 @@ bool Mcl::tracking_one_hypothesis() const {
   if (!std::isfinite(hypotheses.normalize())) return false;
   // Without injected samples these are particles_' poses, which the
   // estimate after this update groups again: grouped once (summary_).
-  const Estimate e =
-      injected_ == 0
-          ? estimate_from_clusters(hypotheses,
-                                   summary_.members(particles_, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta),
-                                   &summary_.headings(particles_))
-          : estimate_from_particles(hypotheses, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);
-  if (e.clusters.empty() || e.clusters.front().weight < kConvergedClusterWeight) return false;
-  const Eigen::Matrix3d& c = e.clusters.front().covariance;
-  return std::sqrt(std::max(0.0, c(0, 0) + c(1, 1))) < config_.tempering_min_spread;
+  const std::vector<double> w = hypotheses.weights();
+  const double bin_xy = config_.cluster_bin_size_xy, bin_theta = config_.cluster_bin_size_theta;
+  const HeaviestCluster c = injected_ == 0 ? heaviest_cluster(hypotheses, w, summary_.members(particles_, bin_xy, bin_theta))
+                                           : heaviest_cluster(hypotheses, w, cluster_members(hypotheses, bin_xy, bin_theta));
+  if (c.weight < kConvergedClusterWeight) return false;
+  return std::sqrt(std::max(0.0, c.position_variance)) < config_.tempering_min_spread;
 }
 
 const std::optional<world::Pose2>& Mcl::tracked_mean() {

@@ -105,6 +105,40 @@ TEST(Estimate, ClustersOfThePosesServeOtherWeights) {
   }
 }
 
+// The heaviest cluster's weight and position variance, by the short way:
+// estimate_from_clusters' bits, for blobs of any weights, ties included
+// (the first of equal clusters, as the stable sort keeps it).
+TEST(Estimate, HeaviestClusterHasTheFullEstimatesBits) {
+  std::mt19937_64 rng(4);
+  for (int trial = 0; trial < 20; ++trial) {
+    ParticleSet p;
+    const int blobs = 1 + trial % 4;
+    for (int i = 0; i < 400; ++i)
+      add(p, (i % blobs) * 3.0 + 0.2 * world::standard_normal(rng), 0.25 * world::standard_normal(rng),
+          world::normalize_angle(3.0 * world::uniform01(rng)), trial % 5 == 0 ? 0.0 : -2.0 * world::uniform01(rng));
+    p.normalize();
+    const ClusterMembers members = cluster_members(p, 0.5, 0.2);
+    const Estimate full = estimate_from_clusters(p, members);
+    const HeaviestCluster h = heaviest_cluster(p, p.weights(), members);
+    ASSERT_FALSE(full.clusters.empty());
+    const double variance = full.clusters.front().covariance(0, 0) + full.clusters.front().covariance(1, 1);
+    EXPECT_EQ(std::memcmp(&h.weight, &full.clusters.front().weight, sizeof(double)), 0) << "trial " << trial;
+    EXPECT_EQ(std::memcmp(&h.position_variance, &variance, sizeof(double)), 0) << "trial " << trial;
+  }
+  // Two clusters of equal weight: the first is the heaviest, as in the estimate.
+  ParticleSet twins;
+  add(twins, 0.0, 0.0, 0.0, 0.0);
+  add(twins, 0.1, 0.0, 0.0, 0.0);
+  add(twins, 5.0, 5.0, 0.0, 0.0);
+  add(twins, 5.0, 5.3, 0.0, 0.0);
+  twins.normalize();
+  const ClusterMembers m = cluster_members(twins, 0.5, 0.2);
+  ASSERT_EQ(m.size(), 2u);
+  const HeaviestCluster h = heaviest_cluster(twins, twins.weights(), m);
+  EXPECT_DOUBLE_EQ(h.position_variance, 0.05 * 0.05);  // the first pair: x 0 and 0.1
+  EXPECT_EQ(heaviest_cluster(twins, twins.weights(), {}).weight, 0.0);
+}
+
 // The summary kept between scans gives a fresh computation's bits, and
 // follows any change of the particles (none has to be announced).
 TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {

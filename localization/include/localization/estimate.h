@@ -48,4 +48,16 @@ ClusterMembers cluster_members(const ParticleSet& particles, double bin_xy, doub
 Estimate estimate_from_clusters(const ParticleSet& particles, const ClusterMembers& members,
                                 const Headings* headings = nullptr);
 
+// The heaviest cluster's weight and position variance (covariance (0, 0) +
+// (1, 1)), the bits estimate_from_clusters(particles, members) gives them,
+// from the linear `weights` (particles.weights()): the filter's check of
+// one compact hypothesis needs no other cluster's figures and no heading's.
+// Weight 0 when there are no clusters.
+struct HeaviestCluster {
+  double weight = 0.0;
+  double position_variance = 0.0;
+};
+HeaviestCluster heaviest_cluster(const ParticleSet& particles, const std::vector<double>& weights,
+                                 const ClusterMembers& members);
+
 }  // namespace localization

@@ -1,8 +1,11 @@
 #include "localization/sensor/likelihood_field.h"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 #include "localization/particles.h"
 #include "localization/sensor/laser_beams.h"
@@ -15,8 +18,8 @@ struct FieldKernel {
   const float* by;
   std::size_t n;
   const std::uint8_t* code;  // per cell, then the off-map code
-  const float* log_p_of_code;
-  const float* tracking_log_p_of_code;
+  const float* log_p_of_code;        // the field that weighs
+  const double* pair_log_p_of_code;  // the default and the tracking field's  // both tables, one entry per code (the pair kernel)
   double origin_x, origin_y, inverse_resolution;
   int width, height;
 };
@@ -53,7 +56,9 @@ __attribute__((always_inline)) inline void end_point_cells(const FieldKernel& f,
 // Sums of log p over the beams by one table (kPair false) or by two read
 // at the same codes (kPair: the tracking field's into *tracking_sum). Each
 // table's sum is the same four running sums in the same order either way,
-// so a pair gives each table's single bits.
+// so a pair gives each table's single bits: the pair's sums are the two
+// lanes of SSE2 doubles (x86-64 baseline), one load, conversion and add
+// for both tables' floats of a beam.
 // The heading as its cos and sin (double, as std::cos and std::sin give them).
 template <bool kPair>
 __attribute__((always_inline)) inline double field_sums(const FieldKernel& f, double x, double y, double cos_theta,
@@ -64,9 +69,12 @@ __attribute__((always_inline)) inline double field_sums(const FieldKernel& f, do
   const std::size_t n = f.n;
   const std::uint8_t* code = f.code;
   const float* log_p = f.log_p_of_code;
-  const float* tracking_log_p = f.tracking_log_p_of_code;
   double sum0 = 0.0, sum1 = 0.0, sum2 = 0.0, sum3 = 0.0;
-  double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
+  // The pair's: (default, tracking) as doubles, each lane the sums above.
+  __m128d p0 = _mm_setzero_pd(), p1 = p0, p2 = p0, p3 = p0;
+  const auto pair_of = [&f](std::uint8_t code_of_cell) {
+    return _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(f.pair_log_p_of_code + code_of_cell)));
+  };
   constexpr std::size_t kBlock = 64;
   std::int32_t cell[kBlock];
   for (std::size_t first = 0; first < n; first += kBlock) {
@@ -77,24 +85,31 @@ __attribute__((always_inline)) inline double field_sums(const FieldKernel& f, do
     std::size_t k = 0;
     for (; k + 4 <= count; k += 4) {
       const std::uint8_t c0 = code[cell[k]], c1 = code[cell[k + 1]], c2 = code[cell[k + 2]], c3 = code[cell[k + 3]];
-      sum0 += log_p[c0];
-      sum1 += log_p[c1];
-      sum2 += log_p[c2];
-      sum3 += log_p[c3];
       if constexpr (kPair) {
-        t0 += tracking_log_p[c0];
-        t1 += tracking_log_p[c1];
-        t2 += tracking_log_p[c2];
-        t3 += tracking_log_p[c3];
+        p0 = _mm_add_pd(p0, pair_of(c0));
+        p1 = _mm_add_pd(p1, pair_of(c1));
+        p2 = _mm_add_pd(p2, pair_of(c2));
+        p3 = _mm_add_pd(p3, pair_of(c3));
+      } else {
+        sum0 += log_p[c0];
+        sum1 += log_p[c1];
+        sum2 += log_p[c2];
+        sum3 += log_p[c3];
       }
     }
     for (; k < count; ++k) {
       const std::uint8_t ck = code[cell[k]];
-      sum0 += log_p[ck];
-      if constexpr (kPair) t0 += tracking_log_p[ck];
+      if constexpr (kPair)
+        p0 = _mm_add_pd(p0, pair_of(ck));
+      else
+        sum0 += log_p[ck];
     }
   }
-  if constexpr (kPair) *tracking_sum = (t0 + t1) + (t2 + t3);
+  if constexpr (kPair) {
+    const __m128d both = _mm_add_pd(_mm_add_pd(p0, p1), _mm_add_pd(p2, p3));
+    *tracking_sum = _mm_cvtsd_f64(_mm_unpackhi_pd(both, both));
+    return _mm_cvtsd_f64(both);
+  }
   return (sum0 + sum1) + (sum2 + sum3);
 }
 
@@ -221,6 +236,10 @@ void LikelihoodFieldModel::build_table(double max_range) {
     for (int code = 0; code < 256; ++code)
       tracking_log_p_of_code_[code] =
           static_cast<float>(tracking_log_p_at_distance(code / 255.0 * params_.max_obstacle_distance));
+  for (int code = 0; code < 256; ++code) {
+    const float both[2] = {log_p_of_code_[code], tracking_log_p_of_code_[code]};
+    std::memcpy(&pair_log_p_of_code_[code], both, sizeof both);
+  }
 }
 
 void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
@@ -236,8 +255,7 @@ void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
 
 FieldKernel LikelihoodFieldModel::kernel() const {
   const float* selected = use_tracking_field_ ? tracking_log_p_of_code_ : log_p_of_code_;
-  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(), selected, tracking_log_p_of_code_,
-          origin_x_, origin_y_, inverse_resolution_, width_, height_};
+  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(), selected, pair_log_p_of_code_, origin_x_, origin_y_, inverse_resolution_, width_, height_};
 }
 
 double LikelihoodFieldModel::log_likelihood(double x, double y, double theta) const {
@@ -260,8 +278,7 @@ void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t beg
 void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out,
                                            double* tracking_out, const Headings* headings) const {
   assert(has_tracking_field());
-  FieldKernel f = kernel();
-  f.log_p_of_code = log_p_of_code_;
+  const FieldKernel f = kernel();  // the pair table, whichever field weighs
   const ParticleRange r = range_of(p, begin, end, headings);
 #ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
   if (use_avx2_) {

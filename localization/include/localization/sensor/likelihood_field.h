@@ -98,6 +98,9 @@ class LikelihoodFieldModel {
   std::vector<std::uint8_t> distance_code_;  // per cell: round(d / max_obstacle_distance * 255); then 255 for off-map
   float log_p_of_code_[256] = {};            // log p at each coded distance
   float tracking_log_p_of_code_[256] = {};   // the same by the tracking field
+  // Both at each code, as one 8-byte entry (the default field's float in
+  // the low half): the pair kernel reads and sums the two in one operation.
+  double pair_log_p_of_code_[256] = {};
   double table_max_range_ = -1.0;
   double origin_x_ = 0.0, origin_y_ = 0.0, inverse_resolution_ = 1.0;
   int width_ = 0, height_ = 0;
