@@ -17,8 +17,8 @@ void ParticleSummary::follow(const ParticleSet& p) {
   const bool same_poses = same_bits(p.x, of_.x) && same_bits(p.y, of_.y) && same_bits(p.theta, of_.theta);
   if (same_poses && same_bits(p.log_weight, of_.log_weight)) return;
   of_ = p;
-  have_estimate_ = have_poses_ = have_ess_ = false;
-  if (!same_poses) have_members_ = have_headings_ = false;
+  have_estimate_ = have_weights_ = have_ess_ = false;
+  if (!same_poses) have_members_ = have_headings_ = have_pose_trig_ = false;
 }
 
 const ClusterMembers& ParticleSummary::members(const ParticleSet& p, double bin_xy, double bin_theta) {
@@ -66,16 +66,26 @@ double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::
                                              const Eigen::Vector2d& reference) {
   follow(p);
   const std::size_t n = p.size();
-  if (!have_poses_) {
+  if (!have_weights_) {
     weight_ = p.weights();
+    have_weights_ = true;
+  }
+  if (!have_pose_trig_) {
+    const Headings& h = headings(p);
     cos_.resize(n);
     sin_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double theta = world::normalize_angle(p.theta[i]);  // as p.pose(i) holds it
-      cos_[i] = std::cos(theta);
-      sin_[i] = std::sin(theta);
+      if (std::memcmp(&theta, &p.theta[i], sizeof theta) == 0) {
+        // Already normalised (the filter keeps them so): the headings' values.
+        cos_[i] = h.cos[i];
+        sin_[i] = h.sin[i];
+      } else {
+        cos_[i] = std::cos(theta);
+        sin_[i] = std::sin(theta);
+      }
     }
-    have_poses_ = true;
+    have_pose_trig_ = true;
   }
   // Pose2::transform_point and Eigen's norm written out, term for term;
   // the distances in a loop of their own, which vectorizes (this file is

@@ -61,8 +61,12 @@ Headings headings_of(const ParticleSet& set) {
   h.cos.resize(set.size());
   h.sin.resize(set.size());
   for (std::size_t i = 0; i < set.size(); ++i) {
-    h.cos[i] = std::cos(set.theta[i]);
-    h.sin[i] = std::sin(set.theta[i]);
+    // Both from one local before either store: then GCC makes them one
+    // sincos call (a store to h.cos could alias theta otherwise).
+    const double theta = set.theta[i];
+    const double c = std::cos(theta), s = std::sin(theta);
+    h.cos[i] = c;
+    h.sin[i] = s;
   }
   return h;
 }

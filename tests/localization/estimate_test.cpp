@@ -182,6 +182,10 @@ TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
   check();
   p.theta[5] = world::normalize_angle(p.theta[5] + 1.0);  // a heading changes
   check();
+  p.theta[9] = 4.0;  // headings Pose2 would normalise (other bits, other cos and sin)
+  p.theta[10] = -0.0;
+  p.theta[11] = M_PI;
+  check();
   add(p, 20.0, 20.0, 0.0, -1.0);  // the set grows
   p.normalize();
   check();

@@ -52,10 +52,11 @@ class ParticleSummary {
   ClusterMembers members_;
   bool have_headings_ = false;  // of of_'s poses
   Headings headings_;
-  // Per particle: linear weight, cos and sin of the heading (as Pose2 normalises it).
   bool have_ess_ = false;
   double ess_ = 0.0;
-  bool have_poses_ = false;
+  // Per particle: linear weight (while the weights stay), cos and sin of
+  // the heading as Pose2 normalises it (while the poses stay).
+  bool have_weights_ = false, have_pose_trig_ = false;
   std::vector<double> weight_, cos_, sin_;
   std::vector<double> distance_;  // scratch
 };
