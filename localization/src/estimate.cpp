@@ -140,10 +140,12 @@ ClusterMembers cluster_members(const ParticleSet& p, double bin_xy, double bin_t
   return members;
 }
 
-Estimate estimate_from_clusters(const ParticleSet& p, const ClusterMembers& members, const Headings* headings) {
+Estimate estimate_from_clusters(const ParticleSet& p, const ClusterMembers& members, const Headings* headings,
+                                const std::vector<double>* weights) {
   Estimate e;
   if (p.size() == 0 || members.empty()) return e;
-  const std::vector<double> w = p.weights();
+  const std::vector<double> computed = weights ? std::vector<double>{} : p.weights();
+  const std::vector<double>& w = weights ? *weights : computed;
   for (const auto& m : members) e.clusters.push_back(weighted_statistics(p, w, m, headings));
   // Stable: equal weights keep their order of first appearance (deterministic).
   std::stable_sort(e.clusters.begin(), e.clusters.end(),

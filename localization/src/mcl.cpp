@@ -664,7 +664,7 @@ void Mcl::resample() {
     return;
   const double offset = world::uniform01(rng_);
   const double rounding = world::uniform01(rng_);
-  const std::vector<double> w = particles_.weights();
+  const std::vector<double>& w = summary_.weights(particles_);  // the last scan's bookkeeping had them
   auto random_count = [&](std::size_t n) {
     return std::min(n, static_cast<std::size_t>(std::floor(random_probability * static_cast<double>(n) + rounding)));
   };

@@ -32,6 +32,15 @@ const ClusterMembers& ParticleSummary::members(const ParticleSet& p, double bin_
   return members_;
 }
 
+const std::vector<double>& ParticleSummary::weights(const ParticleSet& p) {
+  follow(p);
+  if (!have_weights_) {
+    weight_ = p.weights();
+    have_weights_ = true;
+  }
+  return weight_;
+}
+
 const Headings& ParticleSummary::headings(const ParticleSet& p) {
   follow(p);
   if (!have_headings_) {
@@ -45,7 +54,7 @@ const Estimate& ParticleSummary::estimate(const ParticleSet& p, double bin_xy, d
   follow(p);
   if (!have_estimate_ || bin_xy != bin_xy_ || bin_theta != bin_theta_) {
     const ClusterMembers& m = members(p, bin_xy, bin_theta);
-    estimate_ = estimate_from_clusters(p, m, &headings(p));
+    estimate_ = estimate_from_clusters(p, m, &headings(p), &weights(p));
     bin_xy_ = bin_xy;
     bin_theta_ = bin_theta;
     have_estimate_ = true;
@@ -66,10 +75,7 @@ double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::
                                              const Eigen::Vector2d& reference) {
   follow(p);
   const std::size_t n = p.size();
-  if (!have_weights_) {
-    weight_ = p.weights();
-    have_weights_ = true;
-  }
+  weights(p);
   if (!have_pose_trig_) {
     const Headings& h = headings(p);
     cos_.resize(n);

@@ -168,6 +168,7 @@ TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
     EXPECT_TRUE(same(summary.mean_sample_distance(p, motion, reference), sum));
     EXPECT_EQ(summary.members(p, 0.5, 0.2), cluster_members(p, 0.5, 0.2));
     EXPECT_TRUE(same(summary.effective_sample_size(p), p.effective_sample_size()));
+    EXPECT_EQ(summary.weights(p), p.weights());
     const Headings& h = summary.headings(p);
     ASSERT_EQ(h.cos.size(), p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {

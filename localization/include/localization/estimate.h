@@ -45,8 +45,9 @@ using ClusterMembers = std::vector<std::vector<std::size_t>>;
 ClusterMembers cluster_members(const ParticleSet& particles, double bin_xy, double bin_theta);
 // The estimate from `members` (of these poses) under the particles' weights:
 // estimate_from_particles's bits.
+// `weights`, when given, are particles.weights() (and `headings` headings_of(particles)).
 Estimate estimate_from_clusters(const ParticleSet& particles, const ClusterMembers& members,
-                                const Headings* headings = nullptr);
+                                const Headings* headings = nullptr, const std::vector<double>* weights = nullptr);
 
 // The heaviest cluster's weight and position variance (covariance (0, 0) +
 // (1, 1)), the bits estimate_from_clusters(particles, members) gives them,

@@ -28,6 +28,9 @@ class ParticleSummary {
   // (a reweighing keeps it): the filter's check of its prior and the
   // estimate of its posterior group the same poses once.
   const ClusterMembers& members(const ParticleSet& particles, double bin_xy, double bin_theta);
+  // particles.weights(), kept while the weights stay: the estimate, the
+  // paper's error and the next resampling read the same ones.
+  const std::vector<double>& weights(const ParticleSet& particles);
   // headings_of(particles), kept while the poses stay.
   const Headings& headings(const ParticleSet& particles);
   // Sum of w_i * |p_i (+) motion - reference| (metres): each particle moved
