@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "localization/kld.h"
 
@@ -39,6 +41,38 @@ TEST(LowVariance, FractionalShares) {
 TEST(LowVariance, ZeroWeightsNeverDrawn) {
   const std::vector<std::size_t> d = low_variance_indices({0.0, 1.0, 0.0}, 7, 0.0);
   for (std::size_t i : d) EXPECT_EQ(i, 1u);
+}
+
+// The textbook loop (Table 4.4, as the filter ran it until the branch-free
+// merge): the same indices for any weights, zeros and ties included.
+std::vector<std::size_t> textbook_indices(const std::vector<double>& weights, std::size_t count, double offset) {
+  std::vector<std::size_t> drawn;
+  double total = 0.0;
+  for (double w : weights) total += w;
+  const double step = total / static_cast<double>(count);
+  double pointer = offset * step;
+  double cumulative = weights[0];
+  std::size_t i = 0;
+  for (std::size_t m = 0; m < count; ++m) {
+    while (pointer >= cumulative && i + 1 < weights.size()) cumulative += weights[++i];
+    drawn.push_back(i);
+    pointer += step;
+  }
+  return drawn;
+}
+
+TEST(LowVariance, TheTextbookLoopsIndices) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> w(1 + trial % 97);
+    for (double& x : w) x = trial % 3 == 0 && u(rng) < 0.4 ? 0.0 : std::exp(-20.0 * u(rng));
+    if (trial % 5 == 0) w.back() = 0.0;
+    if (std::all_of(w.begin(), w.end(), [](double x) { return x == 0.0; })) w.front() = 1.0;
+    const std::size_t count = 1 + static_cast<std::size_t>(trial * 7 % 150);
+    const double offset = trial == 0 ? 0.0 : u(rng);
+    ASSERT_EQ(low_variance_indices(w, count, offset), textbook_indices(w, count, offset)) << "trial " << trial;
+  }
 }
 
 TEST(SelectiveResampling, BelowTheFractionOnly) {
