@@ -25,7 +25,7 @@ TEST(OdometryDecompose, TurnOnTheSpotGoesToSecondRotation) {
 TEST(OdometryModel, NoiselessMotionIsExact) {
   OdometryMotionModel m(OdometryMotionParams{0, 0, 0, 0});
   m.set_motion(OdometryMotionModel::decompose({0, 0, 0}, {1, 1, M_PI / 2}));
-  std::mt19937_64 rng(1);
+  world::Mt19937_64 rng(1);
   double x = 5, y = 5, theta = M_PI / 2;  // the same motion, turned by 90 deg
   m.sample(x, y, theta, rng);
   EXPECT_NEAR(x, 4.0, 1e-12);
@@ -51,7 +51,7 @@ TEST(OdometryModel, SampleMomentsMatchClosedForm) {
   const double sd_rot1 = std::sqrt(0.2 * 0.09 + 0.05 * 0.25);
   const double sd_trans = std::sqrt(0.04 * 0.25 + 0.02 * (0.09 + 0.04));
   const double sd_rot2 = std::sqrt(0.2 * 0.04 + 0.05 * 0.25);
-  std::mt19937_64 rng(42);
+  world::Mt19937_64 rng(42);
   const int n = 100000;
   double s[3] = {0, 0, 0}, s2[3] = {0, 0, 0};
   for (int i = 0; i < n; ++i) {

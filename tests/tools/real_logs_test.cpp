@@ -122,8 +122,8 @@ TEST_F(IntelLab, GlobalLocalizationConverges) {
   for (int seed = 1; seed <= 3; ++seed) {
     const YAML::Node s = localizer_summary(replay("global", seed));
     ASSERT_FALSE(s["converged_at_s"].IsNull()) << "seed " << seed;
-    // Measured, seeds 1-12: 9.3-53.0 s after the first scan (seed 5's 53.0 s read
-    // 2266 s before a lone row above 0.3 m stopped ending the stretch).
+    // Measured, seeds 1-12: 9.3-18.1 s after the first scan, RMSE 7.1-7.3 cm
+    // (with the polar draws the motion model used before: 9.3-53.0 s).
     EXPECT_LE(s["converged_at_s"].as<double>() - kFirstScan, 60.0) << "seed " << seed;
     EXPECT_LE(s["rmse_after_convergence_m"].as<double>(), 0.12) << "seed " << seed;
   }

@@ -112,3 +112,33 @@ TEST(Random, ZigguratGivesTheSameNumbersOnEveryStandardLibrary) {
 }
 
 }  // namespace
+
+namespace {
+
+// world::Mt19937_64 is std::mt19937_64 generated faster: the same numbers
+// for any seed, across several twists, and after seeding again.
+TEST(Random, FastMersenneTwisterGivesTheStandardsNumbers) {
+  for (std::uint64_t seed : {std::uint64_t{5489}, std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{0xFFFFFFFFFFFFFFFF},
+                             std::uint64_t{0x6F646F6D65747279}}) {
+    std::mt19937_64 standard(seed);
+    world::Mt19937_64 fast(seed);
+    for (int i = 0; i < 5000; ++i) ASSERT_EQ(fast(), standard()) << "seed " << seed << ", number " << i;
+    fast.seed(seed + 7);
+    standard.seed(seed + 7);
+    for (int i = 0; i < 700; ++i) ASSERT_EQ(fast(), standard()) << "seed " << seed + 7 << ", number " << i;
+  }
+  // The standard's own check: the 10000th number of the default seed.
+  world::Mt19937_64 fresh;
+  for (int i = 1; i < 10000; ++i) fresh();
+  EXPECT_EQ(fresh(), 9981545732273789042ULL);
+  // And the samplers draw the same from either engine.
+  std::mt19937_64 a(3);
+  world::Mt19937_64 b(3);
+  for (int i = 0; i < 1000; ++i) {
+    ASSERT_EQ(world::standard_normal_ziggurat(a), world::standard_normal_ziggurat(b));
+    ASSERT_EQ(world::standard_normal(a), world::standard_normal(b));
+    ASSERT_EQ(world::uniform_index(a, 17), world::uniform_index(b, 17));
+  }
+}
+
+}  // namespace

@@ -6,20 +6,48 @@
 
 namespace world {
 
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+void Mt19937_64::seed(result_type seed_value) {
+  state_[0] = seed_value;
+  for (std::size_t i = 1; i < kStateSize; ++i)
+    state_[i] = 6364136223846793005ULL * (state_[i - 1] ^ (state_[i - 1] >> 62)) + i;
+  index_ = kStateSize;
+}
 
-double standard_normal(std::mt19937_64& rng) {
+namespace {
+// One word of the twist: the upper bit of `word` and the lower 31 of
+// `next`, shifted, the matrix added when odd (a mask, no branch).
+inline std::uint64_t twisted(std::uint64_t word, std::uint64_t next, std::uint64_t far) {
+  const std::uint64_t x = (word & 0xFFFFFFFF80000000ULL) | (next & 0x7FFFFFFFULL);
+  return far ^ (x >> 1) ^ ((0 - (x & 1)) & 0xB5026F5AA96619E9ULL);
+}
+}  // namespace
+
+void Mt19937_64::twist() {
+  constexpr std::size_t n = kStateSize, m = kShift;
+  // Each loop reads only words it has not written (i + 1) or words the
+  // other loop finished, so its iterations are independent.
+  for (std::size_t i = 0; i < n - m; ++i) state_[i] = twisted(state_[i], state_[i + 1], state_[i + m]);
+  for (std::size_t i = n - m; i < n - 1; ++i) state_[i] = twisted(state_[i], state_[i + 1], state_[i - (n - m)]);
+  state_[n - 1] = twisted(state_[n - 1], state_[0], state_[m - 1]);
+  index_ = 0;
+}
+
+namespace {
+
+template <class Engine>
+double uniform01_of(Engine& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+template <class Engine>
+double standard_normal_of(Engine& rng) {
   // Marsaglia's polar method: no cosine, which the laser pays for per beam.
   double u, v, s;
   do {
-    u = 2.0 * uniform01(rng) - 1.0;
-    v = 2.0 * uniform01(rng) - 1.0;
+    u = 2.0 * uniform01_of(rng) - 1.0;
+    v = 2.0 * uniform01_of(rng) - 1.0;
     s = u * u + v * v;
   } while (s >= 1.0 || s == 0.0);
   return u * std::sqrt(-2.0 * std::log(s) / s);
 }
-
-namespace {
 
 // Layer i (0..255) of the ziggurat covers x in [0, x[i]) and y between
 // f[i] = exp(-x[i]^2 / 2) and f[i + 1]; every layer has the area kArea.
@@ -47,9 +75,8 @@ const ZigguratTables& ziggurat_tables() {
   return tables;
 }
 
-}  // namespace
-
-double standard_normal_ziggurat(std::mt19937_64& rng) {
+template <class Engine>
+double standard_normal_ziggurat_of(Engine& rng) {
   const ZigguratTables& t = ziggurat_tables();
   for (;;) {
     const std::uint64_t bits = rng();
@@ -62,21 +89,33 @@ double standard_normal_ziggurat(std::mt19937_64& rng) {
       // with probability exp(-a^2 / 2); 1 - u keeps log away from 0.
       double a, b;
       do {
-        a = -std::log(1.0 - uniform01(rng)) / kR;
-        b = -std::log(1.0 - uniform01(rng));
+        a = -std::log(1.0 - uniform01_of(rng)) / kR;
+        b = -std::log(1.0 - uniform01_of(rng));
       } while (b + b < a * a);
       return negative ? -(kR + a) : kR + a;
     }
     // The wedge between x[layer + 1] and x[layer]: under the curve or again.
-    const double y = t.f[layer] + uniform01(rng) * (t.f[layer + 1] - t.f[layer]);
+    const double y = t.f[layer] + uniform01_of(rng) * (t.f[layer + 1] - t.f[layer]);
     if (y < std::exp(-0.5 * z * z)) return negative ? -z : z;
   }
 }
 
-std::size_t uniform_index(std::mt19937_64& rng, std::size_t count) {
+template <class Engine>
+std::size_t uniform_index_of(Engine& rng, std::size_t count) {
   if (count == 0) throw std::invalid_argument("uniform_index: count must be > 0");
-  const auto i = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(count));
+  const auto i = static_cast<std::size_t>(uniform01_of(rng) * static_cast<double>(count));
   return i < count ? i : count - 1;  // a product that rounds up to count
 }
+
+}  // namespace
+
+double uniform01(std::mt19937_64& rng) { return uniform01_of(rng); }
+double uniform01(Mt19937_64& rng) { return uniform01_of(rng); }
+double standard_normal(std::mt19937_64& rng) { return standard_normal_of(rng); }
+double standard_normal(Mt19937_64& rng) { return standard_normal_of(rng); }
+double standard_normal_ziggurat(std::mt19937_64& rng) { return standard_normal_ziggurat_of(rng); }
+double standard_normal_ziggurat(Mt19937_64& rng) { return standard_normal_ziggurat_of(rng); }
+std::size_t uniform_index(std::mt19937_64& rng, std::size_t count) { return uniform_index_of(rng, count); }
+std::size_t uniform_index(Mt19937_64& rng, std::size_t count) { return uniform_index_of(rng, count); }
 
 }  // namespace world

@@ -26,6 +26,7 @@
 #include "localization/sensor/visibility_raster.h"
 #include "world/measurements.h"
 #include "world/occupancy_grid.h"
+#include "world/random.h"
 
 namespace world {
 class DistanceField;
@@ -205,7 +206,7 @@ class Mcl {
 
   MclConfig config_;
   std::shared_ptr<const world::OccupancyGrid> map_;
-  std::mt19937_64 rng_;
+  world::Mt19937_64 rng_;  // std::mt19937_64's numbers, faster (world/random.h)
   ParticleSet particles_;
   std::vector<double> log_likelihoods_;  // scratch, one per particle
   // With a tracking field, the same particles by the field that does not
@@ -271,7 +272,7 @@ class Mcl {
   // engine (a check that changes nothing leaves the filter's draws as they
   // were), the recent per-beam log marginal (moving average, rate 0.1).
   ParticleSet before_motion_;
-  std::mt19937_64 check_rng_;
+  world::Mt19937_64 check_rng_;
   double log_w_recent_ = 0.0;
   // The odometry's path since the last update: summed increment lengths
   // (metres) and turns (radians), the odometry check's search window.

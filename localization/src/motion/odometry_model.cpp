@@ -31,7 +31,7 @@ void OdometryMotionModel::set_motion(const OdometryDelta& delta) {
   rotation2_stddev_ = std::sqrt(p.rotation_noise_from_rotation * r2 * r2 + p.rotation_noise_from_translation * t * t);
 }
 
-void OdometryMotionModel::sample(double& x, double& y, double& theta, std::mt19937_64& rng) const {
+void OdometryMotionModel::sample(double& x, double& y, double& theta, world::Mt19937_64& rng) const {
   // The ziggurat: three normals per particle per update were a third of
   // the update with the polar method (one draw each instead of 2.5, no log).
   const double rot1 = delta_.rotation1 - rotation1_stddev_ * world::standard_normal_ziggurat(rng);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "world/pose2.h"
+#include "world/random.h"
 
 namespace localization {
 
@@ -43,7 +44,7 @@ class OdometryMotionModel {
   // applies it to one particle at a time.
   void set_motion(const OdometryDelta& delta);
   // Moves (x, y, theta) by the noisy motion; theta stays in [-pi, pi).
-  void sample(double& x, double& y, double& theta, std::mt19937_64& rng) const;
+  void sample(double& x, double& y, double& theta, world::Mt19937_64& rng) const;
 
   const OdometryDelta& delta() const { return delta_; }
   double rotation1_stddev() const { return rotation1_stddev_; }
