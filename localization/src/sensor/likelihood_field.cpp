@@ -19,7 +19,7 @@ struct FieldKernel {
   std::size_t n;
   const std::uint8_t* code;  // per cell, then the off-map code
   const float* log_p_of_code;        // the field that weighs
-  const double* pair_log_p_of_code;  // the default and the tracking field's  // both tables, one entry per code (the pair kernel)
+  const double* pair_log_p_of_code;  // the default and the tracking field's floats, one entry per code
   double origin_x, origin_y, inverse_resolution;
   int width, height;
 };
@@ -58,8 +58,8 @@ __attribute__((always_inline)) inline void end_point_cells(const FieldKernel& f,
 // table's sum is the same four running sums in the same order either way,
 // so a pair gives each table's single bits: the pair's sums are the two
 // lanes of SSE2 doubles (x86-64 baseline), one load, conversion and add
-// for both tables' floats of a beam.
-// The heading as its cos and sin (double, as std::cos and std::sin give them).
+// for both tables' floats of a beam. The heading comes as its cos and sin
+// (doubles, as std::cos and std::sin give them).
 template <bool kPair>
 __attribute__((always_inline)) inline double field_sums(const FieldKernel& f, double x, double y, double cos_theta,
                                                         double sin_theta, double* tracking_sum) {
@@ -255,7 +255,8 @@ void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
 
 FieldKernel LikelihoodFieldModel::kernel() const {
   const float* selected = use_tracking_field_ ? tracking_log_p_of_code_ : log_p_of_code_;
-  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(), selected, pair_log_p_of_code_, origin_x_, origin_y_, inverse_resolution_, width_, height_};
+  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(), selected, pair_log_p_of_code_,
+          origin_x_, origin_y_, inverse_resolution_, width_, height_};
 }
 
 double LikelihoodFieldModel::log_likelihood(double x, double y, double theta) const {
