@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "world/distance_field.h"
 
@@ -73,16 +74,47 @@ std::optional<double> mean_of_finite(const std::vector<double>& v, std::size_t b
 
 // Share of the scan's valid beams that end within 0.1 m of an obstacle of
 // the map when cast from `pose`: a fit measure that needs no reference pose.
+namespace {
+
+// cos and sin of a scan's beam angles, for the scans of one laser: every
+// scan of a run has the same angles, and each localizer scores each scan.
+struct BeamDirections {
+  double angle_min = NAN, angle_increment = NAN;
+  std::vector<double> cos, sin;
+
+  void follow(const world::LaserScan& scan) {
+    if (scan.angle_min == angle_min && scan.angle_increment == angle_increment && cos.size() == scan.ranges.size())
+      return;
+    angle_min = scan.angle_min;
+    angle_increment = scan.angle_increment;
+    cos.resize(scan.ranges.size());
+    sin.resize(scan.ranges.size());
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      const double a = scan.beam_angle(i);
+      const double c = std::cos(a), s = std::sin(a);
+      cos[i] = c;
+      sin[i] = s;
+    }
+  }
+};
+
+}  // namespace
+
 double beams_within_10cm(const world::DistanceField& field, const world::LaserScan& scan, const world::Pose2& pose) {
+  thread_local BeamDirections directions;
+  directions.follow(scan);
   const world::Pose2 sensor = pose * scan.sensor_pose;
+  // sensor.transform_point written out, its cos and sin taken once.
+  const double c = std::cos(sensor.theta), s = std::sin(sensor.theta);
   std::size_t valid = 0, near = 0;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
     if (!(r > scan.range_min && r < scan.range_max)) continue;
     ++valid;
-    const double a = scan.beam_angle(i);
+    const double px = r * directions.cos[i], py = r * directions.sin[i];
+    const Eigen::Vector2d end(sensor.x + c * px - s * py, sensor.y + s * px + c * py);
     // The field is float: 2 cells (0.1 m) reads 0.10000000149, so compare with a margin.
-    near += field.distance(sensor.transform_point({r * std::cos(a), r * std::sin(a)})) <= 0.1 + 1e-6;
+    near += field.distance(end) <= 0.1 + 1e-6;
   }
   return valid ? static_cast<double>(near) / valid : NAN;
 }
