@@ -28,11 +28,13 @@ std::optional<world::Pose2> Mcl::odometry_from_update_to(double stamp) const {
 
 void Mcl::update_heading_cache() {
   if (heading_cache_valid_ && cos_theta_.size() == particles_.size()) return;
+  // The laser update's headings of these poses when it has them (summary_).
+  const Headings& h = summary_.headings(particles_);
   cos_theta_.resize(particles_.size());
   sin_theta_.resize(particles_.size());
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    cos_theta_[i] = static_cast<float>(std::cos(particles_.theta[i]));
-    sin_theta_[i] = static_cast<float>(std::sin(particles_.theta[i]));
+    cos_theta_[i] = static_cast<float>(h.cos[i]);
+    sin_theta_[i] = static_cast<float>(h.sin[i]);
   }
   heading_cache_valid_ = true;
 }

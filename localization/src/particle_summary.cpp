@@ -34,17 +34,25 @@ const ClusterMembers& ParticleSummary::members(const ParticleSet& p, double bin_
 
 const std::vector<double>& ParticleSummary::weights(const ParticleSet& p) {
   follow(p);
+  return kept_weights();
+}
+
+const Headings& ParticleSummary::headings(const ParticleSet& p) {
+  follow(p);
+  return kept_headings();
+}
+
+const std::vector<double>& ParticleSummary::kept_weights() {
   if (!have_weights_) {
-    weight_ = p.weights();
+    weight_ = of_.weights();
     have_weights_ = true;
   }
   return weight_;
 }
 
-const Headings& ParticleSummary::headings(const ParticleSet& p) {
-  follow(p);
+const Headings& ParticleSummary::kept_headings() {
   if (!have_headings_) {
-    headings_ = headings_of(p);
+    headings_ = headings_of(of_);
     have_headings_ = true;
   }
   return headings_;
@@ -54,7 +62,7 @@ const Estimate& ParticleSummary::estimate(const ParticleSet& p, double bin_xy, d
   follow(p);
   if (!have_estimate_ || bin_xy != bin_xy_ || bin_theta != bin_theta_) {
     const ClusterMembers& m = members(p, bin_xy, bin_theta);
-    estimate_ = estimate_from_clusters(p, m, &headings(p), &weights(p));
+    estimate_ = estimate_from_clusters(p, m, &kept_headings(), &kept_weights());
     bin_xy_ = bin_xy;
     bin_theta_ = bin_theta;
     have_estimate_ = true;
@@ -75,9 +83,9 @@ double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::
                                              const Eigen::Vector2d& reference) {
   follow(p);
   const std::size_t n = p.size();
-  weights(p);
+  kept_weights();
   if (!have_pose_trig_) {
-    const Headings& h = headings(p);
+    const Headings& h = kept_headings();
     cos_.resize(n);
     sin_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {

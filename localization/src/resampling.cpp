@@ -8,14 +8,14 @@ std::vector<std::size_t> low_variance_indices(const std::vector<double>& weights
   assert(offset >= 0.0 && offset < 1.0);
   std::vector<std::size_t> drawn;
   drawn.reserve(count);
-  double total = 0.0;
-  for (double w : weights) total += w;
-  assert(total > 0.0 && !weights.empty());
-  const double step = total / static_cast<double>(count);
-  // The cumulative weights, summed in order.
+  assert(!weights.empty());
+  // The cumulative weights, summed in order; the last is the total.
   std::vector<double> cumulative(weights.size());
   double sum = 0.0;
   for (std::size_t i = 0; i < weights.size(); ++i) cumulative[i] = sum += weights[i];
+  const double total = cumulative.back();
+  assert(total > 0.0);
+  const double step = total / static_cast<double>(count);
   // A merge of the pointers (offset, offset + step, ...) into the cumulative
   // weights without a branch on either (a pointer's particle is as
   // unpredictable as the weights; the branches were 15 ns a particle): each

@@ -237,6 +237,8 @@ TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
     mcl.on_odometry(odom(0, 0, 0));
     mcl.on_laser(office_scan(start));
     for (int k = 0; k < 20; ++k) turn_and_scan(office_scan(world::Pose2(7, 2, heading + 0.2)));
+    // Tracked: augmented MCL's level on this turn in place is 0.025-0.026 in
+    // every seed (its fast and slow averages part a little); twice that at most.
     EXPECT_LT(mcl.random_sample_probability(), 0.05) << "seed " << seed << ": tracked before";
     double worst = 0.0;
     std::size_t occluded_before = mcl.occluded_update_count();
@@ -268,6 +270,9 @@ TEST(Mcl, ACrowdIsNotAKidnappingButAWrongPoseIs) {
   // Where the crowd is not calm, uniform samples that fit the crowded scans
   // take weight, the tracked samples stop being one compact hypothesis, and
   // the rule lets go (it classifies beams only around one): issue 17's note.
+  // The bounds: the rule calms the crowd in a share of seeds clearly above
+  // none (every beam counted: 0 of 40); at a true share of one half, fewer
+  // than 15 of 40 has probability 0.04. A wrong pose alarms in at least 90%.
   EXPECT_GE(crowd_calm, 15);
   EXPECT_GE(crowd_fully_occluded, 15);
   EXPECT_EQ(all_beams_alarmed, kSeeds) << "with every beam counted the crowd reads as a kidnapping";

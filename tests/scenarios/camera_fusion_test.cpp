@@ -88,7 +88,8 @@ TEST(CameraFusion, KidnapRecoveryWithAndWithoutCameras) {
   // the motion model used before took 13.2 s and recovered in all 120).
   // Seed 7 is the one: it ends on the office's mirror image (the office is
   // nearly symmetric under a half turn), which its scans fit about as well
-  // as the truth; the cameras tell them apart.
+  // as the truth; the cameras tell them apart. At a miss rate of 1 in 120,
+  // one miss in 20 seeds happens 15% of the time and two 1%: 19 is the bar.
   EXPECT_GE(times["laser"].size(), 19u);
   EXPECT_EQ(times["laser+cameras"].size(), 20u);
   EXPECT_EQ(times["laser+cameras+negative"].size(), 20u);

@@ -45,6 +45,9 @@ class ParticleSummary {
   // Compares `particles` with the copy; on a difference copies them and
   // drops every figure (all but the members when only the weights differ).
   void follow(const ParticleSet& particles);
+  // weights() and headings() of of_, for callers that have just followed.
+  const std::vector<double>& kept_weights();
+  const Headings& kept_headings();
 
   ParticleSet of_;  // the set the figures below came from
   bool have_estimate_ = false;
