@@ -15,6 +15,7 @@ add_library(world
   src/atomic_file.cpp
   src/mapping.cpp
   src/random.cpp
+  src/portable_math.cpp
   src/image_codecs.cpp
   src/png_encoder.cpp
 )

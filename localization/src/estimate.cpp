@@ -23,8 +23,10 @@ Cluster weighted_statistics(const ParticleSet& p, const std::vector<double>& w,
     c.weight += w[i];
     sx += w[i] * p.x[i];
     sy += w[i] * p.y[i];
-    sc += w[i] * (headings ? headings->cos[i] : std::cos(p.theta[i]));
-    ss += w[i] * (headings ? headings->sin[i] : std::sin(p.theta[i]));
+    double s, cs;
+    heading_sincos(headings, p.theta, i, s, cs);
+    sc += w[i] * cs;
+    ss += w[i] * s;
   }
   if (!(c.weight > 0.0)) return c;
   const double mx = sx / c.weight, my = sy / c.weight, mt = std::atan2(ss, sc);

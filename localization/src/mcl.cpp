@@ -46,17 +46,20 @@ std::optional<world::Pose2> compact_mean(const ParticleSet& set, std::size_t kep
   for (std::size_t i = 0; i < kept; ++i) max_lw = std::max(max_lw, set.log_weight[i]);
   if (!std::isfinite(max_lw)) return std::nullopt;
   double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sc = 0.0, ss = 0.0;
-  for (std::size_t i = 0; i < kept; ++i) {
-    const double w = std::exp(set.log_weight[i] - max_lw);
-    const double x = set.x[i], y = set.y[i];
-    sw += w;
-    sx += w * x;
-    sy += w * y;
-    sxx += w * x * x;
-    syy += w * y * y;
-    sc += w * (headings ? headings->cos[i] : std::cos(set.theta[i]));
-    ss += w * (headings ? headings->sin[i] : std::sin(set.theta[i]));
-  }
+  for_each_exp(
+      kept, [&](std::size_t i) { return set.log_weight[i] - max_lw; },
+      [&](std::size_t i, double w) {
+        const double x = set.x[i], y = set.y[i];
+        sw += w;
+        sx += w * x;
+        sy += w * y;
+        sxx += w * x * x;
+        syy += w * y * y;
+        double s, c;
+        heading_sincos(headings, set.theta, i, s, c);
+        sc += w * c;
+        ss += w * s;
+      });
   const double mx = sx / sw, my = sy / sw;
   const double spread = std::sqrt(std::max(0.0, sxx / sw - mx * mx + syy / sw - my * my));
   if (spread >= max_spread) return std::nullopt;
@@ -174,7 +177,7 @@ bool Mcl::on_laser(const world::LaserScan& scan) {
   if (have_odometry_) {
     OdometryMotionModel motion(config_.motion);
     motion.set_motion(OdometryMotionModel::decompose(odometry_at_update_, odometry_latest_));
-    for (std::size_t i = 0; i < particles_.size(); ++i) motion.sample(particles_.x[i], particles_.y[i], particles_.theta[i], rng_);
+    motion.sample(particles_.x.data(), particles_.y.data(), particles_.theta.data(), particles_.size(), rng_);
     odometry_at_update_ = odometry_latest_;
   }
   sensor_update(scan, check, reversed);
@@ -451,8 +454,7 @@ bool Mcl::check_odometry(const world::LaserScan& scan, bool reversed, std::size_
   ParticleSet hypothesis = before_motion_;
   OdometryMotionModel motion(config_.motion);
   motion.set_motion(OdometryMotionModel::decompose(previous, best));
-  for (std::size_t i = 0; i < hypothesis.size(); ++i)
-    motion.sample(hypothesis.x[i], hypothesis.y[i], hypothesis.theta[i], check_rng_);
+  motion.sample(hypothesis.x.data(), hypothesis.y.data(), hypothesis.theta.data(), hypothesis.size(), check_rng_);
   std::vector<double> likelihoods, hypothesis_joint;
   double hypothesis_marginal = marginal_of(hypothesis, likelihoods, hypothesis_joint);
   // Taken when it explains the scan as the recent scans were explained (a

@@ -95,8 +95,7 @@ double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::
         cos_[i] = h.cos[i];
         sin_[i] = h.sin[i];
       } else {
-        cos_[i] = std::cos(theta);
-        sin_[i] = std::sin(theta);
+        world::portable_sincos(theta, sin_[i], cos_[i]);
       }
     }
     have_pose_trig_ = true;

@@ -15,9 +15,10 @@ double log_sum_exp(const std::vector<double>& values) {
     if (v > top) top = v;  // NaN compares false: ignored
   if (top == kMinusInf) return kMinusInf;
   if (std::isinf(top)) return top;  // +inf dominates
-  double sum = 0.0;
-  for (double v : values)
-    if (v > kMinusInf) sum += std::exp(v - top);
+  double sum = 0.0;  // (adding exp(-inf) = +0 leaves it as it is)
+  for_each_exp(
+      values.size(), [&](std::size_t i) { return values[i] > kMinusInf ? values[i] - top : kMinusInf; },
+      [&](std::size_t, double e) { sum += e; });
   return top + std::log(sum);
 }
 
@@ -52,7 +53,7 @@ void ParticleSet::subtract_log_total(double total) {
 
 std::vector<double> ParticleSet::weights() const {
   std::vector<double> w(size());
-  for (std::size_t i = 0; i < size(); ++i) w[i] = std::exp(log_weight[i]);
+  world::portable_exp(log_weight.data(), size(), w.data());
   return w;
 }
 
@@ -60,27 +61,23 @@ Headings headings_of(const ParticleSet& set) {
   Headings h;
   h.cos.resize(set.size());
   h.sin.resize(set.size());
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    // Both from one local before either store: then GCC makes them one
-    // sincos call (a store to h.cos could alias theta otherwise).
-    const double theta = set.theta[i];
-    const double c = std::cos(theta), s = std::sin(theta);
-    h.cos[i] = c;
-    h.sin[i] = s;
-  }
+  world::portable_sincos(set.theta.data(), set.size(), h.sin.data(), h.cos.data());
   return h;
 }
 
 double ParticleSet::effective_sample_size() const {
   double sum_sq = 0.0;
-  for (double l : log_weight) sum_sq += std::exp(2.0 * l);
+  for_each_exp(
+      size(), [&](std::size_t i) { return 2.0 * log_weight[i]; }, [&](std::size_t, double e) { sum_sq += e; });
   return sum_sq > 0.0 ? 1.0 / sum_sq : 0.0;
 }
 
 double effective_sample_size_of(const std::vector<double>& log_weights, double log_total) {
   if (!std::isfinite(log_total)) return 0.0;
   double sum_sq = 0.0;
-  for (double v : log_weights) sum_sq += std::exp(2.0 * (v - log_total));
+  for_each_exp(
+      log_weights.size(), [&](std::size_t i) { return 2.0 * (log_weights[i] - log_total); },
+      [&](std::size_t, double e) { sum_sq += e; });
   return 1.0 / sum_sq;
 }
 

@@ -19,6 +19,7 @@
 #include "localization/thread_pool.h"
 #include "office_driver.h"
 #include "world/generators.h"
+#include "world/portable_math.h"
 #include "world/random.h"
 
 namespace {
@@ -306,6 +307,71 @@ void BM_NormalPolar(benchmark::State& state) { normal_sampler<world::standard_no
 void BM_NormalZiggurat(benchmark::State& state) { normal_sampler<world::standard_normal_ziggurat>(state); }
 BENCHMARK(BM_NormalPolar);
 BENCHMARK(BM_NormalZiggurat);
+// The motion model's way: 768 at a time (256 particles) from the filter's engine.
+void BM_NormalZigguratBatch(benchmark::State& state) {
+  world::Mt19937_64 rng(1);
+  std::vector<double> out(768);
+  for (auto _ : state) {
+    world::standard_normals_ziggurat(rng, out.data(), out.size());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(out.size()));
+}
+BENCHMARK(BM_NormalZigguratBatch);
+
+// The filter's per-particle sin, cos and exp over 2000 headings or
+// log-weights: world/portable_math.h's array forms against glibc's calls.
+std::vector<double> bench_angles(std::size_t n) {
+  std::mt19937_64 rng(5);
+  std::vector<double> x(n);
+  for (double& v : x) v = (world::uniform01(rng) - 0.5) * 2.0 * M_PI;
+  return x;
+}
+void BM_SinCosLibm(benchmark::State& state) {
+  const std::vector<double> x = bench_angles(2000);
+  std::vector<double> s(x.size()), c(x.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double v = x[i];
+      const double cv = std::cos(v), sv = std::sin(v);
+      c[i] = cv;
+      s[i] = sv;
+    }
+    benchmark::DoNotOptimize(s.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(x.size()));
+}
+void BM_SinCosPortable(benchmark::State& state) {
+  const std::vector<double> x = bench_angles(2000);
+  std::vector<double> s(x.size()), c(x.size());
+  for (auto _ : state) {
+    world::portable_sincos(x.data(), x.size(), s.data(), c.data());
+    benchmark::DoNotOptimize(s.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(x.size()));
+}
+void BM_ExpLibm(benchmark::State& state) {
+  std::vector<double> x = bench_angles(2000), e(x.size());
+  for (double& v : x) v *= 10.0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < x.size(); ++i) e[i] = std::exp(x[i]);
+    benchmark::DoNotOptimize(e.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(x.size()));
+}
+void BM_ExpPortable(benchmark::State& state) {
+  std::vector<double> x = bench_angles(2000), e(x.size());
+  for (double& v : x) v *= 10.0;
+  for (auto _ : state) {
+    world::portable_exp(x.data(), x.size(), e.data());
+    benchmark::DoNotOptimize(e.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(x.size()));
+}
+BENCHMARK(BM_SinCosLibm);
+BENCHMARK(BM_SinCosPortable);
+BENCHMARK(BM_ExpLibm);
+BENCHMARK(BM_ExpPortable);
 
 // Motion + likelihood-field sensor update + low-variance resampling at a
 // fixed count (KLD off), tracking in the default office; and the same without the odometry check (issue 16; on by default). The 50

@@ -162,9 +162,15 @@ TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
       EXPECT_TRUE(same(kept.clusters[c].mean.theta, fresh.clusters[c].mean.theta));
       EXPECT_TRUE(kept.clusters[c].covariance == fresh.clusters[c].covariance);
     }
-    double sum = 0.0;  // Mcl::mean_sample_distance as it was written before the summary
-    for (std::size_t i = 0; i < p.size(); ++i)
-      sum += std::exp(p.log_weight[i]) * (p.pose(i).transform_point(motion.translation()) - reference).norm();
+    // Mcl::mean_sample_distance as it was written before the summary, with
+    // the filter's sin, cos and exp (world/portable_math.h) for Pose2's.
+    double sum = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      double s, c;
+      world::portable_sincos(p.theta[i], s, c);
+      const Eigen::Vector2d moved(p.x[i] + c * motion.x - s * motion.y, p.y[i] + s * motion.x + c * motion.y);
+      sum += world::portable_exp(p.log_weight[i]) * (moved - reference).norm();
+    }
     EXPECT_TRUE(same(summary.mean_sample_distance(p, motion, reference), sum));
     EXPECT_EQ(summary.members(p, 0.5, 0.2), cluster_members(p, 0.5, 0.2));
     EXPECT_TRUE(same(summary.effective_sample_size(p), p.effective_sample_size()));
@@ -172,8 +178,10 @@ TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
     const Headings& h = summary.headings(p);
     ASSERT_EQ(h.cos.size(), p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
-      ASSERT_TRUE(same(h.cos[i], std::cos(p.theta[i]))) << i;
-      ASSERT_TRUE(same(h.sin[i], std::sin(p.theta[i]))) << i;
+      double s, c;
+      world::portable_sincos(p.theta[i], s, c);
+      ASSERT_TRUE(same(h.cos[i], c)) << i;
+      ASSERT_TRUE(same(h.sin[i], s)) << i;
     }
   };
   check();

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 namespace localization {
 namespace {
@@ -31,6 +33,30 @@ TEST(OdometryModel, NoiselessMotionIsExact) {
   EXPECT_NEAR(x, 4.0, 1e-12);
   EXPECT_NEAR(y, 6.0, 1e-12);
   EXPECT_NEAR(theta, -M_PI, 1e-12);  // pi wraps to -pi
+}
+
+// The array form (the filter's) moves every particle as one call per
+// particle would, bit for bit, across its chunks and their tail.
+TEST(OdometryModel, ArraySampleIsOneCallPerParticle) {
+  OdometryMotionModel m(OdometryMotionParams{0.2, 0.05, 0.04, 0.02});
+  m.set_motion(OdometryMotionModel::decompose({0, 0, 0.3}, {0.4, 0.1, 0.5}));
+  const std::size_t n = 700;
+  std::vector<double> x(n), y(n), theta(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = 0.01 * i;
+    y[i] = -0.02 * i;
+    theta[i] = world::normalize_angle(0.05 * i);
+  }
+  std::vector<double> x1 = x, y1 = y, theta1 = theta;
+  world::Mt19937_64 batch(9), single(9);
+  m.sample(x.data(), y.data(), theta.data(), n, batch);
+  for (std::size_t i = 0; i < n; ++i) {
+    m.sample(x1[i], y1[i], theta1[i], single);
+    ASSERT_EQ(std::memcmp(&x[i], &x1[i], sizeof(double)), 0) << i;
+    ASSERT_EQ(std::memcmp(&y[i], &y1[i], sizeof(double)), 0) << i;
+    ASSERT_EQ(std::memcmp(&theta[i], &theta1[i], sizeof(double)), 0) << i;
+  }
+  EXPECT_EQ(batch(), single());  // the same draws
 }
 
 TEST(OdometryModel, BackwardsMotionUsesTheSmallTurnForNoise) {

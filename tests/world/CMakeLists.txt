@@ -11,6 +11,7 @@ add_executable(world_tests
   atomic_file_test.cpp
   mapping_test.cpp
   random_test.cpp
+  portable_math_test.cpp
   png_encoder_test.cpp
 )
 target_link_libraries(world_tests PRIVATE world test_common opencv_imgcodecs GTest::gtest_main GTest::gmock)

@@ -142,3 +142,22 @@ TEST(Random, FastMersenneTwisterGivesTheStandardsNumbers) {
 }
 
 }  // namespace
+
+namespace {
+
+// The batch form draws what as many single calls draw, tails included,
+// and leaves the engine where they leave it.
+TEST(Random, ZigguratBatchGivesTheSingleCallsNumbers) {
+  world::Mt19937_64 single(11), batch(11);
+  std::vector<double> out(100000);
+  world::standard_normals_ziggurat(batch, out.data(), out.size());
+  int tails = 0;
+  for (double v : out) {
+    ASSERT_EQ(v, world::standard_normal_ziggurat(single));
+    tails += std::abs(v) > 3.6541528853610088;
+  }
+  EXPECT_GT(tails, 0);  // the slow path ran
+  EXPECT_EQ(batch(), single());
+}
+
+}  // namespace

@@ -75,11 +75,26 @@ const ZigguratTables& ziggurat_tables() {
   return tables;
 }
 
+// What standard_normal_ziggurat_of does once its first draw `bits` has
+// missed the layers' rectangles (1.5% of draws): the tail or the wedge,
+// then draws afresh. Kept out of line, so that the fast path inlines.
 template <class Engine>
-double standard_normal_ziggurat_of(Engine& rng) {
-  const ZigguratTables& t = ziggurat_tables();
-  for (;;) {
-    const std::uint64_t bits = rng();
+[[gnu::noinline]] double ziggurat_beyond_rectangle(Engine& rng, const ZigguratTables& t, std::uint64_t bits);
+
+// The first draw's fast path: inside its layer's rectangle.
+template <class Engine>
+inline double standard_normal_ziggurat_of(Engine& rng, const ZigguratTables& t) {
+  const std::uint64_t bits = rng();
+  const int layer = static_cast<int>(bits & 0xFF);
+  const double z = static_cast<double>(bits >> 11) * 0x1.0p-53 * t.x[layer];
+  if (z < t.x[layer + 1]) return (bits & 0x100) != 0 ? -z : z;
+  return ziggurat_beyond_rectangle(rng, t, bits);
+}
+
+template <class Engine>
+double ziggurat_beyond_rectangle(Engine& rng, const ZigguratTables& t, std::uint64_t bits) {
+  for (bool first = true;; first = false) {
+    if (!first) bits = rng();
     const int layer = static_cast<int>(bits & 0xFF);
     const bool negative = (bits & 0x100) != 0;
     const double z = static_cast<double>(bits >> 11) * 0x1.0p-53 * t.x[layer];
@@ -113,8 +128,12 @@ double uniform01(std::mt19937_64& rng) { return uniform01_of(rng); }
 double uniform01(Mt19937_64& rng) { return uniform01_of(rng); }
 double standard_normal(std::mt19937_64& rng) { return standard_normal_of(rng); }
 double standard_normal(Mt19937_64& rng) { return standard_normal_of(rng); }
-double standard_normal_ziggurat(std::mt19937_64& rng) { return standard_normal_ziggurat_of(rng); }
-double standard_normal_ziggurat(Mt19937_64& rng) { return standard_normal_ziggurat_of(rng); }
+double standard_normal_ziggurat(std::mt19937_64& rng) { return standard_normal_ziggurat_of(rng, ziggurat_tables()); }
+double standard_normal_ziggurat(Mt19937_64& rng) { return standard_normal_ziggurat_of(rng, ziggurat_tables()); }
+void standard_normals_ziggurat(Mt19937_64& rng, double* out, std::size_t n) {
+  const ZigguratTables& t = ziggurat_tables();
+  for (std::size_t i = 0; i < n; ++i) out[i] = standard_normal_ziggurat_of(rng, t);
+}
 std::size_t uniform_index(std::mt19937_64& rng, std::size_t count) { return uniform_index_of(rng, count); }
 std::size_t uniform_index(Mt19937_64& rng, std::size_t count) { return uniform_index_of(rng, count); }
 

@@ -4,12 +4,30 @@
 // normalised with log-sum-exp: the product of hundreds of beam likelihoods
 // never underflows.
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
+#include "world/portable_math.h"
 #include "world/pose2.h"
 
 namespace localization {
+
+// use(i, exp(argument(i))) for i = 0 .. n-1 in order, the exponentials
+// taken by chunks with world::portable_exp (vectorised, the same bits on
+// every machine). Every per-particle exponential of the filter's weights
+// goes through here.
+template <class Argument, class Use>
+void for_each_exp(std::size_t n, const Argument& argument, const Use& use) {
+  constexpr std::size_t kChunk = 256;
+  double e[kChunk];
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t m = std::min(kChunk, n - begin);
+    for (std::size_t j = 0; j < m; ++j) e[j] = argument(begin + j);
+    world::portable_exp(e, m, e);
+    for (std::size_t j = 0; j < m; ++j) use(begin + j, e[j]);
+  }
+}
 
 // log(sum(exp(v))) without overflow or underflow; -inf for an empty input or
 // when every entry is -inf. NaN entries count as -inf.
@@ -32,13 +50,25 @@ double tempering_factor(const std::vector<double>& log_weights, const std::vecto
 
 struct ParticleSet;
 
-// cos and sin of every particle's heading as stored (std::cos, std::sin of
-// theta): the sensor kernel, the clusters' means and the compactness check
+// cos and sin of every particle's heading as stored (world::portable_sincos
+// of theta: every per-particle heading's sin and cos in the filter is
+// one of these, so cached or not they are the same bits): the sensor kernel, the clusters' means and the compactness check
 // all read them for the same poses, once computed.
 struct Headings {
   std::vector<double> cos, sin;
 };
 Headings headings_of(const ParticleSet& set);
+// sin and cos of heading i: from `headings` (headings_of the set whose
+// headings `theta` are) when given, else computed: the same bits.
+inline void heading_sincos(const Headings* headings, const std::vector<double>& theta, std::size_t i, double& sin_theta,
+                           double& cos_theta) {
+  if (headings) {
+    sin_theta = headings->sin[i];
+    cos_theta = headings->cos[i];
+  } else {
+    world::portable_sincos(theta[i], sin_theta, cos_theta);
+  }
+}
 
 struct ParticleSet {
   std::vector<double> x;           // metres, world frame

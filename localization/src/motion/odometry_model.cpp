@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "world/portable_math.h"
 #include "world/random.h"
 
 namespace localization {
@@ -32,15 +33,30 @@ void OdometryMotionModel::set_motion(const OdometryDelta& delta) {
 }
 
 void OdometryMotionModel::sample(double& x, double& y, double& theta, world::Mt19937_64& rng) const {
-  // The ziggurat: three normals per particle per update were a third of
-  // the update with the polar method (one draw each instead of 2.5, no log).
-  const double rot1 = delta_.rotation1 - rotation1_stddev_ * world::standard_normal_ziggurat(rng);
-  const double trans = delta_.translation - translation_stddev_ * world::standard_normal_ziggurat(rng);
-  const double rot2 = delta_.rotation2 - rotation2_stddev_ * world::standard_normal_ziggurat(rng);
-  const double heading = theta + rot1;
-  x += trans * std::cos(heading);
-  y += trans * std::sin(heading);
-  theta = world::normalize_angle(heading + rot2);
+  sample(&x, &y, &theta, 1, rng);
+}
+
+void OdometryMotionModel::sample(double* x, double* y, double* theta, std::size_t n, world::Mt19937_64& rng) const {
+  // By chunks: the draws (the ziggurat: three normals per particle cost a
+  // third of the update with the polar method), then the headings' sin
+  // and cos several at a time (world/portable_math.h).
+  constexpr std::size_t kChunk = 256;
+  double normals[3 * kChunk], heading[kChunk], sin_heading[kChunk], cos_heading[kChunk];
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t m = std::min(kChunk, n - begin);
+    // Per particle: rotation1's, the translation's, rotation2's.
+    world::standard_normals_ziggurat(rng, normals, 3 * m);
+    for (std::size_t i = 0; i < m; ++i)
+      heading[i] = theta[begin + i] + (delta_.rotation1 - rotation1_stddev_ * normals[3 * i]);
+    world::portable_sincos(heading, m, sin_heading, cos_heading);
+    for (std::size_t i = 0; i < m; ++i) {
+      const double trans = delta_.translation - translation_stddev_ * normals[3 * i + 1];
+      const double rot2 = delta_.rotation2 - rotation2_stddev_ * normals[3 * i + 2];
+      x[begin + i] += trans * cos_heading[i];
+      y[begin + i] += trans * sin_heading[i];
+      theta[begin + i] = world::normalize_angle(heading[i] + rot2);
+    }
+  }
 }
 
 }  // namespace localization

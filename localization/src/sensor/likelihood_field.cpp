@@ -59,7 +59,7 @@ __attribute__((always_inline)) inline void end_point_cells(const FieldKernel& f,
 // so a pair gives each table's single bits: the pair's sums are the two
 // lanes of SSE2 doubles (x86-64 baseline), one load, conversion and add
 // for both tables' floats of a beam. The heading comes as its cos and sin
-// (doubles, as std::cos and std::sin give them).
+// (doubles, as world::portable_sincos gives them).
 template <bool kPair>
 __attribute__((always_inline)) inline double field_sums(const FieldKernel& f, double x, double y, double cos_theta,
                                                         double sin_theta, double* tracking_sum) {
@@ -114,7 +114,9 @@ __attribute__((always_inline)) inline double field_sums(const FieldKernel& f, do
 }
 
 __attribute__((always_inline)) inline double field_log_likelihood(const FieldKernel& f, double x, double y, double theta) {
-  return field_sums<false>(f, x, y, std::cos(theta), std::sin(theta), nullptr);
+  double s, c;
+  world::portable_sincos(theta, s, c);
+  return field_sums<false>(f, x, y, c, s, nullptr);
 }
 
 // Particles [0, n) of arrays that start at the range's first: their
@@ -138,8 +140,13 @@ template <bool kPair>
 __attribute__((always_inline)) inline void field_range(const FieldKernel& f, const ParticleRange& r, double* out,
                                                        double* tracking_out) {
   for (std::size_t i = 0; i < r.n; ++i) {
-    const double c = r.cos_theta ? r.cos_theta[i] : std::cos(r.theta[i]);
-    const double s = r.cos_theta ? r.sin_theta[i] : std::sin(r.theta[i]);
+    double s, c;
+    if (r.cos_theta) {
+      c = r.cos_theta[i];
+      s = r.sin_theta[i];
+    } else {
+      world::portable_sincos(r.theta[i], s, c);
+    }
     out[i] = field_sums<kPair>(f, r.x[i], r.y[i], c, s, kPair ? tracking_out + i : nullptr);
   }
 }

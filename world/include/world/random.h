@@ -59,6 +59,8 @@ double standard_normal(Mt19937_64& rng);
 // fourth pass, has what the switch did to every run's realisation).
 double standard_normal_ziggurat(std::mt19937_64& rng);
 double standard_normal_ziggurat(Mt19937_64& rng);
+// n of them into out: the numbers of n calls, without a call each.
+void standard_normals_ziggurat(Mt19937_64& rng, double* out, std::size_t n);
 
 // Uniform integer in [0, count); count 0 throws std::invalid_argument
 // (count < 2^53: the bias is below 2^-53 x count).

@@ -41,10 +41,13 @@ class OdometryMotionModel {
   static OdometryDelta decompose(const world::Pose2& previous, const world::Pose2& current);
 
   // Prepares the noise standard deviations for one motion; then sample()
-  // applies it to one particle at a time.
+  // applies it to particles.
   void set_motion(const OdometryDelta& delta);
   // Moves (x, y, theta) by the noisy motion; theta stays in [-pi, pi).
   void sample(double& x, double& y, double& theta, world::Mt19937_64& rng) const;
+  // The same for n particles (arrays), bit for bit n calls of the above
+  // in order: the same draws, the same poses.
+  void sample(double* x, double* y, double* theta, std::size_t n, world::Mt19937_64& rng) const;
 
   const OdometryDelta& delta() const { return delta_; }
   double rotation1_stddev() const { return rotation1_stddev_; }
