@@ -14,7 +14,7 @@ LaserNoiseModel::LaserNoiseModel(const LaserNoiseConfig& config, double range_ma
   assert(config.short_probability + config.max_probability + config.random_probability <= 1.0 + 1e-12);
 }
 
-double LaserNoiseModel::sample(double true_range, std::mt19937_64& rng, Component* component) const {
+double LaserNoiseModel::sample(double true_range, world::Mt19937_64& rng, Component* component) const {
   const bool no_return = true_range >= range_max_;
   const double z_true = std::min(true_range, range_max_);
   const double pick = uniform01(rng);

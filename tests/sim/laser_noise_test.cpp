@@ -26,7 +26,7 @@ TEST(LaserNoise, MixtureProportionsAndMomentsMatchTheParameters) {
   c.max_probability = 0.05;
   c.random_probability = 0.05;
   const sim::LaserNoiseModel model(c, 8.0);
-  std::mt19937_64 rng(2024);
+  world::Mt19937_64 rng(2024);
   const int n = 100000;
   Moments hit, shorts, random;
   int max_count = 0;
@@ -60,7 +60,7 @@ TEST(LaserNoise, NoiseOffReadsTheTrueRangeAndNoReturnReadsMax) {
   off.hit_sigma = 0.0;
   off.short_probability = off.max_probability = off.random_probability = 0.0;
   const sim::LaserNoiseModel model(off, 8.0);
-  std::mt19937_64 rng(1);
+  world::Mt19937_64 rng(1);
   EXPECT_EQ(model.sample(4.0, rng), 4.0);
   EXPECT_EQ(model.sample(9.5, rng), 8.0);
 }
@@ -70,7 +70,7 @@ TEST(LaserNoise, GaussianSamplesStayInsideTheRange) {
   c.hit_sigma = 0.5;
   c.short_probability = c.max_probability = c.random_probability = 0.0;
   const sim::LaserNoiseModel model(c, 8.0);
-  std::mt19937_64 rng(3);
+  world::Mt19937_64 rng(3);
   for (int i = 0; i < 10000; ++i) {
     const double z = model.sample(7.9, rng);
     ASSERT_GE(z, 0.0);
@@ -80,6 +80,6 @@ TEST(LaserNoise, GaussianSamplesStayInsideTheRange) {
 
 TEST(LaserNoise, SameSeedSameReadings) {
   const sim::LaserNoiseModel model(sim::LaserNoiseConfig{}, 8.0);
-  std::mt19937_64 a(5), b(5);
+  world::Mt19937_64 a(5), b(5);
   for (int i = 0; i < 100; ++i) ASSERT_EQ(model.sample(3.0, a), model.sample(3.0, b));
 }

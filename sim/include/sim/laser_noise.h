@@ -3,9 +3,8 @@
 // the four-part beam model), sampled: given the true range along a beam,
 // draw what the laser reads.
 
-#include <random>
-
 #include "sim/config.h"
+#include "world/random.h"
 
 namespace sim {
 
@@ -23,7 +22,9 @@ class LaserNoiseModel {
   // - short: exponential with rate short_lambda, truncated to [0, true_range];
   // - max: exactly range_max;
   // - random: uniform in [0, range_max).
-  double sample(double true_range, std::mt19937_64& rng, Component* component = nullptr) const;
+  // (world::Mt19937_64: std::mt19937_64's numbers, drawn faster; the laser
+  // takes one to three per beam.)
+  double sample(double true_range, world::Mt19937_64& rng, Component* component = nullptr) const;
 
  private:
   LaserNoiseConfig config_;

@@ -131,7 +131,7 @@ class Simulator : public MeasurementSource {
   LaserNoiseModel laser_noise_;
   std::mt19937_64 odometry_rng_;
   OdometryFaultInjector odometry_faults_;
-  std::mt19937_64 laser_rng_;
+  world::Mt19937_64 laser_rng_;
 };
 
 }  // namespace sim
