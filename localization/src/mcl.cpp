@@ -85,8 +85,10 @@ Mcl::Mcl(MclConfig config, std::shared_ptr<const world::OccupancyGrid> map, std:
   // Far enough that a cast jumps through open space (cast_ray skips the
   // clearance less 1.5 cells); the jumps never change its answer.
   constexpr double kClearanceCap = 5.0;
-  if (likelihood_field_ && config_.recovery.occlusion_margin > 0.0)
-    clearance_ = std::make_unique<world::DistanceField>(*map_, kClearanceCap);
+  if (likelihood_field_ && config_.recovery.occlusion_margin > 0.0) {
+    const world::DistanceField clearance(*map_, kClearanceCap);
+    clearance_caster_ = std::make_unique<world::RayCaster>(*map_, &clearance);  // holds its own copy
+  }
 }
 
 Mcl::~Mcl() = default;
@@ -379,7 +381,7 @@ double Mcl::unoccluded_log_per_beam(const world::LaserScan& scan, const std::vec
                                     std::size_t beams) {
   last_occluded_beams_ = 0;
   const double all = log_marginal / static_cast<double>(beams);
-  if (!clearance_ || !std::isfinite(log_marginal)) return all;
+  if (!clearance_caster_ || !std::isfinite(log_marginal)) return all;
   // With a tracking field, only on a precise track (choose_field): a beam
   // 0.3 m short at 5 m is short only at a mean the scan pins down (on the
   // Intel log, whose track is never precise, the rule moved the p95 error
@@ -391,7 +393,7 @@ double Mcl::unoccluded_log_per_beam(const world::LaserScan& scan, const std::vec
   if (!tracked) return all;
   const LikelihoodFieldParams& lf = config_.likelihood_field;
   const std::vector<ClassifiedBeam> classes =
-      classify_beams(*map_, clearance_.get(), scan, *tracked, lf.max_beams, effective_max_range(scan, lf.max_range),
+      classify_beams(*clearance_caster_, scan, *tracked, lf.max_beams, effective_max_range(scan, lf.max_range),
                      config_.recovery.occlusion_margin);
   const std::size_t n_short = count_fit(classes, BeamFit::kShort);
   // All short is no pose's evidence either way (a wall of people, a wrong
@@ -477,7 +479,7 @@ bool Mcl::check_odometry(const world::LaserScan& scan, bool reversed, std::size_
     const LikelihoodFieldParams& lf = config_.likelihood_field;
     std::vector<ClassifiedBeam> both = occluded_classes_;
     const std::vector<ClassifiedBeam> at_match =
-        classify_beams(*map_, clearance_.get(), scan, best, lf.max_beams, effective_max_range(scan, lf.max_range),
+        classify_beams(*clearance_caster_, scan, best, lf.max_beams, effective_max_range(scan, lf.max_range),
                        config_.recovery.occlusion_margin);
     for (std::size_t k = 0; k < both.size() && k < at_match.size(); ++k)
       if (at_match[k].fit != BeamFit::kShort) both[k].fit = BeamFit::kAsMapped;

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include "localization/sensor/laser_beams.h"
+#include "world/ray_cast.h"
+
 namespace localization {
 namespace {
 
@@ -94,6 +97,20 @@ TEST(OccludedBeams, TheClearanceFieldChangesNothing) {
   for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(plain[i].fit, fast[i].fit) << i;
   EXPECT_GT(count_fit(plain, BeamFit::kShort), 0u);
   EXPECT_GT(count_fit(plain, BeamFit::kLong), 0u);
+  // The filter's way (one caster for every scan) against world::cast_ray
+  // per beam, the loop it replaced: the same classes.
+  const std::vector<ClassifiedBeam> held = classify_beams(world::RayCaster(g, &clearance), s, robot, 0, 20.0, 0.3);
+  const Eigen::Vector2d sensor = robot.transform_point(s.sensor_pose.translation());
+  const std::vector<LaserBeam> beams = select_beams(s, 0, 20.0, false);
+  ASSERT_EQ(held.size(), beams.size());
+  for (std::size_t i = 0; i < beams.size(); ++i) {
+    const double mapped = world::cast_ray(g, sensor, robot.theta + beams[i].angle, 20.0, &clearance).value_or(20.0);
+    const BeamFit want = beams[i].range < mapped - 0.3   ? BeamFit::kShort
+                         : beams[i].range > mapped + 0.3 ? BeamFit::kLong
+                                                         : BeamFit::kAsMapped;
+    EXPECT_EQ(held[i].index, beams[i].index) << i;
+    EXPECT_EQ(held[i].fit, want) << i;
+  }
 }
 
 }  // namespace

@@ -285,7 +285,7 @@ class Mcl {
   // particles are as they were (a run asks for both at every scan).
   mutable ParticleSummary summary_;
   // Ray casts for the occluded beams: the map's clearance (world::cast_ray).
-  std::unique_ptr<world::DistanceField> clearance_;
+  std::unique_ptr<world::RayCaster> clearance_caster_;  // the map and its clearance, for classify_beams
   std::size_t last_occluded_beams_ = 0, occluded_updates_ = 0;
   std::vector<ClassifiedBeam> occluded_classes_;  // the last scan's beams at the tracked mean
 };

@@ -9,13 +9,15 @@
 
 namespace localization {
 
-std::vector<ClassifiedBeam> classify_beams(const world::OccupancyGrid& grid, const world::DistanceField* clearance,
-                                           const world::LaserScan& scan, const world::Pose2& robot, int max_beams,
-                                           double max_range, double margin) {
-  const Eigen::Vector2d sensor = robot.transform_point(scan.sensor_pose.translation());
+std::vector<ClassifiedBeam> classify_beams(const world::RayCaster& caster, const world::LaserScan& scan,
+                                           const world::Pose2& robot, int max_beams, double max_range, double margin) {
+  const world::RayCaster::Origin sensor = caster.origin_of(robot.transform_point(scan.sensor_pose.translation()));
   std::vector<ClassifiedBeam> out;
   for (const LaserBeam& b : select_beams(scan, max_beams, max_range, false)) {
-    const double mapped = world::cast_ray(grid, sensor, robot.theta + b.angle, max_range, clearance).value_or(max_range);
+    // world::cast_ray's direction, so its range to the last bit.
+    const double angle = robot.theta + b.angle;
+    const world::RayCaster::Direction d(std::cos(angle), std::sin(angle));
+    const double mapped = caster.cast(sensor, d, max_range).value_or(max_range);
     ClassifiedBeam c;
     c.index = b.index;
     if (b.range < mapped - margin)
@@ -25,6 +27,12 @@ std::vector<ClassifiedBeam> classify_beams(const world::OccupancyGrid& grid, con
     out.push_back(c);
   }
   return out;
+}
+
+std::vector<ClassifiedBeam> classify_beams(const world::OccupancyGrid& grid, const world::DistanceField* clearance,
+                                           const world::LaserScan& scan, const world::Pose2& robot, int max_beams,
+                                           double max_range, double margin) {
+  return classify_beams(world::RayCaster(grid, clearance), scan, robot, max_beams, max_range, margin);
 }
 
 world::LaserScan keep_only(const world::LaserScan& scan, const std::vector<ClassifiedBeam>& beams, BeamFit fit) {

@@ -16,6 +16,7 @@
 #include "world/measurements.h"
 #include "world/occupancy_grid.h"
 #include "world/pose2.h"
+#include "world/ray_cast.h"
 
 namespace localization {
 
@@ -35,6 +36,10 @@ struct ClassifiedBeam {
 std::vector<ClassifiedBeam> classify_beams(const world::OccupancyGrid& grid, const world::DistanceField* clearance,
                                            const world::LaserScan& scan, const world::Pose2& robot, int max_beams,
                                            double max_range, double margin);
+// The same with a caster built once (the filter classifies at every scan):
+// the same ranges, so the same classes.
+std::vector<ClassifiedBeam> classify_beams(const world::RayCaster& caster, const world::LaserScan& scan,
+                                           const world::Pose2& robot, int max_beams, double max_range, double margin);
 
 // A copy of `scan` whose readings other than the `fit` ones of `beams` are
 // NaN, so that a laser model given it weighs exactly those beams.
