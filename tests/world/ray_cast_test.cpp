@@ -213,33 +213,79 @@ TEST(RayCaster, OutlivesItsGrid) {
   EXPECT_DOUBLE_EQ(*caster->cast(Eigen::Vector2d(0.25, 0.25), world::RayCaster::Direction(1, 0), 10.0), 3.75);
 }
 
-// cast_block (rays interleaved) against the old loop, bit for bit: blocks of
-// every size up to 9 (fewer rays than lanes, and lanes refilled), from cell
-// centres all over the office, so rays of one block end at different steps.
+// cast_block (rays interleaved) against the old loop, bit for bit, in both
+// instruction sets: blocks of every size up to 9 (fewer rays than lanes, and
+// lanes refilled) and one of all the rays (more than the AVX-512 kernel
+// logs between writes), from cell centres and off-centre points all over
+// the office, so rays of one block end at different steps.
 TEST(RayCaster, CastBlockGivesTheSameBitsAsTheOldCast) {
   const OccupancyGrid g = world::rasterize(world::make_office());
   const world::DistanceField clearance(g, 8.0);
   const world::RayCaster fast(g, &clearance);
   std::vector<Eigen::Vector2d> points;
   for (int row = 1; row < g.height(); row += 9)
-    for (int col = 2; col < g.width(); col += 13) points.push_back(g.cell_center(col, row));
+    for (int col = 2; col < g.width(); col += 13)
+      points.push_back(g.cell_center(col, row) + Eigen::Vector2d(0.0, (col % 3) * 0.011));
   std::vector<world::RayCaster::Origin> origins;
   for (const Eigen::Vector2d& p : points) origins.push_back(fast.origin_of(p));
+  using Instructions = world::RayCaster::Instructions;
   int compared = 0;
-  for (int a = 0; a < 45; ++a) {
-    const double dx = std::cos(2.0 * M_PI * a / 45), dy = std::sin(2.0 * M_PI * a / 45);
-    const world::RayCaster::Direction d(dx, dy);
-    for (std::size_t begin = 0, size = 0; begin < origins.size(); begin += size, size = size % 9 + 1) {
-      const std::size_t n = std::min(size, origins.size() - begin);
-      std::vector<std::optional<double>> out(n, -1.0);
-      fast.cast_block(origins.data() + begin, n, d, 8.0, out.data());
-      for (std::size_t k = 0; k < n; ++k) {
-        ASSERT_TRUE(same_bits(out[k], reference_cast_ray_along(g, points[begin + k], dx, dy, 8.0, &clearance)))
-            << "block at " << begin << " of " << n << ", ray " << k << ", direction " << a;
-        ++compared;
+  for (Instructions instructions : {Instructions::kBest, Instructions::kBaseline})
+    for (int a = 0; a < 45; ++a) {
+      const double dx = std::cos(2.0 * M_PI * a / 45), dy = std::sin(2.0 * M_PI * a / 45);
+      const world::RayCaster::Direction d(dx, dy);
+      for (std::size_t begin = 0, size = 0; begin < origins.size(); begin += size, size = size % 9 + 1) {
+        const std::size_t n = std::min(size, origins.size() - begin);
+        std::vector<std::optional<double>> out(n, -1.0);
+        fast.cast_block(origins.data() + begin, n, d, 8.0, out.data(), instructions);
+        for (std::size_t k = 0; k < n; ++k) {
+          ASSERT_TRUE(same_bits(out[k], reference_cast_ray_along(g, points[begin + k], dx, dy, 8.0, &clearance)))
+              << "block at " << begin << " of " << n << ", ray " << k << ", direction " << a;
+          ++compared;
+        }
+      }
+      for (double range : {0.7, 8.0, 40.0}) {
+        std::vector<std::optional<double>> out(origins.size(), -1.0);
+        fast.cast_block(origins.data(), origins.size(), d, range, out.data(), instructions);
+        for (std::size_t k = 0; k < origins.size(); ++k) {
+          ASSERT_TRUE(same_bits(out[k], reference_cast_ray_along(g, points[k], dx, dy, range, &clearance)))
+              << "ray " << k << " of all, direction " << a << ", range " << range;
+          ++compared;
+        }
       }
     }
-  }
-  EXPECT_GT(compared, 10000);
+  EXPECT_GT(compared, 100000);
   fast.cast_block(origins.data(), 0, world::RayCaster::Direction(1, 0), 8.0, nullptr);  // nothing to cast
+}
+
+// The axes (t_delta infinite, the boundary's third case), origins outside
+// the grid, and no field (no jumps) through cast_block in both instruction
+// sets.
+TEST(RayCaster, CastBlockAxesOutsideOriginsAndNoField) {
+  const OccupancyGrid g = world::rasterize(world::make_office());
+  const world::DistanceField clearance(g, 8.0);
+  const world::RayCaster fast(g, &clearance), plain(g);
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k < 40; ++k)
+    points.push_back(g.origin() + Eigen::Vector2d(-0.3 + 0.57 * k, -0.3 + 0.33 * k));  // some outside
+  std::vector<world::RayCaster::Origin> origins;
+  for (const Eigen::Vector2d& p : points) origins.push_back(fast.origin_of(p));
+  using Instructions = world::RayCaster::Instructions;
+  int hits = 0, misses = 0;
+  for (Instructions instructions : {Instructions::kBest, Instructions::kBaseline})
+    for (const Eigen::Vector2d& dir : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1),
+                                       Eigen::Vector2d(0, -1), Eigen::Vector2d(0.6, -0.8)})
+      for (const world::RayCaster* caster : {&fast, &plain}) {
+        const world::DistanceField* field = caster == &fast ? &clearance : nullptr;
+        std::vector<std::optional<double>> out(origins.size(), -1.0);
+        caster->cast_block(origins.data(), origins.size(), world::RayCaster::Direction(dir.x(), dir.y()), 8.0,
+                           out.data(), instructions);
+        for (std::size_t k = 0; k < origins.size(); ++k) {
+          ASSERT_TRUE(same_bits(out[k], reference_cast_ray_along(g, points[k], dir.x(), dir.y(), 8.0, field)))
+              << "ray " << k << " along " << dir.transpose();
+          ++(out[k] ? hits : misses);
+        }
+      }
+  EXPECT_GT(hits, 100);
+  EXPECT_GT(misses, 20);
 }

@@ -36,9 +36,10 @@ RayTable::RayTable(const world::OccupancyGrid& grid, double max_range, int angle
 
 void RayTable::cast_rows(const std::int32_t* rows, std::size_t n) {
   // In blocks of (mostly) neighbouring cells, one direction at a time: their
-  // rays take similar paths, which the branch predictor learns (the same
-  // casts in another order, so the same entries).
-  constexpr std::size_t kBlock = 32;
+  // rays take similar paths, which the branch predictor learns, and a block
+  // keeps cast_block's lanes full (the same casts in another order, so the
+  // same entries).
+  constexpr std::size_t kBlock = 256;
   world::RayCaster::Origin centre[kBlock];
   for (std::size_t b = 0; b < n; b += kBlock) {
     const std::size_t m = std::min(kBlock, n - b);

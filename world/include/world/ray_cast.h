@@ -66,10 +66,15 @@ class RayCaster {
     return cast(origin_of(origin), d, max_range);
   }
   std::optional<double> cast(const Origin& origin, const Direction& d, double max_range) const;
+  // Which instructions cast_block uses: the widest the CPU has (AVX-512,
+  // eight rays per vector, when it has it), or x86-64 baseline (four rays
+  // interleaved; the fallback, which tests compare against).
+  enum class Instructions { kBest, kBaseline };
+  static bool has_avx512();
   // cast(origins[i], d, max_range) into out[i] for i < n: the same ranges,
-  // several rays interleaved.
+  // several rays at a time.
   void cast_block(const Origin* origins, std::size_t n, const Direction& d, double max_range,
-                  std::optional<double>* out) const;
+                  std::optional<double>* out, Instructions instructions = Instructions::kBest) const;
 
  private:
   std::vector<float> cells_;  // -1 when occupied, else the clearance in metres (0 without a field)
