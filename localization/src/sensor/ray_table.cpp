@@ -10,6 +10,17 @@
 
 namespace localization {
 
+namespace {
+
+// std::lround(x) for x in [0, 65535.5) (a range in millimetres): the same
+// integer without the libm call (x minus its truncation is exact).
+std::uint16_t round_to_mm(double x) {
+  const std::uint32_t whole = static_cast<std::uint32_t>(x);
+  return static_cast<std::uint16_t>(whole + (x - whole >= 0.5 ? 1 : 0));
+}
+
+}  // namespace
+
 RayTable::RayTable(const world::OccupancyGrid& grid, double max_range, int angles, double max_bytes)
     : width_(grid.width()), max_range_(max_range), resolution_(grid.resolution()), origin_(grid.origin()) {
   if (!(max_range > 0.0 && max_range <= kLongestRange)) throw std::invalid_argument("RayTable: max_range must be in (0, 65.5] m");
@@ -55,7 +66,7 @@ void RayTable::cast_rows(const std::int32_t* rows, std::size_t n) {
       for (std::size_t k = 0; k < m; ++k) {
         const double range = hit[k].value_or(max_range_);
         ranges_mm_[static_cast<std::size_t>(rows[b + k]) * angles_ + a] =
-            static_cast<std::uint16_t>(std::lround(std::min(range, max_range_) * 1000.0));
+            round_to_mm(std::min(range, max_range_) * 1000.0);
       }
     }
   }
