@@ -141,12 +141,23 @@ inline __m512d next_boundary(int sign, __m512d t, __m512d cell, __m512d pos, __m
 }
 
 // The block's rays as Ray::start leaves them, by field, padded by 8 so a
-// vector load from any index up to n stays inside.
+// vector load from any index up to n stays inside. In buffers kept per
+// thread: no allocation per block.
 struct StartColumns {
-  std::vector<double> px, py, t_max_c, t_max_r;
-  std::vector<int> col, row;
-  StartColumns(const RayCaster::Origin* origins, std::size_t n, const LaneConstants& k)
-      : px(n + 8, 0.0), py(n + 8, 0.0), t_max_c(n + 8, 0.0), t_max_r(n + 8, 0.0), col(n + 8, 0), row(n + 8, 0) {
+  double *px, *py, *t_max_c, *t_max_r;
+  int *col, *row;
+  StartColumns(const RayCaster::Origin* origins, std::size_t n, const LaneConstants& k) {
+    static thread_local std::vector<double> doubles;
+    static thread_local std::vector<int> ints;
+    const std::size_t padded = n + 8;
+    if (doubles.size() < 4 * padded) doubles.resize(4 * padded);
+    if (ints.size() < 2 * padded) ints.resize(2 * padded);
+    px = doubles.data();
+    py = px + padded;
+    t_max_c = py + padded;
+    t_max_r = t_max_c + padded;
+    col = ints.data();
+    row = col + padded;
     for (std::size_t i = 0; i < n; ++i) {
       px[i] = origins[i].px;
       py[i] = origins[i].py;
