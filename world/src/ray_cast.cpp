@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstddef>
 #include <limits>
 #include <stdexcept>
 
@@ -339,7 +338,7 @@ bool RayCaster::has_avx512() {
 void RayCaster::cast_block(const Origin* origins, std::size_t n, const Direction& d, double max_range,
                            std::optional<double>* out, Instructions instructions) const {
 #ifdef DSMCL_RAY_CAST_AVX512
-  // Lane indices are 32-bit (origins are 6 ints apart).
+  // Its ray and cell indices are 32-bit lanes.
   constexpr std::size_t kChunk = std::size_t{1} << 24;
   if (instructions == Instructions::kBest && has_avx512() && cells_.size() <= static_cast<std::size_t>(INT32_MAX)) {
     for (std::size_t begin = 0; begin < n; begin += kChunk)

@@ -70,6 +70,7 @@ class RayCaster {
   // eight rays per vector, when it has it), or x86-64 baseline (four rays
   // interleaved; the fallback, which tests compare against).
   enum class Instructions { kBest, kBaseline };
+  // Whether kBest is AVX-512 on this CPU.
   static bool has_avx512();
   // cast(origins[i], d, max_range) into out[i] for i < n: the same ranges,
   // several rays at a time.
