@@ -139,15 +139,21 @@ ParticleRange range_of(const ParticleSet& p, std::size_t begin, std::size_t end,
 template <bool kPair>
 __attribute__((always_inline)) inline void field_range(const FieldKernel& f, const ParticleRange& r, double* out,
                                                        double* tracking_out) {
-  for (std::size_t i = 0; i < r.n; ++i) {
-    double s, c;
-    if (r.cos_theta) {
-      c = r.cos_theta[i];
-      s = r.sin_theta[i];
-    } else {
-      world::portable_sincos(r.theta[i], s, c);
+  if (r.cos_theta) {
+    for (std::size_t i = 0; i < r.n; ++i)
+      out[i] = field_sums<kPair>(f, r.x[i], r.y[i], r.cos_theta[i], r.sin_theta[i], kPair ? tracking_out + i : nullptr);
+    return;
+  }
+  // Without the headings' cache: theirs by chunks (the array form, vectorised).
+  constexpr std::size_t kChunk = 256;
+  double sin_theta[kChunk], cos_theta[kChunk];
+  for (std::size_t begin = 0; begin < r.n; begin += kChunk) {
+    const std::size_t m = std::min(kChunk, r.n - begin);
+    world::portable_sincos(r.theta + begin, m, sin_theta, cos_theta);
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t i = begin + j;
+      out[i] = field_sums<kPair>(f, r.x[i], r.y[i], cos_theta[j], sin_theta[j], kPair ? tracking_out + i : nullptr);
     }
-    out[i] = field_sums<kPair>(f, r.x[i], r.y[i], c, s, kPair ? tracking_out + i : nullptr);
   }
 }
 
