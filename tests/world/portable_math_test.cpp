@@ -116,22 +116,23 @@ TEST(PortableMath, SpecialValues) {
   }
 }
 
-TEST(PortableMath, ArraysGiveTheScalarBitsAtBothWidths) {
+TEST(PortableMath, ArraysGiveTheScalarBitsAtEveryWidth) {
   std::vector<double> x = angles(1000, 10.0, 4);
   x[5] = 1e9;  // the library fallback inside a block
   x[6] = std::numeric_limits<double>::quiet_NaN();
   x[7] = -0.0;
   for (std::size_t n : {0, 1, 7, 8, 9, 23, 1000}) {
-    for (bool wide : {false, true}) {
+    for (detail::VectorWidth width :
+         {detail::VectorWidth::kBaseline, detail::VectorWidth::kAvx2, detail::VectorWidth::kAvx512}) {
       std::vector<double> s(n), c(n), e(n);
-      detail::portable_sincos_width(x.data(), n, s.data(), c.data(), wide);
-      detail::portable_exp_width(x.data(), n, e.data(), wide);
+      detail::portable_sincos_width(x.data(), n, s.data(), c.data(), width);
+      detail::portable_exp_width(x.data(), n, e.data(), width);
       for (std::size_t i = 0; i < n; ++i) {
         double ss, cc;
         portable_sincos(x[i], ss, cc);
-        ASSERT_EQ(bits(s[i]), bits(ss)) << n << " " << i << " wide " << wide;
-        ASSERT_EQ(bits(c[i]), bits(cc)) << n << " " << i << " wide " << wide;
-        ASSERT_EQ(bits(e[i]), bits(portable_exp(x[i]))) << n << " " << i << " wide " << wide;
+        ASSERT_EQ(bits(s[i]), bits(ss)) << n << " " << i << " width " << static_cast<int>(width);
+        ASSERT_EQ(bits(c[i]), bits(cc)) << n << " " << i << " width " << static_cast<int>(width);
+        ASSERT_EQ(bits(e[i]), bits(portable_exp(x[i]))) << n << " " << i << " width " << static_cast<int>(width);
       }
     }
   }
@@ -145,7 +146,8 @@ TEST(PortableMath, ArraysGiveTheScalarBitsAtBothWidths) {
     portable_sincos(x[i], ss, cc);
     ASSERT_EQ(bits(s[i]), bits(ss)) << i;
   }
-  if (!detail::cpu_has_avx2()) GTEST_SKIP() << "no AVX2 here: the wide form ran narrow";
+  if (detail::widest_vector_width() != detail::VectorWidth::kAvx512)
+    GTEST_SKIP() << "no AVX-512 here: the widest forms ran narrower";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "world/portable_math.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -134,11 +135,20 @@ __attribute__((target("avx2"))) void sincos_block_avx2(const double* x, double* 
   sincos_block_of(x, sin_x, cos_x);
 }
 __attribute__((target("avx2"))) void exp_block_avx2(const double* x, double* out) { exp_block_of(x, out); }
+// Eight lanes where the CPU has AVX-512 (again no FMA: the same bits).
+__attribute__((target("avx512f,avx512dq,prefer-vector-width=512"))) void sincos_block_avx512(const double* x,
+                                                                                            double* sin_x,
+                                                                                            double* cos_x) {
+  sincos_block_of(x, sin_x, cos_x);
+}
+__attribute__((target("avx512f,avx512dq,prefer-vector-width=512"))) void exp_block_avx512(const double* x, double* out) {
+  exp_block_of(x, out);
+}
 #endif
 
-bool wide_available() {
-  static const bool available = detail::cpu_has_avx2();
-  return available;
+detail::VectorWidth usable(detail::VectorWidth wanted) {
+  static const detail::VectorWidth widest = detail::widest_vector_width();
+  return std::min(wanted, widest);
 }
 
 // Whole blocks in place, the tail through a padded block.
@@ -166,41 +176,56 @@ void portable_sincos(double x, double& sin_x, double& cos_x) {
 }
 
 void portable_sincos(const double* x, std::size_t n, double* sin_x, double* cos_x) {
-  detail::portable_sincos_width(x, n, sin_x, cos_x, wide_available());
+  detail::portable_sincos_width(x, n, sin_x, cos_x, detail::VectorWidth::kAvx512);
 }
 
 double portable_exp(double x) { return exp_inline(x); }
 
-void portable_exp(const double* x, std::size_t n, double* out) { detail::portable_exp_width(x, n, out, wide_available()); }
+void portable_exp(const double* x, std::size_t n, double* out) {
+  detail::portable_exp_width(x, n, out, detail::VectorWidth::kAvx512);
+}
 
 namespace detail {
 
-bool cpu_has_avx2() {
+VectorWidth widest_vector_width() {
 #if defined(__x86_64__)
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return VectorWidth::kAvx512;
+  if (__builtin_cpu_supports("avx2")) return VectorWidth::kAvx2;
 #endif
+  return VectorWidth::kBaseline;
 }
 
-void portable_sincos_width(const double* x, std::size_t n, double* sin_x, double* cos_x, bool wide) {
+void portable_sincos_width(const double* x, std::size_t n, double* sin_x, double* cos_x, VectorWidth width) {
+  switch (usable(width)) {
 #if defined(__x86_64__)
-  if (wide && wide_available())
-    by_blocks(x, n, sin_x, cos_x, [](const double* in, double* s, double* c) { sincos_block_avx2(in, s, c); });
-  else
+    case VectorWidth::kAvx512:
+      by_blocks(x, n, sin_x, cos_x, [](const double* in, double* s, double* c) { sincos_block_avx512(in, s, c); });
+      break;
+    case VectorWidth::kAvx2:
+      by_blocks(x, n, sin_x, cos_x, [](const double* in, double* s, double* c) { sincos_block_avx2(in, s, c); });
+      break;
 #endif
-    by_blocks(x, n, sin_x, cos_x, [](const double* in, double* s, double* c) { sincos_block(in, s, c); });
+    default:
+      by_blocks(x, n, sin_x, cos_x, [](const double* in, double* s, double* c) { sincos_block(in, s, c); });
+  }
   for (std::size_t i = 0; i < n; ++i)
     if (!sincos_in_range(x[i])) portable_sincos(x[i], sin_x[i], cos_x[i]);
 }
 
-void portable_exp_width(const double* x, std::size_t n, double* out, bool wide) {
+void portable_exp_width(const double* x, std::size_t n, double* out, VectorWidth width) {
+  switch (usable(width)) {
 #if defined(__x86_64__)
-  if (wide && wide_available())
-    by_blocks(x, n, out, nullptr, [](const double* in, double* e, double*) { exp_block_avx2(in, e); });
-  else
+    case VectorWidth::kAvx512:
+      by_blocks(x, n, out, nullptr, [](const double* in, double* e, double*) { exp_block_avx512(in, e); });
+      break;
+    case VectorWidth::kAvx2:
+      by_blocks(x, n, out, nullptr, [](const double* in, double* e, double*) { exp_block_avx2(in, e); });
+      break;
 #endif
-    by_blocks(x, n, out, nullptr, [](const double* in, double* e, double*) { exp_block(in, e); });
+    default:
+      by_blocks(x, n, out, nullptr, [](const double* in, double* e, double*) { exp_block(in, e); });
+  }
 }
 
 }  // namespace detail

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 namespace world {
@@ -34,8 +35,12 @@ void Mt19937_64::twist() {
 
 namespace {
 
+// The top 53 bits as a signed integer: the same value, and its conversion
+// to double is one instruction (x86-64 has no unsigned one before AVX-512).
+inline std::int64_t top_53_bits(std::uint64_t bits) { return static_cast<std::int64_t>(bits >> 11); }
+
 template <class Engine>
-double uniform01_of(Engine& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform01_of(Engine& rng) { return static_cast<double>(top_53_bits(rng())) * 0x1.0p-53; }
 
 template <class Engine>
 double standard_normal_of(Engine& rng) {
@@ -86,8 +91,17 @@ template <class Engine>
 inline double standard_normal_ziggurat_of(Engine& rng, const ZigguratTables& t) {
   const std::uint64_t bits = rng();
   const int layer = static_cast<int>(bits & 0xFF);
-  const double z = static_cast<double>(bits >> 11) * 0x1.0p-53 * t.x[layer];
-  if (z < t.x[layer + 1]) return (bits & 0x100) != 0 ? -z : z;
+  const double z = static_cast<double>(top_53_bits(bits)) * 0x1.0p-53 * t.x[layer];
+  if (z < t.x[layer + 1]) {
+    // -z when bit 8 is set, by its sign bit: a branch on a random bit
+    // mispredicts half the time.
+    std::uint64_t z_bits;
+    std::memcpy(&z_bits, &z, sizeof z_bits);
+    z_bits ^= (bits & 0x100) << 55;
+    double signed_z;
+    std::memcpy(&signed_z, &z_bits, sizeof signed_z);
+    return signed_z;
+  }
   return ziggurat_beyond_rectangle(rng, t, bits);
 }
 
@@ -97,7 +111,7 @@ double ziggurat_beyond_rectangle(Engine& rng, const ZigguratTables& t, std::uint
     if (!first) bits = rng();
     const int layer = static_cast<int>(bits & 0xFF);
     const bool negative = (bits & 0x100) != 0;
-    const double z = static_cast<double>(bits >> 11) * 0x1.0p-53 * t.x[layer];
+    const double z = static_cast<double>(top_53_bits(bits)) * 0x1.0p-53 * t.x[layer];
     if (z < t.x[layer + 1]) return negative ? -z : z;  // inside the curve
     if (layer == 0) {
       // The tail beyond kR (Marsaglia 1964): exponential proposals, accepted

@@ -8,8 +8,9 @@
 // polynomials and error bound, under 1 ulp) written in plain double
 // arithmetic; with -ffp-contract=off (the project's flag) every IEEE-754
 // machine computes them to the same bits. The array forms run several
-// values per instruction (SSE2, or AVX2 where the CPU has it: the same
-// operations, so the same bits), where glibc's calls take one value each.
+// values per instruction (SSE2, or AVX2 or AVX-512 where the CPU has it:
+// the same operations, so the same bits), where glibc's calls take one
+// value each.
 // The filter's per-particle loops (motion, headings, weights) use them.
 #include <cstddef>
 
@@ -29,12 +30,13 @@ double portable_exp(double x);
 void portable_exp(const double* x, std::size_t n, double* out);
 
 namespace detail {
-// The array forms with the vector width chosen by the caller instead of
-// the CPU, so that a test can compare both widths (wide without AVX2
-// runs the narrow form).
-void portable_sincos_width(const double* x, std::size_t n, double* sin_x, double* cos_x, bool wide);
-void portable_exp_width(const double* x, std::size_t n, double* out, bool wide);
-bool cpu_has_avx2();
+// The array forms with the instruction set chosen by the caller instead of
+// the CPU, so that a test can compare them all (one the CPU lacks runs the
+// widest it has below it).
+enum class VectorWidth { kBaseline, kAvx2, kAvx512 };
+VectorWidth widest_vector_width();  // this CPU's
+void portable_sincos_width(const double* x, std::size_t n, double* sin_x, double* cos_x, VectorWidth width);
+void portable_exp_width(const double* x, std::size_t n, double* out, VectorWidth width);
 }  // namespace detail
 
 }  // namespace world
