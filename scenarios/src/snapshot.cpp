@@ -42,7 +42,7 @@ cv::Mat draw_snapshot(const SnapshotInput& in, double ppm) {
     const double shade = 0.25 + 0.75 * std::sqrt(std::clamp(rel, 0.0, 1.0));
     const cv::Scalar c(255 - (255 - kParticle[0]) * shade, 255 - (255 - kParticle[1]) * shade,
                        255 - (255 - kParticle[2]) * shade);
-    canvas.draw_point(in.particles[i], c, rel > 0.5 ? 2 : 1);
+    canvas.draw_dot(in.particles[i], c, rel > 0.5 ? 2 : 1);
   }
 
   if (in.scan) {

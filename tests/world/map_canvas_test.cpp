@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
 using world::OccupancyGrid;
 
 TEST(MapCanvas, PixelMappingByHand) {
@@ -30,4 +32,41 @@ TEST(MapCanvas, DrawingChangesTheRightPixels) {
   const cv::Point2f e = c.to_pixel({4.0, 3.0});
   EXPECT_EQ(c.image().at<cv::Vec3b>(static_cast<int>(e.y), static_cast<int>(e.x))[0], 255);
   EXPECT_GT(cv::norm(before, c.image(), cv::NORM_L1), 0.0);
+}
+
+// draw_dot against cv::circle (draw_point) on a noisy background, dots
+// apart and at the borders: the same pixels change, each within 2 levels.
+TEST(MapCanvas, DotsAreCvCirclesWithinTwoLevels) {
+  OccupancyGrid g(40, 30, 0.05, {0, 0}, OccupancyGrid::kFree);
+  world::MapCanvas fast(g, 100.0), reference(g, 100.0);  // 200 x 150 px
+  cv::RNG rng(7);
+  rng.fill(fast.image(), cv::RNG::UNIFORM, 0, 256);
+  fast.image().copyTo(reference.image());
+  const cv::Mat background = fast.image().clone();
+  int dots = 0;
+  for (int gx = 0; gx <= 20; ++gx)
+    for (int gy = 0; gy <= 15; ++gy) {
+      // Every 10 px, with sub-pixel offsets; the first and last rows and
+      // columns hang over the edge.
+      const Eigen::Vector2d p(0.1 * gx + 0.003 * (gy % 5), 0.1 * gy + 0.004 * (gx % 4));
+      const cv::Scalar colour(rng.uniform(0, 256), rng.uniform(0, 256), rng.uniform(0, 256));
+      const int radius = 1 + (gx + gy) % 3;
+      fast.draw_dot(p, colour, radius);
+      reference.draw_point(p, colour, radius);
+      ++dots;
+    }
+  ASSERT_GT(dots, 300);
+  cv::Mat fast_changed, reference_changed, difference;
+  cv::compare(fast.image(), background, fast_changed, cv::CMP_NE);
+  cv::compare(reference.image(), background, reference_changed, cv::CMP_NE);
+  cv::absdiff(fast.image(), reference.image(), difference);
+  double worst = 0.0;
+  cv::minMaxLoc(difference.reshape(1), nullptr, &worst);
+  EXPECT_LE(worst, 2.0);
+  // Where cv::circle changed a pixel, draw_dot did too (a blend that rounds
+  // back to the background value may leave one unchanged in either).
+  cv::Mat reference_only;
+  cv::bitwise_and(reference_changed, ~fast_changed, reference_only);
+  EXPECT_LE(cv::countNonZero(reference_only.reshape(1)), 20);
+  EXPECT_GT(cv::countNonZero(fast_changed.reshape(1)), 5 * dots);
 }

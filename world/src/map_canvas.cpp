@@ -61,6 +61,56 @@ void MapCanvas::draw_point(const Eigen::Vector2d& p, const cv::Scalar& bgr, int 
   cv::circle(image_, to_pixel(p), radius_px, bgr, cv::FILLED, cv::LINE_AA);
 }
 
+namespace {
+constexpr int kMaxDotRadius = 3;
+
+// cv::circle's filled anti-aliased dot of radius r at the centre of a
+// square patch: each pixel's coverage, 255 where fully covered.
+cv::Mat dot_coverage_of(int r) {
+  const int half = r + 2;
+  cv::Mat patch = cv::Mat::zeros(2 * half + 1, 2 * half + 1, CV_8UC1);
+  cv::circle(patch, {half, half}, r, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
+  return patch;
+}
+
+const cv::Mat& dot_coverage(int r) {
+  static const cv::Mat patches[kMaxDotRadius + 1] = {cv::Mat(), dot_coverage_of(1), dot_coverage_of(2),
+                                                     dot_coverage_of(3)};
+  return patches[r];
+}
+}  // namespace
+
+void MapCanvas::draw_dot(const Eigen::Vector2d& p, const cv::Scalar& bgr, int radius_px) {
+  if (radius_px < 1 || radius_px > kMaxDotRadius || image_.type() != CV_8UC3) {
+    draw_point(p, bgr, radius_px);
+    return;
+  }
+  const cv::Point centre = to_pixel(p);  // rounded, as cv::circle's argument is
+  const cv::Mat& coverage = dot_coverage(radius_px);
+  const int half = coverage.rows / 2;
+  // cv::circle clips its anti-aliased edge at the picture's border its own way.
+  if (centre.x < half || centre.y < half || centre.x + half >= image_.cols || centre.y + half >= image_.rows) {
+    draw_point(p, bgr, radius_px);
+    return;
+  }
+  const int colour[3] = {cv::saturate_cast<uchar>(bgr[0]), cv::saturate_cast<uchar>(bgr[1]),
+                         cv::saturate_cast<uchar>(bgr[2])};
+  for (int dy = 0; dy < coverage.rows; ++dy) {
+    const int y = centre.y - half + dy;
+    const uchar* a = coverage.ptr<uchar>(dy);
+    cv::Vec3b* row = image_.ptr<cv::Vec3b>(y);
+    for (int dx = 0; dx < coverage.cols; ++dx) {
+      const int x = centre.x - half + dx;
+      if (a[dx] == 0) continue;
+      // background + (colour - background) x coverage / 255, rounded.
+      for (int ch = 0; ch < 3; ++ch) {
+        const int v = row[x][ch];
+        row[x][ch] = static_cast<uchar>((v * 255 + (colour[ch] - v) * a[dx] + 127) / 255);
+      }
+    }
+  }
+}
+
 void MapCanvas::draw_pose(const Pose2& pose, const cv::Scalar& bgr, double length_m, int thickness) {
   const Eigen::Vector2d tip = pose.transform_point({length_m, 0.0});
   cv::circle(image_, to_pixel(pose.translation()), std::max(3, static_cast<int>(0.12 * scale_)), bgr, thickness,

@@ -31,6 +31,13 @@ class MapCanvas {
   void draw_polygon(const std::vector<Eigen::Vector2d>& polygon, const cv::Scalar& bgr, int thickness = 1,
                     bool filled = false, double alpha = 1.0);
   void draw_point(const Eigen::Vector2d& p, const cv::Scalar& bgr, int radius_px = 2);
+  // draw_point for the many small dots of a particle cloud: radius 1 to 3
+  // px blends cv::circle's own anti-aliased coverage (taken from it once per
+  // radius) into the picture, at a small part of its cost per dot (20 000
+  // particles were 30 ms an image). The same pixels, each within 2 levels
+  // per channel of cv::circle's (it blends some edge pixels twice). Other
+  // radii, and dots at the picture's border, are draw_point's.
+  void draw_dot(const Eigen::Vector2d& p, const cv::Scalar& bgr, int radius_px);
   // An arrow of `length_m` along the heading.
   void draw_pose(const Pose2& pose, const cv::Scalar& bgr, double length_m = 0.5, int thickness = 2);
   void draw_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const cv::Scalar& bgr, int thickness = 1);
