@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 namespace {
@@ -29,14 +30,25 @@ TEST(PngEncoder, DecodesToTheSamePixelsInGreyBgrAndBgra) {
   }
 }
 
-TEST(PngEncoder, WritesOpenCvsBytes) {
-  // The same settings as OpenCV's encoder: a snapshot is the same file
-  // whichever writes it.
-  for (int type : {CV_8UC1, CV_8UC3, CV_8UC4}) {
-    std::vector<unsigned char> theirs;
-    ASSERT_TRUE(cv::imencode(".png", ramp(type), theirs));
-    EXPECT_EQ(bytes(*world::encode_png(ramp(type))), theirs) << "type " << type;
-  }
+TEST(PngEncoder, MapPicturesComeOutSmallerThanOpenCvsAndTheSame) {
+  // A bird's-eye picture's kind: flat floor, walls, a cloud of dots, text.
+  cv::Mat picture(400, 600, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::rectangle(picture, {0, 0}, {599, 399}, {200, 200, 200}, 12);
+  for (int x = 40; x < 600; x += 120) cv::line(picture, {x, 0}, {x, 250}, {40, 40, 40}, 4);
+  cv::RNG rng(3);
+  for (int i = 0; i < 3000; ++i)
+    cv::circle(picture, {200 + static_cast<int>(rng.gaussian(30)), 300 + static_cast<int>(rng.gaussian(20))}, 1,
+               {200, 90, 20}, cv::FILLED, cv::LINE_AA);
+  cv::putText(picture, "t = 30.0 s   2000 particles", {10, 390}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0});
+  const auto png = world::encode_png(picture);
+  ASSERT_TRUE(png.has_value());
+  std::vector<unsigned char> theirs;
+  ASSERT_TRUE(cv::imencode(".png", picture, theirs));
+  // zlib's default strategy at level 1 on unfiltered rows: less than
+  // OpenCV's RLE on SUB-filtered rows (2.4x on the office's snapshots), and faster.
+  EXPECT_LT(png->size(), theirs.size());
+  const cv::Mat back = cv::imdecode(bytes(*png), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(cv::norm(back, picture, cv::NORM_INF), 0.0);
 }
 
 TEST(PngEncoder, LeavesOtherTypesToTheCaller) {

@@ -1,8 +1,9 @@
 #pragma once
 // PNG encoding with libpng directly: snapshots and frames are written by
 // most runs, and OpenCV's encoder would load libopencv_imgcodecs (about 137
-// shared libraries, 0.14 CPU s per process; see src/image_codecs.h). Same
-// settings as OpenCV's encoder (SUB filter, zlib level 1, RLE strategy).
+// shared libraries, 0.14 CPU s per process; see src/image_codecs.h). No
+// row filter, zlib level 1 with its default strategy: faster than OpenCV's
+// settings and smaller files on map pictures (the same pixels).
 
 #include <opencv2/core/mat.hpp>
 #include <optional>
