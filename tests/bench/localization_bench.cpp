@@ -229,6 +229,24 @@ void BM_RayTableOffice(benchmark::State& state) {
 }
 BENCHMARK(BM_RayTableOffice)->Iterations(3)->Unit(benchmark::kMillisecond);
 
+// The same with cast_block's path forced (world::RayCaster::Instructions:
+// 1 AVX-512, 2 AVX2, 3 baseline; one the CPU lacks runs the baseline, and
+// the label says so).
+void BM_RayTableOfficeOn(benchmark::State& state) {
+  using Instructions = world::RayCaster::Instructions;
+  const auto instructions = static_cast<Instructions>(state.range(0));
+  const char* names[] = {"best", "AVX-512", "AVX2", "baseline"};
+  state.SetLabel(std::string(names[state.range(0)]) +
+                 (world::RayCaster::has(instructions) ? "" : " (not on this CPU: baseline)"));
+  const auto grid = localization_test::office_grid();
+  for (auto _ : state) {
+    localization::RayTable t(*grid, 8.0, 360, 200.0 * 1024 * 1024);
+    t.fill_all(nullptr, instructions);
+    benchmark::DoNotOptimize(t.angles());
+  }
+}
+BENCHMARK(BM_RayTableOfficeOn)->DenseRange(1, 3)->Iterations(3)->Unit(benchmark::kMillisecond);
+
 // A global localization's first update in that office: setup, then the rows
 // of n particles uniform over the free cells (Mcl's global start; 20000 is
 // max_particles' default), on one thread: what the table costs a run before

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "localization/sensor/ray_table.h"
@@ -144,6 +145,24 @@ TEST(RayTableExact, OfficeTableHash) {
   RayTable lazy(*g, 8.0, 360, 200.0 * 1024 * 1024);
   fill_in_random_batches(lazy, *g, 3);
   EXPECT_EQ(fnv1a(table_rows(*g, lazy)), kOfficeHash);
+}
+
+// The same hash with each of cast_block's paths forced (kBest above is
+// AVX-512 or AVX2 where the CPU has it); one the CPU lacks is skipped.
+TEST(RayTableExact, OfficeTableHashOnEveryPath) {
+  using Instructions = world::RayCaster::Instructions;
+  const auto g = localization_test::office_grid();
+  ThreadPool pool(2);
+  for (auto [instructions, name] : {std::pair{Instructions::kAvx512, "AVX-512"}, std::pair{Instructions::kAvx2, "AVX2"},
+                                    std::pair{Instructions::kBaseline, "baseline"}}) {
+    if (!world::RayCaster::has(instructions)) {
+      std::printf("note: no %s on this CPU; not checked\n", name);
+      continue;
+    }
+    RayTable t(*g, 8.0, 360, 200.0 * 1024 * 1024);
+    t.fill_all(&pool, instructions);
+    EXPECT_EQ(fnv1a(table_rows(*g, t)), kOfficeHash) << name;
+  }
 }
 
 // Lazy rows equal eager rows entry by entry, on the odd map: after each

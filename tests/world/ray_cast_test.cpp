@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <limits>
 #include <vector>
+#include <cstdio>
 #include <cstring>
+#include <utility>
 #include <stdexcept>
 
 #include "world/generators.h"
@@ -213,10 +215,18 @@ TEST(RayCaster, OutlivesItsGrid) {
   EXPECT_DOUBLE_EQ(*caster->cast(Eigen::Vector2d(0.25, 0.25), world::RayCaster::Direction(1, 0), 10.0), 3.75);
 }
 
-// cast_block (rays interleaved) against the old loop, bit for bit, in both
-// instruction sets: blocks of every size up to 9 (fewer rays than lanes, and
-// lanes refilled) and one of all the rays (more than the AVX-512 kernel
-// logs between writes), from cell centres and off-centre points all over
+// Every cast_block path; one the CPU lacks runs the baseline, and says so.
+std::vector<world::RayCaster::Instructions> all_instructions() {
+  using Instructions = world::RayCaster::Instructions;
+  for (auto [i, name] : {std::pair{Instructions::kAvx512, "AVX-512"}, std::pair{Instructions::kAvx2, "AVX2"}})
+    if (!world::RayCaster::has(i)) std::printf("note: no %s on this CPU; its cast_block runs the baseline\n", name);
+  return {Instructions::kBest, Instructions::kAvx512, Instructions::kAvx2, Instructions::kBaseline};
+}
+
+// cast_block (rays interleaved) against the old loop, bit for bit, in every
+// instruction set: blocks of every size up to 9 (fewer rays than lanes, and
+// lanes refilled) and one of all the rays (more than the vector kernels
+// log between writes), from cell centres and off-centre points all over
 // the office, so rays of one block end at different steps.
 TEST(RayCaster, CastBlockGivesTheSameBitsAsTheOldCast) {
   const OccupancyGrid g = world::rasterize(world::make_office());
@@ -230,7 +240,7 @@ TEST(RayCaster, CastBlockGivesTheSameBitsAsTheOldCast) {
   for (const Eigen::Vector2d& p : points) origins.push_back(fast.origin_of(p));
   using Instructions = world::RayCaster::Instructions;
   int compared = 0;
-  for (Instructions instructions : {Instructions::kBest, Instructions::kBaseline})
+  for (Instructions instructions : all_instructions())
     for (int a = 0; a < 45; ++a) {
       const double dx = std::cos(2.0 * M_PI * a / 45), dy = std::sin(2.0 * M_PI * a / 45);
       const world::RayCaster::Direction d(dx, dy);
@@ -259,8 +269,8 @@ TEST(RayCaster, CastBlockGivesTheSameBitsAsTheOldCast) {
 }
 
 // The axes (t_delta infinite, the boundary's third case), origins outside
-// the grid, and no field (no jumps) through cast_block in both instruction
-// sets.
+// the grid, and no field (no jumps) through cast_block in every instruction
+// set.
 TEST(RayCaster, CastBlockAxesOutsideOriginsAndNoField) {
   const OccupancyGrid g = world::rasterize(world::make_office());
   const world::DistanceField clearance(g, 8.0);
@@ -272,7 +282,7 @@ TEST(RayCaster, CastBlockAxesOutsideOriginsAndNoField) {
   for (const Eigen::Vector2d& p : points) origins.push_back(fast.origin_of(p));
   using Instructions = world::RayCaster::Instructions;
   int hits = 0, misses = 0;
-  for (Instructions instructions : {Instructions::kBest, Instructions::kBaseline})
+  for (Instructions instructions : all_instructions())
     for (const Eigen::Vector2d& dir : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1),
                                        Eigen::Vector2d(0, -1), Eigen::Vector2d(0.6, -0.8)})
       for (const world::RayCaster* caster : {&fast, &plain}) {

@@ -45,7 +45,7 @@ RayTable::RayTable(const world::OccupancyGrid& grid, double max_range, int angle
     directions_.emplace_back(std::cos(2.0 * M_PI * a / angles_), std::sin(2.0 * M_PI * a / angles_));
 }
 
-void RayTable::cast_rows(const std::int32_t* rows, std::size_t n) {
+void RayTable::cast_rows(const std::int32_t* rows, std::size_t n, Instructions instructions) {
   // In blocks of (mostly) neighbouring cells, one direction at a time: their
   // rays take similar paths, which the branch predictor learns, and a block
   // keeps cast_block's lanes full (the same casts in another order, so the
@@ -62,7 +62,7 @@ void RayTable::cast_rows(const std::int32_t* rows, std::size_t n) {
     }
     std::optional<double> hit[kBlock];
     for (int a = 0; a < angles_; ++a) {
-      caster_->cast_block(centre, m, directions_[a], max_range_, hit);
+      caster_->cast_block(centre, m, directions_[a], max_range_, hit, instructions);
       for (std::size_t k = 0; k < m; ++k) {
         const double range = hit[k].value_or(max_range_);
         ranges_mm_[static_cast<std::size_t>(rows[b + k]) * angles_ + a] =
@@ -72,7 +72,7 @@ void RayTable::cast_rows(const std::int32_t* rows, std::size_t n) {
   }
 }
 
-void RayTable::fill(const std::vector<std::int32_t>& rows, ThreadPool* pool) {
+void RayTable::fill(const std::vector<std::int32_t>& rows, ThreadPool* pool, Instructions instructions) {
   std::vector<std::int32_t> todo;
   for (std::int32_t r : rows) {
     if (r < 0) continue;
@@ -87,15 +87,17 @@ void RayTable::fill(const std::vector<std::int32_t>& rows, ThreadPool* pool) {
   filled_count_ += todo.size();
   // Below a few blocks the hand-off costs more than it saves.
   if (pool != nullptr && pool->threads() > 1 && todo.size() >= 64)
-    pool->parallel_for(todo.size(), [&](std::size_t begin, std::size_t end) { cast_rows(todo.data() + begin, end - begin); });
+    pool->parallel_for(todo.size(), [&](std::size_t begin, std::size_t end) {
+      cast_rows(todo.data() + begin, end - begin, instructions);
+    });
   else
-    cast_rows(todo.data(), todo.size());
+    cast_rows(todo.data(), todo.size(), instructions);
 }
 
-void RayTable::fill_all(ThreadPool* pool) {
+void RayTable::fill_all(ThreadPool* pool, Instructions instructions) {
   std::vector<std::int32_t> all(filled_.size());
   for (std::size_t r = 0; r < all.size(); ++r) all[r] = static_cast<std::int32_t>(r);
-  fill(all, pool);
+  fill(all, pool, instructions);
 }
 
 std::size_t RayTable::memory_bytes() const {

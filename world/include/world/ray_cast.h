@@ -66,12 +66,16 @@ class RayCaster {
     return cast(origin_of(origin), d, max_range);
   }
   std::optional<double> cast(const Origin& origin, const Direction& d, double max_range) const;
-  // Which instructions cast_block uses: the widest the CPU has (AVX-512,
-  // eight rays per vector, when it has it), or x86-64 baseline (four rays
-  // interleaved; the fallback, which tests compare against).
-  enum class Instructions { kBest, kBaseline };
-  // Whether kBest is AVX-512 on this CPU.
-  static bool has_avx512();
+  // Which instructions cast_block uses: the widest the CPU has (kBest:
+  // AVX-512, eight rays per vector, else AVX2, four), or one forced (for
+  // tests and benchmarks; one the CPU lacks runs the baseline), or x86-64
+  // baseline (four rays interleaved; the fallback, which tests compare
+  // against).
+  enum class Instructions { kBest, kAvx512, kAvx2, kBaseline };
+  // Whether this CPU runs `instructions` as asked (kBest and kBaseline: always).
+  static bool has(Instructions instructions);
+  // The one kBest runs on this CPU.
+  static Instructions best();
   // cast(origins[i], d, max_range) into out[i] for i < n: the same ranges,
   // several rays at a time.
   void cast_block(const Origin* origins, std::size_t n, const Direction& d, double max_range,

@@ -37,9 +37,11 @@ class RayTable {
   // Casts the rows in `rows` not cast yet (entries < 0 and repeats are
   // skipped), on `pool` when given and there are enough of them. Not
   // thread-safe: call it before, not during, a parallel read.
-  void fill(const std::vector<std::int32_t>& rows, ThreadPool* pool);
+  // `instructions`: the caster's (tests and benchmarks force one; the same entries).
+  using Instructions = world::RayCaster::Instructions;
+  void fill(const std::vector<std::int32_t>& rows, ThreadPool* pool, Instructions instructions = Instructions::kBest);
   // Casts every row not cast yet.
-  void fill_all(ThreadPool* pool);
+  void fill_all(ThreadPool* pool, Instructions instructions = Instructions::kBest);
   bool filled(std::int32_t row) const { return filled_[static_cast<std::size_t>(row)] != 0; }
   std::size_t rows() const { return filled_.size(); }
   std::size_t filled_rows() const { return filled_count_; }
@@ -64,7 +66,7 @@ class RayTable {
   int angle_index(double angle_rad) const;
 
  private:
-  void cast_rows(const std::int32_t* rows, std::size_t n);
+  void cast_rows(const std::int32_t* rows, std::size_t n, Instructions instructions);
 
   int width_ = 0, angles_ = 0;
   double max_range_ = 0.0;
