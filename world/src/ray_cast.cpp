@@ -308,11 +308,11 @@ bool cpu_has_avx512() {
 namespace avx2 {
 
 // A Ray's state, four lanes; masks are all-ones lanes of doubles. The
-// lanes take rays next, next + 1, ... up to end.
+// lanes take rays next, next + 1, ... up to end. A dead lane (bit clear in
+// `live`) has t = NaN, so it never runs (t <= t_limit is false).
 struct RayLanes {
   __m256d t, t_max_c, t_max_r, px, py, col, row, ray;
-  __m256d live;
-  int next, end;
+  int live, next, end;
 };
 
 // As the AVX-512 LaneConstants, in doubles.
@@ -328,14 +328,17 @@ inline __m256d next_boundary(int sign, __m256d t, __m256d cell, __m256d pos, __m
   return t_delta;
 }
 
-// Lane permutations (as pairs of 32-bit indices for vpermps) for each
-// four-bit lane mask: kExpand[m] sends the j-th value to the j-th lane set
-// in m, kCompress[m] the j-th lane set in m to lane j. Other lanes: any.
+// For each four-bit lane mask m: the lanes as a vector mask, and lane
+// permutations (as pairs of 32-bit indices for vpermps): expand[m] sends
+// the j-th value to the j-th lane set in m, compress[m] the j-th lane set
+// in m to lane j. Other lanes: any.
 struct Permutations {
+  alignas(32) std::int64_t mask[16][4];
   alignas(32) int expand[16][8];
   alignas(32) int compress[16][8];
-  constexpr Permutations() : expand(), compress() {
+  constexpr Permutations() : mask(), expand(), compress() {
     for (int m = 0; m < 16; ++m) {
+      for (int lane = 0; lane < 4; ++lane) mask[m][lane] = (m >> lane) & 1 ? -1 : 0;
       int rank = 0;
       for (int lane = 0; lane < 4; ++lane) {
         const int from = (m >> lane) & 1 ? rank++ : lane;
@@ -392,16 +395,17 @@ struct StartColumns {
   }
 };
 
-// Starts the lanes' next rays in the lanes of `ended` (mask bits
-// `ended_bits`), as long as they have rays left; the other ended lanes go dead.
-inline void refill(RayLanes& r, __m256d ended, int ended_bits, const StartColumns& s) {
+// Starts the lanes' next rays in the lanes of `ended_bits`, as long as
+// they have rays left; the other ended lanes go dead.
+inline void refill(RayLanes& r, int ended_bits, const StartColumns& s) {
+  const __m256d ended = _mm256_load_pd(reinterpret_cast<const double*>(kPermutations.mask[ended_bits]));
   const int* expand = kPermutations.expand[ended_bits];
   const __m256d rank = permute(_mm256_setr_pd(0.0, 1.0, 2.0, 3.0), expand);
   r.ray = select(ended, _mm256_add_pd(_mm256_set1_pd(r.next), rank), r.ray);
   const std::size_t first = static_cast<std::size_t>(std::min(r.next, r.end));
   r.next += __builtin_popcount(ended_bits);
   const __m256d fresh = _mm256_and_pd(ended, _mm256_cmp_pd(r.ray, _mm256_set1_pd(r.end), _CMP_LT_OQ));
-  r.live = _mm256_or_pd(_mm256_andnot_pd(ended, r.live), fresh);
+  r.live = (r.live & ~ended_bits) | _mm256_movemask_pd(fresh);
   // The fresh lanes are the first of the ended ones, so the same permutation
   // puts the first loaded values into them, in order.
   r.px = select(fresh, permute(_mm256_loadu_pd(&s.px[first]), expand), r.px);
@@ -410,7 +414,7 @@ inline void refill(RayLanes& r, __m256d ended, int ended_bits, const StartColumn
   r.t_max_r = select(fresh, permute(_mm256_loadu_pd(&s.t_max_r[first]), expand), r.t_max_r);
   r.col = select(fresh, permute(_mm256_loadu_pd(&s.col[first]), expand), r.col);
   r.row = select(fresh, permute(_mm256_loadu_pd(&s.row[first]), expand), r.row);
-  r.t = _mm256_andnot_pd(fresh, r.t);
+  r.t = select(ended, _mm256_andnot_pd(fresh, _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN())), r.t);
 }
 
 // cells[index[i]] in lane i, as doubles. Four scalar loads, not vgatherdps:
@@ -424,25 +428,24 @@ inline __m256d load_cells(const float* cells, __m128i index) {
   return _mm256_cvtps_pd(_mm_movelh_ps(v01, v23));
 }
 
-// Ray::step in every live lane. Returns the lanes whose ray ended; `range`:
-// t * res in those that ended in an occupied cell, NaN in the others.
-inline __m256d step(RayLanes& r, const LaneConstants& k, const float* cells, __m256d& range) {
+// Ray::step in every live lane. Returns the lanes whose ray ended (mask
+// bits); `hit`: those that ended in an occupied cell, whose t is kept.
+inline int step(RayLanes& r, const LaneConstants& k, const float* cells, __m256d& hit) {
   const __m256d zero = _mm256_setzero_pd();
-  const __m256d running = _mm256_and_pd(r.live, _mm256_cmp_pd(r.t, k.t_limit, _CMP_LE_OQ));
+  const __m256d running = _mm256_cmp_pd(r.t, k.t_limit, _CMP_LE_OQ);
   const __m256d col_inside = _mm256_and_pd(_mm256_cmp_pd(r.col, zero, _CMP_GE_OQ), _mm256_cmp_pd(r.col, k.width, _CMP_LT_OQ));
   const __m256d row_inside = _mm256_and_pd(_mm256_cmp_pd(r.row, zero, _CMP_GE_OQ), _mm256_cmp_pd(r.row, k.height, _CMP_LT_OQ));
   const __m256d inside = _mm256_and_pd(running, _mm256_and_pd(col_inside, row_inside));
   // Exact (below 2^31); lanes outside read cell 0 and ignore it.
   const __m256d index = _mm256_and_pd(inside, _mm256_add_pd(_mm256_mul_pd(r.row, k.width), r.col));
   const __m256d v = load_cells(cells, _mm256_cvttpd_epi32(index));
-  const __m256d hit = _mm256_and_pd(inside, _mm256_cmp_pd(v, zero, _CMP_LT_OQ));
+  hit = _mm256_and_pd(inside, _mm256_cmp_pd(v, zero, _CMP_LT_OQ));
   const __m256d open = _mm256_andnot_pd(hit, inside);
   const __m256d cells_clear = _mm256_mul_pd(v, k.inverse_res);
   const __m256d jump = _mm256_and_pd(open, _mm256_cmp_pd(cells_clear, _mm256_set1_pd(3.0), _CMP_GE_OQ));
   const __m256d walk = _mm256_andnot_pd(jump, open);
   const __m256d along_c = _mm256_and_pd(walk, _mm256_cmp_pd(r.t_max_c, r.t_max_r, _CMP_LT_OQ));
   const __m256d along_r = _mm256_andnot_pd(along_c, walk);
-  range = select(hit, _mm256_mul_pd(r.t, k.res), _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN()));
 
   // The jump, from the old t.
   const __m256d t_jump = _mm256_add_pd(r.t, _mm256_sub_pd(cells_clear, _mm256_set1_pd(1.5)));
@@ -458,7 +461,7 @@ inline __m256d step(RayLanes& r, const LaneConstants& k, const float* cells, __m
                      select(along_r, _mm256_add_pd(r.t_max_r, k.t_delta_r), r.t_max_r));
   r.col = select(jump, col_jump, select(along_c, _mm256_add_pd(r.col, k.step_c), r.col));
   r.row = select(jump, row_jump, select(along_r, _mm256_add_pd(r.row, k.step_r), r.row));
-  return _mm256_andnot_pd(open, r.live);
+  return r.live & ~_mm256_movemask_pd(open);
 }
 
 void cast_block(const float* cells, int w, int h, double res, double inverse_res, const RayCaster::Origin* origins,
@@ -498,35 +501,35 @@ void cast_block(const float* cells, int w, int h, double res, double inverse_res
   // refill would wait for the other's step.
   constexpr int kGroups = 2;
   RayLanes lanes[kGroups];
-  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
   for (int g = 0; g < kGroups; ++g) {
     RayLanes& r = lanes[g];
-    r.t = r.t_max_c = r.t_max_r = r.px = r.py = r.col = r.row = r.ray = r.live = _mm256_setzero_pd();
+    r.t = r.t_max_c = r.t_max_r = r.px = r.py = r.col = r.row = r.ray = _mm256_setzero_pd();
+    r.live = 0;
     r.next = static_cast<int>(n * g / kGroups);
     r.end = static_cast<int>(n * (g + 1) / kGroups);
-    refill(r, all, 0xf, start);
+    refill(r, 0xf, start);
   }
   for (;;) {
-    __m256d any_live = _mm256_setzero_pd();
+    int any_live = 0;
 #pragma GCC unroll 4
     for (RayLanes& r : lanes) {
-      __m256d range;
-      const __m256d ended = step(r, k, cells, range);
-      const int ended_bits = _mm256_movemask_pd(ended);
+      __m256d hit;
+      const int ended_bits = step(r, k, cells, hit);
       // A branch (unlike AVX-512's eight lanes): in four lanes about two
       // steps in three end no ray, and skipping the log and refill then
       // saves more than the mispredictions cost (measured: 1.21 s -> 1.15 s).
       if (ended_bits) {
         const int* compress = kPermutations.compress[ended_bits];
+        const __m256d range = select(hit, _mm256_mul_pd(r.t, k.res), _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN()));
         _mm256_storeu_pd(logged_range + logged, permute(range, compress));
         _mm256_storeu_pd(logged_ray + logged, permute(r.ray, compress));
         logged += __builtin_popcount(ended_bits);
-        refill(r, ended, ended_bits, start);
+        refill(r, ended_bits, start);
       }
-      any_live = _mm256_or_pd(any_live, r.live);
+      any_live |= r.live;
     }
     if (logged > kLog - 4 * kGroups) flush();
-    if (_mm256_movemask_pd(any_live) == 0) break;
+    if (!any_live) break;
   }
   flush();
 }
