@@ -455,12 +455,13 @@ inline int step(RayLanes& r, const LaneConstants& k, const float* cells, __m256d
 
   // min(a, b) is `a < b ? a : b`, as the scalar step's choice.
   r.t = select(jump, t_jump, select(walk, _mm256_min_pd(r.t_max_c, r.t_max_r), r.t));
+  // Adding the masked delta: + 0.0 leaves any t_max (never -0.0), col or row as it is.
   r.t_max_c = select(jump, next_boundary(k.dx_sign, t_jump, col_jump, x, k.t_delta_c),
-                     select(along_c, _mm256_add_pd(r.t_max_c, k.t_delta_c), r.t_max_c));
+                     _mm256_add_pd(r.t_max_c, _mm256_and_pd(along_c, k.t_delta_c)));
   r.t_max_r = select(jump, next_boundary(k.dy_sign, t_jump, row_jump, y, k.t_delta_r),
-                     select(along_r, _mm256_add_pd(r.t_max_r, k.t_delta_r), r.t_max_r));
-  r.col = select(jump, col_jump, select(along_c, _mm256_add_pd(r.col, k.step_c), r.col));
-  r.row = select(jump, row_jump, select(along_r, _mm256_add_pd(r.row, k.step_r), r.row));
+                     _mm256_add_pd(r.t_max_r, _mm256_and_pd(along_r, k.t_delta_r)));
+  r.col = select(jump, col_jump, _mm256_add_pd(r.col, _mm256_and_pd(along_c, k.step_c)));
+  r.row = select(jump, row_jump, _mm256_add_pd(r.row, _mm256_and_pd(along_r, k.step_r)));
   return r.live & ~_mm256_movemask_pd(open);
 }
 
