@@ -338,22 +338,23 @@ struct Permutations {
   alignas(32) int compress[16][8];
   constexpr Permutations() : mask(), expand(), compress() {
     for (int m = 0; m < 16; ++m) {
-      for (int lane = 0; lane < 4; ++lane) mask[m][lane] = (m >> lane) & 1 ? -1 : 0;
-      int rank = 0;
       for (int lane = 0; lane < 4; ++lane) {
-        const int from = (m >> lane) & 1 ? rank++ : lane;
-        expand[m][2 * lane] = 2 * from;
-        expand[m][2 * lane + 1] = 2 * from + 1;
-        compress[m][2 * lane] = 2 * lane;  // overwritten below for lanes < rank
-        compress[m][2 * lane + 1] = 2 * lane + 1;
+        mask[m][lane] = (m >> lane) & 1 ? -1 : 0;
+        take(expand[m], lane, lane);
+        take(compress[m], lane, lane);
       }
-      for (int lane = 0, to = 0; lane < 4; ++lane)
+      for (int lane = 0, rank = 0; lane < 4; ++lane)
         if ((m >> lane) & 1) {
-          compress[m][2 * to] = 2 * lane;
-          compress[m][2 * to + 1] = 2 * lane + 1;
-          ++to;
+          take(expand[m], lane, rank);
+          take(compress[m], rank, lane);
+          ++rank;
         }
     }
+  }
+  // Lane `to` of the permuted vector is lane `from` of the source.
+  static constexpr void take(int* pairs, int to, int from) {
+    pairs[2 * to] = 2 * from;
+    pairs[2 * to + 1] = 2 * from + 1;
   }
 };
 constexpr Permutations kPermutations;
@@ -497,9 +498,9 @@ void cast_block(const float* cells, int w, int h, double res, double inverse_res
     logged = 0;
   };
 
-  // Independent vectors: one's gather latency overlaps the other's work.
-  // Each takes its own share of the rays: with one queue, each vector's
-  // refill would wait for the other's step.
+  // Independent vectors: one's load latency overlaps the other's work (three
+  // were slower: more spills). Each takes its own share of the rays: with
+  // one queue, each vector's refill would wait for the other's step.
   constexpr int kGroups = 2;
   RayLanes lanes[kGroups];
   for (int g = 0; g < kGroups; ++g) {
