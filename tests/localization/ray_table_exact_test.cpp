@@ -147,8 +147,8 @@ TEST(RayTableExact, OfficeTableHash) {
   EXPECT_EQ(fnv1a(table_rows(*g, lazy)), kOfficeHash);
 }
 
-// The same hash with each of cast_block's paths forced (kBest above is
-// AVX-512 or AVX2 where the CPU has it); one the CPU lacks is skipped.
+// The same hash with each of cast_block's other paths forced (kBest, above,
+// is AVX-512 or AVX2 where the CPU has it); one the CPU lacks is skipped.
 TEST(RayTableExact, OfficeTableHashOnEveryPath) {
   using Instructions = world::RayCaster::Instructions;
   const auto g = localization_test::office_grid();
@@ -159,6 +159,7 @@ TEST(RayTableExact, OfficeTableHashOnEveryPath) {
       std::printf("note: no %s on this CPU; not checked\n", name);
       continue;
     }
+    if (instructions == world::RayCaster::best()) continue;  // OfficeTableHash's
     RayTable t(*g, 8.0, 360, 200.0 * 1024 * 1024);
     t.fill_all(&pool, instructions);
     EXPECT_EQ(fnv1a(table_rows(*g, t)), kOfficeHash) << name;
