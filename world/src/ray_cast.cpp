@@ -443,7 +443,8 @@ inline int step(RayLanes& r, const LaneConstants& k, const float* cells, __m256d
   hit = _mm256_and_pd(inside, _mm256_cmp_pd(v, zero, _CMP_LT_OQ));
   const __m256d open = _mm256_andnot_pd(hit, inside);
   const __m256d cells_clear = _mm256_mul_pd(v, k.inverse_res);
-  const __m256d jump = _mm256_and_pd(open, _mm256_cmp_pd(cells_clear, _mm256_set1_pd(3.0), _CMP_GE_OQ));
+  // (An occupied cell's cells_clear is negative: no need to wait for `open`.)
+  const __m256d jump = _mm256_and_pd(inside, _mm256_cmp_pd(cells_clear, _mm256_set1_pd(3.0), _CMP_GE_OQ));
   const __m256d walk = _mm256_andnot_pd(jump, open);
   const __m256d along_c = _mm256_and_pd(walk, _mm256_cmp_pd(r.t_max_c, r.t_max_r, _CMP_LT_OQ));
   const __m256d along_r = _mm256_andnot_pd(along_c, walk);
