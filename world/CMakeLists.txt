@@ -9,6 +9,8 @@ add_library(world
   src/map_server.cpp
   src/distance_field.cpp
   src/ray_cast.cpp
+  src/ray_cast_avx512.cpp
+  src/ray_cast_avx2.cpp
   src/generators.cpp
   src/generator_config.cpp
   src/map_canvas.cpp
