@@ -18,6 +18,7 @@ add_library(world
   src/mapping.cpp
   src/random.cpp
   src/portable_math.cpp
+  src/cpu_features.cpp
   src/image_codecs.cpp
   src/png_encoder.cpp
 )

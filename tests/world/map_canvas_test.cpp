@@ -62,11 +62,16 @@ TEST(MapCanvas, DotsAreCvCirclesWithinTwoLevels) {
   cv::absdiff(fast.image(), reference.image(), difference);
   double worst = 0.0;
   cv::minMaxLoc(difference.reshape(1), nullptr, &worst);
+  // cv::circle blends some edge pixels twice (two edges of its polygon meet
+  // there), rounding each time; draw_dot blends once: up to 2 levels apart.
   EXPECT_LE(worst, 2.0);
-  // Where cv::circle changed a pixel, draw_dot did too (a blend that rounds
-  // back to the background value may leave one unchanged in either).
+  // Where cv::circle changed a pixel, draw_dot did too.
   cv::Mat reference_only;
   cv::bitwise_and(reference_changed, ~fast_changed, reference_only);
+  // Only the faintest edge pixels (coverage 4 of 255, about 4 a dot) move a
+  // channel by under one level, where the two roundings can disagree: with
+  // random colours about 1 in 16 of them has a channel that close, so at
+  // most about 20 here (measured: none).
   EXPECT_LE(cv::countNonZero(reference_only.reshape(1)), 20);
   EXPECT_GT(cv::countNonZero(fast_changed.reshape(1)), 5 * dots);
 }

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <limits>
 
+#include "world/cpu_features.h"
+
 namespace world {
 
 namespace {
@@ -147,8 +149,7 @@ __attribute__((target("avx512f,avx512dq,prefer-vector-width=512"))) void exp_blo
 #endif
 
 detail::VectorWidth usable(detail::VectorWidth wanted) {
-  static const detail::VectorWidth widest = detail::widest_vector_width();
-  return std::min(wanted, widest);
+  return std::min(wanted, detail::widest_vector_width());
 }
 
 // Whole blocks in place, the tail through a padded block.
@@ -188,11 +189,8 @@ void portable_exp(const double* x, std::size_t n, double* out) {
 namespace detail {
 
 VectorWidth widest_vector_width() {
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return VectorWidth::kAvx512;
-  if (__builtin_cpu_supports("avx2")) return VectorWidth::kAvx2;
-#endif
+  if (cpu_has_avx512()) return VectorWidth::kAvx512;
+  if (cpu_has_avx2()) return VectorWidth::kAvx2;
   return VectorWidth::kBaseline;
 }
 

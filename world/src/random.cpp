@@ -80,9 +80,9 @@ const ZigguratTables& ziggurat_tables() {
   return tables;
 }
 
-// What standard_normal_ziggurat_of does once its first draw `bits` has
-// missed the layers' rectangles (1.5% of draws): the tail or the wedge,
-// then draws afresh. Kept out of line, so that the fast path inlines.
+// What standard_normal_ziggurat_of does once its draw `bits` has missed
+// its layer's rectangle (1.5% of draws): the tail or the wedge, then a
+// fresh draw and its rectangle. Kept out of line, so the fast path inlines.
 template <class Engine>
 [[gnu::noinline]] double ziggurat_beyond_rectangle(Engine& rng, const ZigguratTables& t, std::uint64_t bits);
 
@@ -107,12 +107,10 @@ inline double standard_normal_ziggurat_of(Engine& rng, const ZigguratTables& t) 
 
 template <class Engine>
 double ziggurat_beyond_rectangle(Engine& rng, const ZigguratTables& t, std::uint64_t bits) {
-  for (bool first = true;; first = false) {
-    if (!first) bits = rng();
+  for (;;) {
     const int layer = static_cast<int>(bits & 0xFF);
     const bool negative = (bits & 0x100) != 0;
     const double z = static_cast<double>(top_53_bits(bits)) * 0x1.0p-53 * t.x[layer];
-    if (z < t.x[layer + 1]) return negative ? -z : z;  // inside the curve
     if (layer == 0) {
       // The tail beyond kR (Marsaglia 1964): exponential proposals, accepted
       // with probability exp(-a^2 / 2); 1 - u keeps log away from 0.
@@ -126,6 +124,10 @@ double ziggurat_beyond_rectangle(Engine& rng, const ZigguratTables& t, std::uint
     // The wedge between x[layer + 1] and x[layer]: under the curve or again.
     const double y = t.f[layer] + uniform01_of(rng) * (t.f[layer + 1] - t.f[layer]);
     if (y < std::exp(-0.5 * z * z)) return negative ? -z : z;
+    bits = rng();
+    const int next_layer = static_cast<int>(bits & 0xFF);
+    const double next_z = static_cast<double>(top_53_bits(bits)) * 0x1.0p-53 * t.x[next_layer];
+    if (next_z < t.x[next_layer + 1]) return (bits & 0x100) != 0 ? -next_z : next_z;  // inside the curve
   }
 }
 

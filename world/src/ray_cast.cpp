@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "ray_cast_simd.h"
+#include "world/cpu_features.h"
 
 namespace world {
 
@@ -133,7 +134,7 @@ std::optional<double> RayCaster::cast(const Origin& o, const Direction& d, doubl
 
 bool RayCaster::has(Instructions instructions) {
 #ifdef DSMCL_RAY_CAST_SIMD
-  static const bool avx512 = ray_cast_simd::cpu_has_avx512(), avx2 = ray_cast_simd::cpu_has_avx2();
+  const bool avx512 = cpu_has_avx512(), avx2 = cpu_has_avx2();
   if (instructions == Instructions::kAvx512) return avx512;
   if (instructions == Instructions::kAvx2) return avx2;
   return true;

@@ -259,10 +259,6 @@ void cast_block_avx2(const float* cells, int w, int h, double res, double invers
   cast_block(cells, w, h, res, inverse_res, origins, n, d, t_limit, out);
 }
 
-bool cpu_has_avx2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-}
 }  // namespace world::ray_cast_simd
 
 #endif

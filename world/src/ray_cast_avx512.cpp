@@ -203,10 +203,6 @@ void cast_block_avx512(const float* cells, int w, int h, double res, double inve
 #pragma GCC diagnostic pop
 #pragma GCC pop_options
 
-bool cpu_has_avx512() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
-}
 }  // namespace world::ray_cast_simd
 
 #endif

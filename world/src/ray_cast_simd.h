@@ -15,8 +15,6 @@
 
 namespace world::ray_cast_simd {
 
-bool cpu_has_avx512();
-bool cpu_has_avx2();
 // cast_block's contract for n rays through `cells` (RayCaster's merged
 // grid and clearance), t_limit in cells; indices must fit 32-bit lanes.
 void cast_block_avx512(const float* cells, int w, int h, double res, double inverse_res,

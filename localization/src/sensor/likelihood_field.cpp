@@ -9,6 +9,7 @@
 
 #include "localization/particles.h"
 #include "localization/sensor/laser_beams.h"
+#include "world/cpu_features.h"
 
 namespace localization {
 
@@ -176,10 +177,6 @@ __attribute__((target("avx2"))) void field_log_likelihood_pairs_avx2(const Field
   field_range<true>(f, r, out, tracking_out);
 }
 
-bool cpu_has_avx2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-}
 #endif
 
 }  // namespace
@@ -218,8 +215,7 @@ LikelihoodFieldModel::LikelihoodFieldModel(const LikelihoodFieldParams& params, 
 
 bool LikelihoodFieldModel::avx2_available() {
 #ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
-  static const bool available = cpu_has_avx2();
-  return available;
+  return world::cpu_has_avx2();
 #else
   return false;
 #endif
