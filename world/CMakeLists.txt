@@ -21,6 +21,7 @@ add_library(world
   src/cpu_features.cpp
   src/image_codecs.cpp
   src/png_encoder.cpp
+  src/decimal_text.cpp
 )
 target_include_directories(world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(world PUBLIC Eigen3::Eigen opencv_core opencv_imgproc ${DSMCL_YAML} PRIVATE PNG::PNG ${CMAKE_DL_LIBS})

@@ -52,10 +52,11 @@ void CameraInput::on_frame(const std::string& camera, double capture,
   }
 }
 
-void CameraInput::flush() {
-  if (empty_rasters_.empty()) return;
+bool CameraInput::flush() {
+  if (empty_rasters_.empty()) return false;
   for (auto& l : locs_) l.on_empty_frames(empty_rasters_, empty_stamp_);
   empty_rasters_.clear();
+  return true;
 }
 
 void CameraInput::on_detection(const world::Detection& d, double stamp, double rel) {

@@ -46,8 +46,8 @@ class CameraInput {
   void on_frame(const std::string& camera, double capture, const std::optional<cameras::MarkerDetection>& marker,
                 double stamp, double rel);
   // The empty frames held back to be weighed together: before any other
-  // measurement, and at the end.
-  void flush();
+  // measurement, and at the end. false: nothing was waiting.
+  bool flush();
   // A floor detection with no camera model to go through (a source without cameras).
   void on_detection(const world::Detection& detection, double stamp, double rel);
   std::vector<world::Detection> recent(double stamp) { return recent_.list(stamp); }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "world/atomic_file.h"
+#include "world/decimal_text.h"
 
 namespace fs = std::filesystem;
 
@@ -64,10 +65,18 @@ std::string csv_field(const std::string& s) {
 }
 
 std::string tum_line(double t, const world::Pose2& p) {
-  char b[160];
-  std::snprintf(b, sizeof b, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", t, p.x, p.y, std::sin(0.5 * p.theta),
-                std::cos(0.5 * p.theta));
-  return b;
+  std::string line;
+  world::append_fixed(line, t, 6);
+  line += ' ';
+  world::append_fixed(line, p.x, 6);
+  line += ' ';
+  world::append_fixed(line, p.y, 6);
+  line += " 0 0 0 ";
+  world::append_fixed(line, std::sin(0.5 * p.theta), 9);
+  line += ' ';
+  world::append_fixed(line, std::cos(0.5 * p.theta), 9);
+  line += '\n';
+  return line;
 }
 
 RunRecorder::RunRecorder(std::string out_dir, RunInfo info) : out_dir_(std::move(out_dir)), info_(std::move(info)) {
@@ -98,11 +107,26 @@ std::string RunRecorder::frame_path(const std::string& camera, double t) const {
 }
 
 void RunRecorder::add_row(std::size_t i, const MetricsRow& r) {
-  metrics_ << num(r.t) << ',' << csv_field(info_.localizers.at(i)) << ',' << num(r.truth.x) << ',' << num(r.truth.y)
-           << ',' << num(r.truth.theta) << ',' << num(r.estimate.x) << ',' << num(r.estimate.y) << ','
-           << num(r.estimate.theta) << ',' << num(r.error_m) << ',' << num(r.error_theta_deg, "%.4f") << ','
-           << num(r.sample_error_m) << ',' << r.particles << ',' << num(r.neff, "%.2f") << ',' << num(r.position_sd_m)
-           << ',' << num(r.beams_within_10cm, "%.4f") << '\n';
+  // The row whole, then one write: a killed run leaves whole rows only.
+  std::string row;
+  const auto field = [&row](double v, int decimals) {
+    world::append_fixed(row, v, decimals);
+    row += ',';
+  };
+  field(r.t, 6);
+  row += csv_field(info_.localizers.at(i));
+  row += ',';
+  for (double v : {r.truth.x, r.truth.y, r.truth.theta, r.estimate.x, r.estimate.y, r.estimate.theta, r.error_m})
+    field(v, 6);
+  field(r.error_theta_deg, 4);
+  field(r.sample_error_m, 6);
+  row += std::to_string(r.particles);
+  row += ',';
+  field(r.neff, 2);
+  field(r.position_sd_m, 6);
+  world::append_fixed(row, r.beams_within_10cm, 4);
+  row += '\n';
+  metrics_.write(row.data(), static_cast<std::streamsize>(row.size()));
   metrics_.flush();
   *trajectories_.at(i) << tum_line(r.t, r.estimate);
   rows_[i].push_back(r);

@@ -119,6 +119,7 @@ class RunLoop {
         fit_field_(*sc.map, 1.0),
         end_s_(opt.stop_at_s >= 0 ? opt.stop_at_s : sc.duration_s),
         snapshots_(sc, opt, end_s_),
+        painter_(sc.outputs.pixels_per_metre),
         frames_(sc, opt),
         camera_input_(cameras, locs_, rec_, start_log_recorder(), start_online_calibration()),
         rendered_before_(cameras ? cameras->render_seconds() : 0.0) {
@@ -170,12 +171,16 @@ class RunLoop {
     last_stamp_ = std::max(last_stamp_, stamp);  // a late camera's frame carries its capture stamp
     // A log's camera lines of earlier stamps, after everything else of their
     // stamp (as the simulator's frames come after its odometry and scan).
-    feed_lines(stamp);
+    bool worked = feed_lines(stamp);
     // Empty frames wait for the other cameras' frames of their stamp only.
-    if (!std::holds_alternative<world::CameraFrame>(m)) camera_input_.flush();
-    clock_.lap(localizers_s_);
-    if (log_writer_) log_writer_->write(m);
-    clock_.lap(profile_.writing_s);
+    if (!std::holds_alternative<world::CameraFrame>(m)) worked = camera_input_.flush() || worked;
+    // Laps only after work (a clock read is 20 ns, and a simulation sends
+    // some 200 measurements a second).
+    if (worked) clock_.lap(localizers_s_);
+    if (log_writer_) {
+      log_writer_->write(m);
+      clock_.lap(profile_.writing_s);
+    }
     if (auto* gt = std::get_if<world::GroundTruth>(&m)) {
       truth_ = gt->pose;
     } else if (auto* od = std::get_if<world::OdometryReading>(&m)) {
@@ -237,17 +242,20 @@ class RunLoop {
       if (cameras_->learned_model(v.id)) scene.learned_cameras.insert(v.id);
     for (const auto& l : locs_)
       world::write_image_atomically(rec_.snapshot_path(l.name(), rel),
-                                    draw_snapshot(l.snapshot(scene), sc_.outputs.pixels_per_metre));
+                                    painter_.draw(l.snapshot(scene)));
   }
 
   // A log's camera lines stamped before `before`, as frames' detector output.
-  void feed_lines(double before) {
+  // false: there were none.
+  bool feed_lines(double before) {
+    const std::size_t first = next_line_;
     for (; lines_ && next_line_ < lines_->size() && (*lines_)[next_line_].stamp < before; ++next_line_) {
       const sim::PixelDetection& p = (*lines_)[next_line_];
       std::optional<cameras::MarkerDetection> marker;
       if (p.detected) marker = cameras::MarkerDetection{{p.u, p.v}, p.size_px, p.confidence};
       camera_input_.on_frame(p.camera_id, p.stamp, marker, p.stamp, p.stamp - info_.start_stamp);
     }
+    return next_line_ != first;
   }
 
   // The profile's totals, summary.json and the other files of the run's end.
@@ -297,6 +305,7 @@ class RunLoop {
   const world::DistanceField fit_field_;
   const double end_s_;
   SnapshotSchedule snapshots_;
+  SnapshotPainter painter_;
   const FrameWriter frames_;
   std::ostringstream log_;                         // the recorded CARMEN log, written at the end
   std::optional<sim::CarmenLogWriter> log_writer_;  // with RunOptions::record_log

@@ -16,19 +16,57 @@ const cv::Scalar kParticle{200, 90, 20}, kTruth{0, 150, 0}, kEstimate{0, 0, 220}
     kCamera{180, 60, 160}, kDetection{160, 0, 200}, kTruePath{90, 190, 90}, kEstPath{110, 110, 240},
     kNegative{120, 70, 60};
 
-}  // namespace
+bool same_views(const std::vector<CameraView>& a, const std::vector<CameraView>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].id != b[i].id || a[i].floor_polygon != b[i].floor_polygon || a[i].on != b[i].on ||
+        a[i].negative != b[i].negative)
+      return false;
+  return true;
+}
 
-cv::Mat draw_snapshot(const SnapshotInput& in, double ppm) {
-  assert(in.map != nullptr);
-  world::MapCanvas canvas(*in.map, ppm);
-  if (in.geometry) canvas.draw_footprints(in.geometry->footprints());
-  bool any_negative = false;
-  for (const auto& cam : in.cameras) {
+void draw_views(world::MapCanvas& canvas, const std::vector<CameraView>& cameras) {
+  for (const auto& cam : cameras)
     canvas.draw_polygon(cam.floor_polygon, cam.on ? (cam.negative ? kNegative : kCamera) : cv::Scalar(150, 150, 150),
                         1, true, cam.negative ? 0.35 : 0.18);
-    any_negative = any_negative || cam.negative;
+}
+
+// A canvas of its own pixels.
+world::MapCanvas copy_of(const world::MapCanvas& canvas) {
+  world::MapCanvas copy = canvas;
+  copy.image() = canvas.image().clone();
+  return copy;
+}
+
+}  // namespace
+
+cv::Mat draw_snapshot(const SnapshotInput& in, double ppm) { return SnapshotPainter(ppm).draw(in); }
+
+const world::MapCanvas& SnapshotPainter::shared_layers(const SnapshotInput& in) {
+  assert(in.map != nullptr);
+  if (!still_.canvas || still_.map != in.map || still_.geometry != in.geometry) {
+    still_.canvas.emplace(*in.map, ppm_);
+    if (in.geometry) still_.canvas->draw_footprints(in.geometry->footprints());
+    still_.map = in.map;
+    still_.geometry = in.geometry;
+    moment_.canvas.reset();
   }
-  if (in.has_truth) canvas.draw_path(in.true_path, kTruePath, 2);
+  if (!moment_.canvas || !same_views(moment_.cameras, in.cameras) || moment_.has_truth != in.has_truth ||
+      (in.has_truth && moment_.true_path != in.true_path)) {
+    moment_.canvas.emplace(copy_of(*still_.canvas));
+    draw_views(*moment_.canvas, in.cameras);
+    if (in.has_truth) moment_.canvas->draw_path(in.true_path, kTruePath, 2);
+    moment_.cameras = in.cameras;
+    moment_.has_truth = in.has_truth;
+    moment_.true_path = in.true_path;
+  }
+  return *moment_.canvas;
+}
+
+cv::Mat SnapshotPainter::draw(const SnapshotInput& in) {
+  world::MapCanvas canvas = copy_of(shared_layers(in));
+  bool any_negative = false;
+  for (const auto& cam : in.cameras) any_negative = any_negative || cam.negative;
   canvas.draw_path(in.estimated_path, kEstPath, 1);
 
   // Particles: darker and larger the heavier, so the mode stands out.

@@ -95,3 +95,47 @@ TEST(Snapshot, NegativeViewIsShadedDarkerThanAPlainView) {
   // Inside the rooms' free floor, away from furniture: only the shading differs.
   EXPECT_LT(brightness({7.0, 2.6}) + 60, brightness({3.0, 2.6}));
 }
+
+// One painter over a run's snapshots gives each picture draw_snapshot's
+// pixels: the layers it keeps are redrawn when what they show changes.
+TEST(Snapshot, PainterDrawsDrawSnapshotsPixelsAsTheSceneChanges) {
+  const world::WorldGeometry geometry = world::make_office();
+  const world::OccupancyGrid map = world::rasterize(geometry);
+  const world::WorldGeometry other_geometry = world::make_symmetric_corridor();
+  const world::OccupancyGrid other_map = world::rasterize(other_geometry);
+  scenarios::SnapshotInput in;
+  in.map = &map;
+  in.geometry = &geometry;
+  in.particles = {{8.0, 5.5}, {8.2, 5.5}};
+  in.weights = {0.6, 0.4};
+  in.truth = {5.0, 5.5, 0.3};
+  in.estimate = {5.1, 5.4, 0.2};
+  in.true_path = {{2.0, 5.0}, {3.0, 5.2}, {5.0, 5.5}};
+  in.estimated_path = {{2.1, 5.0}, {3.1, 5.1}};
+  in.cameras.push_back({"cam1", {{2, 2}, {4, 2}, {4, 4}, {2, 4}}, true, false});
+  std::vector<scenarios::SnapshotInput> pictures;
+  pictures.push_back(in);                   // first picture
+  pictures.push_back(in);                   // another localizer, the same moment
+  pictures.back().particles = {{12.0, 5.0}};
+  pictures.back().weights = {1.0};
+  pictures.push_back(pictures.back());      // its view negative
+  pictures.back().cameras[0].negative = true;
+  pictures.push_back(in);                   // the next moment: the true path grew
+  pictures.back().true_path.push_back({6.0, 6.0});
+  pictures.push_back(pictures.back());      // the camera off
+  pictures.back().cameras[0].on = false;
+  pictures.push_back(pictures.back());      // no reference pose
+  pictures.back().has_truth = false;
+  pictures.push_back(in);                   // another map
+  pictures.back().map = &other_map;
+  pictures.back().geometry = &other_geometry;
+  pictures.push_back(pictures.back());      // no furniture
+  pictures.back().geometry = nullptr;
+  scenarios::SnapshotPainter painter(40.0);
+  for (std::size_t i = 0; i < pictures.size(); ++i) {
+    const cv::Mat expected = scenarios::draw_snapshot(pictures[i], 40.0);
+    const cv::Mat painted = painter.draw(pictures[i]);
+    ASSERT_EQ(painted.size(), expected.size()) << "picture " << i;
+    EXPECT_EQ(cv::norm(painted, expected, cv::NORM_INF), 0.0) << "picture " << i;
+  }
+}

@@ -13,6 +13,7 @@ add_executable(world_tests
   random_test.cpp
   portable_math_test.cpp
   png_encoder_test.cpp
+  decimal_text_test.cpp
 )
 target_link_libraries(world_tests PRIVATE world test_common opencv_imgcodecs GTest::gtest_main GTest::gmock)
 gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 60)

@@ -6,10 +6,12 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "world/geometry.h"
+#include "world/map_canvas.h"
 #include "world/measurements.h"
 #include "world/occupancy_grid.h"
 
@@ -41,5 +43,32 @@ struct SnapshotInput {
 };
 
 cv::Mat draw_snapshot(const SnapshotInput& input, double pixels_per_metre);
+
+// draw_snapshot's pictures, pixel for pixel, for the many snapshots of a
+// run: the layers that do not change (the map and the furniture) are drawn
+// once, and those the localizers' pictures of one moment share (the
+// cameras' views and the true path, when equal) once per moment. They were
+// half of a snapshot's drawing. The map and the geometry it drew must not
+// change while it draws (a run's do not).
+class SnapshotPainter {
+ public:
+  explicit SnapshotPainter(double pixels_per_metre) : ppm_(pixels_per_metre) {}
+  cv::Mat draw(const SnapshotInput& input);
+
+ private:
+  // The picture of the layers below the localizer's own, with what it was drawn from.
+  struct Layers {
+    std::optional<world::MapCanvas> canvas;
+    const world::OccupancyGrid* map = nullptr;
+    const world::WorldGeometry* geometry = nullptr;
+    std::vector<CameraView> cameras;
+    bool has_truth = false;
+    std::vector<Eigen::Vector2d> true_path;
+  };
+  const world::MapCanvas& shared_layers(const SnapshotInput& input);
+  double ppm_;
+  Layers still_;   // the map and the furniture
+  Layers moment_;  // still_ with the cameras and the true path
+};
 
 }  // namespace scenarios
