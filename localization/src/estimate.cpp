@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <cstdint>
+#include <limits>
+#include <numeric>
 
 #include "localization/particles.h"
 
@@ -53,45 +54,76 @@ struct BinKey {
 };
 
 // Bin -> index, open addressing with linear probing: std::unordered_map
-// allocated a node per bin and was most of the clustering's time. Only
-// lookups depend on the hash, never the clusters or their order.
+// allocated a node per bin and was most of the clustering's time. Each slot
+// keeps 32 bits of its key's hash beside the index, so a probe past another
+// bin's slot reads no key: a global set's lookups are cache misses, one
+// per slot read. Only lookups depend on the hash, never the clusters or
+// their order.
 class BinIndex {
  public:
   explicit BinIndex(std::size_t expected) {
     std::size_t capacity = 16;
     while (capacity < 2 * expected) capacity *= 2;
-    slots_.assign(capacity, kEmpty);
+    slots_.assign(capacity, Slot{});
     mask_ = capacity - 1;
   }
   // The index of `k`, adding it as keys.size() when new.
   std::size_t insert(const BinKey& k, std::vector<BinKey>& keys) {
-    for (std::size_t s = slot(k);; s = (s + 1) & mask_) {
-      if (slots_[s] == kEmpty) {
-        slots_[s] = keys.size();
+    const std::uint64_t h = hash(k);
+    const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
+    for (std::size_t s = h & mask_;; s = (s + 1) & mask_) {
+      Slot& slot = slots_[s];
+      if (slot.index == kNoBin) {
+        slot = {static_cast<std::uint32_t>(keys.size()), tag};
         keys.push_back(k);
-        return slots_[s];
+        return slot.index;
       }
-      if (keys[slots_[s]] == k) return slots_[s];
+      if (slot.tag == tag && keys[slot.index] == k) return slot.index;
     }
   }
   // The index of `k`, or kEmpty.
   std::size_t find(const BinKey& k, const std::vector<BinKey>& keys) const {
-    for (std::size_t s = slot(k);; s = (s + 1) & mask_) {
-      if (slots_[s] == kEmpty || keys[slots_[s]] == k) return slots_[s];
+    const std::uint64_t h = hash(k);
+    const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
+    for (std::size_t s = h & mask_;; s = (s + 1) & mask_) {
+      const Slot& slot = slots_[s];
+      if (slot.index == kNoBin) return kEmpty;
+      if (slot.tag == tag && keys[slot.index] == k) return slot.index;
     }
   }
   static constexpr std::size_t kEmpty = static_cast<std::size_t>(-1);
 
  private:
-  std::size_t slot(const BinKey& k) const {
+  static constexpr std::uint32_t kNoBin = 0xFFFFFFFFu;  // fewer bins than particles, and sets hold < 2^32
+  struct Slot {
+    std::uint32_t index = kNoBin;
+    std::uint32_t tag = 0;
+  };
+  static std::uint64_t hash(const BinKey& k) {
+    // The fields' products mixed by splitmix64's finaliser: the tag's high
+    // bits vary with every field's low ones.
     std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9E3779B97F4A7C15ULL;
     h ^= static_cast<std::uint64_t>(k.y) * 0xC2B2AE3D27D4EB4FULL;
     h ^= static_cast<std::uint64_t>(k.t) * 0x165667B19E3779F9ULL;
-    return static_cast<std::size_t>(h ^ (h >> 29)) & mask_;
+    h ^= h >> 30;
+    h *= 0xBF58476D1CE4E5B9ULL;
+    h ^= h >> 27;
+    h *= 0x94D049BB133111EBULL;
+    return h ^ (h >> 31);
   }
-  std::vector<std::size_t> slots_;
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0;
 };
+
+// static_cast<long>(std::floor(v)), without the call into libm that
+// std::floor is on baseline x86-64 (no SSE4.1 rounding instruction):
+// truncation, one step down for a negative fraction. The same value for
+// every |v| < 2^63 (doubles past 2^52 are whole numbers, so the compare is
+// exact); beyond, and for NaN, both give the conversion's LONG_MIN.
+long floor_to_long(double v) {
+  const long t = static_cast<long>(v);
+  return static_cast<double>(t) > v && t != std::numeric_limits<long>::min() ? t - 1 : t;
+}
 
 std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -110,35 +142,57 @@ ClusterMembers cluster_members(const ParticleSet& p, double bin_xy, double bin_t
   BinIndex bin_of_key(p.size());
   std::vector<BinKey> keys;
   std::vector<std::size_t> bin_of_particle(p.size());
+  // Whether every bin's heading index is in [0, theta_bins): then adjacency
+  // below is symmetric. (A heading below -pi gives a negative index, whose
+  // neighbours wrap into [0, theta_bins) while theirs do not lead back.)
+  bool symmetric = true;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const long t = static_cast<long>(std::floor((p.theta[i] + M_PI) / bin_theta)) % theta_bins;
-    const BinKey k{static_cast<long>(std::floor(p.x[i] / bin_xy)), static_cast<long>(std::floor(p.y[i] / bin_xy)), t};
-    bin_of_particle[i] = bin_of_key.insert(k, keys);
+    long t = floor_to_long((p.theta[i] + M_PI) / bin_theta);
+    if (t < 0 || t >= theta_bins) t %= theta_bins;  // headings in [-pi, pi) need no division
+    symmetric = symmetric && t >= 0;
+    const BinKey k{floor_to_long(p.x[i] / bin_xy), floor_to_long(p.y[i] / bin_xy), t};
+    // A tracked set's neighbours in index order mostly share a bin.
+    bin_of_particle[i] = i > 0 && k == keys[bin_of_particle[i - 1]] ? bin_of_particle[i - 1] : bin_of_key.insert(k, keys);
   }
-  // Join each bin with its occupied neighbours (union-find).
+  // Join each bin with its occupied neighbours (union-find). Symmetric
+  // adjacency needs only the 13 offsets after (0, 0, 0) in lexicographic
+  // order: they reach every adjacent pair from one of its two bins (the
+  // other 13, and the bin itself, join nothing new), so the components are
+  // the same, and the clusters below depend on nothing else.
   std::vector<std::size_t> parent(keys.size());
   std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const long first_dx = symmetric ? 0 : -1;
   for (std::size_t b = 0; b < keys.size(); ++b)
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        for (long dt = -1; dt <= 1; ++dt) {
+    for (long dx = first_dx; dx <= 1; ++dx)
+      for (long dy = symmetric && dx == 0 ? 0 : -1; dy <= 1; ++dy)
+        for (long dt = symmetric && dx == 0 && dy == 0 ? 1 : -1; dt <= 1; ++dt) {
           const BinKey n{keys[b].x + dx, keys[b].y + dy, (keys[b].t + dt + theta_bins) % theta_bins};
           const std::size_t other = bin_of_key.find(n, keys);
           if (other == BinIndex::kEmpty) continue;
           const std::size_t ra = find_root(parent, b), rb = find_root(parent, other);
           if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
         }
-  // Clusters in the order of their first particle, members in index order.
-  std::vector<std::size_t> cluster_of_root(keys.size(), BinIndex::kEmpty);
-  ClusterMembers members;
+  // Clusters in the order of their first particle, members in index order:
+  // each particle's cluster and the clusters' sizes first, then the lists
+  // filled in one go.
+  std::vector<std::size_t> cluster_of_bin(keys.size(), BinIndex::kEmpty), cluster_of_root(keys.size(), BinIndex::kEmpty);
+  std::vector<std::size_t> sizes;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const std::size_t root = find_root(parent, bin_of_particle[i]);
-    if (cluster_of_root[root] == BinIndex::kEmpty) {
-      cluster_of_root[root] = members.size();
-      members.emplace_back();
+    std::size_t& cluster = cluster_of_bin[bin_of_particle[i]];
+    if (cluster == BinIndex::kEmpty) {
+      std::size_t& of_root = cluster_of_root[find_root(parent, bin_of_particle[i])];
+      if (of_root == BinIndex::kEmpty) {
+        of_root = sizes.size();
+        sizes.push_back(0);
+      }
+      cluster = of_root;
     }
-    members[cluster_of_root[root]].push_back(i);
+    bin_of_particle[i] = cluster;  // from here on, the particle's cluster
+    ++sizes[cluster];
   }
+  ClusterMembers members(sizes.size());
+  for (std::size_t c = 0; c < sizes.size(); ++c) members[c].reserve(sizes[c]);
+  for (std::size_t i = 0; i < p.size(); ++i) members[bin_of_particle[i]].push_back(i);
   return members;
 }
 

@@ -391,6 +391,32 @@ BENCHMARK(BM_SinCosPortable);
 BENCHMARK(BM_ExpLibm);
 BENCHMARK(BM_ExpPortable);
 
+// The estimate's grouping of the particles into clusters (every filter
+// update's, for the estimate and the check of one compact hypothesis):
+// tracking (2000 around one pose) and global (20 000 over the office).
+void BM_ClusterMembers(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const localization::ParticleSet p = state.range(1) ? scattered(*big_office(), n) : clustered(n);
+  const localization::MclConfig c;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(localization::cluster_members(p, c.cluster_bin_size_xy, c.cluster_bin_size_theta));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+BENCHMARK(BM_ClusterMembers)->Args({2000, 0})->Args({20000, 1})->Unit(benchmark::kMicrosecond);
+
+// Each cluster's weighted mean and covariance from the grouping.
+void BM_EstimateFromClusters(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const localization::ParticleSet p = state.range(1) ? scattered(*big_office(), n) : clustered(n);
+  const localization::MclConfig c;
+  const localization::ClusterMembers members = localization::cluster_members(p, c.cluster_bin_size_xy, c.cluster_bin_size_theta);
+  const localization::Headings headings = localization::headings_of(p);
+  const std::vector<double> weights = p.weights();
+  for (auto _ : state) benchmark::DoNotOptimize(localization::estimate_from_clusters(p, members, &headings, &weights));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+BENCHMARK(BM_EstimateFromClusters)->Args({2000, 0})->Args({20000, 1})->Unit(benchmark::kMicrosecond);
+
 // Motion + likelihood-field sensor update + low-variance resampling at a
 // fixed count (KLD off), tracking in the default office; and the same without the odometry check (issue 16; on by default). The 50
 // recorded steps wrap around: once in 50 updates the odometry jumps back

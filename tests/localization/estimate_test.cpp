@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <numeric>
 #include <random>
 
 #include "matchers.h"
@@ -102,6 +105,70 @@ TEST(Estimate, ClustersOfThePosesServeOtherWeights) {
   for (std::size_t c = 0; c < given.clusters.size(); ++c) {
     EXPECT_EQ(std::memcmp(&given.clusters[c].mean.theta, &taken.clusters[c].mean.theta, sizeof(double)), 0) << c;
     EXPECT_TRUE(given.clusters[c].covariance == taken.clusters[c].covariance) << c;
+  }
+}
+
+// The grouping written the plain way (std::floor, std::map, union-find by
+// pairs): the bins, the clusters, their order and their members.
+ClusterMembers plain_cluster_members(const ParticleSet& p, double bin_xy, double bin_theta) {
+  const long theta_bins = std::max(1L, static_cast<long>(std::ceil(2.0 * M_PI / bin_theta - 1e-9)));
+  std::map<std::array<long, 3>, std::size_t> bin_of_key;
+  std::vector<std::array<long, 3>> keys;
+  std::vector<std::size_t> bin(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::array<long, 3> k{static_cast<long>(std::floor(p.x[i] / bin_xy)), static_cast<long>(std::floor(p.y[i] / bin_xy)),
+                                static_cast<long>(std::floor((p.theta[i] + M_PI) / bin_theta)) % theta_bins};
+    auto [at, added] = bin_of_key.emplace(k, keys.size());
+    if (added) keys.push_back(k);
+    bin[i] = at->second;
+  }
+  std::vector<std::size_t> label(keys.size());
+  std::iota(label.begin(), label.end(), std::size_t{0});
+  // Joined until nothing changes: every bin takes the smallest label of its occupied neighbours.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t b = 0; b < keys.size(); ++b)
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy)
+          for (long dt = -1; dt <= 1; ++dt) {
+            const auto n = bin_of_key.find({keys[b][0] + dx, keys[b][1] + dy, (keys[b][2] + dt + theta_bins) % theta_bins});
+            if (n == bin_of_key.end() || label[n->second] == label[b]) continue;
+            label[b] = label[n->second] = std::min(label[b], label[n->second]);
+            changed = true;
+          }
+  }
+  std::map<std::size_t, std::size_t> cluster_of_label;
+  ClusterMembers members;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    auto [at, added] = cluster_of_label.emplace(label[bin[i]], members.size());
+    if (added) members.emplace_back();
+    members[at->second].push_back(i);
+  }
+  return members;
+}
+
+TEST(Estimate, ClusterMembersAreThePlainGroupingsOnTrackedGlobalAndOddSets) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int set = 0; set < 60; ++set) {
+    ParticleSet p;
+    const int kind = set % 4;
+    for (int i = 0; i < 1500; ++i) {
+      if (kind == 0)  // tracking: one blob, headings across +-pi
+        add(p, 3.0 + 0.2 * world::standard_normal(rng), -1.0 + 0.2 * world::standard_normal(rng),
+            world::normalize_angle(M_PI + 0.3 * world::standard_normal(rng)), 0.0);
+      else if (kind == 1)  // global: the whole of a 20 x 10 m map, negative coordinates too
+        add(p, 10.0 * uniform(rng), 5.0 * uniform(rng), M_PI * uniform(rng), 0.0);
+      else if (kind == 2)  // on the bins' edges: whole multiples of the bin sizes, and -0
+        add(p, 0.5 * std::round(8.0 * uniform(rng)), i % 5 == 0 ? -0.0 : 0.5 * std::round(8.0 * uniform(rng)),
+            -M_PI + (M_PI / 6.0) * std::round(6.0 * (uniform(rng) + 1.0)), 0.0);
+      else  // headings outside [-pi, pi) (a set not yet normalised)
+        add(p, 2.0 * uniform(rng), 2.0 * uniform(rng), 12.0 * uniform(rng), 0.0);
+    }
+    for (const auto& [xy, theta] : {std::pair{0.5, 0.5235987756}, std::pair{0.25, 0.2}, std::pair{1.0, 7.0}}) {
+      const ClusterMembers fast = cluster_members(p, xy, theta);
+      EXPECT_EQ(fast, plain_cluster_members(p, xy, theta)) << "set " << set << ", bins " << xy << " m, " << theta << " rad";
+    }
   }
 }
 
