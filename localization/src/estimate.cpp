@@ -32,11 +32,20 @@ Cluster weighted_statistics(const ParticleSet& p, const std::vector<double>& w,
   if (!(c.weight > 0.0)) return c;
   const double mx = sx / c.weight, my = sy / c.weight, mt = std::atan2(ss, sc);
   c.mean = world::Pose2(mx, my, mt);
-  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  // Eigen's m += (w d) d^T written out, entry (r, c) += (w d_r) d_c from
+  // zero in the particles' order: its bits, in nine registers instead of a
+  // 3 x 3 temporary per particle (tests/localization/estimate_test.cpp).
+  double m00 = 0.0, m01 = 0.0, m02 = 0.0, m10 = 0.0, m11 = 0.0, m12 = 0.0, m20 = 0.0, m21 = 0.0, m22 = 0.0;
+  const double mean_theta = c.mean.theta;
   for (std::size_t i : ids) {
-    const Eigen::Vector3d d(p.x[i] - mx, p.y[i] - my, world::angle_difference(p.theta[i], c.mean.theta));
-    m += w[i] * d * d.transpose();
+    const double d0 = p.x[i] - mx, d1 = p.y[i] - my, d2 = world::angle_difference(p.theta[i], mean_theta);
+    const double w0 = w[i] * d0, w1 = w[i] * d1, w2 = w[i] * d2;
+    m00 += w0 * d0, m01 += w0 * d1, m02 += w0 * d2;
+    m10 += w1 * d0, m11 += w1 * d1, m12 += w1 * d2;
+    m20 += w2 * d0, m21 += w2 * d1, m22 += w2 * d2;
   }
+  Eigen::Matrix3d m;
+  m << m00, m01, m02, m10, m11, m12, m20, m21, m22;
   m /= c.weight;
   // Heading spread from the mean resultant length: exact for a wrapped
   // normal, and finite for headings spread around the whole circle.

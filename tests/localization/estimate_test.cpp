@@ -172,6 +172,43 @@ TEST(Estimate, ClusterMembersAreThePlainGroupingsOnTrackedGlobalAndOddSets) {
   }
 }
 
+// The covariance as Eigen writes it: the sum of w (d d^T) per particle.
+Eigen::Matrix3d eigen_covariance(const ParticleSet& p, const std::vector<double>& w, const std::vector<std::size_t>& ids,
+                                 const Cluster& c) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  for (std::size_t i : ids) {
+    const Eigen::Vector3d d(p.x[i] - c.mean.x, p.y[i] - c.mean.y, world::angle_difference(p.theta[i], c.mean.theta));
+    m += w[i] * d * d.transpose();
+  }
+  return m / c.weight;
+}
+
+TEST(Estimate, WeightedStatisticsHaveEigensCovarianceBits) {
+  std::mt19937_64 rng(5);
+  for (int set = 0; set < 40; ++set) {
+    ParticleSet p;
+    for (int i = 0; i < 700; ++i)
+      add(p, 2.0 + 0.4 * world::standard_normal(rng), -3.0 + 0.1 * world::standard_normal(rng),
+          world::normalize_angle((set % 2 ? M_PI : 0.0) + 0.5 * world::standard_normal(rng)),
+          -0.3 * std::abs(world::standard_normal(rng)));
+    p.normalize();
+    const std::vector<double> w = p.weights();
+    std::vector<std::size_t> some, all(p.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    for (std::size_t i = 0; i < p.size(); i += 1 + i % 3) some.push_back(i);
+    for (const auto* ids : {&all, &some}) {
+      const Cluster c = weighted_statistics(p, w, *ids == all ? std::vector<std::size_t>{} : *ids);
+      const Eigen::Matrix3d expected = eigen_covariance(p, w, *ids, c);
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) {
+          if (r == 2 && k == 2) continue;  // the heading's variance is -2 ln R, not the sum
+          EXPECT_EQ(std::memcmp(&c.covariance(r, k), &expected(r, k), sizeof(double)), 0)
+              << "set " << set << " entry " << r << k << ": " << c.covariance(r, k) << " vs " << expected(r, k);
+        }
+    }
+  }
+}
+
 // The heaviest cluster's weight and position variance, by the short way:
 // estimate_from_clusters' bits, for blobs of any weights, ties included
 // (the first of equal clusters, as the stable sort keeps it).

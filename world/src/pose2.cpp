@@ -4,24 +4,6 @@
 
 namespace world {
 
-double normalize_angle(double radians) {
-  // fmod keeps precision for large inputs; the second fold maps +pi to -pi.
-  // Below two turns fmod is a subtraction of 0 or 2 pi, exact either way
-  // (Sterbenz): done so, the same bits for a fraction of fmod's cost (the
-  // motion model and every Pose2 call this per particle).
-  constexpr double kTurn = 2.0 * M_PI;
-  double a = radians + M_PI;
-  if (a >= kTurn && a < 2.0 * kTurn)
-    a -= kTurn;
-  else if (!(a > -kTurn && a < kTurn))  // also NaN and the infinities
-    a = std::fmod(a, kTurn);
-  if (a < 0.0) a += 2.0 * M_PI;
-  a -= M_PI;
-  return a >= M_PI ? a - 2.0 * M_PI : a;
-}
-
-double angle_difference(double a, double b) { return normalize_angle(a - b); }
-
 Pose2::Pose2(double x_m, double y_m, double theta_rad)
     : x(x_m), y(y_m), theta(normalize_angle(theta_rad)) {}
 

@@ -3,14 +3,28 @@
 // theta counter-clockwise from +x; metres and radians). DESIGN.md "Frames".
 
 #include <Eigen/Core>
+#include <cmath>
 
 namespace world {
 
-// Wraps an angle to [-pi, pi).
-double normalize_angle(double radians);
+// Wraps an angle to [-pi, pi). Inline: the filter calls it per particle.
+inline double normalize_angle(double radians) {
+  // fmod keeps precision for large inputs; the second fold maps +pi to -pi.
+  // Below two turns fmod is a subtraction of 0 or 2 pi, exact either way
+  // (Sterbenz): done so, the same bits for a fraction of fmod's cost.
+  constexpr double kTurn = 2.0 * M_PI;
+  double a = radians + M_PI;
+  if (a >= kTurn && a < 2.0 * kTurn)
+    a -= kTurn;
+  else if (!(a > -kTurn && a < kTurn))  // also NaN and the infinities
+    a = std::fmod(a, kTurn);
+  if (a < 0.0) a += 2.0 * M_PI;
+  a -= M_PI;
+  return a >= M_PI ? a - 2.0 * M_PI : a;
+}
 
 // Smallest signed difference a - b, in [-pi, pi).
-double angle_difference(double a, double b);
+inline double angle_difference(double a, double b) { return normalize_angle(a - b); }
 
 struct Pose2 {
   double x = 0.0;
