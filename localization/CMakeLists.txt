@@ -22,12 +22,8 @@ add_library(localization
 # The likelihood field's index loop is written to vectorize (SSE2, no
 # -march): exact integer and float work, no reassociation, same results.
 # GCC's flags (clang, for the fuzz build, vectorizes at -O2 on its own).
-# The paper's error per scan (particle_summary.cpp): its distances'
-# loop vectorizes too once sqrt need not set errno (its argument is a sum
-# of squares; the root is correctly rounded either way).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/sensor/likelihood_field.cpp PROPERTIES COMPILE_OPTIONS "-ftree-loop-vectorize;-fvect-cost-model=dynamic")
-  set_source_files_properties(src/particle_summary.cpp PROPERTIES COMPILE_OPTIONS "-ftree-loop-vectorize;-fvect-cost-model=dynamic;-fno-math-errno")
 endif()
 target_include_directories(localization PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(localization PUBLIC world Threads::Threads)

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <numeric>
 
+#include "floor_to_long.h"
 #include "localization/particles.h"
 
 namespace localization {
@@ -123,16 +123,6 @@ class BinIndex {
   std::vector<Slot> slots_;
   std::size_t mask_ = 0;
 };
-
-// static_cast<long>(std::floor(v)), without the call into libm that
-// std::floor is on baseline x86-64 (no SSE4.1 rounding instruction):
-// truncation, one step down for a negative fraction. The same value for
-// every |v| < 2^63 (doubles past 2^52 are whole numbers, so the compare is
-// exact); beyond, and for NaN, both give the conversion's LONG_MIN.
-long floor_to_long(double v) {
-  const long t = static_cast<long>(v);
-  return static_cast<double>(t) > v && t != std::numeric_limits<long>::min() ? t - 1 : t;
-}
 
 std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];

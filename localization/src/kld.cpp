@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "floor_to_long.h"
+
 namespace localization {
 
 double kld_sample_bound(std::size_t k, double epsilon, double z) {
@@ -18,7 +20,7 @@ BinCounter::BinCounter(double bin_size_xy, double bin_size_theta)
 
 void BinCounter::add(double x, double y, double theta) {
   // 24 bits per axis: bins of 0.5 m cover +-4000 km, plenty for any map.
-  auto bits = [](double v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v)) & 0xFFFFFF); };
+  auto bits = [](double v) { return static_cast<std::uint64_t>(floor_to_long(v) & 0xFFFFFF); };
   keys_.push_back(bits(x * inverse_xy_) << 40 | bits(y * inverse_xy_) << 16 | (bits(theta * inverse_theta_) & 0xFFFF));
 }
 

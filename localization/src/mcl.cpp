@@ -15,6 +15,7 @@
 #include "localization/sensor/occluded_beams.h"
 #include "localization/thread_pool.h"
 #include "world/distance_field.h"
+#include "world/portable_math.h"
 #include "world/random.h"
 
 namespace localization {
@@ -588,21 +589,27 @@ bool Mcl::tracking_one_hypothesis() const {
   // well-tracked cluster for hundreds of scans.
   const std::size_t kept = particles_.size() - injected_;
   if (kept == 0) return false;
-  ParticleSet hypotheses;
-  hypotheses.resize(kept);
-  for (std::size_t i = 0; i < kept; ++i) {
-    hypotheses.x[i] = particles_.x[i];
-    hypotheses.y[i] = particles_.y[i];
-    hypotheses.theta[i] = particles_.theta[i];
-    hypotheses.log_weight[i] = particles_.log_weight[i];
-  }
-  if (!std::isfinite(hypotheses.normalize())) return false;
-  // Without injected samples these are particles_' poses, which the
-  // estimate after this update groups again: grouped once (summary_).
-  const std::vector<double> w = hypotheses.weights();
+  // The kept samples' weights normalised among themselves: the values of
+  // ParticleSet::normalize and weights() on a copy of them.
+  std::vector<double> w(particles_.log_weight.begin(), particles_.log_weight.begin() + static_cast<std::ptrdiff_t>(kept));
+  const double total = log_sum_exp(w);
+  if (!std::isfinite(total)) return false;
+  for (double& l : w) l = std::isnan(l) ? kMinusInf : l - total;
+  world::portable_exp(w.data(), kept, w.data());
   const double bin_xy = config_.cluster_bin_size_xy, bin_theta = config_.cluster_bin_size_theta;
-  const HeaviestCluster c = injected_ == 0 ? heaviest_cluster(hypotheses, w, summary_.members(particles_, bin_xy, bin_theta))
-                                           : heaviest_cluster(hypotheses, w, cluster_members(hypotheses, bin_xy, bin_theta));
+  HeaviestCluster c;
+  if (injected_ == 0) {
+    // All of particles_' poses, which the estimate after this update groups
+    // again: grouped once (summary_).
+    c = heaviest_cluster(particles_, w, summary_.members(particles_, bin_xy, bin_theta));
+  } else {
+    ParticleSet hypotheses;
+    hypotheses.x.assign(particles_.x.begin(), particles_.x.begin() + static_cast<std::ptrdiff_t>(kept));
+    hypotheses.y.assign(particles_.y.begin(), particles_.y.begin() + static_cast<std::ptrdiff_t>(kept));
+    hypotheses.theta.assign(particles_.theta.begin(), particles_.theta.begin() + static_cast<std::ptrdiff_t>(kept));
+    hypotheses.log_weight.assign(kept, 0.0);  // unread: the grouping reads the poses
+    c = heaviest_cluster(hypotheses, w, cluster_members(hypotheses, bin_xy, bin_theta));
+  }
   if (c.weight < kConvergedClusterWeight) return false;
   return std::sqrt(std::max(0.0, c.position_variance)) < config_.tempering_min_spread;
 }
@@ -673,24 +680,26 @@ void Mcl::resample() {
     return std::min(n, static_cast<std::size_t>(std::floor(random_probability * static_cast<double>(n) + rounding)));
   };
   std::size_t count = config_.kld.enabled ? config_.min_particles : particles_.size();
+  std::vector<std::size_t> drawn;
   if (config_.kld.enabled) {
     // Grow the count until it covers the KLD bound of the bins its own draw
-    // occupies (uniform samples each count as a new bin).
+    // occupies (uniform samples each count as a new bin). The last draw is
+    // the one kept.
     BinCounter bins(config_.kld.bin_size_xy, config_.kld.bin_size_theta);
     for (;;) {
       const std::size_t randoms = random_count(count);
       bins.clear();
-      for (std::size_t i : low_variance_indices(w, count - randoms, offset))
-        bins.add(particles_.x[i], particles_.y[i], particles_.theta[i]);
+      drawn = low_variance_indices(w, count - randoms, offset);
+      for (std::size_t i : drawn) bins.add(particles_.x[i], particles_.y[i], particles_.theta[i]);
       const double bound = kld_sample_bound(bins.count() + randoms, config_.kld.error, config_.kld.quantile);
       const std::size_t needed = static_cast<std::size_t>(std::min<double>(
           static_cast<double>(config_.max_particles), std::max<double>(static_cast<double>(config_.min_particles), std::ceil(bound))));
       if (needed <= count) break;
       count = needed;
     }
+  } else {
+    drawn = low_variance_indices(w, count - random_count(count), offset);
   }
-  const std::size_t randoms = random_count(count);
-  const std::vector<std::size_t> drawn = low_variance_indices(w, count - randoms, offset);
   ParticleSet next;
   next.resize(count);
   for (std::size_t k = 0; k < drawn.size(); ++k) {

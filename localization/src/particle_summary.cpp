@@ -1,5 +1,7 @@
 #include "localization/particle_summary.h"
 
+#include <emmintrin.h>  // SSE2: every x86-64
+
 #include <cmath>
 #include <cstring>
 
@@ -100,19 +102,29 @@ double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::
     }
     have_pose_trig_ = true;
   }
-  // Pose2::transform_point and Eigen's norm written out, term for term;
-  // the distances in a loop of their own, which vectorizes (this file is
-  // built without errno for sqrt, see CMakeLists.txt: the same correctly
-  // rounded square roots), and the sum in order.
+  // Pose2::transform_point and Eigen's norm written out, term for term,
+  // two particles per SSE2 step (each lane the same IEEE operations, the
+  // roots correctly rounded), and the sum in order, one add after the
+  // other: it overlaps the next pair's roots, where a loop of its own
+  // waited on all of them.
   const double tx = motion.x, ty = motion.y, rx = reference.x(), ry = reference.y();
-  distance_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = (p.x[i] + cos_[i] * tx - sin_[i] * ty) - rx;
-    const double dy = (p.y[i] + sin_[i] * tx + cos_[i] * ty) - ry;
-    distance_[i] = std::sqrt(dx * dx + dy * dy);
-  }
+  const double *x = p.x.data(), *y = p.y.data(), *c = cos_.data(), *s = sin_.data(), *w = weight_.data();
   double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) sum += weight_[i] * distance_[i];
+  std::size_t i = 0;
+  const __m128d vtx = _mm_set1_pd(tx), vty = _mm_set1_pd(ty), vrx = _mm_set1_pd(rx), vry = _mm_set1_pd(ry);
+  for (; i + 2 <= n; i += 2) {
+    const __m128d ci = _mm_loadu_pd(c + i), si = _mm_loadu_pd(s + i);
+    const __m128d dx = _mm_sub_pd(_mm_sub_pd(_mm_add_pd(_mm_loadu_pd(x + i), _mm_mul_pd(ci, vtx)), _mm_mul_pd(si, vty)), vrx);
+    const __m128d dy = _mm_sub_pd(_mm_add_pd(_mm_add_pd(_mm_loadu_pd(y + i), _mm_mul_pd(si, vtx)), _mm_mul_pd(ci, vty)), vry);
+    const __m128d weighted = _mm_mul_pd(_mm_loadu_pd(w + i), _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy))));
+    sum += _mm_cvtsd_f64(weighted);
+    sum += _mm_cvtsd_f64(_mm_unpackhi_pd(weighted, weighted));
+  }
+  for (; i < n; ++i) {
+    const double dx = (x[i] + c[i] * tx - s[i] * ty) - rx;
+    const double dy = (y[i] + s[i] * tx + c[i] * ty) - ry;
+    sum += w[i] * std::sqrt(dx * dx + dy * dy);
+  }
   return sum;
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
+#include <tuple>
 
 #include "localization/kld.h"
 
@@ -98,6 +100,27 @@ TEST(Kld, BinCounterCountsDistinctBins) {
   EXPECT_EQ(b.count(), 4u);
   b.clear();
   EXPECT_EQ(b.count(), 0u);
+}
+
+// The bins are std::floor's, on both sides of zero and on the edges.
+TEST(Kld, BinCounterBinsAreFloorsOnBothSidesAndOnTheEdges) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int round = 0; round < 200; ++round) {
+    BinCounter b(0.5, 0.25);
+    std::set<std::tuple<long, long, long>> plain;
+    for (int i = 0; i < 300; ++i) {
+      // Every third value a whole number of bins, -0 among them.
+      const bool edge = i % 3 == 0;
+      const double x = edge ? 0.5 * std::round(6.0 * u(rng)) : 3.0 * u(rng);
+      const double y = i % 7 == 0 ? -0.0 : 3.0 * u(rng);
+      const double t = edge ? 0.25 * std::round(12.0 * u(rng)) : M_PI * u(rng);
+      b.add(x, y, t);
+      plain.insert({static_cast<long>(std::floor(x * 2.0)), static_cast<long>(std::floor(y * 2.0)),
+                    static_cast<long>(std::floor(t * 4.0))});
+    }
+    ASSERT_EQ(b.count(), plain.size()) << "round " << round;
+  }
 }
 
 }  // namespace

@@ -64,7 +64,6 @@ class ParticleSummary {
   // the heading as Pose2 normalises it (while the poses stay).
   bool have_weights_ = false, have_pose_trig_ = false;
   std::vector<double> weight_, cos_, sin_;
-  std::vector<double> distance_;  // scratch
 };
 
 }  // namespace localization
