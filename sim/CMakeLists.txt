@@ -20,6 +20,7 @@ add_library(sim
   src/coverage_route.cpp
   src/obstacle_path.cpp
   src/convex_pieces.cpp
+  src/static_ray_index.cpp
   src/physics.cpp
   src/simulator.cpp
   src/example_scenes.cpp

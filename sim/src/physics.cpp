@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim/convex_pieces.h"
+#include "static_ray_index.h"
 #include "world/geometry.h"
 
 namespace sim {
@@ -57,6 +58,7 @@ Physics::Physics(const world::WorldGeometry& world, const RobotConfig& robot,
       walls->CreateFixture(&shape, 0.0f);
       ++static_pieces_;
     }
+  walls_index_ = std::make_unique<StaticRayIndex>(*walls);
 
   b2BodyDef robot_def;
   robot_def.type = b2_dynamicBody;
@@ -84,10 +86,12 @@ Physics::Physics(const world::WorldGeometry& world, const RobotConfig& robot,
       b2CircleShape c;
       c.m_radius = static_cast<float>(o.radius);
       body->CreateFixture(&c, 1.0f);
+      obstacle_reach_.push_back(o.radius);
     } else {
       b2PolygonShape box;
       box.SetAsBox(static_cast<float>(0.5 * o.size.x()), static_cast<float>(0.5 * o.size.y()));
       body->CreateFixture(&box, 1.0f);
+      obstacle_reach_.push_back(0.5 * o.size.norm());
     }
     obstacles_.push_back(body);
   }
@@ -134,6 +138,30 @@ std::optional<double> Physics::cast_ray(const Eigen::Vector2d& origin, const Eig
                                         double max_range) const {
   assert(max_range > 0.0);
   ++rays_cast_;
+  const Eigen::Vector2d end = origin + max_range * direction;
+  ClosestHitFold fold;
+  fold.input = {to_b2(origin), to_b2(end), 1.0f};
+  // The few moving obstacles first (a near one ends the walls' grid walk
+  // sooner), each unless the ray misses a grown box around it, so that it
+  // could not have hit. The robot's disc is never tested: the tree query's
+  // callback filters it out without clipping the ray, so it cannot change
+  // the answer. Why this is the tree query's answer: static_ray_index.cpp.
+  const RaySegment ray(fold.input);
+  for (std::size_t i = 0; i < obstacles_.size() && !fold.done(); ++i) {
+    const b2Body* o = obstacles_[i];
+    const double reach = obstacle_reach_[i] + kRayBoxMargin;
+    const b2Vec2 c = o->GetPosition();
+    if (ray.meets({c.x - reach, c.y - reach, c.x + reach, c.y + reach}, fold.input.maxFraction))
+      fold.test(*o->GetFixtureList()->GetShape(), o->GetTransform());
+  }
+  if (!fold.done()) walls_index_->cast(ray, fold);
+  if (!fold.hit) return std::nullopt;
+  return static_cast<double>(fold.input.maxFraction) * max_range;
+}
+
+std::optional<double> Physics::cast_ray_reference(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                                                  double max_range) const {
+  assert(max_range > 0.0);
   ClosestHit hit(robot_);
   const Eigen::Vector2d end = origin + max_range * direction;
   world_->RayCast(&hit, to_b2(origin), to_b2(end));

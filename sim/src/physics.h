@@ -3,7 +3,8 @@
 // folder). One static body holds every wall, box and polygon piece; the
 // robot is a dynamic disc driven by setting its velocity each step (lateral
 // friction: it never slides sideways by itself); moving obstacles are
-// kinematic bodies. Top-down world: no gravity.
+// kinematic bodies. Top-down world: no gravity. Ray casts find the walls
+// through a grid of their own (static_ray_index.h), not Box2D's tree.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -18,6 +19,8 @@ class b2World;
 class b2Body;
 
 namespace sim {
+
+class StaticRayIndex;
 
 class Physics {
  public:
@@ -39,8 +42,19 @@ class Physics {
 
   // Metres from `origin` along the unit vector `direction` (world frame) to
   // the first surface other than the robot's own, or nothing within max_range.
+  // Bit for bit what cast_ray_reference returns, except possibly when two
+  // surfaces are hit at the same point to within float rounding (where an
+  // obstacle's outline crosses a wall's face, or a corner where pieces meet):
+  // then the two may return different ones of the two hits, an ulp or so of
+  // the float fraction apart (under 1e-6 m at 8 m), as the tree's answer
+  // there depends on the order it visits them in.
   std::optional<double> cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
                                  double max_range) const;
+  // The same query through Box2D's dynamic tree (b2World::RayCast with a
+  // closest-hit callback that filters out the robot): the oracle for
+  // cast_ray in tests and its baseline in benchmarks. Not counted in rays_cast.
+  std::optional<double> cast_ray_reference(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                                           double max_range) const;
   std::uint64_t rays_cast() const { return rays_cast_; }
   std::size_t static_piece_count() const { return static_pieces_; }
 
@@ -48,6 +62,8 @@ class Physics {
   std::unique_ptr<b2World> world_;
   b2Body* robot_ = nullptr;
   std::vector<b2Body*> obstacles_;
+  std::vector<double> obstacle_reach_;  // metres from each obstacle's centre to its farthest point
+  std::unique_ptr<StaticRayIndex> walls_index_;
   float step_s_;
   std::size_t static_pieces_ = 0;
   mutable std::uint64_t rays_cast_ = 0;

@@ -14,6 +14,9 @@ add_executable(sim_tests
   path_planner_test.cpp
   coverage_route_test.cpp
   calibration_drive_test.cpp
+  physics_ray_cast_test.cpp
 )
+# physics.h (sim's private Box2D wrapper, no Box2D types in it) for the ray-cast oracle test.
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 target_link_libraries(sim_tests PRIVATE sim test_common GTest::gtest_main GTest::gmock)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
