@@ -1,12 +1,16 @@
 #include "localization/estimate.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <memory>
 #include <numeric>
 
-#include "floor_to_long.h"
 #include "localization/particles.h"
+#include "world/cpu_features.h"
 
 namespace localization {
 
@@ -73,7 +77,10 @@ class BinIndex {
   explicit BinIndex(std::size_t expected) {
     std::size_t capacity = 16;
     while (capacity < 2 * expected) capacity *= 2;
-    slots_.assign(capacity, Slot{});
+    // All bits set is an empty slot: one memset, not a store per slot (a
+    // tenth of a tracked set's grouping).
+    slots_.reset(new Slot[capacity]);
+    std::memset(slots_.get(), 0xFF, capacity * sizeof(Slot));
     mask_ = capacity - 1;
   }
   // The index of `k`, adding it as keys.size() when new.
@@ -105,8 +112,8 @@ class BinIndex {
  private:
   static constexpr std::uint32_t kNoBin = 0xFFFFFFFFu;  // fewer bins than particles, and sets hold < 2^32
   struct Slot {
-    std::uint32_t index = kNoBin;
-    std::uint32_t tag = 0;
+    std::uint32_t index;  // kNoBin: empty
+    std::uint32_t tag;
   };
   static std::uint64_t hash(const BinKey& k) {
     // The fields' products mixed by splitmix64's finaliser: the tag's high
@@ -120,9 +127,45 @@ class BinIndex {
     h *= 0x94D049BB133111EBULL;
     return h ^ (h >> 31);
   }
-  std::vector<Slot> slots_;
+  std::unique_ptr<Slot[]> slots_;
   std::size_t mask_ = 0;
 };
+
+// Each particle's bin coordinates as whole doubles: floor(x / bin_xy),
+// floor(y / bin_xy), floor((theta + pi) / bin_theta). The divisions were a
+// third of a tracked set's grouping; with AVX2 four go at a time (vdivpd
+// and vroundpd are IEEE's correctly rounded division and std::floor, the
+// same values), else libm's floor after each.
+void bin_coordinates_portable(const ParticleSet& p, double bin_xy, double bin_theta, std::size_t begin, double* bx,
+                              double* by, double* bt) {
+  for (std::size_t i = begin; i < p.size(); ++i) {
+    bx[i] = std::floor(p.x[i] / bin_xy);
+    by[i] = std::floor(p.y[i] / bin_xy);
+    bt[i] = std::floor((p.theta[i] + M_PI) / bin_theta);
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void bin_coordinates_avx2(const ParticleSet& p, double bin_xy, double bin_theta,
+                                                          double* bx, double* by, double* bt) {
+  constexpr int kFloor = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+  const __m256d size_xy = _mm256_set1_pd(bin_xy), size_theta = _mm256_set1_pd(bin_theta), pi = _mm256_set1_pd(M_PI);
+  std::size_t i = 0;
+  for (; i + 4 <= p.size(); i += 4) {
+    _mm256_storeu_pd(bx + i, _mm256_round_pd(_mm256_div_pd(_mm256_loadu_pd(&p.x[i]), size_xy), kFloor));
+    _mm256_storeu_pd(by + i, _mm256_round_pd(_mm256_div_pd(_mm256_loadu_pd(&p.y[i]), size_xy), kFloor));
+    _mm256_storeu_pd(bt + i, _mm256_round_pd(_mm256_div_pd(_mm256_add_pd(_mm256_loadu_pd(&p.theta[i]), pi), size_theta), kFloor));
+  }
+  bin_coordinates_portable(p, bin_xy, bin_theta, i, bx, by, bt);
+}
+#endif
+
+void bin_coordinates(const ParticleSet& p, double bin_xy, double bin_theta, double* bx, double* by, double* bt) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (world::cpu_has_avx2()) return bin_coordinates_avx2(p, bin_xy, bin_theta, bx, by, bt);
+#endif
+  bin_coordinates_portable(p, bin_xy, bin_theta, 0, bx, by, bt);
+}
 
 std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -145,11 +188,14 @@ ClusterMembers cluster_members(const ParticleSet& p, double bin_xy, double bin_t
   // below is symmetric. (A heading below -pi gives a negative index, whose
   // neighbours wrap into [0, theta_bins) while theirs do not lead back.)
   bool symmetric = true;
+  std::vector<double> bins(3 * p.size());
+  double *bx = bins.data(), *by = bx + p.size(), *bt = by + p.size();
+  bin_coordinates(p, bin_xy, bin_theta, bx, by, bt);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    long t = floor_to_long((p.theta[i] + M_PI) / bin_theta);
+    long t = static_cast<long>(bt[i]);
     if (t < 0 || t >= theta_bins) t %= theta_bins;  // headings in [-pi, pi) need no division
     symmetric = symmetric && t >= 0;
-    const BinKey k{floor_to_long(p.x[i] / bin_xy), floor_to_long(p.y[i] / bin_xy), t};
+    const BinKey k{static_cast<long>(bx[i]), static_cast<long>(by[i]), t};
     // A tracked set's neighbours in index order mostly share a bin.
     bin_of_particle[i] = i > 0 && k == keys[bin_of_particle[i - 1]] ? bin_of_particle[i - 1] : bin_of_key.insert(k, keys);
   }
@@ -190,6 +236,11 @@ ClusterMembers cluster_members(const ParticleSet& p, double bin_xy, double bin_t
     ++sizes[cluster];
   }
   ClusterMembers members(sizes.size());
+  if (sizes.size() == 1) {  // a tracked set, often: every particle
+    members[0].resize(p.size());
+    std::iota(members[0].begin(), members[0].end(), std::size_t{0});
+    return members;
+  }
   for (std::size_t c = 0; c < sizes.size(); ++c) members[c].reserve(sizes[c]);
   for (std::size_t i = 0; i < p.size(); ++i) members[bin_of_particle[i]].push_back(i);
   return members;
