@@ -77,6 +77,28 @@ TEST(LowVariance, TheTextbookLoopsIndices) {
   }
 }
 
+// Filter-sized sets: thousands of particles, weights from tracked (a few
+// carry most) to flat, counts above and below the size, offsets at 0 and
+// near 1; and weights the fast search does not take (negative, inf).
+TEST(LowVariance, TheTextbookLoopsIndicesOnFilterSizedSets) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<double> w(1 + static_cast<std::size_t>(u(rng) * 6000.0));
+    const double spread = trial % 4 == 0 ? 0.0 : trial % 4 == 1 ? 2.0 : 40.0;
+    for (double& x : w) x = trial % 7 == 0 && u(rng) < 0.3 ? 0.0 : std::exp(-spread * u(rng));
+    if (trial % 11 == 0) w.assign(w.size(), 1.0 / static_cast<double>(w.size()));  // just resampled: all equal
+    if (std::all_of(w.begin(), w.end(), [](double x) { return x == 0.0; })) w.front() = 1.0;
+    const std::size_t count = trial % 3 == 0 ? w.size() : 1 + static_cast<std::size_t>(u(rng) * 8000.0);
+    const double offset = trial % 13 == 0 ? 0.0 : trial % 13 == 1 ? std::nextafter(1.0, 0.0) : u(rng);
+    ASSERT_EQ(low_variance_indices(w, count, offset), textbook_indices(w, count, offset)) << "trial " << trial;
+  }
+  for (double odd : {-0.25, HUGE_VAL}) {
+    std::vector<double> w{0.5, odd, 0.25, 1.0};
+    EXPECT_EQ(low_variance_indices(w, 9, 0.4), textbook_indices(w, 9, 0.4)) << odd;
+  }
+}
+
 TEST(SelectiveResampling, BelowTheFractionOnly) {
   EXPECT_TRUE(needs_resampling(40.0, 100, 0.5));
   EXPECT_FALSE(needs_resampling(60.0, 100, 0.5));
