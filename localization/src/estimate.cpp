@@ -1,6 +1,8 @@
 #include "localization/estimate.h"
 
+#if defined(__x86_64__)
 #include <immintrin.h>
+#endif
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // truncation, one step down for a negative fraction. The same value for
 // every |v| < 2^63 (doubles past 2^52 are whole numbers, so the compare is
 // exact); beyond, and for NaN, both give the conversion's LONG_MIN. Used
-// per particle by the estimate's and KLD's bins.
+// per particle by KLD's bins.
 
 #include <limits>
 
