@@ -56,19 +56,22 @@ class SnapshotPainter {
   cv::Mat draw(const SnapshotInput& input);
 
  private:
-  // The picture of the layers below the localizer's own, with what it was drawn from.
-  struct Layers {
+  // Each kept picture with what it was drawn from.
+  struct StillLayers {  // the map and the furniture
     std::optional<world::MapCanvas> canvas;
     const world::OccupancyGrid* map = nullptr;
     const world::WorldGeometry* geometry = nullptr;
+  };
+  struct MomentLayers {  // the still layers with the cameras and the true path
+    std::optional<world::MapCanvas> canvas;
     std::vector<CameraView> cameras;
     bool has_truth = false;
     std::vector<Eigen::Vector2d> true_path;
   };
   const world::MapCanvas& shared_layers(const SnapshotInput& input);
   double ppm_;
-  Layers still_;   // the map and the furniture
-  Layers moment_;  // still_ with the cameras and the true path
+  StillLayers still_;
+  MomentLayers moment_;
 };
 
 }  // namespace scenarios
