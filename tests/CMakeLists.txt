@@ -23,6 +23,10 @@ foreach(dir world localization cameras sim sim_logs scenarios tools)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The golden-run hashes (the dsmcl command on every shipped scenario and log).
+if("tools" IN_LIST DSMCL_COMPONENTS)
+  add_subdirectory(golden)
+endif()
 # The fuzz targets on their committed corpus and regressions (fuzz/CMakeLists.txt).
 if("scenarios" IN_LIST DSMCL_COMPONENTS)
   add_subdirectory(fuzz)
