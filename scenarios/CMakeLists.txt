@@ -4,6 +4,9 @@ add_library(scenarios
   src/recorder.cpp
   src/snapshot.cpp
   src/scenario.cpp
+  src/log_source.cpp
+  src/run_loop.cpp
+  src/run_consumers.cpp
   src/runner.cpp
   src/run_outputs.cpp
   src/camera_input.cpp

@@ -151,10 +151,9 @@ cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenar
     const Eigen::Vector3d sigma(0.05, 0.05, 0.02);
     localizer->initialize_gaussian(first->pose, sigma.cwiseProduct(sigma).asDiagonal());
   }
-  std::printf("dsmcl calibrate: %s (%zu camera lines), pose source %s\n", o.log.c_str(),
-              player.pixel_detections().size(), o.pose_source.c_str());
-  const scenarios::Collection c =
-      scenarios::collect_from_log(player, player.pixel_detections(), sizes, opt, std::move(localizer));
+  std::printf("dsmcl calibrate: %s (%zu camera lines), pose source %s\n", o.log.c_str(), player.stats().camera_lines,
+              o.pose_source.c_str());
+  const scenarios::Collection c = scenarios::collect_from_log(player, sizes, opt, std::move(localizer));
   return scenarios::calibrate_collection(c, {}, nullptr, opt, o.log);
 }
 

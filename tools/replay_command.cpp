@@ -1,5 +1,7 @@
 // `dsmcl replay`: the localizers of the simulator runs, unchanged, on a real
-// log (CARMEN text log or ROS 1 bag) against a map_server map.
+// log (CARMEN text log or ROS 1 bag) against a map_server map: the flags
+// become a scenario with a log source (scenarios::log_scenario), run by the
+// same loop as `dsmcl run`.
 
 #include <algorithm>
 #include <cmath>
@@ -11,16 +13,12 @@
 #include <sstream>
 
 #include "commands.h"
-#include "cameras/calibration_file.h"
 #include "interrupt.h"
-#include "scenarios/camera_pipeline.h"
+#include "scenarios/log_source.h"
 #include "scenarios/overrides.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
-#include "sim/logs/carmen_log.h"
-#include "sim/logs/ros_bag_player.h"
 #include "world/input_error.h"
-#include "world/map_server.h"
 #include "world/yaml_reader.h"
 
 namespace fs = std::filesystem;
@@ -40,76 +38,16 @@ world::YamlNode options_node(const std::vector<std::string>& kvs) {
   return world::YamlNode::load_string(text.empty() ? "{}" : text, "--log-option");
 }
 
-// Opens the player; `counters` gets what it had to fix in the log (stamps
-// that went backwards, corrupt lines), for summary.json; `camera_lines` the
-// log's CAMDET / CAMNODET lines (a CARMEN log's; a bag has none).
-std::unique_ptr<sim::MeasurementSource> open_log(const ReplayCommandOptions& o,
-                                                 const std::vector<world::Measurement>** stream,
-                                                 std::map<std::string, double>& counters,
-                                                 std::vector<sim::PixelDetection>& camera_lines) {
-  const world::YamlNode opts = options_node(o.log_options);
-  // Injected odometry faults are drawn from the run's seed.
-  const std::uint64_t seed = static_cast<std::uint64_t>(o.seed.value_or(1));
-  if (fs::path(o.log).extension() == ".bag") {
-    if (!o.calibration.empty())
-      throw world::InputError("--calibration", 0, o.calibration,
-                              "camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
-    sim::RosBagOptions bag_options = sim::load_ros_bag_options(opts);
-    bag_options.odometry_faults_seed = seed;
-    auto p = std::make_unique<sim::RosBagPlayer>(o.log, bag_options);
-    *stream = &p->measurements();
-    counters["log_reordered_measurements"] = static_cast<double>(p->stats().reordered);
-    counters["log_record_time_steps_back"] = static_cast<double>(p->stats().record_time_steps_back);
-    counters["log_odometry_interpolated"] = static_cast<double>(p->stats().odometry_interpolated);
-    if (bag_options.odometry_faults.any()) {
-      counters["log_odometry_faulty"] = static_cast<double>(p->stats().odometry_faulty);
-      counters["log_odometry_dropped"] = static_cast<double>(p->stats().odometry_dropped);
-    }
-    return p;
-  }
-  sim::CarmenLogOptions carmen_options = sim::load_carmen_log_options(opts);
-  carmen_options.odometry_faults_seed = seed;
-  auto p = std::make_unique<sim::CarmenLogPlayer>(o.log, carmen_options);
-  *stream = &p->measurements();
-  counters["log_stamps_adjusted"] = static_cast<double>(p->stats().stamps_adjusted);
-  counters["log_scan_stamps_adjusted"] = static_cast<double>(p->stats().scan_stamps_adjusted);
-  counters["log_corrupt_lines_skipped"] = static_cast<double>(p->stats().corrupt_lines);
-  camera_lines = p->pixel_detections();
-  std::stable_sort(camera_lines.begin(), camera_lines.end(),
-                   [](const sim::PixelDetection& a, const sim::PixelDetection& b) { return a.stamp < b.stamp; });
-  counters["log_camera_lines"] = static_cast<double>(camera_lines.size());
-  if (carmen_options.odometry_faults.any()) {
-    counters["log_odometry_faulty"] = static_cast<double>(p->stats().odometry_faulty);
-    counters["log_odometry_dropped"] = static_cast<double>(p->stats().odometry_dropped);
-  }
-  return p;
-}
-
 // --init TEXT: global | first | x,y,theta (the init block of a file is
-// scenarios::parse_init's).
-scenarios::InitSpec parse_init_option(const std::string& text, const std::vector<world::Measurement>& stream) {
+// scenarios::parse_init's; `first` is resolved when the log is opened).
+scenarios::InitSpec parse_init_option(const std::string& text) {
   scenarios::InitSpec init;
   if (text == "global") return init;
-  init.mode = scenarios::InitSpec::Mode::kPose;
   if (text == "first") {
-    // The filter starts at the first measurement and applies all odometry
-    // from there, so start it at the first reference pose moved back by the
-    // odometry before it: the Intel log drives 0.6 m before its first scan
-    // (and first reference pose), which the filter otherwise added on top.
-    const world::OdometryReading* first_odometry = nullptr;
-    const world::OdometryReading* last_odometry = nullptr;
-    for (const auto& m : stream) {
-      if (auto* od = std::get_if<world::OdometryReading>(&m)) {
-        if (!first_odometry) first_odometry = od;
-        last_odometry = od;
-      } else if (auto* gt = std::get_if<world::GroundTruth>(&m)) {
-        init.pose = gt->pose;
-        if (first_odometry) init.pose = gt->pose.compose(first_odometry->pose.between(last_odometry->pose).inverse());
-        return init;
-      }
-    }
-    throw world::InputError("--init", 0, "first", "the log has no reference poses (use global or x,y,theta)");
+    init.mode = scenarios::InitSpec::Mode::kFirstReference;
+    return init;
   }
+  init.mode = scenarios::InitSpec::Mode::kPose;
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -143,12 +81,6 @@ std::string opt_text(const std::optional<double>& v, const char* fmt) {
 }  // namespace
 
 int run_replay_command(const ReplayCommandOptions& o) {
-  scenarios::Scenario s;
-  s.file = o.log;
-  s.name = fs::path(o.log).stem().string();
-  s.seed = o.seed.value_or(1);
-  s.map = std::make_shared<const world::OccupancyGrid>(world::load_map_server(o.map));
-
   // The localizer: one entry of a scenario's localizers list, with --set overrides.
   YAML::Node tree = o.localizer.empty() ? YAML::Node(YAML::NodeType::Map) : world::YamlNode::load_file(o.localizer).raw();
   std::vector<scenarios::Override> overrides;
@@ -156,61 +88,41 @@ int run_replay_command(const ReplayCommandOptions& o) {
   scenarios::apply_overrides(tree, overrides);
   // Without --localizer every key comes from --set (or is a default).
   const std::string localizer_source = o.localizer.empty() ? "--set" : o.localizer;
-  const world::YamlNode node(tree, localizer_source, "");
-  // The scenario loader's parser for one localizers entry: name checked,
-  // config validated, the file's own init block read the same way.
-  scenarios::LocalizerSpec spec;
+  const world::YamlNode localizer(tree, localizer_source, "");
+
+  // A run over a log is a scenario with a log source: the same one a file's `source:` section describes.
+  scenarios::LogRunRequest request;
+  request.name = fs::path(o.log).stem().string();
+  request.seed = o.seed.value_or(1);
+  request.source = scenarios::make_log_source(o.log, o.map, options_node(o.log_options), o.calibration);
+  request.localizer = &localizer;
+  // --init replaces the localizer file's init block (a command-line choice
+  // wins, as --set does); without either the filter starts global.
+  if (!o.init.empty()) request.init = parse_init_option(o.init);
+  request.snapshot_interval_s = o.snapshot_interval;
+  scenarios::Scenario s;
   try {
-    spec = scenarios::parse_localizer(node, *s.map, scenarios::InitSpec{}, std::string("mcl"));
+    s = scenarios::log_scenario(request);
   } catch (const world::InputError& e) {
     throw scenarios::blame_override(e, overrides, localizer_source);
   }
+  const scenarios::InitSpec& init = s.localizers.front().init;
+  if (init.mode == scenarios::InitSpec::Mode::kPose && !s.map->is_free(init.pose.translation()))
+    throw world::InputError("--init", 0, o.init, "the start pose is not on free space of the map");
 
   scenarios::RunOptions ro;
   ro.out_dir = o.out_dir;
   ro.overwrite = o.overwrite;
   ro.progress = !o.quiet;
   scenarios::check_out_dir(ro);  // before reading a log that may take seconds
-
-  // Camera detections need the cameras that turn the log's pixels into floor
-  // positions: a calibration file (dsmcl calibrate).
-  const bool uses_cameras = spec.cameras.positive || spec.cameras.negative;
-  if (uses_cameras && o.calibration.empty())
-    throw world::InputError(localizer_source, 0, "camera_detections",
-                            "weighing camera detections needs --calibration FILE (the cameras of the log's CAMDET lines)");
-  std::optional<cameras::CalibrationFile> calibration;
-  if (!o.calibration.empty()) calibration = cameras::load_calibration_file(o.calibration);
-
-  const std::vector<world::Measurement>* stream = nullptr;
-  std::map<std::string, double> counters;
-  std::vector<sim::PixelDetection> camera_lines;
-  std::unique_ptr<sim::MeasurementSource> source = open_log(o, &stream, counters, camera_lines);
-  if (stream->empty()) throw world::InputError(o.log, 0, "", "the log holds no measurements");
-  std::optional<scenarios::CameraPipeline> cameras;
-  if (calibration) {
-    for (const auto& line : camera_lines)
-      if (!calibration->find(line.camera_id))
-        throw world::InputError(o.calibration, 0, line.camera_id,
-                                "the log has camera lines of this camera, which the calibration file does not name");
-    cameras.emplace(*calibration, s.map);
-  }
-  // --init replaces the localizer file's init block (a command-line choice
-  // wins, as --set does); without either the filter starts global.
-  if (!o.init.empty()) spec.init = parse_init_option(o.init, *stream);
-  if (spec.init.mode == scenarios::InitSpec::Mode::kPose && !s.map->is_free(spec.init.pose.translation()))
-    throw world::InputError("--init", 0, o.init, "the start pose is not on free space of the map");
-  s.localizers.push_back(spec);
-  s.duration_s = world::stamp_of(stream->back()) - world::stamp_of(stream->front());
-  s.outputs.snapshot_interval_s = o.snapshot_interval;
-
-  ro.summary_numbers = counters;
-  std::printf("dsmcl replay: %s on %s (%zu measurements, %.0f s) -> %s\n", source->description().c_str(),
-              o.map.c_str(), stream->size(), s.duration_s, o.out_dir.c_str());
+  scenarios::OpenedLog log = scenarios::open_log(s);
+  std::printf("dsmcl replay: %s on %s (%zu measurements, %.0f s) -> %s\n", log.source->description().c_str(),
+              o.map.c_str(), log.stream->size(), s.duration_s, o.out_dir.c_str());
   std::fflush(stdout);
   ro.stop = install_interrupt_handlers();
-  const scenarios::RunResult r =
-      scenarios::run_source(*source, s, ro, cameras ? &*cameras : nullptr, cameras ? &camera_lines : nullptr);
+  const scenarios::RunResult r = scenarios::run_log(s, log, ro);
   if (r.interrupted) return report_interrupted(r);
+  const scenarios::LocalizerSpec& spec = s.localizers.front();
   const auto& x = r.summaries.at(0);
   const auto percent = [](const std::optional<double>& v) {
     return opt_text(v ? std::optional<double>(100.0 * *v) : std::nullopt, "%.1f %%");

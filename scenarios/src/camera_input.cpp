@@ -20,8 +20,9 @@ void RecentDetections::drop_before(double t) {
 }
 
 CameraInput::CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec,
-                         sim::CarmenLogWriter* log, OnlineCalibration* online)
-    : cameras_(cameras), locs_(locs), rec_(rec), log_(log), online_(online) {
+                         OnlineCalibration* online, const RunWindow& window, StageClock& clock, double& localizers_s)
+    : cameras_(cameras), locs_(locs), rec_(rec), online_(online), window_(window), clock_(clock),
+      localizers_s_(localizers_s) {
   // Online calibration pairs come from the first localizer that weighs
   // camera detections (the one the cameras are for), else the first.
   for (std::size_t i = 0; i < locs.size(); ++i)
@@ -31,10 +32,24 @@ CameraInput::CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& loc
     }
 }
 
-void CameraInput::on_frame(const std::string& camera, double capture,
-                           const std::optional<cameras::MarkerDetection>& marker, double stamp, double rel) {
-  record_line(camera, capture, marker);
+void CameraInput::consume(const world::Measurement& m) {
+  if (const auto* o = std::get_if<world::MarkerObservation>(&m)) {
+    on_observation(*o);
+    clock_.lap(localizers_s_);
+    return;
+  }
+  if (std::holds_alternative<world::CameraFrame>(m)) return;  // what its detector found follows it
+  // Laps only after work (a clock read is 20 ns, and a simulation sends
+  // some 200 measurements a second).
+  if (flush()) clock_.lap(localizers_s_);
+  if (const auto* ev = std::get_if<world::Event>(&m); ev && cameras_) cameras_->on_event(*ev);
+}
+
+void CameraInput::on_observation(const world::MarkerObservation& o) {
   if (!cameras_) return;
+  const std::string& camera = o.camera_id;
+  const double capture = o.stamp, stamp = o.stamp;
+  const std::optional<cameras::MarkerDetection>& marker = o.marker;
   if (marker && online_ && online_->collecting(camera)) {
     calibrate_online(camera, capture, marker->centre, stamp);
     return;  // an unknown camera: its frames are no evidence yet
@@ -43,7 +58,7 @@ void CameraInput::on_frame(const std::string& camera, double capture,
   else empty_.insert(camera);
   if (marker) {
     flush();
-    if (auto d = cameras_->to_detection(camera, *marker, capture)) on_detection(*d, stamp, rel);
+    if (auto d = cameras_->to_detection(camera, *marker, capture)) on_detection(*d, stamp, window_.rel(stamp));
   } else if (const auto* raster = cameras_->raster(camera)) {
     // Frames of several cameras captured at one stamp: one pass (flush).
     if (!empty_rasters_.empty() && empty_stamp_ != capture) flush();
@@ -74,16 +89,6 @@ void CameraInput::calibrate_online(const std::string& camera, double capture, co
   if (outcome->calibration) cameras_->set_calibration(camera, *outcome->calibration);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   rec_.add_event({stamp, outcome->calibration ? "calibrated" : "calibration_failed", camera, nan, nan, outcome->message});
-}
-
-void CameraInput::record_line(const std::string& camera, double at, const std::optional<cameras::MarkerDetection>& mk) {
-  if (!log_) return;
-  sim::PixelDetection p;
-  p.stamp = at;
-  p.camera_id = camera;
-  p.detected = mk.has_value();
-  if (mk) p.u = mk->centre.x(), p.v = mk->centre.y(), p.size_px = std::max(mk->size_px, 1.0), p.confidence = mk->confidence;
-  log_->write_detection(p);
 }
 
 }  // namespace scenarios

@@ -1,6 +1,7 @@
 #include "scenarios/camera_pipeline.h"
 
 #include <cassert>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -133,7 +134,22 @@ void CameraPipeline::attach(sim::Simulator& simulator) const {
 
 std::optional<cameras::MarkerDetection> CameraPipeline::find_marker(const world::CameraFrame& frame) const {
   if (index_.count(frame.camera_id) == 0 || !detector_) return std::nullopt;
-  return detector_->detect(frame.image);
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<cameras::MarkerDetection> marker = detector_->detect(frame.image);
+  detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return marker;
+}
+
+std::optional<world::Measurement> MarkerFinding::next() {
+  if (unexamined_) {
+    const world::CameraFrame frame = std::move(*unexamined_);
+    unexamined_.reset();
+    return world::MarkerObservation{frame.stamp, frame.camera_id, pipeline_.find_marker(frame)};
+  }
+  std::optional<world::Measurement> m = frames_.next();
+  if (m)
+    if (const auto* frame = std::get_if<world::CameraFrame>(&*m)) unexamined_ = *frame;
+  return m;
 }
 
 std::optional<world::Detection> CameraPipeline::detect(const world::CameraFrame& frame) const {

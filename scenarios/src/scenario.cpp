@@ -22,7 +22,9 @@ using world::YamlNode;
 const std::vector<std::string> kTopLevelKeys{"name",      "seed",   "duration", "world",   "robot",
                                              "laser",     "odometry", "controller", "obstacles", "events",
                                              "physics_hz", "cameras", "localizers", "init",   "outputs",
-                                             "camera_layouts", "camera_layout", "camera_calibration"};
+                                             "camera_layouts", "camera_layout", "camera_calibration", "source"};
+// The keys a scenario over a log has: the rest describe the simulator.
+const std::vector<std::string> kLogScenarioKeys{"name", "seed", "source", "localizers", "init", "outputs"};
 
 struct LoadedWorld {
   world::WorldGeometry geometry;
@@ -188,8 +190,55 @@ void load_calibrations(const YamlNode& root, Scenario& s, const std::vector<sim:
   }
 }
 
+// `localizers` (at least one, unique names), each with the scenario's `init` unless its own.
+std::vector<LocalizerSpec> parse_localizers(const YamlNode& root, const world::OccupancyGrid& map) {
+  InitSpec default_init;
+  if (auto i = root.child("init")) default_init = parse_init(*i, map);
+  const YamlNode locs = root["localizers"];
+  if (!locs.is_sequence() || locs.size() == 0) locs.fail("expected a list of at least one localizer");
+  std::vector<LocalizerSpec> out;
+  std::set<std::string> names;
+  for (const auto& l : locs.elements()) {
+    LocalizerSpec spec = parse_localizer(l, map, default_init);
+    if (!names.insert(spec.name).second) l["name"].fail("duplicate localizer name '" + spec.name + "'");
+    out.push_back(std::move(spec));
+  }
+  return out;
+}
+
+// A scenario whose source is a recorded log: name, seed, source,
+// localizers, init, outputs; the simulator's keys are refused by name.
+Scenario parse_log_scenario(const YamlNode& root, const std::string& path) {
+  for (const std::string& key : root.keys())
+    if (std::find(kLogScenarioKeys.begin(), kLogScenarioKeys.end(), key) == kLogScenarioKeys.end() &&
+        std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) != kTopLevelKeys.end())
+      root[key].fail("goes with the simulator, not with a log source (the log is the run's world and length)");
+  root.allow_only(kLogScenarioKeys);
+  Scenario s;
+  s.file = path;
+  s.name = root.get_string("name", "");
+  if (!valid_name(s.name)) root["name"].fail("expected a name of letters, digits, '_' or '-'");
+  s.seed = 1;
+  if (auto v = root.child("seed")) {
+    const std::string text = v->as_string();
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 19)
+      v->fail("expected a seed: a whole number in [0, 10^19)");
+    s.seed = std::stoull(text);
+  }
+  s.log = parse_log_source(root["source"]);
+  s.map = std::make_shared<const world::OccupancyGrid>(world::load_map_server(s.log->map));
+  s.localizers = parse_localizers(root, *s.map);
+  if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);
+  return s;
+}
+
 // Everything after the overrides: the scenario's keys, checked strictly.
 Scenario parse_scenario(const YamlNode& root, const std::string& path, const std::string& calibration_file) {
+  if (root.has("source")) {
+    if (!calibration_file.empty())
+      throw world::InputError(calibration_file, 0, "", "a log source names its calibration file in source.calibration");
+    return parse_log_scenario(root, path);
+  }
   root.allow_only(kTopLevelKeys);
 
   Scenario s;
@@ -203,16 +252,12 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
   s.seed = s.sim.seed;
   s.duration_s = s.sim.duration_s;
 
-  InitSpec default_init;
-  if (auto i = root.child("init")) default_init = parse_init(*i, *s.map);
-  const YamlNode locs = root["localizers"];
-  if (!locs.is_sequence() || locs.size() == 0) locs.fail("expected a list of at least one localizer");
-  std::set<std::string> names;
-  for (const auto& l : locs.elements()) {
-    LocalizerSpec spec = parse_localizer(l, *s.map, default_init);
-    if (!names.insert(spec.name).second) l["name"].fail("duplicate localizer name '" + spec.name + "'");
-    s.localizers.push_back(std::move(spec));
-  }
+  s.localizers = parse_localizers(root, *s.map);
+  for (std::size_t i = 0; i < s.localizers.size(); ++i)
+    if (s.localizers[i].init.mode == InitSpec::Mode::kFirstReference) {
+      const YamlNode l = root["localizers"].at(i);
+      (l.has("init") ? l["init"]["mode"] : root["init"]["mode"]).fail("first goes with a log source (source: {log: ...})");
+    }
   if (auto c = root.child("cameras")) s.cameras = sim::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
   const std::vector<sim::CameraConfig> all_cameras = s.cameras;
   s.cameras = select_camera_layout(root, s.cameras);
@@ -260,6 +305,14 @@ InitSpec parse_init(const YamlNode& n, const world::OccupancyGrid& grid) {
   if (mode == "global") {
     s.mode = InitSpec::Mode::kGlobal;
     if (n.has("pose") || n.has("sigma")) n.fail("pose and sigma go with mode: pose");
+  } else if (mode == "first") {
+    s.mode = InitSpec::Mode::kFirstReference;
+    if (n.has("pose")) n.fail("pose goes with mode: pose (first takes the log's first reference pose)");
+    if (auto sg = n.child("sigma")) {
+      const std::vector<double> v = sg->as_doubles();
+      if (v.size() != 3 || v[0] < 0 || v[1] < 0 || v[2] < 0) sg->fail("expected [sx, sy, stheta], each >= 0");
+      s.sigma = {v[0], v[1], v[2]};
+    }
   } else if (mode == "pose") {
     s.mode = InitSpec::Mode::kPose;
     const YamlNode pose = n["pose"];
@@ -271,7 +324,7 @@ InitSpec parse_init(const YamlNode& n, const world::OccupancyGrid& grid) {
       s.sigma = {v[0], v[1], v[2]};
     }
   } else {
-    n["mode"].fail("expected global or pose");
+    n["mode"].fail("expected global, pose or first");
   }
   return s;
 }
@@ -291,6 +344,23 @@ LocalizerSpec parse_localizer(const YamlNode& entry, const world::OccupancyGrid&
   if (auto c = entry.child("camera_detections")) spec.cameras = parse_camera_detections(*c);
   spec.init = entry.has("init") ? parse_init(entry["init"], map) : default_init;
   return spec;
+}
+
+Scenario log_scenario(const LogRunRequest& r) {
+  Scenario s;
+  s.file = r.source.log;
+  s.name = r.name;
+  s.seed = r.seed;
+  s.log = r.source;
+  s.map = std::make_shared<const world::OccupancyGrid>(world::load_map_server(r.source.map));
+  // The scenario loader's parser for one localizers entry: name checked,
+  // config validated, the entry's own init block read the same way.
+  const world::YamlNode empty = world::YamlNode::load_string("{}", r.source.log);
+  LocalizerSpec spec = parse_localizer(r.localizer ? *r.localizer : empty, *s.map, InitSpec{}, std::string("mcl"));
+  if (r.init) spec.init = *r.init;
+  s.localizers.push_back(std::move(spec));
+  s.outputs.snapshot_interval_s = r.snapshot_interval_s;
+  return s;
 }
 
 Scenario load_scenario(const std::string& path, const LoadOptions& options) {

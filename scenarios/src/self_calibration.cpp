@@ -11,6 +11,7 @@
 #include "cameras/detection_model.h"
 #include "cameras/visibility.h"
 #include "scenarios/camera_pipeline.h"
+#include "scenarios/run_loop.h"
 #include "sim/calibration_drive.h"
 #include "sim/camera_sensors.h"
 #include "sim/path_planner.h"
@@ -76,21 +77,71 @@ void print_progress(double t, const CalibrationCollector& c) {
   std::fflush(stderr);
 }
 
-// A frame's outcome as a log's camera line (CAMDET, or CAMNODET without a marker).
-sim::PixelDetection pixel_detection(const std::string& camera, double stamp,
-                                    const std::optional<cameras::MarkerDetection>& marker) {
-  sim::PixelDetection p;
-  p.stamp = stamp;
-  p.camera_id = camera;
-  p.detected = marker.has_value();
-  if (marker) {
-    p.u = marker->centre.x();
-    p.v = marker->centre.y();
-    p.size_px = marker->size_px > 0.0 ? marker->size_px : 1.0;  // analytic cameras report none
-    p.confidence = marker->confidence;
+// The collector's side of a calibration run: reference poses, odometry and
+// scans, and the markers the cameras found (a frame's, an analytic
+// camera's or a log's line: the same observation).
+class Collecting : public StreamConsumer {
+ public:
+  explicit Collecting(CalibrationCollector& collector) : collector_(collector) {}
+  void consume(const world::Measurement& m) override {
+    const double t = world::stamp_of(m);
+    if (!first_) first_ = t;
+    last_ = t;
+    if (const auto* o = std::get_if<world::MarkerObservation>(&m)) {
+      if (o->marker) collector_.on_pixel(o->camera_id, o->stamp, o->marker->centre);
+      return;
+    }
+    collector_.on_measurement(m);
   }
-  return p;
-}
+  double seconds() const { return first_ ? last_ - *first_ : 0.0; }
+
+ private:
+  CalibrationCollector& collector_;
+  std::optional<double> first_;
+  double last_ = 0.0;
+};
+
+// The drive's stream as a CARMEN log (its camera observations as CAMDET / CAMNODET lines).
+class Recording : public StreamConsumer {
+ public:
+  explicit Recording(sim::CarmenLogWriter& writer) : writer_(writer) {}
+  void consume(const world::Measurement& m) override { writer_.write(m); }
+
+ private:
+  sim::CarmenLogWriter& writer_;
+};
+
+// The calibration drive's end: a camera with all its pairs is passed over
+// (its legs dropped, its rendering stopped), and the drive is through when
+// every camera is.
+class DriveSupervision : public StreamConsumer {
+ public:
+  DriveSupervision(const CalibrationCollector& collector, sim::CalibrationDrive& drive, sim::Simulator& simulator,
+                   bool progress)
+      : collector_(collector), drive_(drive), simulator_(simulator), progress_(progress) {}
+  void consume(const world::Measurement& m) override {
+    if (!std::holds_alternative<world::MarkerObservation>(m)) return;
+    for (const auto& cam : collector_.cameras())
+      if (cam.collector.full() && finished_.insert(cam.camera).second) {
+        drive_.finish_camera(cam.camera);
+        simulator_.set_camera_on(cam.camera, false);  // nothing more to collect: stop rendering it
+      }
+    if (progress_ && !drive_.done() && simulator_.time() >= next_progress_) {
+      print_progress(simulator_.time(), collector_);
+      next_progress_ = simulator_.time() + 10.0;
+    }
+  }
+  // Also when the last legs were skipped or ended out of any camera's view.
+  bool done() const override { return drive_.done(); }
+
+ private:
+  const CalibrationCollector& collector_;
+  sim::CalibrationDrive& drive_;
+  sim::Simulator& simulator_;
+  const bool progress_;
+  std::set<std::string> finished_;
+  double next_progress_ = 0.0;
+};
 
 Collection finish(CalibrationCollector& collector, Collection out, Clock::time_point start) {
   collector.finish();
@@ -141,33 +192,15 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
 
   CalibrationCollector collector(
       ids, params, params.pose_source == PoseSource::kEstimate ? tracking_localizer(sc) : nullptr);
-  double next_progress = 0.0;
-  std::set<std::string> finished;
-  while (auto m = simulator.next()) {
-    if (drive.done()) break;  // also when the last legs were skipped or ended out of any camera's view
-    collector.on_measurement(*m);
-    if (record) record->write(*m);
-    if (const auto* frame = std::get_if<world::CameraFrame>(&*m)) {
-      const auto marker = pipeline.find_marker(*frame);
-      if (marker) collector.on_pixel(frame->camera_id, frame->stamp, marker->centre);
-      if (record) record->write_detection(pixel_detection(frame->camera_id, frame->stamp, marker));
-    } else if (const auto* det = std::get_if<world::Detection>(&*m)) {
-      collector.on_pixel(det->camera_id, det->stamp, det->pixel);  // analytic cameras: the pixel only
-      if (record) record->write_detection(pixel_detection(det->camera_id, det->stamp, {{det->pixel, 0.0, 1.0}}));
-    } else {
-      continue;
-    }
-    for (const auto& cam : collector.cameras())
-      if (cam.collector.full() && finished.insert(cam.camera).second) {
-        drive.finish_camera(cam.camera);
-        simulator.set_camera_on(cam.camera, false);  // nothing more to collect: stop rendering it
-      }
-    if (drive.done()) break;
-    if (opt.progress && simulator.time() >= next_progress) {
-      print_progress(simulator.time(), collector);
-      next_progress = simulator.time() + 10.0;
-    }
-  }
+  MarkerFinding stream(simulator, pipeline);
+  Collecting collecting(collector);
+  std::optional<Recording> recording;
+  if (record) recording.emplace(*record);
+  DriveSupervision supervision(collector, drive, simulator, opt.progress);
+  std::vector<StreamConsumer*> consumers{&collecting};
+  if (recording) consumers.push_back(&*recording);
+  consumers.push_back(&supervision);
+  run_loop(stream, consumers);
   if (opt.progress && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   for (const auto& s : drive.skipped()) out.notes.push_back("camera '" + s.camera_id + "' skipped: " + s.reason);
   if (!drive.done())
@@ -177,36 +210,18 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   return finish(collector, std::move(out), start);
 }
 
-Collection collect_from_log(sim::MeasurementSource& source, const std::vector<sim::PixelDetection>& detections,
-                            const std::map<std::string, std::pair<int, int>>& image_sizes,
+Collection collect_from_log(sim::MeasurementSource& source, const std::map<std::string, std::pair<int, int>>& image_sizes,
                             const SelfCalibrationOptions& opt, std::unique_ptr<localization::Mcl> localizer) {
   const auto start = Clock::now();
   std::vector<std::string> ids;
   for (const auto& [id, size] : image_sizes) ids.push_back(id);
   CalibrationCollector collector(ids, opt.collector, std::move(localizer));
-  std::vector<sim::PixelDetection> seen;
-  for (const auto& d : detections)
-    if (d.detected) seen.push_back(d);
-  std::stable_sort(seen.begin(), seen.end(), [](const auto& a, const auto& b) { return a.stamp < b.stamp; });
-  std::size_t next = 0;
-  double first = 0.0, last = 0.0;
-  bool any = false;
-  while (auto m = source.next()) {
-    const double t = world::stamp_of(*m);
-    if (!any) first = t, any = true;
-    last = t;
-    // A pixel is handled before the first measurement after it, so the
-    // localizer's estimate and the reference poses are those of its stamp.
-    for (; next < seen.size() && seen[next].stamp < t; ++next)
-      collector.on_pixel(seen[next].camera_id, seen[next].stamp, {seen[next].u, seen[next].v});
-    collector.on_measurement(*m);
-  }
-  for (; next < seen.size(); ++next)
-    collector.on_pixel(seen[next].camera_id, seen[next].stamp, {seen[next].u, seen[next].v});
+  Collecting collecting(collector);
+  run_loop(source, {&collecting});
   Collection out;
   out.image_sizes = image_sizes;
   out.marker_height = opt.collector.marker_height;
-  out.sim_seconds = last - first;
+  out.sim_seconds = collecting.seconds();
   return finish(collector, std::move(out), start);
 }
 

@@ -11,6 +11,7 @@ add_library(sim_logs
   carmen_records.cpp
   carmen_log.cpp
   carmen_writer.cpp
+  log_map.cpp
   ros_bag.cpp
   ros_messages.cpp
   ros_bag_player.cpp

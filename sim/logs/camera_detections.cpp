@@ -1,5 +1,6 @@
 #include "sim/logs/camera_detections.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -45,6 +46,26 @@ std::string format_pixel_detection(const PixelDetection& d) {
       << d.stamp;
   }
   return s.str();
+}
+
+world::MarkerObservation to_observation(const PixelDetection& d) {
+  world::MarkerObservation o{d.stamp, d.camera_id, std::nullopt};
+  if (d.detected) o.marker = world::MarkerPixel{{d.u, d.v}, d.size_px, d.confidence};
+  return o;
+}
+
+PixelDetection to_pixel_detection(const world::MarkerObservation& o) {
+  PixelDetection p;
+  p.stamp = o.stamp;
+  p.camera_id = o.camera_id;
+  p.detected = o.marker.has_value();
+  if (o.marker) {
+    p.u = o.marker->centre.x();
+    p.v = o.marker->centre.y();
+    p.size_px = std::max(o.marker->size_px, 1.0);
+    p.confidence = o.marker->confidence;
+  }
+  return p;
 }
 
 std::vector<PixelDetection> read_pixel_detections(const std::string& path) {

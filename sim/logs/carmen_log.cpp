@@ -157,18 +157,38 @@ CarmenLogPlayer::CarmenLogPlayer(const std::string& path, const CarmenLogOptions
   }
   stats_.stamps_adjusted = make_stamps_non_decreasing(stamps, is_scan, &stats_.scan_stamps_adjusted);
   // 3. Records to measurements.
-  emit(records, is_reset, stamps, corrected);
-  // 4. Odometry that lies, when asked for.
+  std::vector<PixelDetection> camera_lines;
+  emit(records, is_reset, stamps, corrected, camera_lines);
+  // 4. Odometry that lies, when asked for (over the span of the other measurements).
   const OdometryFaultInjector faults = apply_odometry_faults(stream_, options.odometry_faults, options.odometry_faults_seed);
   stats_.odometry_faulty = faults.readings_changed();
   stats_.odometry_dropped = faults.readings_dropped();
+  // 5. What the cameras saw, into the one stream.
+  merge_camera_lines(std::move(camera_lines));
+}
+
+void CarmenLogPlayer::merge_camera_lines(std::vector<PixelDetection> lines) {
+  if (lines.empty()) return;
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const PixelDetection& a, const PixelDetection& b) { return a.stamp < b.stamp; });
+  std::vector<world::Measurement> merged;
+  merged.reserve(stream_.size() + lines.size());
+  std::size_t next = 0;
+  for (auto& m : stream_) {
+    const double t = world::stamp_of(m);
+    for (; next < lines.size() && lines[next].stamp < t; ++next) merged.push_back(to_observation(lines[next]));
+    merged.push_back(std::move(m));
+  }
+  for (; next < lines.size(); ++next) merged.push_back(to_observation(lines[next]));
+  stream_ = std::move(merged);
 }
 
 // Raw odometry, rebuilt from the corrected layout (README "What the poses
 // mean"): compose p^-1 q for consecutive non-reset ODOM poses; resets only
 // move p. `stamps` holds one stamp per record that is not a reset.
 void CarmenLogPlayer::emit(std::vector<logs_detail::CarmenRecord>& records, const std::vector<bool>& is_reset,
-                           const std::vector<double>& stamps, bool corrected) {
+                           const std::vector<double>& stamps, bool corrected,
+                           std::vector<PixelDetection>& camera_lines) {
   std::optional<world::Pose2> previous_odom;
   world::Pose2 rebuilt;
   for (std::size_t i = 0, k = 0; i < records.size(); ++i) {
@@ -210,7 +230,7 @@ void CarmenLogPlayer::emit(std::vector<logs_detail::CarmenRecord>& records, cons
         break;
       case CarmenRecord::Kind::kCamera:
         r.detection.stamp = stamp;
-        detections_.push_back(std::move(r.detection));
+        camera_lines.push_back(std::move(r.detection));
         break;
     }
   }

@@ -30,6 +30,8 @@ void CarmenLogWriter::write(const world::Measurement& m) {
     out_ << "ODOM " << pose(od->pose) << " 0 0 0 " << stamp(od->stamp) << "\n";
   } else if (const auto* gt = std::get_if<world::GroundTruth>(&m)) {
     out_ << "TRUEPOS " << pose(gt->pose) << " " << pose(odometry_) << " " << stamp(gt->stamp) << "\n";
+  } else if (const auto* o = std::get_if<world::MarkerObservation>(&m)) {
+    write_detection(to_pixel_detection(*o));
   } else if (const auto* s = std::get_if<world::LaserScan>(&m)) {
     const double fov = s->angle_increment * static_cast<double>(s->ranges.size() > 0 ? s->ranges.size() - 1 : 0);
     out_ << "ROBOTLASER1 0 " << num(s->angle_min) << " " << num(fov) << " " << num(s->angle_increment) << " "

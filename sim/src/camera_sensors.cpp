@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cassert>
 
-#include "cameras/floor_detection.h"
 #include "world/random.h"
 #include "sim/seeding.h"
 #include "sim/simulator.h"
@@ -66,20 +65,20 @@ AnalyticCamera::AnalyticCamera(const CameraConfig& config, const world::WorldGeo
                                const cameras::RobotAppearance& robot, std::uint64_t scenario_seed)
     : config_(config),
       camera_(config.camera()),
-      marker_height_(robot.marker_height()),
       detector_(world, robot, cameras::AnalyticDetectorParams{config.pixel_noise_px, 8.0, 0.8},
                 derive_seed(scenario_seed, "camera:" + config.id)),
       miss_rng_(derive_seed(scenario_seed, "camera_miss:" + config.id)) {
   assert(config_.detector == CameraConfig::Detector::kAnalytic);
 }
 
-std::optional<world::Detection> AnalyticCamera::detect(const SceneState& scene) {
+std::optional<world::MarkerObservation> AnalyticCamera::detect(const SceneState& scene) {
   const auto marker = detector_.detect(camera_, scene.robot);
   if (!marker) return std::nullopt;
   if (config_.miss_rate > 0.0 && world::uniform01(miss_rng_) < config_.miss_rate) return std::nullopt;
-  // The true camera: calibration (a later issue) will replace it with the estimated one.
-  return cameras::to_floor_detection(camera_, *marker, marker_height_, config_.pixel_noise_px, scene.stamp,
-                                     config_.id);
+  // The pixel alone, as a detector reports it (no size: there are no pixels
+  // to measure one from); the camera pipeline back-projects it through the
+  // camera's model like a rendered frame's.
+  return world::MarkerObservation{scene.stamp, config_.id, world::MarkerPixel{marker->centre, 0.0, 1.0}};
 }
 
 void add_cameras(Simulator& simulator, const std::vector<CameraConfig>& cameras,

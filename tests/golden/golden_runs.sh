@@ -83,12 +83,22 @@ if sel intel_first intel_global; then
   run intel_global "$D" replay --log "$intel" --map "intel_map.yaml" --init global --seed 5 --out "intel_global" "${q[@]}"
 fi
 run uob_global "$D" replay --log "$uob/lgfloor2.bag" --map "$uob/lgfloor.yaml" --init global --seed 2 --snapshot-interval 30 --out "uob_global" "${q[@]}"
+# The same run as a scenario with a log source (scenarios/uob_replay.yaml):
+# the same loop, so the same rows, path and events. From the real folder
+# (its paths lead to ../shared beside the project's folder), so its
+# summary.json names the clone's path and is not hashed.
+run uob_replay "$D" run "$src/scenarios/uob_replay.yaml" --out uob_replay "${q[@]}"
+if sel uob_global && sel uob_replay; then
+  for f in metrics.csv trajectory_mcl.tum events.csv; do
+    cmp -s "uob_global/$f" "uob_replay/$f" || { echo "golden: uob_replay/$f differs from dsmcl replay's"; failed=1; }
+  done
+fi
 
 # The hashes: every file the runs wrote, but timing.json (wall clock) and the
 # commands' own stdout / stderr (they print wall-clock figures).
 actual="hashes.actual"
 ( cd "$work" && find . -type f ! -name timing.json ! -name '*.stdout' ! -name '*.stderr' ! -name hashes.actual \
-    ! -name '*_localizer.yaml' ! -name 'office.png' ! -name 'office_map.*' ! -name 'intel_map.*' ! -name 'drive_for_log.yaml' ! -path './office_cameras_for_log/*' \
+    ! -name '*_localizer.yaml' ! -name 'office.png' ! -name 'office_map.*' ! -name 'intel_map.*' ! -name 'drive_for_log.yaml' ! -path './office_cameras_for_log/*' ! -path './uob_replay/summary.json' \
     -print0 | LC_ALL=C sort -z | xargs -0 sha256sum | sed 's# \./# #' ) >"$actual"
 expected="$here/hashes.txt"
 if [ "$update" = 1 ]; then

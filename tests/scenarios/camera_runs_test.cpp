@@ -161,7 +161,7 @@ TEST(OfficeCameras, AnalyticAndRenderedDetectionsAgree) {
     const auto r = pipeline.detect(*frame);
     const auto a = analytic.at(frame->camera_id)->detect(simulator.scene());
     if (r && a) {
-      pixel_sum += (r->pixel - a->pixel).norm();
+      pixel_sum += (r->pixel - a->marker->centre).norm();
       ++both;
     } else if (r) {
       ++rendered_only;

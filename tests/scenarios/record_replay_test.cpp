@@ -68,7 +68,7 @@ TEST(RecordReplay, PaperOfficeFromItsLogGivesTheRunsFigures) {
   RunOptions replay_options = ro;
   replay_options.out_dir = (dir / "replay").string();
   replay_options.record_log.clear();
-  const RunResult replay = run_source(player, s, replay_options, &cameras, &player.pixel_detections());
+  const RunResult replay = run_source(player, s, replay_options, &cameras);
 
   ASSERT_EQ(replay.localizers, run.localizers);
   for (std::size_t i = 0; i < run.localizers.size(); ++i) {

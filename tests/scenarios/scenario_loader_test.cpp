@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scenarios/log_source.h"
 #include "world/input_error.h"
 #include "scratch_dir.h"
 
@@ -46,7 +47,9 @@ TEST(ScenarioLoader, EveryShippedScenarioLoads) {
     SCOPED_TRACE(e.path().string());
     const auto s = load_scenario(e.path().string());
     EXPECT_FALSE(s.localizers.empty());
-    EXPECT_GT(s.duration_s, 0.0);
+    if (!s.log) {
+      EXPECT_GT(s.duration_s, 0.0);  // a log's is its span, known once it is opened
+    }
     EXPECT_GT(s.map->count(world::OccupancyGrid::kFree), 0u);
     ++n;
   }
@@ -160,4 +163,43 @@ TEST(ScenarioLoader, MapServerWorld) {
           .string());
   EXPECT_DOUBLE_EQ(s.map->resolution(), 0.05);
   EXPECT_FALSE(s.geometry.boxes.empty());
+}
+
+// A run over a recorded log is a scenario with a log source: the map comes
+// from the source, the simulator's keys are refused by name, and `init:
+// {mode: first}` waits for the log (open_log).
+TEST(ScenarioLoader, LogSourceScenario) {
+  const fs::path dir = testing_util::scratch_dir("loader_log_source");
+  std::ofstream(dir / "m.pgm") << "P2\n4 3\n255\n254 254 254 254\n254 254 254 254\n254 254 254 254\n";
+  std::ofstream(dir / "m.yaml") << "image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 0\n"
+                                   "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  std::ofstream(dir / "r.log") << "ODOM 0 0 0 0 0 0 1.0 h 1.0\nTRUEPOS 0.5 0.5 0 0 0 0 1.0 h 1.0\n";
+  const fs::path p = write_scenario(
+      "log.yaml", "name: replayed\nseed: 4\nsource: {log: " + (dir / "r.log").string() + ", map: " +
+                      (dir / "m.yaml").string() + ", options: {range_max: 30}}\n"
+                      "init: {mode: first}\nlocalizers:\n  - {name: a}\n");
+  scenarios::Scenario s = load_scenario(p.string());
+  ASSERT_TRUE(s.log.has_value());
+  EXPECT_EQ(s.seed, 4u);
+  EXPECT_EQ(s.map->width(), 4);
+  EXPECT_EQ(std::get<sim::CarmenLogOptions>(s.log->player).range_max, 30.0);
+  EXPECT_EQ(s.localizers.at(0).init.mode, scenarios::InitSpec::Mode::kFirstReference);
+  scenarios::OpenedLog log = scenarios::open_log(s);
+  EXPECT_EQ(log.stream->size(), 2u);
+  EXPECT_EQ(s.localizers.at(0).init.mode, scenarios::InitSpec::Mode::kPose);
+  EXPECT_EQ(s.localizers.at(0).init.pose.translation(), Eigen::Vector2d(0.5, 0.5));
+
+  const std::string source = "source: {log: " + (dir / "r.log").string() + ", map: " + (dir / "m.yaml").string() + "}\n";
+  EXPECT_NE(std::string(error_of("name: t\n" + source + "world: {generator: office}\nlocalizers: [{name: a}]\n").what())
+                .find("goes with the simulator"),
+            std::string::npos);
+  EXPECT_EQ(error_of("name: t\n" + source + "localizers: [{name: a}]\nrobot: {start: [0, 0, 0]}\n").key(), "robot");
+  EXPECT_EQ(error_of("name: t\n" + source + "localizers: [{name: a}]\n" + "outputs: {frames: maybe}\n").key(),
+            "outputs.frames");
+  EXPECT_EQ(error_of("name: t\nsource: {log: " + (dir / "r.log").string() + "}\nlocalizers: [{name: a}]\n").key(),
+            "source.map");
+  EXPECT_EQ(error_of("name: t\n" + source.substr(0, source.size() - 2) + ", bogus: 1}\nlocalizers: [{name: a}]\n").key(),
+            "source.bogus");
+  // `first` needs a log.
+  EXPECT_EQ(error_of(std::string(kMinimal) + "init: {mode: first}\n").key(), "init.mode");
 }

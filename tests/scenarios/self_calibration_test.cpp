@@ -86,7 +86,7 @@ TEST(SelfCalibration, OfficeCamerasFromTheTruePoseWithinHalfAPixelAndTwoCentimet
   std::ofstream(path) << log.str();
   sim::CarmenLogPlayer player(path);
   SelfCalibrationOptions opt;
-  const Collection from_log = collect_from_log(player, player.pixel_detections(), c.image_sizes, opt, nullptr);
+  const Collection from_log = collect_from_log(player, c.image_sizes, opt, nullptr);
   const cameras::CalibrationFile g = calibrate_collection(from_log, true_cameras(s), &s.geometry, opt, path);
   ASSERT_EQ(g.cameras.size(), 2u);
   for (const auto& a : f.cameras) {

@@ -106,24 +106,28 @@ TEST(RenderedCamera, ImageNoiseIsSeededAndHasTheGivenSpread) {
   EXPECT_NEAR(mean[0], 0.0, 0.2);
 }
 
-TEST(AnalyticCamera, DetectionsAtTheTruePositionWhileInView) {
+TEST(AnalyticCamera, MarkerPixelsOfTheTruePositionWhileInView) {
   sim::SimulatorConfig c = sim::office_patrol_config(3, 12.0);
   sim::Simulator s(c);
   sim::CameraConfig cam = hall_camera(sim::CameraConfig::Detector::kAnalytic);
   cam.pixel_noise_px = 0.3;
   sim::add_cameras(s, {cam}, nullptr);
+  const double marker_height = sim::robot_appearance(c.robot).marker_height();
   world::Pose2 truth;
   int detections = 0, frames = 0;
   double worst = 0.0;
   sim_test::run(s, [&](const world::Measurement& m) {
     if (auto g = std::get_if<world::GroundTruth>(&m)) truth = g->pose;
     if (std::holds_alternative<world::CameraFrame>(m)) ++frames;
-    if (auto d = std::get_if<world::Detection>(&m)) {
+    if (auto d = std::get_if<world::MarkerObservation>(&m)) {
       ++detections;
       EXPECT_EQ(d->camera_id, "hall");
       EXPECT_NEAR(std::fmod(d->stamp + 1e-9, 0.2), 0.0, 1e-6);  // on the 5 Hz grid
-      worst = std::max(worst, (d->position - truth.translation()).norm());
-      EXPECT_GT(d->covariance.determinant(), 0.0);
+      ASSERT_TRUE(d->marker.has_value());  // only the robot seen is reported
+      // The pixel through the true camera lands on the robot.
+      const auto floor = cam.camera().back_project_to_plane(d->marker->centre, marker_height);
+      ASSERT_TRUE(floor.has_value());
+      worst = std::max(worst, (floor->head<2>() - truth.translation()).norm());
     }
   });
   EXPECT_EQ(frames, 0);  // no pixels on the analytic path
@@ -146,7 +150,7 @@ TEST(AnalyticCamera, MissRateDropsThatShareOfDetections) {
     sim::add_cameras(s, {cam}, nullptr);
     std::map<double, Eigen::Vector2d> seen;
     sim_test::run(s, [&](const world::Measurement& m) {
-      if (auto d = std::get_if<world::Detection>(&m)) seen.emplace(d->stamp, d->position);
+      if (auto d = std::get_if<world::MarkerObservation>(&m)) seen.emplace(d->stamp, d->marker->centre);
     });
     return seen;
   };

@@ -1,17 +1,14 @@
-# The real-log players (sim_logs) and `dsmcl map` (tools/map_command.cpp,
-# compiled in here: tools/ is a program, not a library).
+# The real-log players (sim_logs) and the map from a log's reference poses.
 add_executable(sim_logs_tests
   carmen_log_test.cpp
   intel_log_test.cpp
   camera_detections_test.cpp
   ros_bag_test.cpp
   lgfloor_bag_test.cpp
-  map_command_test.cpp
+  log_map_test.cpp
   robustness_test.cpp
   odometry_faults_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/map_command.cpp
 )
-target_include_directories(sim_logs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../tools)
 find_package(BZip2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)

@@ -283,18 +283,34 @@ TEST(CarmenLogPlayer, MissingOrEmptyLogIsAnInputError) {
   EXPECT_THROW(sim::CarmenLogPlayer(dir.write("empty.log", "# nothing\n")), world::InputError);
 }
 
-TEST(CarmenLogPlayer, CameraLinesBecomePixelDetections) {
+TEST(CarmenLogPlayer, CameraLinesJoinTheStreamAfterTheirStamp) {
   const TempDir dir;
   const sim::CarmenLogPlayer p(dir.write("cam.log",
                                          "ODOM 0 0 0 0 0 0 1.0 h 1.0\n"
                                          "CAMDET cam_a 320.5 240.25 18 0.9 1.5 h 1.5\n"
-                                         "CAMNODET cam_b 1.6\n"));
+                                         "CAMNODET cam_b 1.6\n"
+                                         "ODOM 0.1 0 0 0 0 0 1.6 h 1.6\n"
+                                         "ODOM 0.2 0 0 0 0 0 1.7 h 1.7\n"));
   EXPECT_EQ(p.stats().camera_lines, 2u);
-  ASSERT_EQ(p.pixel_detections().size(), 2u);
-  EXPECT_EQ(p.pixel_detections()[0].camera_id, "cam_a");
-  EXPECT_EQ(p.pixel_detections()[0].u, 320.5);
-  EXPECT_FALSE(p.pixel_detections()[1].detected);
-  EXPECT_EQ(p.measurements().size(), 1u);  // detections are not world::Measurements
+  // Each line after every other measurement of its stamp: CAMNODET at 1.6
+  // after the ODOM stamped 1.6 that follows it in the file.
+  const auto& m = p.measurements();
+  ASSERT_EQ(m.size(), 5u);
+  EXPECT_TRUE(std::holds_alternative<world::OdometryReading>(m[0]));
+  const auto* seen = std::get_if<world::MarkerObservation>(&m[1]);
+  ASSERT_NE(seen, nullptr);
+  EXPECT_EQ(seen->camera_id, "cam_a");
+  EXPECT_EQ(seen->stamp, 1.5);
+  ASSERT_TRUE(seen->marker.has_value());
+  EXPECT_EQ(seen->marker->centre, Eigen::Vector2d(320.5, 240.25));
+  EXPECT_EQ(seen->marker->size_px, 18.0);
+  EXPECT_EQ(seen->marker->confidence, 0.9);
+  EXPECT_TRUE(std::holds_alternative<world::OdometryReading>(m[2]));
+  const auto* empty = std::get_if<world::MarkerObservation>(&m[3]);
+  ASSERT_NE(empty, nullptr);
+  EXPECT_EQ(empty->camera_id, "cam_b");
+  EXPECT_FALSE(empty->marker.has_value());
+  EXPECT_TRUE(std::holds_alternative<world::OdometryReading>(m[4]));
 }
 
 TEST(CarmenLogOptions, LoadsFromStrictYaml) {

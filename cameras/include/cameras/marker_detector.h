@@ -18,13 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "world/measurements.h"
+
 namespace cameras {
 
-struct MarkerDetection {
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // pixels (u, v), sub-pixel: centroid of the marker's pixels
-  double size_px = 0.0;     // equivalent diameter, 2 sqrt(area / pi), pixels
-  double confidence = 0.0;  // [0, 1]: how well shape, balance and colour transition match a marker
-};
+// What the detector found: the stream's marker pixel (world/measurements.h):
+// centre the centroid of the marker's pixels, size_px the equivalent
+// diameter 2 sqrt(area / pi), confidence how well shape, balance and colour
+// transition match a marker.
+using MarkerDetection = world::MarkerPixel;
 
 struct MarkerDetectorParams {
   // Colour filter before the classifier (HSV, each in [0, 1]): pixels this

@@ -1,12 +1,14 @@
 #pragma once
 // The camera half of a run (DESIGN.md: cameras::Pipeline): builds the
-// simulator's camera sensors and turns their frames into detections,
-//   CameraFrame -> MarkerDetector (pixels only) -> marker centre pixel
-//               -> world::Detection on the floor (cameras::to_floor_detection).
+// simulator's camera sensors and turns what they see into detections,
+//   CameraFrame -> MarkerDetector (pixels only) -> MarkerObservation (MarkerFinding)
+//   MarkerObservation (a frame's, an analytic camera's, a log's line)
+//               -> world::Detection on the floor (to_detection), or a raster
+//                  for the negative update when no marker was found.
 // The detector is trained when the pipeline is built, from frames rendered
 // with the known marker mask (cameras::render_training_frames), so nothing is
-// labelled by hand. Analytic cameras (`detector: analytic`) emit detections
-// from the simulator directly and pass through here only for their views.
+// labelled by hand. Analytic cameras (`detector: analytic`) emit marker
+// observations from the simulator directly.
 //
 // Back-projection goes through each camera's model as the scenario names it
 // (its `calibration` key): the simulator's true camera (`truth`, the
@@ -28,6 +30,7 @@
 #include "localization/sensor/visibility_raster.h"
 #include "scenarios/scenario.h"
 #include "scenarios/snapshot.h"
+#include "sim/source.h"
 #include "world/measurements.h"
 
 namespace sim {
@@ -67,6 +70,8 @@ class CameraPipeline {
   std::optional<cameras::MarkerDetection> find_marker(const world::CameraFrame& frame) const;
   // Wall seconds its renderer spent rendering so far (training frames included).
   double render_seconds() const { return renderer_ ? renderer_->render_seconds() : 0.0; }
+  // Wall seconds find_marker spent so far.
+  double detection_seconds() const { return detection_s_; }
   // The marker detection in a rendered camera's frame, as a floor detection
   // stamped with the frame's time; nothing when the marker is not found.
   std::optional<world::Detection> detect(const world::CameraFrame& frame) const;
@@ -114,6 +119,24 @@ class CameraPipeline {
   double marker_height_ = 0.0;  // metres
   std::shared_ptr<cameras::SceneRenderer> renderer_;
   std::optional<cameras::MarkerDetector> detector_;
+  mutable double detection_s_ = 0.0;
+};
+
+// A source's stream with, after each rendered camera frame, what the
+// pipeline's detector found in it (a world::MarkerObservation), so that every
+// consumer takes a camera observation the same way whether it came from
+// pixels, an analytic camera or a log's line.
+class MarkerFinding : public sim::MeasurementSource {
+ public:
+  MarkerFinding(sim::MeasurementSource& frames, const CameraPipeline& pipeline)
+      : frames_(frames), pipeline_(pipeline) {}
+  std::optional<world::Measurement> next() override;
+  std::string description() const override { return frames_.description(); }
+
+ private:
+  sim::MeasurementSource& frames_;
+  const CameraPipeline& pipeline_;
+  std::optional<world::CameraFrame> unexamined_;  // the frame just handed on (its pixels shared), examined next
 };
 
 }  // namespace scenarios

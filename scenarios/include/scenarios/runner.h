@@ -12,7 +12,6 @@
 #include "scenarios/metrics.h"
 #include "scenarios/run_profile.h"
 #include "scenarios/scenario.h"
-#include "sim/logs/camera_detections.h"
 #include "sim/source.h"
 
 namespace scenarios {
@@ -29,7 +28,7 @@ struct RunOptions {
   bool progress = true;                // a progress line on stderr
   std::map<std::string, double> summary_numbers;  // added to summary.json (a log player's counters)
   // Also write the run's stream as a CARMEN log (sim::CarmenLogWriter: odometry,
-  // scans, reference poses, a CAMDET or CAMNODET line per camera frame),
+  // scans, reference poses, a CAMDET or CAMNODET line per camera observation),
   // written atomically when the run ends. Empty: none.
   std::string record_log;
   // Polled once per measurement: when it turns true the run stops there and
@@ -54,8 +53,15 @@ struct RunResult {
 
 // Throws world::InputError when the run folder exists and is not empty (and
 // overwrite is off), or record_log exists (and overwrite is off), before
-// anything is written.
+// anything is written. The source is the scenario's: the simulator, or its
+// log (opened here; see run_log).
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+
+// A scenario over a log, its log opened by open_log (so a caller can show
+// what it found first): the log's player through the same loop, the log's
+// camera lines through the calibration file's cameras, and the player's
+// counters in summary.json.
+RunResult run_log(const Scenario& scenario, OpenedLog& log, const RunOptions& options);
 
 // The checks the runs make on options.out_dir before writing, without
 // touching it: none given, or a non-empty folder without --overwrite or that
@@ -65,12 +71,11 @@ void check_out_dir(const RunOptions& options);
 
 class CameraPipeline;
 
-// The same loop on any source (a real log): the map and localizers come from
-// the scenario-like spec; used by `dsmcl replay`. A log's camera lines
-// (CAMDET / CAMNODET, in stamp order) go through `cameras` (a calibration
-// file's) to the localizers that weigh camera detections; both may be null.
+// The same loop on any source (for tests that bring their own): the map and
+// localizers come from the scenario. The stream's camera observations go
+// through `cameras` to the localizers that weigh camera detections; null:
+// they are ignored.
 RunResult run_source(sim::MeasurementSource& source, const Scenario& scenario, const RunOptions& options,
-                     CameraPipeline* cameras = nullptr,
-                     const std::vector<sim::PixelDetection>* camera_lines = nullptr);
+                     CameraPipeline* cameras = nullptr);
 
 }  // namespace scenarios

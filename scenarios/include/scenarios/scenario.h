@@ -14,6 +14,7 @@
 
 #include "cameras/calibration_file.h"
 #include "localization/mcl.h"
+#include "scenarios/log_source.h"
 #include "sim/camera_config.h"
 #include "sim/config.h"
 #include "world/geometry.h"
@@ -26,7 +27,9 @@ class YamlNode;
 namespace scenarios {
 
 struct InitSpec {
-  enum class Mode { kGlobal, kPose };
+  // kFirstReference (a log source only): the log's first reference pose, as
+  // kPose once the log is opened (open_log).
+  enum class Mode { kGlobal, kPose, kFirstReference };
   Mode mode = Mode::kGlobal;
   world::Pose2 pose;                                 // kPose: mean
   Eigen::Vector3d sigma{0.1, 0.1, 0.05};             // kPose: std dev of x, y (m) and theta (rad)
@@ -64,7 +67,11 @@ struct Scenario {
   std::string file;
   std::string name;
   std::uint64_t seed = 0;
-  double duration_s = 0.0;
+  double duration_s = 0.0;  // a log's: its span, once opened (open_log)
+  // Where the stream comes from: the simulator (the world, robot and camera
+  // keys below), or with `source:` a recorded log in its place (the keys of
+  // the simulator absent; map from the source, geometry empty).
+  std::optional<LogSourceSpec> log;
   world::WorldGeometry geometry;
   std::shared_ptr<const world::OccupancyGrid> map;
   sim::SimulatorConfig sim;
@@ -86,9 +93,23 @@ struct LoadOptions {
 
 Scenario load_scenario(const std::string& path, const LoadOptions& options = {});
 
+// A scenario over a recorded log, from its parts (`dsmcl replay`'s flags;
+// a file's `source:` section is read into the same): `localizer` one
+// localizers entry (default name "mcl"), validated by the same parsers.
+struct LogRunRequest {
+  std::string name;
+  std::uint64_t seed = 1;
+  LogSourceSpec source;
+  const world::YamlNode* localizer = nullptr;
+  std::optional<InitSpec> init;  // replaces the localizer's own init
+  double snapshot_interval_s = 0.0;
+};
+Scenario log_scenario(const LogRunRequest& request);
+
 // The pieces of the loader that `dsmcl replay` shares (one parser for each block):
-// An `init` block: {mode: global} or {mode: pose, pose: [x, y, theta],
-// sigma: [sx, sy, stheta]}; the pose must lie on free space of `map`.
+// An `init` block: {mode: global}, {mode: pose, pose: [x, y, theta],
+// sigma: [sx, sy, stheta]} (the pose on free space of `map`), or {mode: first}
+// (a log source's first reference pose).
 InitSpec parse_init(const world::YamlNode& node, const world::OccupancyGrid& map);
 // One entry of `localizers`: `name` ([A-Za-z0-9_+-]+; `default_name` when
 // absent, required when there is none), the MclConfig keys, and `init`

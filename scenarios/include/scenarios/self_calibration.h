@@ -5,8 +5,8 @@
 //      (sim::CalibrationDrive) through each named camera's view; the camera
 //      pipeline finds the marker in the rendered frames; the collector pairs
 //      each pixel with the robot's position from the pose source, 200 pairs
-//      0.2 m apart per camera, and then the drive moves on. From a log, the
-//      CAMDET lines take the place of the frames.
+//      0.2 m apart per camera, and then the drive moves on. From a log, its
+//      CAMDET lines (camera observations in its stream) take the place of the frames.
 //   2. calibrate: Tsai's coplanar method (and OpenCV's calibrateCamera and a
 //      plain homography side by side) on each camera's pairs, then the
 //      detection model learned from every detection through the calibrated
@@ -23,7 +23,6 @@
 #include "cameras/calibration_file.h"
 #include "scenarios/calibration_collector.h"
 #include "scenarios/scenario.h"
-#include "sim/logs/camera_detections.h"
 #include "sim/logs/carmen_writer.h"
 #include "sim/source.h"
 
@@ -63,11 +62,10 @@ Collection collect_from_simulation(const Scenario& scenario, const std::vector<s
                                    const SelfCalibrationOptions& options, sim::CarmenLogWriter* record = nullptr);
 
 // The same from a log: its measurement stream (reference poses, or odometry
-// and scans for the estimate pose source) and its CAMDET lines. Every camera
-// named in `image_sizes` is collected; CAMDET lines of other cameras are
-// ignored. `localizer` (estimate only) starts at `start`.
-Collection collect_from_log(sim::MeasurementSource& source, const std::vector<sim::PixelDetection>& detections,
-                            const std::map<std::string, std::pair<int, int>>& image_sizes,
+// and scans for the estimate pose source, and the camera observations of its
+// CAMDET lines). Every camera named in `image_sizes` is collected; other
+// cameras' observations are ignored. `localizer`: estimate only.
+Collection collect_from_log(sim::MeasurementSource& source, const std::map<std::string, std::pair<int, int>>& image_sizes,
                             const SelfCalibrationOptions& options, std::unique_ptr<localization::Mcl> localizer);
 
 // The localizer config the estimate pose source tracks with: `config`

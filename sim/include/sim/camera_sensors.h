@@ -6,7 +6,8 @@
 //     finding the marker in them is the scenario's camera pipeline's job.
 //   AnalyticCamera (DetectionSensor): `detector: analytic`, no pixels: the
 //     true marker centre projected with the true camera plus seeded pixel
-//     noise (cameras::AnalyticDetector), back-projected to the floor.
+//     noise (cameras::AnalyticDetector), as a marker observation (the
+//     camera pipeline back-projects it as it does a rendered frame's).
 // Each camera's randomness: its own engine seeded derive_seed(seed, "camera:" + id).
 
 #include <cstdint>
@@ -58,12 +59,11 @@ class AnalyticCamera : public DetectionSensor {
   std::string id() const override { return config_.id; }
   double period_s() const override { return 1.0 / config_.rate_hz; }
   double latency_s() const override { return config_.latency_s; }
-  std::optional<world::Detection> detect(const SceneState& scene) override;
+  std::optional<world::MarkerObservation> detect(const SceneState& scene) override;
 
  private:
   CameraConfig config_;
   cameras::PinholeCamera camera_;
-  double marker_height_;  // metres
   cameras::AnalyticDetector detector_;
   std::mt19937_64 miss_rng_;  // its own engine: a miss rate leaves the pixel noise's draws as they were
 };

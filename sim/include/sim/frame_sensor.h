@@ -55,8 +55,8 @@ class DetectionSensor {
   virtual std::string id() const = 0;
   virtual double period_s() const = 0;
   virtual double latency_s() const { return 0.0; }  // as FrameSensor's
-  // The detection for this scene, stamped scene.stamp; nothing when the robot is not seen.
-  virtual std::optional<world::Detection> detect(const SceneState& scene) = 0;
+  // The marker pixel for this scene, stamped scene.stamp; nothing when the robot is not seen.
+  virtual std::optional<world::MarkerObservation> detect(const SceneState& scene) = 0;
 };
 
 }  // namespace sim

@@ -12,7 +12,7 @@
 //   GroundTruth   once, when anything below or above is emitted at this stamp
 //   LaserScan     every round(physics_hz / laser.rate) steps (if enabled)
 //   CameraFrame   from each frame sensor that is on, every round(period * physics_hz) steps
-//   Detection     from each detection sensor that is on, likewise
+//   MarkerObservation  from each analytic (detection) sensor that is on and sees the robot, likewise
 //   (a camera with latency: its frames and detections captured at earlier
 //   steps that arrive at this one, after the above, with their capture stamps)
 // A measurement describes the state after the step that ended at its stamp

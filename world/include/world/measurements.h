@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -38,7 +39,28 @@ struct CameraFrame {
   cv::Mat image;  // BGR, 8 bits per channel, OpenCV convention (u right, v down)
 };
 
-// A camera's belief that the robot is at `position` on the floor.
+// The robot's marker as a camera's detector found it in one frame (pixels,
+// OpenCV convention: u right, v down, origin top-left).
+struct MarkerPixel {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // (u, v), sub-pixel
+  double size_px = 0.0;     // equivalent diameter; 0 where the detector reports none (an analytic camera)
+  double confidence = 0.0;  // detector score in [0, 1]
+};
+
+// What a camera made of one frame captured at `stamp`: the marker, or
+// nothing found (evidence that the robot was not in view, for negative
+// detections). The same whether it came from rendered pixels through the
+// detector, an analytic camera or a log's CAMDET / CAMNODET line: nothing
+// downstream knows which. It follows its frame (if any) in the stream.
+struct MarkerObservation {
+  double stamp = 0.0;  // capture
+  std::string camera_id;
+  std::optional<MarkerPixel> marker;
+};
+
+// A camera's belief that the robot is at `position` on the floor: what the
+// camera pipeline makes of a marker observation through the camera's model,
+// for the localizers (not itself a measurement of the stream).
 struct Detection {
   double stamp = 0.0;
   std::string camera_id;
@@ -63,7 +85,8 @@ struct Event {
   std::string detail;
 };
 
-using Measurement = std::variant<OdometryReading, LaserScan, CameraFrame, Detection, GroundTruth, Event>;
+using Measurement =
+    std::variant<OdometryReading, LaserScan, CameraFrame, MarkerObservation, GroundTruth, Event>;
 
 inline double stamp_of(const Measurement& m) {
   return std::visit([](const auto& v) { return v.stamp; }, m);

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "world/measurements.h"
+
 namespace sim {
 
 struct PixelDetection {
@@ -34,6 +36,12 @@ std::optional<PixelDetection> parse_pixel_detection(const std::string& line, con
 // The line that parse_pixel_detection reads back to the same values
 // (17 significant digits, so a round trip is exact).
 std::string format_pixel_detection(const PixelDetection& detection);
+
+// The line as the stream's camera observation (a marker, or none for
+// CAMNODET), and back: a marker without a size is written as 1 px (CAMDET
+// requires size_px > 0).
+world::MarkerObservation to_observation(const PixelDetection& detection);
+PixelDetection to_pixel_detection(const world::MarkerObservation& observation);
 
 // Every detection line of a text file (other lines ignored), in file order.
 // Throws world::InputError for a missing file or a malformed detection line.

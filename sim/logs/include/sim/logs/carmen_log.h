@@ -100,21 +100,23 @@ class CarmenLogPlayer : public MeasurementSource {
   const CarmenLogStats& stats() const { return stats_; }
   // "file:line: what was wrong" for each skipped line, in file order.
   const std::vector<std::string>& problems() const { return problems_; }
-  // The camera lines, stamps adjusted by the same rule as the measurements.
-  const std::vector<PixelDetection>& pixel_detections() const { return detections_; }
-  // Every measurement in stream order (what next() returns one by one).
+  // Every measurement in stream order (what next() returns one by one). The
+  // camera lines are in it as MarkerObservations, stamps adjusted by the
+  // same rule as the measurements, each after every other measurement of
+  // its stamp (as the simulator's come after its odometry and scan).
   const std::vector<world::Measurement>& measurements() const { return stream_; }
   void rewind() { cursor_ = 0; }
 
  private:
-  // Records (in file order, stamps ruled) to stream_ and detections_.
+  // Records (in file order, stamps ruled) to stream_, the camera lines to `camera_lines`.
   void emit(std::vector<logs_detail::CarmenRecord>& records, const std::vector<bool>& is_reset,
-            const std::vector<double>& stamps, bool corrected);
+            const std::vector<double>& stamps, bool corrected, std::vector<PixelDetection>& camera_lines);
+  // The camera lines into stream_, each before the first measurement stamped after it.
+  void merge_camera_lines(std::vector<PixelDetection> camera_lines);
 
   std::string path_;
   CarmenLogStats stats_;
   std::vector<std::string> problems_;
-  std::vector<PixelDetection> detections_;
   std::vector<world::Measurement> stream_;
   std::size_t cursor_ = 0;
 };

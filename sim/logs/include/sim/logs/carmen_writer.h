@@ -17,8 +17,10 @@ namespace sim {
 class CarmenLogWriter {
  public:
   explicit CarmenLogWriter(std::ostream& out);
-  // Odometry, scans and reference poses; other measurements are not written
-  // (frames: use write_detection with what the detector found).
+  // Odometry, scans, reference poses and camera observations (CAMDET, or
+  // CAMNODET without a marker); other measurements are not written (a
+  // frame's pixels: the observation that follows it in the stream is what
+  // its detector found).
   void write(const world::Measurement& m);
   void write_detection(const PixelDetection& detection);
 

@@ -1,6 +1,6 @@
-// `dsmcl map` (tools/map_command.cpp): maps from logs with reference poses.
+// sim::map_from_log (`dsmcl map`): maps from logs with reference poses.
 
-#include "map_command.h"
+#include "sim/logs/log_map.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,14 +15,13 @@ namespace {
 // TRUEPOS poses around a scan are interpolated: the robot at x = 1.025
 // (halfway between references at x = 0 and 2.05) sees, with its one beam at
 // -90 degrees, a wall 2.025 m away.
-TEST(MapCommand, MapsScansAtInterpolatedTruePoses) {
+TEST(LogMap, MapsScansAtInterpolatedTruePoses) {
   const logs_test::TempDir dir;
   const std::string log = dir.write("t.log",
                                     "TRUEPOS 0 0 0 0 0 0 1.0 h 1.0\n"
                                     "FLASER 1 2.025 9 9 0 9 9 0 1.5 h 1.5\n"
                                     "TRUEPOS 2.05 0 0 0 0 0 2.0 h 2.0\n");
-  EXPECT_EQ(tools::run_map_command({log, dir.file("m.yaml"), 0.05}), 0);
-  const world::OccupancyGrid g = world::load_map_server(dir.file("m.yaml"));
+  const world::OccupancyGrid g = sim::map_from_log(log, 0.05).grid;
   EXPECT_EQ(g.resolution(), 0.05);
   EXPECT_EQ(g.count(world::OccupancyGrid::kOccupied), 1u);
   EXPECT_TRUE(g.is_occupied({1.025, -2.025}));
@@ -32,7 +31,7 @@ TEST(MapCommand, MapsScansAtInterpolatedTruePoses) {
 
 // Two scans whose stamps the stamp rule made equal (the second went back in
 // time) each keep their own reference pose.
-TEST(MapCommand, ScansWithRepeatedStampsKeepTheirOwnPoses) {
+TEST(LogMap, ScansWithRepeatedStampsKeepTheirOwnPoses) {
   const logs_test::TempDir dir;
   const std::string log = dir.write("c.log",
                                     "ODOM 0 0 0 0 0 0 1.0 h 1.0\n"
@@ -41,29 +40,25 @@ TEST(MapCommand, ScansWithRepeatedStampsKeepTheirOwnPoses) {
                                     "ODOM 1 0 0 0 0 0 1.9 h 1.9\n"
                                     "FLASER 1 1.025 1.025 0 0 1.025 0 0 1.9 h 1.9\n"
                                     "ODOM 1.025 0 0 0 0 0 0 h 0\n");
-  EXPECT_EQ(tools::run_map_command({log, dir.file("m.yaml"), 0.05}), 0);
-  const world::OccupancyGrid g = world::load_map_server(dir.file("m.yaml"));
+  const world::OccupancyGrid g = sim::map_from_log(log, 0.05).grid;
   EXPECT_EQ(g.count(world::OccupancyGrid::kOccupied), 2u);
   EXPECT_TRUE(g.is_occupied({0.025, -1.025}));
   EXPECT_TRUE(g.is_occupied({1.025, -1.025}));
 }
 
-TEST(MapCommand, LogsWithoutReferencePosesAreInputErrors) {
+TEST(LogMap, LogsWithoutReferencePosesAreInputErrors) {
   const logs_test::TempDir dir;
   const std::string raw = dir.write("raw.log", "ODOM 0 0 0 0 0 0 1.0 h 1.0\nFLASER 1 2 1 0 0 0 0 0 1.5 h 1.5\n");
-  EXPECT_THROW(tools::run_map_command({raw, dir.file("m.yaml"), 0.05}), world::InputError);
-  EXPECT_THROW(tools::run_map_command({dir.write("x.bag", "#ROSBAG V2.0\n"), dir.file("m.yaml"), 0.05}),
-               world::InputError);
-  EXPECT_THROW(tools::run_map_command({raw, dir.file("m.yaml"), 0.0}), world::InputError);
-  EXPECT_THROW(tools::run_map_command({raw, "", 0.05}), world::InputError);
+  EXPECT_THROW(sim::map_from_log(raw, 0.05), world::InputError);
+  EXPECT_THROW(sim::map_from_log(dir.write("x.bag", "#ROSBAG V2.0\n"), 0.05), world::InputError);
+  EXPECT_THROW(sim::map_from_log(raw, 0.0), world::InputError);
 }
 
 // The Intel lab from its 910 scans at their corrected poses.
-TEST(MapCommand, IntelMapIsSane) {
+TEST(LogMap, IntelMapIsSane) {
   const logs_test::TempDir dir;
   const std::string log = logs_test::shared_data("intel_lab/intel-corrected.log");
-  ASSERT_EQ(tools::run_map_command({log, dir.file("intel.yaml"), 0.05}), 0);
-  const world::OccupancyGrid g = world::load_map_server(dir.file("intel.yaml"));
+  const world::OccupancyGrid g = sim::map_from_log(log, 0.05).grid;
   const double occupied = static_cast<double>(g.count(world::OccupancyGrid::kOccupied));
   const double free = static_cast<double>(g.count(world::OccupancyGrid::kFree));
   // The building is about 38 m x 36 m (plus the 1 m margin and a few

@@ -1,0 +1,95 @@
+#pragma once
+// The consumers a run attaches to the run loop (private to the runner), in
+// the order they are given each measurement:
+//   RunWindow      the stream's first stamp, seconds from it, the stop time
+//   CameraInput    camera observations to the localizers (camera_input.h)
+//   LogRecording   the stream as a CARMEN log (RunOptions::record_log)
+//   FrameRecording camera frames to frames/
+//   LocalizerFeed  odometry and scans to every localizer, metrics rows,
+//                  snapshots, progress, events to events.csv
+// Each charges its wall time to its stage of the run's profile.
+
+#include <Eigen/Core>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "camera_input.h"
+#include "run_window.h"
+#include "localizer_run.h"
+#include "run_outputs.h"
+#include "scenarios/camera_pipeline.h"
+#include "scenarios/recorder.h"
+#include "scenarios/run_loop.h"
+#include "scenarios/run_profile.h"
+#include "scenarios/runner.h"
+#include "scenarios/snapshot.h"
+#include "sim/logs/carmen_writer.h"
+#include "world/distance_field.h"
+
+namespace scenarios {
+
+class LogRecording : public StreamConsumer {
+ public:
+  LogRecording(StageClock& clock, RunProfile& profile) : writer_(text_), clock_(clock), profile_(profile) {}
+  void consume(const world::Measurement& m) override;
+  std::string text() const { return text_.str(); }
+
+ private:
+  std::ostringstream text_;  // written to its file when the run ends
+  sim::CarmenLogWriter writer_;
+  StageClock& clock_;
+  RunProfile& profile_;
+};
+
+class FrameRecording : public StreamConsumer {
+ public:
+  FrameRecording(const Scenario& scenario, const RunOptions& options, const RunWindow& window,
+                 const RunRecorder& recorder, StageClock& clock, RunProfile& profile)
+      : frames_(scenario, options), window_(window), rec_(recorder), clock_(clock), profile_(profile) {}
+  void consume(const world::Measurement& m) override;
+
+ private:
+  const FrameWriter frames_;
+  const RunWindow& window_;
+  const RunRecorder& rec_;
+  StageClock& clock_;
+  RunProfile& profile_;
+};
+
+// The localizers' side of the run: every one fed the identical stream.
+class LocalizerFeed : public StreamConsumer {
+ public:
+  struct Parts {
+    const Scenario& scenario;
+    const RunOptions& options;
+    const RunWindow& window;
+    std::vector<LocalizerRun>& localizers;
+    RunRecorder& recorder;
+    CameraInput& camera_input;
+    CameraPipeline* cameras;  // may be null (a log without cameras)
+    StageClock& clock;
+    RunProfile& profile;
+    double& localizers_s;  // every call into the localizers
+  };
+  LocalizerFeed(const Parts& parts, double end_s);
+  void consume(const world::Measurement& m) override;
+  std::size_t laser_scans() const { return laser_scans_; }
+
+ private:
+  void on_scan(const world::LaserScan& scan);
+  void write_snapshots(const world::LaserScan& scan, double stamp, double rel);
+  void print_progress(double rel) const;
+
+  Parts p_;
+  const double end_s_;
+  const world::DistanceField fit_field_;
+  SnapshotSchedule snapshots_;
+  SnapshotPainter painter_;
+  std::optional<world::Pose2> truth_;
+  std::vector<Eigen::Vector2d> true_path_;
+  std::size_t laser_scans_ = 0;
+  double next_progress_ = 0.0;
+};
+
+}  // namespace scenarios
