@@ -61,6 +61,9 @@ endif()
 # one library need not build another's work in progress); default: all.
 set(DSMCL_COMPONENTS "localization;cameras;sim;scenarios;tools" CACHE STRING "Folders to build besides world")
 add_subdirectory(world)
+# The run folder's schema (scenarios/run_folder): world only, used by
+# scenarios, tools/experiments and the tests alike.
+add_subdirectory(scenarios/run_folder)
 foreach(dir localization cameras sim scenarios tools)
   if(${dir} IN_LIST DSMCL_COMPONENTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

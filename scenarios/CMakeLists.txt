@@ -16,4 +16,4 @@ add_library(scenarios
 )
 target_include_directories(scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(scenarios PRIVATE DSMCL_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(scenarios PUBLIC world localization sim sim_logs)
+target_link_libraries(scenarios PUBLIC world run_folder localization sim sim_logs)

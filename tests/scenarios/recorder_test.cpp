@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "run_folder/text.h"
+#include "run_folder/trajectory_tum.h"
 #include "scratch_dir.h"
 
 namespace fs = std::filesystem;
@@ -52,7 +55,7 @@ TEST(Recorder, WritesTheRunFolderContract) {
   EXPECT_EQ(events.substr(0, events.find('\n')), "t,kind,source,x,y,detail");
   EXPECT_NE(events.find("0.200000,kidnap,robot,3.000000,4.000000,\"to (3, 4)\""), std::string::npos);
   EXPECT_NE(events.find("detection,cam1,5.000000,6.000000"), std::string::npos);
-  EXPECT_EQ(slurp(dir / "trajectory_a.tum"), scenarios::tum_line(0.1, {1.1, 2, 0.5}));
+  EXPECT_EQ(slurp(dir / "trajectory_a.tum"), run_folder::tum_line(0.1, {1.1, 2, 0.5}));
   const std::string summary = slurp(dir / "summary.json");
   EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
   EXPECT_NE(summary.find("\"seed\": 7"), std::string::npos);
@@ -82,7 +85,7 @@ TEST(Recorder, AStoppedRunIsMarkedIncompleteWithEveryRow) {
 }
 
 TEST(Recorder, TumLineIsAUnitQuaternionAboutZ) {
-  EXPECT_EQ(scenarios::tum_line(1.5, {1, 2, M_PI / 2}), "1.500000 1.000000 2.000000 0 0 0 0.707106781 0.707106781\n");
+  EXPECT_EQ(run_folder::tum_line(1.5, {1, 2, M_PI / 2}), "1.500000 1.000000 2.000000 0 0 0 0.707106781 0.707106781\n");
 }
 
-TEST(Recorder, JsonEscape) { EXPECT_EQ(scenarios::json_escape("a\"b\\c\n"), "a\\\"b\\\\c\\n"); }
+TEST(Recorder, JsonEscape) { EXPECT_EQ(run_folder::json_escape("a\"b\\c\n"), "a\\\"b\\\\c\\n"); }

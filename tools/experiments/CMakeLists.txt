@@ -12,4 +12,4 @@ add_library(experiments
   src/figure.cpp
 )
 target_include_directories(experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(experiments PUBLIC world scenarios ${DSMCL_YAML} PRIVATE PkgConfig::PLPLOT)
+target_link_libraries(experiments PUBLIC world run_folder ${DSMCL_YAML} PRIVATE PkgConfig::PLPLOT)

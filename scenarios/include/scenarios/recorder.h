@@ -1,7 +1,8 @@
 #pragma once
 // Writes the run folder (DESIGN.md "Run folder"; issue 4's contract):
 // summary.json, metrics.csv, trajectory_<localizer>.tum, events.csv,
-// snapshots/. Every stream is written under "<name>.partial" and renamed when
+// snapshots/, each file through its writer in scenarios/run_folder (the
+// schema; its readers read them back). Every stream is written under "<name>.partial" and renamed when
 // the run finishes or is stopped (finish); metrics.csv.partial is flushed
 // after every row, so a run killed outright leaves every row it had.
 // summary.json says "complete": false from the start and is replaced
@@ -16,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "run_folder/events_csv.h"
+#include "run_folder/metrics_csv.h"
 #include "scenarios/metrics.h"
 #include "scenarios/run_profile.h"
 #include "world/measurements.h"
@@ -72,7 +75,8 @@ class RunRecorder {
                     const std::map<std::string, double>& extra);
   std::string out_dir_;
   RunInfo info_;
-  std::ofstream metrics_, events_;
+  std::optional<run_folder::MetricsCsvWriter> metrics_;
+  std::optional<run_folder::EventsCsvWriter> events_;
   std::vector<std::unique_ptr<std::ofstream>> trajectories_;
   std::vector<std::vector<MetricsRow>> rows_;
   std::vector<double> kidnaps_;
@@ -81,12 +85,5 @@ class RunRecorder {
   std::optional<RunProfile> profile_;
   bool profile_in_summary_ = false;
 };
-
-// Exposed for tests and for readers of run folders (tools/experiments): JSON
-// string escaping, a CSV field (quoted when it holds a comma, quote or
-// newline) and a TUM line.
-std::string json_escape(const std::string& s);
-std::string csv_field(const std::string& s);
-std::string tum_line(double t, const world::Pose2& pose);
 
 }  // namespace scenarios

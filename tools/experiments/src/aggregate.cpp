@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "scenarios/metrics.h"
-#include "scenarios/recorder.h"  // csv_field
+#include "run_folder/summary_json.h"  // kConvergedBelowM
+#include "run_folder/text.h"          // csv_field
 #include "world/input_error.h"
 
 namespace experiments {
@@ -225,14 +225,14 @@ Aggregate aggregate(const std::vector<RunData>& runs, const std::vector<RunRef>&
 std::string table_csv(const Aggregate& a) {
   std::ostringstream out;
   out << "scenario,localizer,condition";
-  for (const std::string& k : a.varied_keys) out << ',' << scenarios::csv_field(k);
+  for (const std::string& k : a.varied_keys) out << ',' << run_folder::csv_field(k);
   out << ",runs,converged,converged_share,converged_share_low,converged_share_high,"
          "convergence_time_s,convergence_time_low_s,convergence_time_high_s,"
          "error_after_convergence_m,error_after_convergence_low_m,error_after_convergence_high_m,"
          "kidnaps,recovered,recovered_share,recovery_time_s,recovery_time_low_s,recovery_time_high_s\n";
   for (const TableRow& r : a.table) {
-    out << scenarios::csv_field(r.key.scenario) << ',' << scenarios::csv_field(r.key.localizer) << ',' << scenarios::csv_field(r.key.condition);
-    for (const std::string& k : a.varied_keys) out << ',' << scenarios::csv_field(value_of(r.key, k));
+    out << run_folder::csv_field(r.key.scenario) << ',' << run_folder::csv_field(r.key.localizer) << ',' << run_folder::csv_field(r.key.condition);
+    for (const std::string& k : a.varied_keys) out << ',' << run_folder::csv_field(value_of(r.key, k));
     out << ',' << r.runs << ',' << r.converged.k << ',' << fmt(r.converged.share, "%.4f") << ','
         << fmt(r.converged.low, "%.4f") << ',' << fmt(r.converged.high, "%.4f") << ','
         << fmt(r.convergence_time_s.mean, "%.3f") << ',' << fmt(r.convergence_time_s.low, "%.3f") << ','
@@ -271,7 +271,7 @@ std::string table_markdown(const Aggregate& a) {
   out << "\nMeans with 95% confidence intervals in brackets: Student's t over the converged seeds for the "
          "convergence time and the RMS position error after convergence (no interval with fewer than 2; cut at 0), "
          "Wilson's score interval for the share of seeds converged. Converged: the position error stays below "
-      << fmt(scenarios::kConvergedBelowM, "%.1f") << " m from then on (scenarios/metrics.h).\n";
+      << fmt(run_folder::kConvergedBelowM, "%.1f") << " m from then on (scenarios/metrics.h).\n";
   if (kidnaps)
     out << "Kidnaps: summary.json's recoveries (recovered: converged again after the kidnap, scenarios/metrics.h); "
            "the share with Wilson's interval, the mean recovery time over the recovered ones with Student's t.\n";

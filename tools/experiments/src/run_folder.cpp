@@ -1,16 +1,13 @@
 #include "experiments/run_folder.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
-#include <set>
-#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <limits>
-#include <sstream>
+#include <set>
 
 #include "experiments/sweep_plan.h"
+#include "run_folder/files.h"
+#include "run_folder/metrics_csv.h"
+#include "run_folder/summary_json.h"
 #include "world/input_error.h"
 
 namespace fs = std::filesystem;
@@ -18,90 +15,23 @@ namespace fs = std::filesystem;
 namespace experiments {
 namespace {
 
-std::optional<double> optional_number(const YAML::Node& n, const std::string& file, const std::string& key) {
-  if (!n || n.IsNull()) return std::nullopt;
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    throw world::InputError(file, 0, key, "expected a number or null");
-  }
-}
-
-YAML::Node load_json(const std::string& file) {
-  try {
-    return YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw world::InputError(file, 0, "", "cannot read the file");
-  } catch (const YAML::Exception& e) {
-    throw world::InputError(file, e.mark.line + 1, "", "not valid JSON: " + e.msg);
-  }
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
-      else if (c == '"') quoted = false;
-      else cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
-double csv_number(const std::string& field, const std::string& file, int line, const std::string& column) {
-  if (field.empty()) return std::numeric_limits<double>::quiet_NaN();  // the recorder writes non-finite as empty
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(field, &used);
-    if (used == field.size()) return v;
-  } catch (const std::logic_error&) {
-  }
-  throw world::InputError(file, line, column, "expected a number, got '" + field + "'");
-}
-
 void read_metrics(RunData& run) {
-  const std::string file = run.folder + "/metrics.csv";
-  std::ifstream in(file);
-  if (!in) throw world::InputError(file, 0, "", "cannot read the file");
-  std::string line;
-  if (!std::getline(in, line)) throw world::InputError(file, 1, "", "expected a header line");
-  const std::vector<std::string> header = split_csv(line);
-  const auto column = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw world::InputError(file, 1, name, "expected this column in the header");
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t ct = column("t"), cl = column("localizer"), ce = column("error_m"),
-                    cs = column("sample_error_m"), cp = column("particles");
+  using run_folder::MetricsColumn;
+  const std::string file = run.folder + "/" + run_folder::kMetricsCsv;
+  // The columns the figures draw, and no other (a plot reads many runs).
+  const std::vector<run_folder::MetricsCsvRow> rows = run_folder::read_metrics_csv(
+      file, {MetricsColumn::t, MetricsColumn::localizer, MetricsColumn::error_m, MetricsColumn::sample_error_m,
+             MetricsColumn::particles});
   for (const std::string& name : run.localizers) run.series[name];
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    const std::vector<std::string> f = split_csv(line);
-    if (f.size() != header.size())
-      throw world::InputError(file, n, "", "expected " + std::to_string(header.size()) + " fields, got " +
-                                               std::to_string(f.size()));
-    const auto it = run.series.find(f[cl]);
+  for (const run_folder::MetricsCsvRow& r : rows) {
+    const auto it = run.series.find(r.localizer);
     if (it == run.series.end())
-      throw world::InputError(file, n, "localizer", "'" + f[cl] + "' is not a localizer of summary.json");
+      throw world::InputError(file, r.line, "localizer", "'" + r.localizer + "' is not a localizer of summary.json");
     Series& s = it->second;
-    s.t.push_back(csv_number(f[ct], file, n, "t"));
-    s.error_m.push_back(csv_number(f[ce], file, n, "error_m"));
-    s.sample_error_m.push_back(csv_number(f[cs], file, n, "sample_error_m"));
-    s.particles.push_back(csv_number(f[cp], file, n, "particles"));
+    s.t.push_back(r.values.t);
+    s.error_m.push_back(r.values.error_m);
+    s.sample_error_m.push_back(r.values.sample_error_m);
+    s.particles.push_back(static_cast<double>(r.values.particles));
   }
 }
 
@@ -113,44 +43,25 @@ void add_run_folder(Collected& out, const std::string& folder) {
 }  // namespace
 
 bool run_complete(const std::string& folder) {
-  try {
-    const YAML::Node j = YAML::LoadFile(folder + "/summary.json");
-    return j.IsMap() && j["complete"] && j["complete"].IsScalar() && j["complete"].as<std::string>() == "true";
-  } catch (const YAML::Exception&) {
-    return false;
-  }
+  return run_folder::summary_complete(folder + "/" + run_folder::kSummaryJson);
 }
 
 RunData read_run_folder(const std::string& folder, bool with_metrics) {
-  const std::string file = folder + "/summary.json";
-  const YAML::Node j = load_json(file);
-  if (!j.IsMap()) throw world::InputError(file, 0, "", "expected a JSON object");
+  const run_folder::Summary summary = run_folder::read_summary_json(folder + "/" + run_folder::kSummaryJson);
   RunData run;
   run.folder = folder;
-  try {
-    run.scenario = j["scenario"].as<std::string>();
-    run.seed = j["seed"].as<std::uint64_t>();
-    run.complete = j["complete"].as<std::string>() == "true";
-  } catch (const YAML::Exception&) {
-    throw world::InputError(file, 0, "", "expected keys scenario (string), seed (integer) and complete (boolean)");
-  }
-  const YAML::Node locs = j["localizers"];
-  if (!locs || !locs.IsMap()) throw world::InputError(file, 0, "localizers", "expected an object");
-  for (const auto& kv : locs) {
-    const std::string name = kv.first.as<std::string>();
-    const std::string key = "localizers." + name;
+  run.scenario = summary.scenario;
+  run.seed = summary.seed;
+  run.complete = summary.complete;
+  for (const run_folder::SummaryLocalizer& l : summary.localizers) {
     LocalizerFigures f;
-    f.converged_at_s = optional_number(kv.second["converged_at_s"], file, key + ".converged_at_s");
-    f.rmse_after_convergence_m =
-        optional_number(kv.second["rmse_after_convergence_m"], file, key + ".rmse_after_convergence_m");
-    f.final_error_m = optional_number(kv.second["final_error_m"], file, key + ".final_error_m").value_or(NAN);
-    f.mean_particles = optional_number(kv.second["mean_particles"], file, key + ".mean_particles").value_or(NAN);
-    if (const YAML::Node rec = kv.second["recoveries"]; rec && rec.IsSequence())
-      for (std::size_t k = 0; k < rec.size(); ++k)
-        f.recovery_times_s.push_back(
-            optional_number(rec[k]["recovery_time_s"], file, key + ".recoveries[" + std::to_string(k) + "].recovery_time_s"));
-    run.localizers.push_back(name);
-    run.figures[name] = f;
+    f.converged_at_s = l.figures.converged_at_s;
+    f.rmse_after_convergence_m = l.figures.rmse_after_convergence_m;
+    f.final_error_m = l.figures.final_error_m;
+    f.mean_particles = l.figures.mean_particles;
+    f.recovery_times_s = l.recovery_times_s;
+    run.localizers.push_back(l.name);
+    run.figures[l.name] = f;
   }
   if (with_metrics) read_metrics(run);
   return run;
@@ -169,7 +80,7 @@ Collected collect_runs(const std::vector<std::string>& paths) {
         else
           out.missing.push_back(folder);
       }
-    } else if (fs::is_regular_file(fs::path(p) / "summary.json", ec)) {
+    } else if (fs::is_regular_file(fs::path(p) / run_folder::kSummaryJson, ec)) {
       add_run_folder(out, p);
     } else {
       throw world::InputError(p, 0, "", "expected a sweep folder (with sweep.json) or a run folder (with summary.json)");

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "scenarios/recorder.h"  // json_escape
+#include "run_folder/text.h"  // json_escape
 #include "world/input_error.h"
 
 namespace fs = std::filesystem;
@@ -49,7 +49,7 @@ std::string folder_part(const std::string& s) {
   return out;
 }
 
-std::string quoted(const std::string& s) { return "\"" + scenarios::json_escape(s) + "\""; }
+std::string quoted(const std::string& s) { return "\"" + run_folder::json_escape(s) + "\""; }
 
 // Reading sweep.json back (yaml-cpp reads JSON), with the file and key in every error.
 class JsonReader {

@@ -1,8 +1,8 @@
 #pragma once
-// Reading run folders back (the contract scenarios/src/recorder.cpp writes:
-// summary.json and metrics.csv), and finding them: a sweep folder's
-// sweep.json names its runs and their conditions; a plain run folder is one
-// run of no condition.
+// Run folders read back for the tables and figures (summary.json and
+// metrics.csv, through the schema's readers in scenarios/run_folder), and
+// finding them: a sweep folder's sweep.json names its runs and their
+// conditions; a plain run folder is one run of no condition.
 
 #include <cstdint>
 #include <map>
