@@ -1,15 +1,16 @@
 # Fuzz targets for every parser (README "Fuzzing"): scenario + world loader,
-# map_server reader, CARMEN log player, ROS bag player. Each target is one
-# fuzz_<name> function (fuzz_input.h).
+# map_server reader, CARMEN log player, ROS bag player, the run folder's
+# readers. Each target is one fuzz_<name> function (fuzz_input.h).
 #  - Normal build: fuzz_corpus_tests runs every target on its committed
 #    corpus and regressions, so a crash once found stays fixed.
 #  - -DDSMCL_FUZZ=ON with clang (tests/fuzz/run.sh configures build-fuzz/):
 #    one libFuzzer executable per target, fuzz_<name>.
-set(fuzz_targets scenario map carmen bag)
+set(fuzz_targets scenario map carmen bag run_folder)
 set(fuzz_libs_scenario scenarios)
 set(fuzz_libs_map world)
 set(fuzz_libs_carmen sim_logs)
 set(fuzz_libs_bag sim_logs)
+set(fuzz_libs_run_folder run_folder)
 
 if(DSMCL_FUZZ)
   foreach(t IN LISTS fuzz_targets)
@@ -24,6 +25,6 @@ else()
     list(APPEND sources ${t}_fuzz.cpp)
   endforeach()
   add_executable(fuzz_corpus_tests ${sources})
-  target_link_libraries(fuzz_corpus_tests PRIVATE scenarios sim_logs world test_common GTest::gtest_main)
+  target_link_libraries(fuzz_corpus_tests PRIVATE scenarios sim_logs run_folder world test_common GTest::gtest_main)
   gtest_discover_tests(fuzz_corpus_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cameras/calibration_file.h"
+#include "run_folder/events_csv.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scratch_dir.h"
@@ -104,17 +105,12 @@ TEST(CameraFusion, OnlineCalibrationThenDetections) {
   const auto dir = testing_util::scratch_dir("camera_fusion_online");
   const RunResult r = run_shipped("office_online", std::nullopt, {"duration=500"}, dir);
   // events.csv: one `calibrated` line per camera, with its figures.
-  std::ifstream events(dir / "run" / "events.csv");
-  std::string line;
   std::map<std::string, double> calibrated_at;
-  while (std::getline(events, line)) {
-    // t,kind,source,x,y,detail
-    std::vector<std::string> field;
-    std::stringstream ss(line);
-    for (std::string f; field.size() < 3 && std::getline(ss, f, ',');) field.push_back(f);
-    if (field.size() < 3 || field[1] != "calibrated") continue;
-    calibrated_at[field[2]] = std::stod(field[0]);
-    std::printf("office_online: %s\n", line.c_str());
+  for (const run_folder::EventsCsvRow& row : run_folder::read_events_csv((dir / "run" / "events.csv").string())) {
+    const world::Event& e = row.event;
+    if (e.kind != "calibrated") continue;
+    calibrated_at[e.source] = e.stamp;
+    std::printf("office_online: %.6f calibrated %s: %s\n", e.stamp, e.source.c_str(), e.detail.c_str());
   }
   ASSERT_EQ(calibrated_at.size(), 2u);
   const cameras::CalibrationFile f = cameras::load_calibration_file((dir / "run" / "calibration.yaml").string());

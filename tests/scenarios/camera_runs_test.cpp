@@ -11,6 +11,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "run_folder/events_csv.h"
+#include "run_folder/metrics_csv.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
@@ -22,26 +24,11 @@ namespace fs = std::filesystem;
 namespace {
 
 // Per process: several builds' test runs may share /tmp at once.
-fs::path run_folder(const std::string& tag) {
+fs::path scratch_run(const std::string& tag) {
   return fs::temp_directory_path() / ("dsmcl_run_office_cameras_" + tag + "_" + std::to_string(::getpid()));
 }
 
 std::string scenario_path() { return std::string(DSMCL_SOURCE_DIR) + "/scenarios/office_cameras.yaml"; }
-
-std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ls(line);
-    std::string x;
-    while (std::getline(ls, x, ',')) f.push_back(x);
-    rows.push_back(f);
-  }
-  return rows;
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -53,28 +40,29 @@ double median(std::vector<double> v) {
 TEST(OfficeCameras, DetectionsInBothCamerasNearTheTruePosition) {
   const auto s = scenarios::load_scenario(scenario_path());
   scenarios::RunOptions ro;
-  ro.out_dir = run_folder("full").string();
+  ro.out_dir = scratch_run("full").string();
   ro.overwrite = true;
   ro.progress = false;
   scenarios::run_scenario(s, ro);
 
   // True positions by time (t rounded to milliseconds), from the first localizer's rows.
   std::map<long, Eigen::Vector2d> truth;
-  for (const auto& r : csv_rows(ro.out_dir + "/metrics.csv"))
-    if (r.size() >= 13 && r[1] == "likelihood_field")
-      truth[std::lround(std::stod(r[0]) * 1000.0)] = {std::stod(r[2]), std::stod(r[3])};
+  for (const run_folder::MetricsRow& r :
+       run_folder::rows_of(run_folder::read_metrics_csv(ro.out_dir + "/metrics.csv"), "likelihood_field"))
+    truth[std::lround(r.t * 1000.0)] = {r.truth.x, r.truth.y};
   ASSERT_FALSE(truth.empty());
 
   std::map<std::string, std::vector<double>> errors;  // per camera, metres
   int west_while_off = 0;
-  for (const auto& r : csv_rows(ro.out_dir + "/events.csv")) {
-    if (r.size() < 5 || r[1] != "detection") continue;
-    const double t = std::stod(r[0]);
+  for (const run_folder::EventsCsvRow& row : run_folder::read_events_csv(ro.out_dir + "/events.csv")) {
+    const world::Event& e = row.event;
+    if (e.kind != "detection") continue;
+    const double t = e.stamp;
     // Laser and cameras both run at 10 Hz from t = 0: every detection has a row at its stamp.
     const auto it = truth.find(std::lround(t * 1000.0));
     ASSERT_NE(it, truth.end()) << "no true pose at t = " << t;
-    errors[r[2]].push_back((Eigen::Vector2d(std::stod(r[3]), std::stod(r[4])) - it->second).norm());
-    if (r[2] == "west" && t >= 10.0 && t < 15.0) ++west_while_off;  // camera_off at 10, camera_on at 15
+    errors[e.source].push_back((Eigen::Vector2d(e.x, e.y) - it->second).norm());
+    if (e.source == "west" && t >= 10.0 && t < 15.0) ++west_while_off;  // camera_off at 10, camera_on at 15
   }
   ASSERT_EQ(errors.size(), 2u);  // west and east, nothing else
   for (const auto& [camera, e] : errors) {
@@ -100,7 +88,7 @@ std::string run_events(const std::vector<std::string>& sets, const std::string& 
   lo.overrides.insert(lo.overrides.end(), sets.begin(), sets.end());
   const auto s = scenarios::load_scenario(scenario_path(), lo);
   scenarios::RunOptions ro;
-  ro.out_dir = run_folder(tag).string();
+  ro.out_dir = scratch_run(tag).string();
   ro.overwrite = true;
   ro.progress = false;
   scenarios::run_scenario(s, ro);

@@ -5,9 +5,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include "run_folder/events_csv.h"
+#include "run_folder/metrics_csv.h"
+#include "run_folder/summary_json.h"
 #include "run_folder/text.h"
+#include "run_folder/timing_json.h"
 #include "run_folder/trajectory_tum.h"
 #include "scratch_dir.h"
 
@@ -66,6 +71,24 @@ TEST(Recorder, WritesTheRunFolderContract) {
   // No wall-clock figure in summary.json (the same run gives the same bytes): they are in timing.json.
   EXPECT_EQ(summary.find("wall_seconds"), std::string::npos);
   EXPECT_NE(slurp(dir / "timing.json").find("\"wall_seconds\": 0.500000"), std::string::npos);
+
+  // The folder reads back through the schema's readers.
+  const run_folder::Summary read = run_folder::read_summary_json((dir / "summary.json").string());
+  EXPECT_EQ(read.seed, 7u);
+  EXPECT_TRUE(read.complete);
+  EXPECT_EQ(read.events, (std::map<std::string, int>{{"detection", 1}, {"kidnap", 1}}));
+  ASSERT_EQ(read.localizers.size(), 2u);
+  EXPECT_EQ(*read.localizers[0].figures.converged_at_s, 0.1);
+  const std::vector<run_folder::MetricsCsvRow> rows = run_folder::read_metrics_csv((dir / "metrics.csv").string());
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].localizer, "b");
+  EXPECT_EQ(rows[1].values.estimate.x, 1.1);
+  EXPECT_EQ(rows[1].values.particles, 10u);
+  const std::vector<run_folder::EventsCsvRow> events_read = run_folder::read_events_csv((dir / "events.csv").string());
+  ASSERT_EQ(events_read.size(), 2u);
+  EXPECT_EQ(events_read[0].event.detail, "to (3, 4)");
+  EXPECT_EQ(events_read[1].event.source, "cam1");
+  EXPECT_EQ(run_folder::read_timing_json((dir / "timing.json").string()).wall_seconds, 0.5);
 }
 
 TEST(Recorder, AStoppedRunIsMarkedIncompleteWithEveryRow) {

@@ -2,12 +2,15 @@
 // folder (summary.json, metrics.csv): the accuracy bounds of issue 7.
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
+#include "run_folder/metrics_csv.h"
+#include "run_folder/summary_json.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scratch_dir.h"
@@ -17,8 +20,15 @@ namespace fs = std::filesystem;
 namespace {
 
 struct RunFolder {
-  YAML::Node summary;  // JSON is YAML
-  std::string metrics;
+  run_folder::Summary summary;
+  std::string metrics;  // metrics.csv's bytes
+  std::string dir;
+
+  const run_folder::LocalizerSummary& localizer(const std::string& name) const {
+    const run_folder::SummaryLocalizer* l = summary.localizer(name);
+    if (!l) throw std::runtime_error("no localizer " + name + " in " + dir);
+    return l->figures;
+  }
 };
 
 RunFolder run(const std::string& name, const std::vector<std::string>& sets = {}, const std::string& tag = "") {
@@ -32,52 +42,44 @@ RunFolder run(const std::string& name, const std::vector<std::string>& sets = {}
   scenarios::run_scenario(s, ro);
   std::stringstream ss;
   ss << std::ifstream(ro.out_dir + "/metrics.csv").rdbuf();
-  return {YAML::LoadFile(ro.out_dir + "/summary.json"), ss.str()};
+  return {run_folder::read_summary_json(ro.out_dir + "/summary.json"), ss.str(), ro.out_dir};
 }
 
 // The particle counts of one localizer's rows, in order.
-std::vector<int> particle_counts(const std::string& metrics, const std::string& localizer) {
+std::vector<int> particle_counts(const RunFolder& r, const std::string& localizer) {
   std::vector<int> out;
-  std::stringstream ss(metrics);
-  std::string line;
-  std::getline(ss, line);
-  while (std::getline(ss, line)) {
-    std::vector<std::string> f;
-    std::stringstream ls(line);
-    std::string x;
-    while (std::getline(ls, x, ',')) f.push_back(x);
-    if (f.size() >= 13 && f[1] == localizer) out.push_back(std::stoi(f[11]));
-  }
+  for (const run_folder::MetricsRow& row : run_folder::rows_of(run_folder::read_metrics_csv(r.dir + "/metrics.csv"), localizer))
+    out.push_back(static_cast<int>(row.particles));
   return out;
 }
 
-double num(const YAML::Node& n) { return n.IsNull() ? -1.0 : n.as<double>(); }
+double num(const std::optional<double>& v) { return v ? *v : -1.0; }
 
 }  // namespace
 
 TEST(ShippedScenarios, OfficeTrackingIsAccurate) {
   const RunFolder r = run("office_tracking");
-  ASSERT_TRUE(r.summary["complete"].as<bool>());
+  ASSERT_TRUE(r.summary.complete);
   for (const auto& name : {"kld", "fixed_2000"}) {
     SCOPED_TRACE(name);
-    const auto l = r.summary["localizers"][name];
-    EXPECT_DOUBLE_EQ(num(l["converged_at_s"]), 0.0);
-    EXPECT_LE(num(l["rmse_after_convergence_m"]), 0.05);
-    EXPECT_LE(num(l["heading_rmse_after_convergence_deg"]), 1.0);
+    const auto& l = r.localizer(name);
+    EXPECT_DOUBLE_EQ(num(l.converged_at_s), 0.0);
+    EXPECT_LE(num(l.rmse_after_convergence_m), 0.05);
+    EXPECT_LE(num(l.heading_rmse_after_convergence_deg), 1.0);
   }
 }
 
 TEST(ShippedScenarios, OfficeGlobalConvergesAndKldShrinks) {
   const RunFolder r = run("office_global");
-  ASSERT_TRUE(r.summary["complete"].as<bool>());
-  const auto lf = r.summary["localizers"]["likelihood_field"];
-  EXPECT_GE(num(lf["converged_at_s"]), 0.0);
-  EXPECT_LE(num(lf["converged_at_s"]), 15.0);
-  EXPECT_LE(num(lf["rmse_after_convergence_m"]), 0.10);
-  const auto beam = r.summary["localizers"]["beam"];
-  EXPECT_GE(num(beam["converged_at_s"]), 0.0);
-  EXPECT_LE(num(beam["converged_at_s"]), 30.0);
-  const auto counts = particle_counts(r.metrics, "likelihood_field");
+  ASSERT_TRUE(r.summary.complete);
+  const auto& lf = r.localizer("likelihood_field");
+  EXPECT_GE(num(lf.converged_at_s), 0.0);
+  EXPECT_LE(num(lf.converged_at_s), 15.0);
+  EXPECT_LE(num(lf.rmse_after_convergence_m), 0.10);
+  const auto& beam = r.localizer("beam");
+  EXPECT_GE(num(beam.converged_at_s), 0.0);
+  EXPECT_LE(num(beam.converged_at_s), 30.0);
+  const auto counts = particle_counts(r, "likelihood_field");
   ASSERT_FALSE(counts.empty());
   const auto spec = scenarios::load_scenario(std::string(DSMCL_SOURCE_DIR) + "/scenarios/office_global.yaml");
   EXPECT_EQ(static_cast<std::size_t>(counts.front()), spec.localizers[0].config.max_particles);
@@ -86,12 +88,14 @@ TEST(ShippedScenarios, OfficeGlobalConvergesAndKldShrinks) {
 
 TEST(ShippedScenarios, OfficeKidnapRecovers) {
   const RunFolder r = run("office_kidnap");
-  ASSERT_TRUE(r.summary["complete"].as<bool>());
-  EXPECT_EQ(r.summary["events"]["kidnap"].as<int>(), 1);
-  const auto rec = r.summary["localizers"]["laser"]["recoveries"];
+  ASSERT_TRUE(r.summary.complete);
+  EXPECT_EQ(r.summary.events.count("kidnap") ? r.summary.events.at("kidnap") : 0, 1);
+  const run_folder::SummaryLocalizer* laser = r.summary.localizer("laser");
+  ASSERT_NE(laser, nullptr);
+  const auto& rec = laser->recovery_times_s;
   ASSERT_EQ(rec.size(), 1u);
-  EXPECT_GE(num(rec[0]["recovery_time_s"]), 0.0);
-  EXPECT_LE(num(rec[0]["recovery_time_s"]), 30.0);
+  EXPECT_GE(num(rec[0]), 0.0);
+  EXPECT_LE(num(rec[0]), 30.0);
 }
 
 TEST(ShippedScenarios, SameSeedSameNumbersBitForBit) {

@@ -13,7 +13,7 @@ set_tests_properties(dsmcl_cli PROPERTIES TIMEOUT ${DSMCL_SCRIPT_TIMEOUT})
 # Issue 6's figures on the shipped real logs, through the dsmcl binary (~50 s).
 add_executable(real_logs_tests real_logs_test.cpp)
 target_compile_definitions(real_logs_tests PRIVATE DSMCL_BINARY="$<TARGET_FILE:dsmcl>")
-target_link_libraries(real_logs_tests PRIVATE test_common ${DSMCL_YAML} GTest::gtest_main)
+target_link_libraries(real_logs_tests PRIVATE run_folder test_common GTest::gtest_main)
 add_dependencies(real_logs_tests dsmcl)
 gtest_discover_tests(real_logs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT ${DSMCL_RUN_TEST_TIMEOUT})
 

@@ -10,14 +10,15 @@
 // Skipped, and said so, when ../shared/data is absent.
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <stdexcept>
+
+#include "run_folder/metrics_csv.h"
+#include "run_folder/summary_json.h"
 #include "scratch_dir.h"
 
 namespace fs = std::filesystem;
@@ -38,20 +39,10 @@ void dsmcl(const std::string& args) {
 
 // The error_m column of a run folder's metrics.csv, sorted.
 std::vector<double> sorted_errors(const fs::path& run) {
-  std::ifstream in(run / "metrics.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) header.push_back(f);
-  const auto column = std::find(header.begin(), header.end(), "error_m") - header.begin();
   std::vector<double> errors;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::string f;
-    for (long i = 0; i <= column; ++i) std::getline(ls, f, ',');
-    errors.push_back(std::stod(f));
-  }
+  for (const run_folder::MetricsCsvRow& r :
+       run_folder::read_metrics_csv((run / "metrics.csv").string(), {run_folder::MetricsColumn::error_m}))
+    errors.push_back(r.values.error_m);
   std::sort(errors.begin(), errors.end());
   return errors;
 }
@@ -60,7 +51,15 @@ double quantile(const std::vector<double>& sorted, double q) {
   return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1) + 0.5)];
 }
 
-YAML::Node localizer_summary(const fs::path& run) { return YAML::LoadFile((run / "summary.json").string())["localizers"]["mcl"]; }
+run_folder::Summary summary(const fs::path& run) { return run_folder::read_summary_json((run / "summary.json").string()); }
+
+// One localizer's figures in the run's summary.json (a test failure when it is not there).
+run_folder::LocalizerSummary localizer_summary(const fs::path& run, const std::string& name = "mcl") {
+  const run_folder::Summary s = summary(run);
+  const run_folder::SummaryLocalizer* l = s.localizer(name);
+  if (!l) throw std::runtime_error((run / "summary.json").string() + ": no localizer " + name);
+  return l->figures;
+}
 
 class IntelLab : public ::testing::Test {
  protected:
@@ -107,7 +106,7 @@ TEST_F(IntelLab, TrackingThroughSignFlippedOdometryInEverySeed) {
     const fs::path run = replay("first", seed, "_flips", flips);
     const std::vector<double> e = sorted_errors(run);
     ASSERT_EQ(e.size(), 910u) << "one row per scan";
-    ASSERT_GT(YAML::LoadFile((run / "summary.json").string())["log_odometry_faulty"].as<double>(), 200.0)
+    ASSERT_GT(summary(run).extra_numbers.at("log_odometry_faulty"), 200.0)
         << "the flips reached the odometry";
     const double within = static_cast<double>(std::upper_bound(e.begin(), e.end(), 0.3) - e.begin()) / e.size();
     std::printf("[ figures  ] seed %d: %.2f%% within 0.3 m, p95 %.1f cm (fault free %.1f cm), max %.2f m\n", seed,
@@ -120,12 +119,13 @@ TEST_F(IntelLab, TrackingThroughSignFlippedOdometryInEverySeed) {
 TEST_F(IntelLab, GlobalLocalizationConverges) {
   constexpr double kFirstScan = 32.9;  // s, the log's first FLASER
   for (int seed = 1; seed <= 3; ++seed) {
-    const YAML::Node s = localizer_summary(replay("global", seed));
-    ASSERT_FALSE(s["converged_at_s"].IsNull()) << "seed " << seed;
+    const run_folder::LocalizerSummary s = localizer_summary(replay("global", seed));
+    ASSERT_TRUE(s.converged_at_s) << "seed " << seed;
     // Measured, seeds 1-12: 9.3-18.1 s after the first scan, RMSE 7.1-7.3 cm
     // (with the polar draws the motion model used before: 9.3-53.0 s).
-    EXPECT_LE(s["converged_at_s"].as<double>() - kFirstScan, 60.0) << "seed " << seed;
-    EXPECT_LE(s["rmse_after_convergence_m"].as<double>(), 0.12) << "seed " << seed;
+    EXPECT_LE(*s.converged_at_s - kFirstScan, 60.0) << "seed " << seed;
+    ASSERT_TRUE(s.rmse_after_convergence_m) << "seed " << seed;
+    EXPECT_LE(*s.rmse_after_convergence_m, 0.12) << "seed " << seed;
   }
 }
 
@@ -153,12 +153,13 @@ TEST(UobLgfloor, TheDefaultsConvergeWithin15sThenBeamsFitTheMap) {
     const fs::path out = work_dir() / ("uob_" + std::to_string(seed));
     dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --init global --seed " + std::to_string(seed) +
           " --out " + out.string() + " --overwrite --quiet");
-    const YAML::Node s = localizer_summary(out);
-    ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
-    EXPECT_LE(s["confident_from_s"].as<double>(), kConvergedBy) << "seed " << seed;
+    const run_folder::LocalizerSummary s = localizer_summary(out);
+    ASSERT_TRUE(s.confident_from_s) << "seed " << seed << " never converged";
+    EXPECT_LE(*s.confident_from_s, kConvergedBy) << "seed " << seed;
     // beams_within_10cm: from confident_from_s on.
-    EXPECT_GE(s["beams_within_10cm"].as<double>(), kTarget) << "seed " << seed;
-    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), kTarget * (1.0 - kConvergedBy / kUobLogSeconds))
+    ASSERT_TRUE(s.beams_within_10cm && s.beams_within_10cm_whole_run) << "seed " << seed;
+    EXPECT_GE(*s.beams_within_10cm, kTarget) << "seed " << seed;
+    EXPECT_GE(*s.beams_within_10cm_whole_run, kTarget * (1.0 - kConvergedBy / kUobLogSeconds))
         << "seed " << seed;
   }
 }
@@ -181,11 +182,12 @@ TEST(UobLgfloor, DenseLaserRegressionGuardOnItsTuningBag) {
     const fs::path out = work_dir() / ("uob_dense_" + std::to_string(seed));
     dsmcl("replay --log " + kUobBag + " --map " + kUobMap + " --localizer " + localizer + " --init global --seed " +
           std::to_string(seed) + " --out " + out.string() + " --overwrite --quiet");
-    const YAML::Node s = YAML::LoadFile((out / "summary.json").string())["localizers"]["dense_laser"];
-    ASSERT_FALSE(s["confident_from_s"].IsNull()) << "seed " << seed << " never converged";
-    EXPECT_LE(s["confident_from_s"].as<double>(), kConvergedBy) << "seed " << seed;
-    EXPECT_GE(s["beams_within_10cm"].as<double>(), kTarget) << "seed " << seed;
-    EXPECT_GE(s["beams_within_10cm_whole_run"].as<double>(), kTarget * (1.0 - kConvergedBy / kUobLogSeconds))
+    const run_folder::LocalizerSummary s = localizer_summary(out, "dense_laser");
+    ASSERT_TRUE(s.confident_from_s) << "seed " << seed << " never converged";
+    EXPECT_LE(*s.confident_from_s, kConvergedBy) << "seed " << seed;
+    ASSERT_TRUE(s.beams_within_10cm && s.beams_within_10cm_whole_run) << "seed " << seed;
+    EXPECT_GE(*s.beams_within_10cm, kTarget) << "seed " << seed;
+    EXPECT_GE(*s.beams_within_10cm_whole_run, kTarget * (1.0 - kConvergedBy / kUobLogSeconds))
         << "seed " << seed;
   }
 }
