@@ -5,7 +5,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+
+#include "run_folder/events_csv.h"
+#include "run_folder/metrics_csv.h"
+#include "run_folder/summary_json.h"
+#include "run_folder/text.h"
+#include "run_folder/timing_json.h"
+#include "run_folder/trajectory_tum.h"
 #include "scratch_dir.h"
 
 namespace fs = std::filesystem;
@@ -52,7 +60,7 @@ TEST(Recorder, WritesTheRunFolderContract) {
   EXPECT_EQ(events.substr(0, events.find('\n')), "t,kind,source,x,y,detail");
   EXPECT_NE(events.find("0.200000,kidnap,robot,3.000000,4.000000,\"to (3, 4)\""), std::string::npos);
   EXPECT_NE(events.find("detection,cam1,5.000000,6.000000"), std::string::npos);
-  EXPECT_EQ(slurp(dir / "trajectory_a.tum"), scenarios::tum_line(0.1, {1.1, 2, 0.5}));
+  EXPECT_EQ(slurp(dir / "trajectory_a.tum"), run_folder::tum_line(0.1, {1.1, 2, 0.5}));
   const std::string summary = slurp(dir / "summary.json");
   EXPECT_NE(summary.find("\"complete\": true"), std::string::npos);
   EXPECT_NE(summary.find("\"seed\": 7"), std::string::npos);
@@ -63,6 +71,24 @@ TEST(Recorder, WritesTheRunFolderContract) {
   // No wall-clock figure in summary.json (the same run gives the same bytes): they are in timing.json.
   EXPECT_EQ(summary.find("wall_seconds"), std::string::npos);
   EXPECT_NE(slurp(dir / "timing.json").find("\"wall_seconds\": 0.500000"), std::string::npos);
+
+  // The folder reads back through the schema's readers.
+  const run_folder::Summary read = run_folder::read_summary_json((dir / "summary.json").string());
+  EXPECT_EQ(read.seed, 7u);
+  EXPECT_TRUE(read.complete);
+  EXPECT_EQ(read.events, (std::map<std::string, int>{{"detection", 1}, {"kidnap", 1}}));
+  ASSERT_EQ(read.localizers.size(), 2u);
+  EXPECT_EQ(*read.localizers[0].figures.converged_at_s, 0.1);
+  const std::vector<run_folder::MetricsCsvRow> rows = run_folder::read_metrics_csv((dir / "metrics.csv").string());
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].localizer, "b");
+  EXPECT_EQ(rows[1].values.estimate.x, 1.1);
+  EXPECT_EQ(rows[1].values.particles, 10u);
+  const std::vector<run_folder::EventsCsvRow> events_read = run_folder::read_events_csv((dir / "events.csv").string());
+  ASSERT_EQ(events_read.size(), 2u);
+  EXPECT_EQ(events_read[0].event.detail, "to (3, 4)");
+  EXPECT_EQ(events_read[1].event.source, "cam1");
+  EXPECT_EQ(run_folder::read_timing_json((dir / "timing.json").string()).wall_seconds, 0.5);
 }
 
 TEST(Recorder, AStoppedRunIsMarkedIncompleteWithEveryRow) {
@@ -82,7 +108,7 @@ TEST(Recorder, AStoppedRunIsMarkedIncompleteWithEveryRow) {
 }
 
 TEST(Recorder, TumLineIsAUnitQuaternionAboutZ) {
-  EXPECT_EQ(scenarios::tum_line(1.5, {1, 2, M_PI / 2}), "1.500000 1.000000 2.000000 0 0 0 0.707106781 0.707106781\n");
+  EXPECT_EQ(run_folder::tum_line(1.5, {1, 2, M_PI / 2}), "1.500000 1.000000 2.000000 0 0 0 0.707106781 0.707106781\n");
 }
 
-TEST(Recorder, JsonEscape) { EXPECT_EQ(scenarios::json_escape("a\"b\\c\n"), "a\\\"b\\\\c\\n"); }
+TEST(Recorder, JsonEscape) { EXPECT_EQ(run_folder::json_escape("a\"b\\c\n"), "a\\\"b\\\\c\\n"); }
