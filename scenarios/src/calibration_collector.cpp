@@ -27,8 +27,7 @@ CalibrationCollector::CalibrationCollector(const std::vector<std::string>& camer
 
 void CalibrationCollector::on_measurement(const world::Measurement& m) {
   if (const auto* gt = std::get_if<world::GroundTruth>(&m)) {
-    previous_truth_ = latest_truth_;
-    latest_truth_ = *gt;
+    truth_.add(gt->stamp, gt->pose.translation());
     std::vector<Pending> waiting;
     for (const Pending& p : pending_) {
       if (p.stamp > gt->stamp) {
@@ -46,14 +45,7 @@ void CalibrationCollector::on_measurement(const world::Measurement& m) {
   else if (const auto* scan = std::get_if<world::LaserScan>(&m)) localizer_->on_laser(*scan);
 }
 
-std::optional<Eigen::Vector2d> CalibrationCollector::truth_at(double stamp) const {
-  if (!latest_truth_) return std::nullopt;
-  if (latest_truth_->stamp == stamp) return latest_truth_->pose.translation();
-  if (!previous_truth_ || stamp < previous_truth_->stamp || stamp > latest_truth_->stamp) return std::nullopt;
-  const double span = latest_truth_->stamp - previous_truth_->stamp;
-  const double f = span > 0.0 ? (stamp - previous_truth_->stamp) / span : 1.0;
-  return (1.0 - f) * previous_truth_->pose.translation() + f * latest_truth_->pose.translation();
-}
+std::optional<Eigen::Vector2d> CalibrationCollector::truth_at(double stamp) const { return truth_.at(stamp); }
 
 void CalibrationCollector::on_pixel(const std::string& camera, double stamp, const Eigen::Vector2d& pixel) {
   const auto it = index_.find(camera);
@@ -61,7 +53,7 @@ void CalibrationCollector::on_pixel(const std::string& camera, double stamp, con
   CameraObservations& obs = cameras_[it->second];
   ++obs.seen;
   if (params_.pose_source == PoseSource::kTruth) {
-    if (latest_truth_ && latest_truth_->stamp >= stamp) {
+    if (truth_.newest_stamp() && *truth_.newest_stamp() >= stamp) {
       if (const auto truth = truth_at(stamp)) use(it->second, stamp, pixel, *truth, truth);
     } else {
       pending_.push_back({it->second, stamp, pixel});

@@ -222,6 +222,33 @@ TEST(CalibrationCollector, InterpolatesTheReferencePoseAtThePixelsStamp) {
   EXPECT_EQ(obs->seen, 3u);
 }
 
+TEST(CalibrationCollector, ALatePixelIsPairedWithThePositionAtItsCaptureStamp) {
+  // The robot drives +x at 0.5 m/s; reference poses and odometry every
+  // 0.1 s from 1.0 to 1.4 s; a pixel captured at 1.2 s arrives after them
+  // all (0.2 s of latency). It is paired with (3.1, 5.2), where the robot
+  // was at 1.2 s (the two latest reference poses alone would drop it).
+  const Scenario s = load(1);
+  for (PoseSource source : {PoseSource::kTruth}) {
+    SCOPED_TRACE(pose_source_name(source));
+    auto mcl = std::make_unique<localization::Mcl>(s.localizers.front().config, s.map, 7);
+    mcl->initialize_gaussian({3.0, 5.2, 0.0}, Eigen::Matrix3d::Zero());
+    CollectorParams p;
+    p.pose_source = source;
+    CalibrationCollector c({"west"}, p, std::move(mcl));
+    for (int k = 0; k <= 4; ++k) {
+      c.on_measurement(world::GroundTruth{1.0 + 0.1 * k, {3.0 + 0.05 * k, 5.2, 0.0}});
+      c.on_measurement(world::OdometryReading{1.0 + 0.1 * k, {0.05 * k, 0.0, 0.0}});
+    }
+    c.on_pixel("west", 1.2, {100, 100});
+    const CameraObservations* obs = c.camera("west");
+    ASSERT_EQ(obs->detections.size(), 1u);
+    EXPECT_NEAR(obs->detections[0].reference.x(), 3.1, 1e-9);
+    EXPECT_NEAR(obs->detections[0].reference.y(), 5.2, 1e-9);
+    ASSERT_TRUE(obs->detections[0].truth);
+    EXPECT_NEAR(obs->detections[0].truth->x(), 3.1, 1e-9);
+  }
+}
+
 TEST(CalibrationCollector, EstimateSourceDropsPixelsWhileTheLocalizerIsUnsure) {
   const Scenario s = load(1);
   auto mcl = std::make_unique<localization::Mcl>(s.localizers.front().config, s.map, 7);

@@ -4,7 +4,8 @@
 // (simulator or log) and the marker pixels the cameras found, it pairs each
 // pixel with where the robot was at the pixel's stamp:
 //   truth:    the reference pose (GroundTruth), interpolated between the two
-//             reference poses around the stamp (a log's come at laser rate);
+//             reference poses around the stamp (a log's come at laser rate;
+//             the last 5 s are kept, for a late camera's pixels);
 //   estimate: the robot's own localizer, tracking from a known start; a
 //             pixel seen while its position spread is above
 //             max_position_sd_m is not used (the reviewer's question: how
@@ -21,6 +22,7 @@
 
 #include "cameras/pair_collector.h"
 #include "localization/mcl.h"
+#include "scenarios/position_history.h"
 #include "world/measurements.h"
 
 namespace scenarios {
@@ -63,8 +65,8 @@ class CalibrationCollector {
 
   // Odometry, scans and reference poses; other measurements are ignored.
   void on_measurement(const world::Measurement& m);
-  // The marker seen at `pixel` by `camera` in a frame stamped `stamp` (not
-  // before the last measurement's stamp).
+  // The marker seen at `pixel` by `camera` in a frame captured at `stamp`
+  // (before the last measurement's stamp for a camera with latency).
   void on_pixel(const std::string& camera, double stamp, const Eigen::Vector2d& pixel);
   // Pixels still waiting for the reference pose after them: interpolation
   // needs the next one, so call at the end of the stream.
@@ -89,7 +91,7 @@ class CalibrationCollector {
   std::unique_ptr<localization::Mcl> localizer_;
   std::vector<CameraObservations> cameras_;
   std::map<std::string, std::size_t> index_;
-  std::optional<world::GroundTruth> previous_truth_, latest_truth_;
+  PositionHistory truth_;         // the reference poses of the last 5 s
   std::vector<Pending> pending_;  // truth source: pixels after the latest reference pose
 };
 
