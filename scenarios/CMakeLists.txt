@@ -11,6 +11,7 @@ add_library(scenarios
   src/camera_pipeline.cpp
   src/online_calibration.cpp
   src/calibration_collector.cpp
+  src/estimate_at.cpp
   src/position_history.cpp
   src/self_calibration.cpp
   src/calibrate_collection.cpp

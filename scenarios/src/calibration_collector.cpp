@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scenarios/estimate_at.h"
+
 namespace scenarios {
 
 std::string pose_source_name(PoseSource source) { return source == PoseSource::kTruth ? "truth" : "estimate"; }
@@ -60,13 +62,13 @@ void CalibrationCollector::on_pixel(const std::string& camera, double stamp, con
     }
     return;
   }
-  const localization::Estimate est = localizer_->estimate();
-  const double spread = std::sqrt(est.covariance(0, 0) + est.covariance(1, 1));
+  const std::optional<localization::Estimate> est = estimate_at(*localizer_, stamp);  // nothing: too old
+  const double spread = est ? std::sqrt(est->covariance(0, 0) + est->covariance(1, 1)) : NAN;
   if (!(spread <= params_.max_position_sd_m)) {
     ++obs.unconfident;
     return;
   }
-  use(it->second, stamp, pixel, est.pose.translation(), truth_at(stamp));
+  use(it->second, stamp, pixel, est->pose.translation(), truth_at(stamp));
 }
 
 void CalibrationCollector::use(std::size_t camera, double stamp, const Eigen::Vector2d& pixel,

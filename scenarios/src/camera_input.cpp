@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "scenarios/estimate_at.h"
+
 namespace scenarios {
 
 void RecentDetections::add(const world::Detection& d, double stamp) {
@@ -69,7 +71,10 @@ void CameraInput::on_detection(const world::Detection& d, double stamp, double r
 void CameraInput::calibrate_online(const std::string& camera, double capture, const Eigen::Vector2d& pixel,
                                    double stamp) {
   if (locs_.empty()) return;
-  const auto outcome = online_->on_marker(camera, capture, pixel, locs_[calibrating_localizer_].filter().estimate());
+  // At the capture stamp; older than the filter's odometry: no clusters, so unconfident.
+  const localization::Mcl& filter = locs_[calibrating_localizer_].filter();
+  const localization::Estimate then = estimate_at(filter, capture).value_or(localization::Estimate{});
+  const auto outcome = online_->on_marker(camera, capture, pixel, then);
   if (!outcome) return;
   if (outcome->calibration) cameras_->set_calibration(camera, *outcome->calibration);
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -8,6 +8,7 @@ add_executable(scenarios_tests
   camera_config_test.cpp
   out_dir_test.cpp
   position_history_test.cpp
+  estimate_at_test.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE scenarios test_common GTest::gtest_main GTest::gmock)
 gtest_discover_tests(scenarios_tests DISCOVERY_TIMEOUT 60)

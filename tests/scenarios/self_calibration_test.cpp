@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "cameras/floor_detection.h"
@@ -120,6 +121,56 @@ TEST(SelfCalibration, OfficeCamerasFromTheRobotsOwnEstimateWithinFiveCentimetres
   }
 }
 
+// Issue 27, item 8: a camera with 100 ms of latency, the robot at 0.5 m/s,
+// calibration from the robot's own estimate. Each pixel must be paired with
+// where the robot was when the frame was captured: pairing it with the
+// estimate of when the frame arrived put every pair some 5 cm ahead along
+// the path (0.5 m/s times 0.1 s), a bias no number of pairs averages away.
+// Rendered frames and the real detector. The same drive with a prompt camera
+// (the same frames at the same stamps, the localizer fed the same stream)
+// gives the true position at each stamp and the offset the estimate has of
+// itself there: 1.3 cm along the path at this camera, by the old code and
+// the new (the localizer's, not the pairing's). The late camera's pairs must
+// carry no more than that: the old code's were 5.6 cm ahead, latency's share
+// 4.3 cm (0.43 m/s times 0.1 s); now 1.3 cm, latency's share 0.4 mm.
+TEST(SelfCalibration, EstimatePairsOfALateCameraAreTakenAtTheCaptureStamp) {
+  const auto detections = [](double latency) {
+    Scenario s = load(1);
+    for (auto& c : s.cameras) c.latency_s = latency;
+    SelfCalibrationOptions opt;
+    opt.collector.pose_source = PoseSource::kEstimate;
+    opt.collector.pairs.target_pairs = 100;  // half the drive: enough frames
+    opt.speed = 0.5;
+    return collect_from_simulation(s, {"west"}, opt).cameras.at(0).detections;
+  };
+  const std::vector<ObservedDetection> prompt = detections(0.0), late = detections(0.1);
+  std::map<long, const ObservedDetection*> late_at;  // by stamp, milliseconds
+  for (const auto& d : late) late_at[std::lround(d.stamp * 1000.0)] = &d;
+  // Along the direction of travel at each stamp, from the true positions of
+  // the frames 0.1 s before and after it (while moving).
+  double late_along = 0.0, prompt_along = 0.0, speed = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 1; k + 1 < prompt.size(); ++k) {
+    const auto it = late_at.find(std::lround(prompt[k].stamp * 1000.0));
+    if (it == late_at.end()) continue;  // unconfident in one of the runs
+    ASSERT_TRUE(prompt[k - 1].truth && prompt[k].truth && prompt[k + 1].truth);
+    const double dt = prompt[k + 1].stamp - prompt[k - 1].stamp;
+    const Eigen::Vector2d travel = *prompt[k + 1].truth - *prompt[k - 1].truth;
+    if (dt > 0.25 || travel.norm() < 0.02) continue;  // a frame missing around it, or turning on the spot
+    const Eigen::Vector2d along = travel.normalized();
+    late_along += (it->second->reference - *prompt[k].truth).dot(along);
+    prompt_along += (prompt[k].reference - *prompt[k].truth).dot(along);
+    speed += travel.norm() / dt;
+    ++n;
+  }
+  ASSERT_GT(n, 300u);
+  late_along /= static_cast<double>(n), prompt_along /= static_cast<double>(n), speed /= static_cast<double>(n);
+  std::printf("[ figures ] %zu pairs at %.3f m/s: mean offset along the path %.4f m with 0.1 s of latency, "
+              "%.4f m without; latency's share %.4f m\n", n, speed, late_along, prompt_along, late_along - prompt_along);
+  EXPECT_GT(speed, 0.4);
+  EXPECT_LT(std::abs(late_along - prompt_along), 0.005);
+}
+
 // The learned Gaussian (fit on seed 1's drive) against the spread measured
 // directly on seeds 2 and 3: detections through the calibrated camera minus
 // the true position.
@@ -225,10 +276,10 @@ TEST(CalibrationCollector, InterpolatesTheReferencePoseAtThePixelsStamp) {
 TEST(CalibrationCollector, ALatePixelIsPairedWithThePositionAtItsCaptureStamp) {
   // The robot drives +x at 0.5 m/s; reference poses and odometry every
   // 0.1 s from 1.0 to 1.4 s; a pixel captured at 1.2 s arrives after them
-  // all (0.2 s of latency). It is paired with (3.1, 5.2), where the robot
-  // was at 1.2 s (the two latest reference poses alone would drop it).
+  // all (0.2 s of latency). Both sources pair it with (3.1, 5.2), where the
+  // robot was at 1.2 s, not (3.2, 5.2), where it is now.
   const Scenario s = load(1);
-  for (PoseSource source : {PoseSource::kTruth}) {
+  for (PoseSource source : {PoseSource::kTruth, PoseSource::kEstimate}) {
     SCOPED_TRACE(pose_source_name(source));
     auto mcl = std::make_unique<localization::Mcl>(s.localizers.front().config, s.map, 7);
     mcl->initialize_gaussian({3.0, 5.2, 0.0}, Eigen::Matrix3d::Zero());

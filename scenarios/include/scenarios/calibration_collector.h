@@ -6,10 +6,11 @@
 //   truth:    the reference pose (GroundTruth), interpolated between the two
 //             reference poses around the stamp (a log's come at laser rate;
 //             the last 5 s are kept, for a late camera's pixels);
-//   estimate: the robot's own localizer, tracking from a known start; a
-//             pixel seen while its position spread is above
-//             max_position_sd_m is not used (the reviewer's question: how
-//             much error does the robot's own estimate cause?).
+//   estimate: the robot's own localizer, tracking from a known start, its
+//             estimate moved back to the stamp by the odometry since
+//             (estimate_at.h); a pixel seen while that estimate's position
+//             spread is above max_position_sd_m is not used (the reviewer's
+//             question: how much error does the robot's own estimate cause?).
 // Each camera keeps its pairs with cameras::PairCollector, and every
 // detection for the detection model.
 
