@@ -3,6 +3,7 @@
 # never linked, and neither is libGL / OpenGL::GL (DEPENDENCIES.md).
 add_library(cameras
   src/camera_model.cpp
+  src/camera_config.cpp
   src/visibility.cpp
   src/scene.cpp
   src/scene_mesh.cpp

@@ -24,7 +24,6 @@ add_library(sim
   src/physics.cpp
   src/simulator.cpp
   src/example_scenes.cpp
-  src/camera_config.cpp
   src/camera_sensors.cpp
   src/calibration_drive.cpp
 )

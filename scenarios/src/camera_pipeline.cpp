@@ -17,7 +17,7 @@
 namespace scenarios {
 namespace {
 
-bool rendered(const sim::CameraConfig& c) { return c.detector == sim::CameraConfig::Detector::kRendered; }
+bool rendered(const cameras::CameraConfig& c) { return c.detector == cameras::CameraConfig::Detector::kRendered; }
 
 // The camera's own image noise on its training frames, so the detector
 // learns the colours it will see (drawn from the detector's engine, not the
@@ -33,7 +33,7 @@ void add_image_noise(std::vector<cameras::LabelledFrame>& frames, double stddev,
 
 }  // namespace
 
-void CameraPipeline::add_camera(const sim::CameraConfig& config, const cameras::PinholeCamera& true_camera,
+void CameraPipeline::add_camera(const cameras::CameraConfig& config, const cameras::PinholeCamera& true_camera,
                                 std::optional<cameras::CameraCalibration> calibration) {
   Camera cam{config, true_camera, std::move(calibration), {}, nullptr};
   // Online: unknown until the run calibrates it (set_calibration).
@@ -90,9 +90,9 @@ CameraPipeline::CameraPipeline(const cameras::CalibrationFile& file, std::shared
   // The map's occupied cells as walls: what hides the floor from a camera.
   geometry_ = world::geometry_from_grid(*map_);
   for (const auto& c : file.cameras) {
-    sim::CameraConfig config;
+    cameras::CameraConfig config;
     config.id = c.name;
-    config.detector = sim::CameraConfig::Detector::kAnalytic;  // nothing to render: a log's pixels
+    config.detector = cameras::CameraConfig::Detector::kAnalytic;  // nothing to render: a log's pixels
     add_camera(config, c.camera, c);
   }
 }
@@ -127,7 +127,7 @@ CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& p
 }
 
 void CameraPipeline::attach(sim::Simulator& simulator) const {
-  std::vector<sim::CameraConfig> configs;
+  std::vector<cameras::CameraConfig> configs;
   for (const Camera& c : cameras_) configs.push_back(c.config);
   sim::add_cameras(simulator, configs, renderer_);
 }

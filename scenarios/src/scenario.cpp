@@ -107,7 +107,7 @@ OutputSpec parse_outputs(const YamlNode& n) {
   return o;
 }
 
-std::string camera_list(const std::vector<sim::CameraConfig>& cams) {
+std::string camera_list(const std::vector<cameras::CameraConfig>& cams) {
   std::string s;
   for (const auto& c : cams) s += (s.empty() ? "" : ", ") + c.id;
   return s.empty() ? "none" : s;
@@ -116,7 +116,7 @@ std::string camera_list(const std::vector<sim::CameraConfig>& cams) {
 // `camera_layouts` names subsets of `cameras` and `camera_layout` picks the
 // one this run uses, so a study varies the cameras with one key
 // (`--vary camera_layout=0,1,2,4,8`). Without `camera_layout`, every camera.
-std::vector<sim::CameraConfig> select_camera_layout(const YamlNode& root, std::vector<sim::CameraConfig> all) {
+std::vector<cameras::CameraConfig> select_camera_layout(const YamlNode& root, std::vector<cameras::CameraConfig> all) {
   const auto layouts = root.child("camera_layouts");
   const auto chosen = root.child("camera_layout");
   if (!layouts) {
@@ -146,7 +146,7 @@ std::vector<sim::CameraConfig> select_camera_layout(const YamlNode& root, std::v
     for (const auto& [n, ids] : named) known += (known.empty() ? "" : ", ") + n;
     chosen->fail("expected one of camera_layouts' names (" + known + "), got '" + name + "'");
   }
-  std::vector<sim::CameraConfig> used;
+  std::vector<cameras::CameraConfig> used;
   for (auto& c : all)  // in the order of `cameras`, whatever the layout's order
     if (std::find(it->second.begin(), it->second.end(), c.id) != it->second.end()) used.push_back(std::move(c));
   return used;
@@ -157,11 +157,11 @@ std::vector<sim::CameraConfig> select_camera_layout(const YamlNode& root, std::v
 // camera it holds must be one of the scenario's.
 // `all_cameras` is the whole `cameras` list: a file for every camera serves
 // every layout.
-void load_calibrations(const YamlNode& root, Scenario& s, const std::vector<sim::CameraConfig>& all_cameras,
+void load_calibrations(const YamlNode& root, Scenario& s, const std::vector<cameras::CameraConfig>& all_cameras,
                        const std::string& all_file) {
   std::map<std::string, cameras::CalibrationFile> files;
   for (std::size_t i = 0; i < s.cameras.size(); ++i) {
-    sim::CameraConfig& cam = s.cameras[i];
+    cameras::CameraConfig& cam = s.cameras[i];
     if (!all_file.empty()) cam.calibration_file = all_file;
     if (cam.calibration_file.empty()) continue;
     auto blame = [&](const std::string& what) -> world::InputError {
@@ -258,10 +258,10 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
       const YamlNode l = root["localizers"].at(i);
       (l.has("init") ? l["init"]["mode"] : root["init"]["mode"]).fail("first goes with a log source (source: {log: ...})");
     }
-  if (auto c = root.child("cameras")) s.cameras = sim::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
-  const std::vector<sim::CameraConfig> all_cameras = s.cameras;
+  if (auto c = root.child("cameras")) s.cameras = cameras::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
+  const std::vector<cameras::CameraConfig> all_cameras = s.cameras;
   s.cameras = select_camera_layout(root, s.cameras);
-  sim::check_camera_events(root, s.cameras);
+  cameras::check_camera_events(root, s.cameras);
   // `camera_calibration: FILE` is `--calibration FILE` as a key, so a study
   // can vary it (`truth`: the simulator's cameras); the command line wins.
   std::string all_file = calibration_file;
@@ -277,7 +277,7 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
   // frame, so no evidence for a negative update.
   for (std::size_t i = 0; i < s.localizers.size(); ++i)
     for (const auto& cam : s.cameras)
-      if (s.localizers[i].cameras.negative && cam.detector == sim::CameraConfig::Detector::kAnalytic)
+      if (s.localizers[i].cameras.negative && cam.detector == cameras::CameraConfig::Detector::kAnalytic)
         root["localizers"].at(i)["camera_detections"]["use"].fail(
             "negative detections need rendered cameras (camera '" + cam.id + "' is analytic: it reports nothing without the robot)");
   if (auto o = root.child("outputs")) s.outputs = parse_outputs(*o);

@@ -25,8 +25,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::vector<const sim::CameraConfig*> chosen_cameras(const Scenario& sc, const std::vector<std::string>& ids) {
-  std::vector<const sim::CameraConfig*> out;
+std::vector<const cameras::CameraConfig*> chosen_cameras(const Scenario& sc, const std::vector<std::string>& ids) {
+  std::vector<const cameras::CameraConfig*> out;
   std::string known;
   for (const auto& c : sc.cameras) known += (known.empty() ? "" : ", ") + c.id;
   if (sc.cameras.empty()) throw world::InputError(sc.file, 0, "cameras", "expected at least one camera to calibrate");
@@ -155,7 +155,7 @@ Collection finish(CalibrationCollector& collector, Collection out, Clock::time_p
 Collection collect_from_simulation(const Scenario& sc, const std::vector<std::string>& camera_ids,
                                    const SelfCalibrationOptions& opt, sim::CarmenLogWriter* record) {
   const auto start = Clock::now();
-  const std::vector<const sim::CameraConfig*> chosen = chosen_cameras(sc, camera_ids);
+  const std::vector<const cameras::CameraConfig*> chosen = chosen_cameras(sc, camera_ids);
   sim::SimulatorConfig config = sc.sim;
   config.duration_s = opt.max_duration_s;
   // The calibration drive is its own experiment: the scenario's events (a
@@ -178,7 +178,7 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   // and the turns and the region's edges (marker partly out of view) lose some.
   coverage.min_sweep_length =
       2.0 * static_cast<double>(params.pairs.target_pairs) * std::max(params.pairs.min_spacing_m, 0.05);
-  for (const sim::CameraConfig* c : chosen) {
+  for (const cameras::CameraConfig* c : chosen) {
     routes.push_back(sim::camera_route(*c, sc.geometry, params.marker_height, *sc.map, field, coverage));
     ids.push_back(c->id);
     out.image_sizes[c->id] = {c->intrinsics.width, c->intrinsics.height};

@@ -29,7 +29,7 @@ std::vector<std::vector<Eigen::Vector2d>> split_at_corners(const Eigen::Vector2d
 
 }  // namespace
 
-CameraRoute camera_route(const CameraConfig& camera, const world::WorldGeometry& world, double marker_height,
+CameraRoute camera_route(const cameras::CameraConfig& camera, const world::WorldGeometry& world, double marker_height,
                          const world::OccupancyGrid& map, const world::DistanceField& field,
                          const CoverageParams& params) {
   cameras::VisibleFloorParams view;

@@ -32,13 +32,13 @@ cameras::DynamicScene dynamic_scene(const SceneState& scene) {
   return d;
 }
 
-RenderedCamera::RenderedCamera(const CameraConfig& config, std::shared_ptr<cameras::SceneRenderer> renderer,
+RenderedCamera::RenderedCamera(const cameras::CameraConfig& config, std::shared_ptr<cameras::SceneRenderer> renderer,
                                std::uint64_t scenario_seed)
     : config_(config),
       camera_(config.camera()),
       renderer_(std::move(renderer)),
       noise_rng_(derive_seed(scenario_seed, "camera:" + config.id)) {
-  assert(renderer_ != nullptr && config_.detector == CameraConfig::Detector::kRendered);
+  assert(renderer_ != nullptr && config_.detector == cameras::CameraConfig::Detector::kRendered);
   if (config_.image_noise > 0.0) {
     const int samples = config_.intrinsics.width * config_.intrinsics.height * 3;
     noise_table_.create(1, 4 * samples, CV_16S);
@@ -61,14 +61,14 @@ std::optional<world::CameraFrame> RenderedCamera::capture(const SceneState& scen
   return frame;
 }
 
-AnalyticCamera::AnalyticCamera(const CameraConfig& config, const world::WorldGeometry& world,
+AnalyticCamera::AnalyticCamera(const cameras::CameraConfig& config, const world::WorldGeometry& world,
                                const cameras::RobotAppearance& robot, std::uint64_t scenario_seed)
     : config_(config),
       camera_(config.camera()),
       detector_(world, robot, cameras::AnalyticDetectorParams{config.pixel_noise_px, 8.0, 0.8},
                 derive_seed(scenario_seed, "camera:" + config.id)),
       miss_rng_(derive_seed(scenario_seed, "camera_miss:" + config.id)) {
-  assert(config_.detector == CameraConfig::Detector::kAnalytic);
+  assert(config_.detector == cameras::CameraConfig::Detector::kAnalytic);
 }
 
 std::optional<world::MarkerObservation> AnalyticCamera::detect(const SceneState& scene) {
@@ -81,11 +81,11 @@ std::optional<world::MarkerObservation> AnalyticCamera::detect(const SceneState&
   return world::MarkerObservation{scene.stamp, config_.id, world::MarkerPixel{marker->centre, 0.0, 1.0}};
 }
 
-void add_cameras(Simulator& simulator, const std::vector<CameraConfig>& cameras,
+void add_cameras(Simulator& simulator, const std::vector<cameras::CameraConfig>& cameras,
                  const std::shared_ptr<cameras::SceneRenderer>& renderer) {
   const cameras::RobotAppearance robot = robot_appearance(simulator.config().robot);
-  for (const CameraConfig& c : cameras) {
-    if (c.detector == CameraConfig::Detector::kRendered)
+  for (const cameras::CameraConfig& c : cameras) {
+    if (c.detector == cameras::CameraConfig::Detector::kRendered)
       simulator.add_frame_sensor(std::make_unique<RenderedCamera>(c, renderer, simulator.config().seed), c.enabled);
     else
       simulator.add_detection_sensor(

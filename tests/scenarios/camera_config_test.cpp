@@ -1,4 +1,4 @@
-// The scenario's `cameras:` list (sim/camera_config.h via load_scenario):
+// The scenario's `cameras:` list (cameras/camera_config.h via load_scenario):
 // defaults, the two pose forms and the two intrinsics forms, and every kind
 // of bad input naming its key and line.
 #include <gtest/gtest.h>
@@ -51,10 +51,10 @@ world::InputError error_of(const std::string& text) {
 TEST(CameraConfig, LookAtWithDefaults) {
   const auto s = load(scenario_with(kGood));
   ASSERT_EQ(s.cameras.size(), 1u);
-  const sim::CameraConfig& c = s.cameras[0];
+  const cameras::CameraConfig& c = s.cameras[0];
   EXPECT_EQ(c.id, "hall");
   EXPECT_DOUBLE_EQ(c.rate_hz, 10.0);
-  EXPECT_EQ(c.detector, sim::CameraConfig::Detector::kRendered);
+  EXPECT_EQ(c.detector, cameras::CameraConfig::Detector::kRendered);
   EXPECT_DOUBLE_EQ(c.pixel_noise_px, 0.3);
   EXPECT_DOUBLE_EQ(c.image_noise, 0.0);
   EXPECT_TRUE(c.enabled);
@@ -78,7 +78,7 @@ TEST(CameraConfig, AnglesFocalLengthsAndOptions) {
       "     enabled: false, latency: 0.3}\n" +
       kGood));
   ASSERT_EQ(s.cameras.size(), 2u);
-  const sim::CameraConfig& c = s.cameras[0];
+  const cameras::CameraConfig& c = s.cameras[0];
   EXPECT_DOUBLE_EQ(c.intrinsics.fx, 200.0);
   EXPECT_DOUBLE_EQ(c.intrinsics.fy, 210.0);
   EXPECT_DOUBLE_EQ(c.intrinsics.cx, 150.0);
@@ -87,7 +87,7 @@ TEST(CameraConfig, AnglesFocalLengthsAndOptions) {
   EXPECT_DOUBLE_EQ(c.rate_hz, 5.0);
   EXPECT_DOUBLE_EQ(c.latency_s, 0.3);
   EXPECT_DOUBLE_EQ(s.cameras[1].latency_s, 0.0);  // default
-  EXPECT_EQ(c.detector, sim::CameraConfig::Detector::kAnalytic);
+  EXPECT_EQ(c.detector, cameras::CameraConfig::Detector::kAnalytic);
   EXPECT_DOUBLE_EQ(c.pixel_noise_px, 0.5);
   EXPECT_FALSE(c.enabled);
   // Yaw 90 deg, 60 deg down: the optical axis is (0, cos 60, -sin 60).

@@ -136,8 +136,8 @@ TEST(OfficeCameras, AnalyticAndRenderedDetectionsAgree) {
   pipeline.attach(simulator);
   const cameras::RobotAppearance robot = sim::robot_appearance(s.sim.robot);
   std::map<std::string, std::unique_ptr<sim::AnalyticCamera>> analytic;
-  for (sim::CameraConfig c : s.cameras) {
-    c.detector = sim::CameraConfig::Detector::kAnalytic;
+  for (cameras::CameraConfig c : s.cameras) {
+    c.detector = cameras::CameraConfig::Detector::kAnalytic;
     c.image_noise = 0.0;
     analytic[c.id] = std::make_unique<sim::AnalyticCamera>(c, s.geometry, robot, s.seed);
   }

@@ -24,14 +24,14 @@ struct Office {
   sim::RobotConfig robot;
   double clearance = sim::planning_clearance(robot);
   world::DistanceField field{map, clearance + map.resolution()};
-  std::vector<sim::CameraConfig> cameras;
+  std::vector<cameras::CameraConfig> cameras;
   std::map<std::string, cameras::FloorRegion> views;  // on the marker plane
   std::vector<sim::CameraRoute> routes;
 
   Office() {
     const double marker_height = cameras::RobotAppearance{}.marker_height();  // 0.405 m
     for (const auto& [id, x, k1] : {std::tuple{"west", 4.0, -0.05}, std::tuple{"east", 14.5, 0.0}}) {
-      sim::CameraConfig c;
+      cameras::CameraConfig c;
       c.id = id;
       c.intrinsics = cameras::CameraIntrinsics::from_hfov(480, 360, M_PI / 2);
       c.intrinsics.k1 = k1;

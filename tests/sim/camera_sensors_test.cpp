@@ -17,8 +17,8 @@ namespace {
 
 // Office (office_patrol_config): on the corridor's south wall at x = 4, 2.4 m
 // up, looking down across the corridor. Small frames keep the test quick.
-sim::CameraConfig hall_camera(sim::CameraConfig::Detector detector) {
-  sim::CameraConfig c;
+cameras::CameraConfig hall_camera(cameras::CameraConfig::Detector detector) {
+  cameras::CameraConfig c;
   c.id = "hall";
   c.pose = cameras::CameraPose::look_at({4.0, 4.3, 2.4}, {4.0, 5.8, 0.0});
   c.intrinsics = cameras::CameraIntrinsics::from_hfov(320, 240, M_PI / 2.0);
@@ -51,7 +51,7 @@ TEST(RenderedCamera, FramesAtItsRateAndNoneWhileOff) {
   c.events.push_back({1.0, sim::EventConfig::Kind::kCameraOff, {}, "hall"});
   c.events.push_back({2.0, sim::EventConfig::Kind::kCameraOn, {}, "hall"});
   sim::Simulator s(c);
-  sim::add_cameras(s, {hall_camera(sim::CameraConfig::Detector::kRendered)}, renderer_for(c));
+  sim::add_cameras(s, {hall_camera(cameras::CameraConfig::Detector::kRendered)}, renderer_for(c));
   std::vector<double> stamps;
   cv::Mat last;
   sim_test::run(s, [&](const world::Measurement& m) {
@@ -75,7 +75,7 @@ TEST(RenderedCamera, DisabledCameraStartsOff) {
   sim::SimulatorConfig c = sim::office_patrol_config(3, 1.0);
   c.events.push_back({0.5, sim::EventConfig::Kind::kCameraOn, {}, "hall"});
   sim::Simulator s(c);
-  sim::CameraConfig cam = hall_camera(sim::CameraConfig::Detector::kRendered);
+  cameras::CameraConfig cam = hall_camera(cameras::CameraConfig::Detector::kRendered);
   cam.enabled = false;
   sim::add_cameras(s, {cam}, renderer_for(c));
   std::vector<double> stamps;
@@ -88,7 +88,7 @@ TEST(RenderedCamera, DisabledCameraStartsOff) {
 
 TEST(RenderedCamera, ImageNoiseIsSeededAndHasTheGivenSpread) {
   const sim::SimulatorConfig c = sim::office_patrol_config(3, 0.0);
-  sim::CameraConfig cam = hall_camera(sim::CameraConfig::Detector::kRendered);
+  cameras::CameraConfig cam = hall_camera(cameras::CameraConfig::Detector::kRendered);
   cam.image_noise = 3.0;
   auto renderer = renderer_for(c);
   const sim::SceneState scene = sim::Simulator(c).scene();
@@ -109,7 +109,7 @@ TEST(RenderedCamera, ImageNoiseIsSeededAndHasTheGivenSpread) {
 TEST(AnalyticCamera, MarkerPixelsOfTheTruePositionWhileInView) {
   sim::SimulatorConfig c = sim::office_patrol_config(3, 12.0);
   sim::Simulator s(c);
-  sim::CameraConfig cam = hall_camera(sim::CameraConfig::Detector::kAnalytic);
+  cameras::CameraConfig cam = hall_camera(cameras::CameraConfig::Detector::kAnalytic);
   cam.pixel_noise_px = 0.3;
   sim::add_cameras(s, {cam}, nullptr);
   const double marker_height = sim::robot_appearance(c.robot).marker_height();
@@ -145,7 +145,7 @@ TEST(AnalyticCamera, MissRateDropsThatShareOfDetections) {
   auto detections_of = [](double miss_rate) {
     sim::SimulatorConfig c = sim::office_patrol_config(3, 12.0);
     sim::Simulator s(c);
-    sim::CameraConfig cam = hall_camera(sim::CameraConfig::Detector::kAnalytic);
+    cameras::CameraConfig cam = hall_camera(cameras::CameraConfig::Detector::kAnalytic);
     cam.miss_rate = miss_rate;
     sim::add_cameras(s, {cam}, nullptr);
     std::map<double, Eigen::Vector2d> seen;

@@ -97,7 +97,7 @@ class CameraPipeline {
 
  private:
   struct Camera {
-    sim::CameraConfig config;
+    cameras::CameraConfig config;
     cameras::PinholeCamera camera;  // the true camera: renders (a log's: its calibrated one)
     std::optional<cameras::CameraCalibration> calibration;  // what back-projects when given
     const cameras::PinholeCamera& model() const { return calibration ? calibration->camera : camera; }
@@ -105,7 +105,7 @@ class CameraPipeline {
     std::shared_ptr<const localization::VisibilityRaster> raster;  // the marker plane in view
     bool pending = false;  // online and not calibrated yet
   };
-  void add_camera(const sim::CameraConfig& config, const cameras::PinholeCamera& true_camera,
+  void add_camera(const cameras::CameraConfig& config, const cameras::PinholeCamera& true_camera,
                   std::optional<cameras::CameraCalibration> calibration);
   // The camera's visible floor and raster, through its model.
   void build_views(Camera& camera) const;

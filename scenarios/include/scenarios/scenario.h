@@ -15,7 +15,7 @@
 #include "cameras/calibration_file.h"
 #include "localization/mcl.h"
 #include "scenarios/log_source.h"
-#include "sim/camera_config.h"
+#include "cameras/camera_config.h"
 #include "sim/config.h"
 #include "world/geometry.h"
 #include "world/occupancy_grid.h"
@@ -75,7 +75,7 @@ struct Scenario {
   world::WorldGeometry geometry;
   std::shared_ptr<const world::OccupancyGrid> map;
   sim::SimulatorConfig sim;
-  std::vector<sim::CameraConfig> cameras;  // fixed environmental cameras (may be empty)
+  std::vector<cameras::CameraConfig> cameras;  // fixed environmental cameras (may be empty)
   // Cameras whose `calibration` names a file: id -> what the file says.
   // Cameras not listed back-project through the simulator's true camera.
   std::map<std::string, cameras::CameraCalibration> calibrations;

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/camera_config.h"
+#include "cameras/camera_config.h"
 #include "sim/config.h"
 #include "sim/controllers.h"
 #include "sim/coverage_route.h"
@@ -28,7 +28,7 @@ struct CameraRoute {
 
 // The view of `camera` on the plane z = marker_height (metres) in `world`,
 // swept by coverage_zigzag on `map`/`field`.
-CameraRoute camera_route(const CameraConfig& camera, const world::WorldGeometry& world, double marker_height,
+CameraRoute camera_route(const cameras::CameraConfig& camera, const world::WorldGeometry& world, double marker_height,
                          const world::OccupancyGrid& map, const world::DistanceField& field,
                          const CoverageParams& params = {});
 

@@ -19,7 +19,7 @@
 #include "cameras/analytic_detector.h"
 #include "cameras/scene.h"
 #include "cameras/scene_renderer.h"
-#include "sim/camera_config.h"
+#include "cameras/camera_config.h"
 #include "sim/config.h"
 #include "sim/frame_sensor.h"
 
@@ -35,7 +35,7 @@ cameras::DynamicScene dynamic_scene(const SceneState& scene);
 class RenderedCamera : public FrameSensor {
  public:
   // `renderer` is shared with the run's other cameras; not thread-safe.
-  RenderedCamera(const CameraConfig& config, std::shared_ptr<cameras::SceneRenderer> renderer,
+  RenderedCamera(const cameras::CameraConfig& config, std::shared_ptr<cameras::SceneRenderer> renderer,
                  std::uint64_t scenario_seed);
   std::string id() const override { return config_.id; }
   double period_s() const override { return 1.0 / config_.rate_hz; }
@@ -43,7 +43,7 @@ class RenderedCamera : public FrameSensor {
   std::optional<world::CameraFrame> capture(const SceneState& scene) override;
 
  private:
-  CameraConfig config_;
+  cameras::CameraConfig config_;
   cameras::PinholeCamera camera_;
   std::shared_ptr<cameras::SceneRenderer> renderer_;
   // Image noise: a table of Gaussian samples drawn once, read from a random
@@ -54,7 +54,7 @@ class RenderedCamera : public FrameSensor {
 
 class AnalyticCamera : public DetectionSensor {
  public:
-  AnalyticCamera(const CameraConfig& config, const world::WorldGeometry& world, const cameras::RobotAppearance& robot,
+  AnalyticCamera(const cameras::CameraConfig& config, const world::WorldGeometry& world, const cameras::RobotAppearance& robot,
                  std::uint64_t scenario_seed);
   std::string id() const override { return config_.id; }
   double period_s() const override { return 1.0 / config_.rate_hz; }
@@ -62,7 +62,7 @@ class AnalyticCamera : public DetectionSensor {
   std::optional<world::MarkerObservation> detect(const SceneState& scene) override;
 
  private:
-  CameraConfig config_;
+  cameras::CameraConfig config_;
   cameras::PinholeCamera camera_;
   cameras::AnalyticDetector detector_;
   std::mt19937_64 miss_rng_;  // its own engine: a miss rate leaves the pixel noise's draws as they were
@@ -70,7 +70,7 @@ class AnalyticCamera : public DetectionSensor {
 
 // Adds one sensor per camera to `simulator` (switched off when !enabled).
 // `renderer` may be null only when no camera uses detector: rendered.
-void add_cameras(Simulator& simulator, const std::vector<CameraConfig>& cameras,
+void add_cameras(Simulator& simulator, const std::vector<cameras::CameraConfig>& cameras,
                  const std::shared_ptr<cameras::SceneRenderer>& renderer);
 
 }  // namespace sim

@@ -1,4 +1,4 @@
-#include "sim/camera_config.h"
+#include "cameras/camera_config.h"
 
 #include <cctype>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "cameras/visibility.h"
 #include "world/input_error.h"
 
-namespace sim {
+namespace cameras {
 namespace {
 
 using world::YamlNode;
@@ -147,4 +147,4 @@ void check_camera_events(const YamlNode& scenario_root, const std::vector<Camera
   }
 }
 
-}  // namespace sim
+}  // namespace cameras

@@ -1,9 +1,8 @@
 #pragma once
 // Fixed environmental cameras of a scenario (its `cameras:` list): the
-// parameter struct and its strict YAML loader. It lives in sim/ because the
-// simulator's camera sensors are built from it and sim is the lowest library
-// that knows both the world and cameras/. Every key, unit and default is
-// listed in scenarios/README.md ("cameras").
+// parameter struct and its strict YAML loader, with everything else about a
+// camera in cameras/ (DESIGN.md); the simulator renders through it. Every
+// key, unit and default: docs/scenario-keys.md ("cameras").
 
 #include <string>
 #include <vector>
@@ -12,7 +11,7 @@
 #include "world/geometry.h"
 #include "world/yaml_reader.h"
 
-namespace sim {
+namespace cameras {
 
 struct CameraConfig {
   enum class Detector {
@@ -53,4 +52,4 @@ std::vector<CameraConfig> parse_camera_configs(const world::YamlNode& list, cons
 // sensors added to it). Throws world::InputError at the event's `camera` key.
 void check_camera_events(const world::YamlNode& scenario_root, const std::vector<CameraConfig>& cameras);
 
-}  // namespace sim
+}  // namespace cameras
