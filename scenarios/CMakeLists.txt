@@ -5,7 +5,6 @@ add_library(scenarios
   src/snapshot.cpp
   src/scenario.cpp
   src/log_source.cpp
-  src/run_loop.cpp
   src/run_consumers.cpp
   src/runner.cpp
   src/run_outputs.cpp

@@ -1,9 +1,10 @@
 # Sources of measurements, two libraries behind one interface (DESIGN.md):
-#   sim_source  the MeasurementSource interface (sim/source.h) and the
-#               odometry faults every source can inject (sim/odometry_faults.h)
+#   sim_source  the MeasurementSource interface (sim/source.h), the one loop
+#               that pulls a source (sim/stream_loop.h) and the odometry
+#               faults every source can inject (sim/odometry_faults.h)
 #   sim_logs    the real-log players (sim/logs/): world + bz2 + lz4, no Box2D
 #   sim         the Box2D simulator, with virtual cameras through cameras/
-add_library(sim_source source/src/odometry_faults.cpp)
+add_library(sim_source source/src/odometry_faults.cpp source/src/stream_loop.cpp)
 target_include_directories(sim_source PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/source/include)
 target_link_libraries(sim_source PUBLIC world)
 

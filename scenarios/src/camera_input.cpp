@@ -22,7 +22,7 @@ void RecentDetections::drop_before(double t) {
 }
 
 CameraInput::CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec,
-                         OnlineCalibration* online, const RunWindow& window, StageClock& clock, double& localizers_s)
+                         OnlineCalibration* online, const RunWindow& window, sim::StageClock& clock, double& localizers_s)
     : cameras_(cameras), locs_(locs), rec_(rec), online_(online), window_(window), clock_(clock),
       localizers_s_(localizers_s) {
   // Online calibration pairs come from the first localizer that weighs

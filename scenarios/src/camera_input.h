@@ -13,7 +13,7 @@
 #include "run_window.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/recorder.h"
-#include "scenarios/run_loop.h"
+#include "sim/stream_loop.h"
 #include "world/measurements.h"
 
 namespace scenarios {
@@ -39,10 +39,10 @@ class RecentDetections {
 // nothing last. Empty frames of one capture stamp are weighed together,
 // before the next measurement of any other kind. `cameras` and `online`
 // may be null.
-class CameraInput : public StreamConsumer {
+class CameraInput : public sim::StreamConsumer {
  public:
   CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& localizers, RunRecorder& recorder,
-              OnlineCalibration* online, const RunWindow& window, StageClock& clock, double& localizers_s);
+              OnlineCalibration* online, const RunWindow& window, sim::StageClock& clock, double& localizers_s);
 
   void consume(const world::Measurement& m) override;
   // The empty frames held back to be weighed together (consume does it
@@ -61,7 +61,7 @@ class CameraInput : public StreamConsumer {
   RunRecorder& rec_;
   OnlineCalibration* online_;
   const RunWindow& window_;
-  StageClock& clock_;
+  sim::StageClock& clock_;
   double& localizers_s_;
   std::size_t calibrating_localizer_ = 0;
   std::vector<const localization::VisibilityRaster*> empty_rasters_;

@@ -20,7 +20,7 @@
 #include "run_outputs.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/recorder.h"
-#include "scenarios/run_loop.h"
+#include "sim/stream_loop.h"
 #include "scenarios/run_profile.h"
 #include "scenarios/runner.h"
 #include "scenarios/snapshot.h"
@@ -29,23 +29,23 @@
 
 namespace scenarios {
 
-class LogRecording : public StreamConsumer {
+class LogRecording : public sim::StreamConsumer {
  public:
-  LogRecording(StageClock& clock, RunProfile& profile) : writer_(text_), clock_(clock), profile_(profile) {}
+  LogRecording(sim::StageClock& clock, RunProfile& profile) : writer_(text_), clock_(clock), profile_(profile) {}
   void consume(const world::Measurement& m) override;
   std::string text() const { return text_.str(); }
 
  private:
   std::ostringstream text_;  // written to its file when the run ends
   sim::CarmenLogWriter writer_;
-  StageClock& clock_;
+  sim::StageClock& clock_;
   RunProfile& profile_;
 };
 
-class FrameRecording : public StreamConsumer {
+class FrameRecording : public sim::StreamConsumer {
  public:
   FrameRecording(const Scenario& scenario, const RunOptions& options, const RunWindow& window,
-                 const RunRecorder& recorder, StageClock& clock, RunProfile& profile)
+                 const RunRecorder& recorder, sim::StageClock& clock, RunProfile& profile)
       : frames_(scenario, options), window_(window), rec_(recorder), clock_(clock), profile_(profile) {}
   void consume(const world::Measurement& m) override;
 
@@ -53,12 +53,12 @@ class FrameRecording : public StreamConsumer {
   const FrameWriter frames_;
   const RunWindow& window_;
   const RunRecorder& rec_;
-  StageClock& clock_;
+  sim::StageClock& clock_;
   RunProfile& profile_;
 };
 
 // The localizers' side of the run: every one fed the identical stream.
-class LocalizerFeed : public StreamConsumer {
+class LocalizerFeed : public sim::StreamConsumer {
  public:
   struct Parts {
     const Scenario& scenario;
@@ -68,7 +68,7 @@ class LocalizerFeed : public StreamConsumer {
     RunRecorder& recorder;
     CameraInput& camera_input;
     CameraPipeline* cameras;  // may be null (a log without cameras)
-    StageClock& clock;
+    sim::StageClock& clock;
     RunProfile& profile;
     double& localizers_s;  // every call into the localizers
   };

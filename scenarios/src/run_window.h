@@ -3,13 +3,13 @@
 // the run attaches, so the others can ask for seconds from the start.
 
 #include "scenarios/recorder.h"
-#include "scenarios/run_loop.h"
+#include "sim/stream_loop.h"
 
 namespace scenarios {
 
 // Where the run is in its stream. Stop and snapshot times count from the
 // first stamp (a log's stamps are epoch seconds).
-class RunWindow : public StreamConsumer {
+class RunWindow : public sim::StreamConsumer {
  public:
   // `stop_at_s` < 0: no stop time (the source's end ends the run).
   RunWindow(RunRecorder& recorder, RunInfo& info, double stop_at_s) : rec_(recorder), info_(info), stop_at_s_(stop_at_s) {}

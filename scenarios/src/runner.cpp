@@ -12,7 +12,7 @@
 #include "online_calibration.h"
 #include "run_consumers.h"
 #include "scenarios/camera_pipeline.h"
-#include "scenarios/run_loop.h"
+#include "sim/stream_loop.h"
 #include "sim/simulator.h"
 #include "world/atomic_file.h"
 #include "world/input_error.h"
@@ -94,12 +94,12 @@ class Run {
   }
 
   RunResult run() {
-    std::vector<StreamConsumer*> consumers{&window_, &camera_input_};
+    std::vector<sim::StreamConsumer*> consumers{&window_, &camera_input_};
     if (log_) consumers.push_back(&*log_);
     consumers.push_back(&frames_);
     consumers.push_back(&feed_);
-    const StreamEnd end = run_loop(source_, consumers, {opt_.stop, &clock_, &profile_.simulation_s});
-    result_.interrupted = end == StreamEnd::kInterrupted;
+    const sim::StreamEnd end = sim::run_loop(source_, consumers, {opt_.stop, &clock_, &profile_.simulation_s});
+    result_.interrupted = end == sim::StreamEnd::kInterrupted;
     camera_input_.flush();
     clock_.lap(localizers_s_);
     if (opt_.progress) std::fprintf(stderr, "\n");
@@ -148,7 +148,7 @@ class Run {
   CameraPipeline* cameras_;
   const std::chrono::steady_clock::time_point wall_start_;
   RunProfile profile_;
-  StageClock clock_;
+  sim::StageClock clock_;
   double localizers_s_ = 0.0;  // every call into the localizers: updates, then bookkeeping
   std::vector<LocalizerRun> locs_;
   RunInfo info_;

@@ -11,7 +11,7 @@
 #include "cameras/detection_model.h"
 #include "cameras/visibility.h"
 #include "scenarios/camera_pipeline.h"
-#include "scenarios/run_loop.h"
+#include "sim/stream_loop.h"
 #include "sim/calibration_drive.h"
 #include "sim/camera_sensors.h"
 #include "sim/path_planner.h"
@@ -80,7 +80,7 @@ void print_progress(double t, const CalibrationCollector& c) {
 // The collector's side of a calibration run: reference poses, odometry and
 // scans, and the markers the cameras found (a frame's, an analytic
 // camera's or a log's line: the same observation).
-class Collecting : public StreamConsumer {
+class Collecting : public sim::StreamConsumer {
  public:
   explicit Collecting(CalibrationCollector& collector) : collector_(collector) {}
   void consume(const world::Measurement& m) override {
@@ -102,7 +102,7 @@ class Collecting : public StreamConsumer {
 };
 
 // The drive's stream as a CARMEN log (its camera observations as CAMDET / CAMNODET lines).
-class Recording : public StreamConsumer {
+class Recording : public sim::StreamConsumer {
  public:
   explicit Recording(sim::CarmenLogWriter& writer) : writer_(writer) {}
   void consume(const world::Measurement& m) override { writer_.write(m); }
@@ -114,7 +114,7 @@ class Recording : public StreamConsumer {
 // The calibration drive's end: a camera with all its pairs is passed over
 // (its legs dropped, its rendering stopped), and the drive is through when
 // every camera is.
-class DriveSupervision : public StreamConsumer {
+class DriveSupervision : public sim::StreamConsumer {
  public:
   DriveSupervision(const CalibrationCollector& collector, sim::CalibrationDrive& drive, sim::Simulator& simulator,
                    bool progress)
@@ -197,10 +197,10 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   std::optional<Recording> recording;
   if (record) recording.emplace(*record);
   DriveSupervision supervision(collector, drive, simulator, opt.progress);
-  std::vector<StreamConsumer*> consumers{&collecting};
+  std::vector<sim::StreamConsumer*> consumers{&collecting};
   if (recording) consumers.push_back(&*recording);
   consumers.push_back(&supervision);
-  run_loop(stream, consumers);
+  sim::run_loop(stream, consumers);
   if (opt.progress && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   for (const auto& s : drive.skipped()) out.notes.push_back("camera '" + s.camera_id + "' skipped: " + s.reason);
   if (!drive.done())
@@ -217,7 +217,7 @@ Collection collect_from_log(sim::MeasurementSource& source, const std::map<std::
   for (const auto& [id, size] : image_sizes) ids.push_back(id);
   CalibrationCollector collector(ids, opt.collector, std::move(localizer));
   Collecting collecting(collector);
-  run_loop(source, {&collecting});
+  sim::run_loop(source, {&collecting});
   Collection out;
   out.image_sizes = image_sizes;
   out.marker_height = opt.collector.marker_height;

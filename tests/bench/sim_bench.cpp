@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "physics.h"
+#include "sim/stream_loop.h"
 #include "sim/example_scenes.h"
 #include "sim/simulator.h"
 #include "world/generators.h"
@@ -29,10 +30,10 @@ void BM_OfficePatrolLaserOnly(benchmark::State& state) {
   for (auto _ : state) {
     sim::Simulator s(sim::office_patrol_config(1, duration));
     std::size_t count = 0;
-    while (auto m = s.next()) {
-      benchmark::DoNotOptimize(*m);
+    sim::for_each_measurement(s, [&](const world::Measurement& m) {
+      benchmark::DoNotOptimize(m);
       ++count;
-    }
+    });
     simulated += duration;
     rays += static_cast<double>(s.rays_cast());
   }
@@ -49,7 +50,7 @@ void BM_OfficePatrolPhysicsOnly(benchmark::State& state) {
   c.laser.enabled = false;
   for (auto _ : state) {
     sim::Simulator s(c);
-    while (auto m = s.next()) benchmark::DoNotOptimize(*m);
+    sim::for_each_measurement(s, [](const world::Measurement& m) { benchmark::DoNotOptimize(m); });
     simulated += duration;
   }
   state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);

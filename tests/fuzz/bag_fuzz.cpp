@@ -2,6 +2,7 @@
 // chunks: none, bz2, lz4; tf and LaserScan decoding; odometry from tf).
 
 #include "fuzz_input.h"
+#include "sim/stream_loop.h"
 #include "sim/logs/ros_bag_player.h"
 #include "world/input_error.h"
 
@@ -10,8 +11,7 @@ int fuzz_bag(const std::uint8_t* data, std::size_t size) {
   const std::string path = dir.write("input.bag", fuzz::bytes_of(data, size));
   try {
     sim::RosBagPlayer player(path);
-    while (player.next()) {
-    }
+    sim::for_each_measurement(player, [](const world::Measurement&) {});
   } catch (const world::InputError&) {
   }
   return 0;

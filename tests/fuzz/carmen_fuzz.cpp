@@ -2,6 +2,7 @@
 // corrected layout, CAMDET / CAMNODET lines), under both corrupt-line policies.
 
 #include "fuzz_input.h"
+#include "sim/stream_loop.h"
 #include "sim/logs/carmen_log.h"
 #include "world/input_error.h"
 
@@ -13,8 +14,7 @@ int fuzz_carmen(const std::uint8_t* data, std::size_t size) {
     options.corrupt_lines = policy;
     try {
       sim::CarmenLogPlayer player(path, options);
-      while (player.next()) {
-      }
+      sim::for_each_measurement(player, [](const world::Measurement&) {});
     } catch (const world::InputError&) {
     }
   }

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "run_folder/events_csv.h"
+#include "sim/stream_loop.h"
 #include "run_folder/metrics_csv.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/runner.h"
@@ -143,9 +144,9 @@ TEST(OfficeCameras, AnalyticAndRenderedDetectionsAgree) {
   }
   double pixel_sum = 0.0;
   int both = 0, rendered_only = 0, analytic_only = 0;
-  while (auto m = simulator.next()) {
-    const auto* frame = std::get_if<world::CameraFrame>(&*m);
-    if (!frame) continue;
+  sim::for_each_measurement(simulator, [&](const world::Measurement& m) {
+    const auto* frame = std::get_if<world::CameraFrame>(&m);
+    if (!frame) return;
     const auto r = pipeline.detect(*frame);
     const auto a = analytic.at(frame->camera_id)->detect(simulator.scene());
     if (r && a) {
@@ -156,7 +157,7 @@ TEST(OfficeCameras, AnalyticAndRenderedDetectionsAgree) {
     } else if (a) {
       ++analytic_only;
     }
-  }
+  });
   std::printf("rendered vs analytic: %d frames both, mean %.3f px apart; rendered only %d, analytic only %d\n", both,
               pixel_sum / std::max(both, 1), rendered_only, analytic_only);
   ASSERT_GE(both, 50);

@@ -1,4 +1,5 @@
 #include "sim/calibration_drive.h"
+#include "sim/stream_loop.h"
 
 #include <gtest/gtest.h>
 
@@ -97,9 +98,9 @@ DriveLog drive(bool collect_pairs) {
   Eigen::Vector2d last = config.robot.start.translation(), last_pair(NAN, NAN);
   double driven = 0.0, window_start_s = 0.0, window_start_m = 0.0;
   std::optional<std::string> leg;
-  while (auto m = simulator.next()) {
-    const auto* truth = std::get_if<world::GroundTruth>(&*m);
-    if (truth == nullptr) continue;
+  sim::for_each_measurement(simulator, [&](const world::Measurement& m) {
+    const auto* truth = std::get_if<world::GroundTruth>(&m);
+    if (truth == nullptr) return;
     const Eigen::Vector2d p = truth->pose.translation();
     for (const auto& [id, view] : o.views)
       if (view.contains(p) && view.contains(last)) log.metres_in_view[id] += (p - last).norm();
@@ -112,7 +113,7 @@ DriveLog drive(bool collect_pairs) {
     }
     if (calibration->done()) {
       if (log.done_at < 0.0) log.done_at = truth->stamp;
-      continue;
+      return;
     }
     if (truth->stamp - window_start_s >= 30.0) {
       log.least_progress_30s = std::min(log.least_progress_30s, driven - window_start_m);
@@ -126,7 +127,7 @@ DriveLog drive(bool collect_pairs) {
         last_pair = Eigen::Vector2d(NAN, NAN);
       }
     }
-  }
+  });
   log.skipped = calibration->skipped();
   return log;
 }

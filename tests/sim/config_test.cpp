@@ -1,4 +1,5 @@
 #include "sim/config.h"
+#include "sim/stream_loop.h"
 #include "sim/simulator.h"
 
 #include <gtest/gtest.h>
@@ -136,10 +137,10 @@ TEST(SimulatorConfig, ReadmeExampleParses) {
   sim::Simulator s(c);
   int events = 0;
   double last = 0.0;
-  while (auto m = s.next()) {
-    events += std::holds_alternative<world::Event>(*m) ? 1 : 0;
-    last = world::stamp_of(*m);
-  }
+  sim::for_each_measurement(s, [&](const world::Measurement& m) {
+    events += std::holds_alternative<world::Event>(m) ? 1 : 0;
+    last = world::stamp_of(m);
+  });
   EXPECT_EQ(events, 3);
   EXPECT_DOUBLE_EQ(last, 120.0);
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "sim/example_scenes.h"
+#include "sim/stream_loop.h"
 #include "sim/seeding.h"
 #include "sim/simulator.h"
 
@@ -17,11 +18,11 @@ std::uint64_t hash_run(std::uint64_t seed, double duration_s) {
     const double v[4] = {stamp, p.x, p.y, p.theta};
     h = sim::fnv1a(v, sizeof v, h);
   };
-  while (auto m = s.next()) {
-    if (auto g = std::get_if<world::GroundTruth>(&*m)) add_pose(g->stamp, g->pose);
-    if (auto o = std::get_if<world::OdometryReading>(&*m)) add_pose(o->stamp, o->pose);
-    if (auto l = std::get_if<world::LaserScan>(&*m)) h = sim::fnv1a(l->ranges.data(), l->ranges.size() * sizeof(float), h);
-  }
+  sim::for_each_measurement(s, [&](const world::Measurement& m) {
+    if (auto g = std::get_if<world::GroundTruth>(&m)) add_pose(g->stamp, g->pose);
+    if (auto o = std::get_if<world::OdometryReading>(&m)) add_pose(o->stamp, o->pose);
+    if (auto l = std::get_if<world::LaserScan>(&m)) h = sim::fnv1a(l->ranges.data(), l->ranges.size() * sizeof(float), h);
+  });
   return h;
 }
 

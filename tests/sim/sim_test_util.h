@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/simulator.h"
+#include "sim/stream_loop.h"
 
 namespace sim_test {
 
@@ -69,8 +70,9 @@ class FakeCamera : public sim::FrameSensor {
 
 // Runs the simulator to its end, calling `visit` for every measurement.
 inline void run(sim::Simulator& s, const std::function<void(const world::Measurement&)>& visit = {}) {
-  while (auto m = s.next())
-    if (visit) visit(*m);
+  sim::for_each_measurement(s, [&](const world::Measurement& m) {
+    if (visit) visit(m);
+  });
 }
 
 }  // namespace sim_test

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "sim/example_scenes.h"
+#include "sim/stream_loop.h"
 #include "sim/seeding.h"
 #include "sim_test_util.h"
 
@@ -76,11 +77,12 @@ TEST(SimulatorStream, TimeOrderedWithTheConfiguredRates) {
 TEST(SimulatorStream, StateQueriesDescribeTheLatestStamp) {
   sim::Simulator s(sim::office_patrol_config(3, 2.0));
   int checked = 0, mismatched = 0;
-  while (auto m = s.next())
-    if (auto g = std::get_if<world::GroundTruth>(&*m)) {
+  sim::for_each_measurement(s, [&](const world::Measurement& m) {
+    if (auto g = std::get_if<world::GroundTruth>(&m)) {
       ++checked;
       if (s.time() != g->stamp || s.true_pose().x != g->pose.x || s.scene().robot.theta != g->pose.theta) ++mismatched;
     }
+  });
   EXPECT_EQ(checked, 41);
   EXPECT_EQ(mismatched, 0);
 }

@@ -1,6 +1,7 @@
 // The CARMEN player on small handmade logs, one record type at a time.
 
 #include "sim/logs/carmen_log.h"
+#include "sim/stream_loop.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -93,7 +94,7 @@ TEST(CarmenLogPlayer, RawLayoutStreamsOdometryScanAndTruth) {
 
   sim::MeasurementSource& source = const_cast<sim::CarmenLogPlayer&>(p);
   std::size_t n = 0;
-  while (source.next()) ++n;
+  sim::for_each_measurement(source, [&](const world::Measurement&) { ++n; });
   EXPECT_EQ(n, 4u);
 }
 

@@ -2,7 +2,9 @@
 // The one loop that pulls a source (DESIGN.md): each measurement of the
 // stream goes to every consumer, in the order they are listed. `dsmcl run`,
 // `replay` and `calibrate` (and the sweep's workers, which are `dsmcl run`)
-// differ only in their source and their consumers.
+// differ only in their source and their consumers (scenarios/); the tests
+// and benchmarks of the sources use it too. Here, beside the source
+// interface, so that everything that has a source has the loop.
 
 #include <atomic>
 #include <chrono>
@@ -12,7 +14,7 @@
 #include "sim/source.h"
 #include "world/measurements.h"
 
-namespace scenarios {
+namespace sim {
 
 class StreamConsumer {
  public:
@@ -59,7 +61,18 @@ struct LoopOptions {
 
 // Pulls `source` and hands each measurement to `consumers` until the source
 // ends, a consumer refuses one or is done, or `stop` turns true.
-StreamEnd run_loop(sim::MeasurementSource& source, const std::vector<StreamConsumer*>& consumers,
+StreamEnd run_loop(MeasurementSource& source, const std::vector<StreamConsumer*>& consumers,
                    const LoopOptions& options = {});
 
-}  // namespace scenarios
+// `f(measurement)` for each measurement of `source` to its end (through run_loop).
+template <class F>
+void for_each_measurement(MeasurementSource& source, F&& f) {
+  struct Each : StreamConsumer {
+    explicit Each(F& f) : f_(f) {}
+    void consume(const world::Measurement& m) override { f_(m); }
+    F& f_;
+  } each(f);
+  run_loop(source, {&each});
+}
+
+}  // namespace sim

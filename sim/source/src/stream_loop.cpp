@@ -1,11 +1,11 @@
-#include "scenarios/run_loop.h"
+#include "sim/stream_loop.h"
 
 #include <algorithm>
 #include <optional>
 
-namespace scenarios {
+namespace sim {
 
-StreamEnd run_loop(sim::MeasurementSource& source, const std::vector<StreamConsumer*>& consumers,
+StreamEnd run_loop(MeasurementSource& source, const std::vector<StreamConsumer*>& consumers,
                    const LoopOptions& options) {
   const auto any_done = [&] {
     return std::any_of(consumers.begin(), consumers.end(), [](const StreamConsumer* c) { return c->done(); });
@@ -24,4 +24,4 @@ StreamEnd run_loop(sim::MeasurementSource& source, const std::vector<StreamConsu
   }
 }
 
-}  // namespace scenarios
+}  // namespace sim
