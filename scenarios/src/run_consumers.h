@@ -15,16 +15,16 @@
 #include <vector>
 
 #include "camera_input.h"
-#include "run_window.h"
 #include "localizer_run.h"
 #include "run_outputs.h"
+#include "run_window.h"
 #include "scenarios/camera_pipeline.h"
 #include "scenarios/recorder.h"
-#include "sim/stream_loop.h"
 #include "scenarios/run_profile.h"
 #include "scenarios/runner.h"
 #include "scenarios/snapshot.h"
 #include "sim/logs/carmen_writer.h"
+#include "sim/stream_loop.h"
 #include "world/distance_field.h"
 
 namespace scenarios {

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "online_calibration.h"
 #include "run_consumers.h"
@@ -70,7 +68,6 @@ class Run {
   Run(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt, CameraPipeline* cameras,
       double setup_s)
       : source_(source),
-        sc_(sc),
         opt_(opt),
         cameras_(cameras),
         wall_start_(std::chrono::steady_clock::now()),
@@ -143,7 +140,6 @@ class Run {
   }
 
   sim::MeasurementSource& source_;
-  const Scenario& sc_;
   const RunOptions& opt_;
   CameraPipeline* cameras_;
   const std::chrono::steady_clock::time_point wall_start_;
