@@ -20,6 +20,7 @@ add_executable(localization_tests
   detection_model_test.cpp
   visibility_raster_test.cpp
   detection_filter_test.cpp
+  filter_golden_test.cpp
 )
 target_link_libraries(localization_tests PRIVATE localization_test_driver test_common GTest::gtest_main GTest::gmock)
 gtest_discover_tests(localization_tests DISCOVERY_TIMEOUT 60)
