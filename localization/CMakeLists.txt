@@ -10,6 +10,21 @@ add_library(localization
   src/sensor/beam_model.cpp
   src/sensor/detection_model.cpp
   src/sensor/visibility_raster.cpp
+  src/sensor/laser_model.cpp
+  src/sensor/camera_detection.cpp
+  src/sensor/camera_non_detection.cpp
+  src/sensor/pose_likelihood.cpp
+  src/motion/odometry_track.cpp
+  src/belief.cpp
+  src/free_space.cpp
+  src/policies/tracking_field.cpp
+  src/policies/occlusion.cpp
+  src/policies/odometry_check.cpp
+  src/policies/tempering.cpp
+  src/policies/augmented_mcl.cpp
+  src/policies/sample_size.cpp
+  src/policies/resampler.cpp
+  src/policies/sensor_resetting.cpp
   src/odometry_history.cpp
   src/resampling.cpp
   src/kld.cpp
@@ -17,7 +32,6 @@ add_library(localization
   src/particle_summary.cpp
   src/thread_pool.cpp
   src/mcl.cpp
-  src/mcl_cameras.cpp
 )
 # The likelihood field's index loop is written to vectorize (SSE2, no
 # -march): exact integer and float work, no reassociation, same results.

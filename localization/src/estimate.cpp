@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <numeric>
 
@@ -292,6 +293,32 @@ HeaviestCluster heaviest_cluster(const ParticleSet& p, const std::vector<double>
   }
   h.position_variance = xx / h.weight + yy / h.weight;
   return h;
+}
+
+std::optional<world::Pose2> compact_mean(const ParticleSet& set, std::size_t kept, double max_spread,
+                                         const Headings* headings) {
+  double max_lw = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < kept; ++i) max_lw = std::max(max_lw, set.log_weight[i]);
+  if (!std::isfinite(max_lw)) return std::nullopt;
+  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sc = 0.0, ss = 0.0;
+  for_each_exp(
+      kept, [&](std::size_t i) { return set.log_weight[i] - max_lw; },
+      [&](std::size_t i, double w) {
+        const double x = set.x[i], y = set.y[i];
+        sw += w;
+        sx += w * x;
+        sy += w * y;
+        sxx += w * x * x;
+        syy += w * y * y;
+        double s, c;
+        heading_sincos(headings, set.theta, i, s, c);
+        sc += w * c;
+        ss += w * s;
+      });
+  const double mx = sx / sw, my = sy / sw;
+  const double spread = std::sqrt(std::max(0.0, sxx / sw - mx * mx + syy / sw - my * my));
+  if (spread >= max_spread) return std::nullopt;
+  return world::Pose2(mx, my, std::atan2(ss, sc));
 }
 
 }  // namespace localization

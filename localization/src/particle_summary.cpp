@@ -19,19 +19,26 @@ void ParticleSummary::follow(const ParticleSet& p) {
   const bool same_poses = same_bits(p.x, of_.x) && same_bits(p.y, of_.y) && same_bits(p.theta, of_.theta);
   if (same_poses && same_bits(p.log_weight, of_.log_weight)) return;
   of_ = p;
-  have_estimate_ = have_weights_ = have_ess_ = false;
-  if (!same_poses) have_members_ = have_headings_ = have_pose_trig_ = false;
+  estimate_.reset();
+  weight_.reset();
+  ess_.reset();
+  if (!same_poses) {
+    members_.reset();
+    headings_.reset();
+    pose_trig_.reset();
+  }
 }
 
 const ClusterMembers& ParticleSummary::members(const ParticleSet& p, double bin_xy, double bin_theta) {
   follow(p);
-  if (!have_members_ || bin_xy != members_bin_xy_ || bin_theta != members_bin_theta_) {
-    members_ = cluster_members(p, bin_xy, bin_theta);
-    members_bin_xy_ = bin_xy;
-    members_bin_theta_ = bin_theta;
-    have_members_ = true;
+  if (!members_ || bin_xy != members_->bin_xy || bin_theta != members_->bin_theta) {
+    MembersOf m;
+    m.bin_xy = bin_xy;
+    m.bin_theta = bin_theta;
+    m.members = cluster_members(p, bin_xy, bin_theta);
+    members_ = std::move(m);
   }
-  return members_;
+  return members_->members;
 }
 
 const std::vector<double>& ParticleSummary::weights(const ParticleSet& p) {
@@ -45,62 +52,55 @@ const Headings& ParticleSummary::headings(const ParticleSet& p) {
 }
 
 const std::vector<double>& ParticleSummary::kept_weights() {
-  if (!have_weights_) {
-    weight_ = of_.weights();
-    have_weights_ = true;
-  }
-  return weight_;
+  if (!weight_) weight_ = of_.weights();
+  return *weight_;
 }
 
 const Headings& ParticleSummary::kept_headings() {
-  if (!have_headings_) {
-    headings_ = headings_of(of_);
-    have_headings_ = true;
-  }
-  return headings_;
+  if (!headings_) headings_ = headings_of(of_);
+  return *headings_;
 }
 
 const Estimate& ParticleSummary::estimate(const ParticleSet& p, double bin_xy, double bin_theta) {
   follow(p);
-  if (!have_estimate_ || bin_xy != bin_xy_ || bin_theta != bin_theta_) {
+  if (!estimate_ || bin_xy != estimate_->bin_xy || bin_theta != estimate_->bin_theta) {
     const ClusterMembers& m = members(p, bin_xy, bin_theta);
-    estimate_ = estimate_from_clusters(p, m, &kept_headings(), &kept_weights());
-    bin_xy_ = bin_xy;
-    bin_theta_ = bin_theta;
-    have_estimate_ = true;
+    EstimateOf e;
+    e.bin_xy = bin_xy;
+    e.bin_theta = bin_theta;
+    e.estimate = estimate_from_clusters(p, m, &kept_headings(), &kept_weights());
+    estimate_ = std::move(e);
   }
-  return estimate_;
+  return estimate_->estimate;
 }
 
 double ParticleSummary::effective_sample_size(const ParticleSet& p) {
   follow(p);
-  if (!have_ess_) {
-    ess_ = p.effective_sample_size();
-    have_ess_ = true;
-  }
-  return ess_;
+  if (!ess_) ess_ = p.effective_sample_size();
+  return *ess_;
 }
 
 double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::Pose2& motion,
                                              const Eigen::Vector2d& reference) {
   follow(p);
   const std::size_t n = p.size();
-  kept_weights();
-  if (!have_pose_trig_) {
+  const std::vector<double>& weight = kept_weights();
+  if (!pose_trig_) {
     const Headings& h = kept_headings();
-    cos_.resize(n);
-    sin_.resize(n);
+    PoseTrig t;
+    t.cos.resize(n);
+    t.sin.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double theta = world::normalize_angle(p.theta[i]);  // as p.pose(i) holds it
       if (std::memcmp(&theta, &p.theta[i], sizeof theta) == 0) {
         // Already normalised (the filter keeps them so): the headings' values.
-        cos_[i] = h.cos[i];
-        sin_[i] = h.sin[i];
+        t.cos[i] = h.cos[i];
+        t.sin[i] = h.sin[i];
       } else {
-        world::portable_sincos(theta, sin_[i], cos_[i]);
+        world::portable_sincos(theta, t.sin[i], t.cos[i]);
       }
     }
-    have_pose_trig_ = true;
+    pose_trig_ = std::move(t);
   }
   // Pose2::transform_point and Eigen's norm written out, term for term,
   // two particles per SSE2 step (each lane the same IEEE operations, the
@@ -108,7 +108,8 @@ double ParticleSummary::mean_sample_distance(const ParticleSet& p, const world::
   // other: it overlaps the next pair's roots, where a loop of its own
   // waited on all of them.
   const double tx = motion.x, ty = motion.y, rx = reference.x(), ry = reference.y();
-  const double *x = p.x.data(), *y = p.y.data(), *c = cos_.data(), *s = sin_.data(), *w = weight_.data();
+  const double *x = p.x.data(), *y = p.y.data(), *c = pose_trig_->cos.data(), *s = pose_trig_->sin.data(),
+               *w = weight.data();
   double sum = 0.0;
   std::size_t i = 0;
   const __m128d vtx = _mm_set1_pd(tx), vty = _mm_set1_pd(ty), vrx = _mm_set1_pd(rx), vry = _mm_set1_pd(ry);

@@ -95,18 +95,20 @@ void BM_LikelihoodField(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
   model.set_use_avx2(state.range(2) == 0);
-  model.set_scan(big_office_scan(30.0));  // every beam returns: 60 used
+  const localization::FieldScan scan = model.read(big_office_scan(30.0));  // every beam returns: 60 used
   const localization::ParticleSet p = state.range(1) ? clustered(kParticles) : scattered(*big_office(), kParticles);
   std::vector<double> out(kParticles);
   localization::ThreadPool pool(threads);
   for (auto _ : state) {
-    pool.parallel_for(kParticles, [&](std::size_t b, std::size_t e) { model.log_likelihoods(p, b, e, out.data() + b); });
+    pool.parallel_for(kParticles, [&](std::size_t b, std::size_t e) {
+      model.log_likelihoods(scan, localization::Field::kDefault, p, b, e, out.data() + b);
+    });
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["beams"] = static_cast<double>(model.beam_count());
+  state.counters["beams"] = static_cast<double>(scan.beam_count());
   state.counters["avx2"] = model.uses_avx2();
   // Shown in seconds per particle-beam: "2.5n" reads 2.5 ns.
-  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * scan.beam_count()),
                                                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 // Args: threads, particles clustered (1: tracking, within 0.5 m) or
@@ -119,21 +121,21 @@ BENCHMARK(BM_LikelihoodField)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Both fields in one pass (Mcl::choose_field, while a compact hypothesis is
+// Both fields in one pass (TrackingFieldChoice, while a compact hypothesis is
 // tracked): 100 000 particles around one pose, one thread; arg: the kernel
 // as above (0 chosen at run time, 1 portable).
 void BM_LikelihoodFieldWithTrackingField(benchmark::State& state) {
   localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
   model.set_use_avx2(state.range(0) == 0);
-  model.set_scan(big_office_scan(30.0));
+  const localization::FieldScan scan = model.read(big_office_scan(30.0));
   const localization::ParticleSet p = clustered(kParticles);
   std::vector<double> out(kParticles), tracking(kParticles);
   for (auto _ : state) {
-    model.log_likelihoods(p, 0, kParticles, out.data(), tracking.data());
+    model.log_likelihood_pairs(scan, p, 0, kParticles, out.data(), tracking.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::DoNotOptimize(tracking.data());
   }
-  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * scan.beam_count()),
                                                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_LikelihoodFieldWithTrackingField)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -144,16 +146,16 @@ void BM_LikelihoodFieldBeams(benchmark::State& state) {
   localization::LikelihoodFieldParams params;
   params.max_beams = static_cast<int>(state.range(0));
   localization::LikelihoodFieldModel model(params, *big_office());
-  model.set_scan(big_office_scan(30.0));
+  const localization::FieldScan scan = model.read(big_office_scan(30.0));
   constexpr std::size_t n = 10000;
   const localization::ParticleSet p = clustered(n);
   std::vector<double> out(n);
   for (auto _ : state) {
-    model.log_likelihoods(p, 0, n, out.data());
+    model.log_likelihoods(scan, localization::Field::kDefault, p, 0, n, out.data());
     benchmark::DoNotOptimize(out.data());
   }
-  state.SetComplexityN(static_cast<benchmark::IterationCount>(model.beam_count()));
-  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(n * model.beam_count()),
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(scan.beam_count()));
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(n * scan.beam_count()),
                                                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_LikelihoodFieldBeams)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Arg(181)->Complexity(benchmark::oN)->Unit(benchmark::kMicrosecond);
@@ -546,11 +548,11 @@ BENCHMARK(BM_PositiveDetection)->Arg(2000)->Arg(20000)->Arg(100000)->Unit(benchm
 void BM_LaserPerParticle(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
-  model.set_scan(big_office_scan(30.0));
+  const localization::FieldScan scan = model.read(big_office_scan(30.0));
   const localization::ParticleSet p = scattered(*big_office(), n);
   std::vector<double> out(n);
   for (auto _ : state) {
-    model.log_likelihoods(p, 0, n, out.data());
+    model.log_likelihoods(scan, localization::Field::kDefault, p, 0, n, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["per_particle"] = per_particle(n);

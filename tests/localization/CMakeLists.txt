@@ -21,6 +21,22 @@ add_executable(localization_tests
   visibility_raster_test.cpp
   detection_filter_test.cpp
   filter_golden_test.cpp
+  belief_test.cpp
+  free_space_test.cpp
+  motion/odometry_track_test.cpp
+  sensor/laser_model_test.cpp
+  sensor/camera_detection_test.cpp
+  sensor/camera_non_detection_test.cpp
+  sensor/pose_likelihood_test.cpp
+  sensor/measurement_models_test.cpp
+  policies/augmented_mcl_test.cpp
+  policies/sample_size_test.cpp
+  policies/resampler_test.cpp
+  policies/tempering_test.cpp
+  policies/sensor_resetting_test.cpp
+  policies/tracking_field_test.cpp
+  policies/occlusion_test.cpp
+  policies/odometry_check_test.cpp
 )
 target_link_libraries(localization_tests PRIVATE localization_test_driver test_common GTest::gtest_main GTest::gmock)
 gtest_discover_tests(localization_tests DISCOVERY_TIMEOUT 60)

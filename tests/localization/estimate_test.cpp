@@ -304,5 +304,26 @@ TEST(ParticleSummary, SameBitsAsComputedAfreshAndFollowsChanges) {
   check();
 }
 
+// Two samples of equal weight 1 m apart: mean halfway, spread
+// sqrt(var x) = 0.5 m. A third (uniform, not kept) does not count.
+TEST(CompactMean, MeanOfTheKeptSamplesWhenTheirSpreadIsSmall) {
+  ParticleSet p;
+  p.resize(3);
+  p.x = {0.0, 1.0, 20.0};
+  p.y = {2.0, 2.0, 20.0};
+  p.theta = {0.2, 0.2, -3.0};
+  p.set_uniform_weights();
+  const std::optional<world::Pose2> m = compact_mean(p, 2, 1.0);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_NEAR(m->x, 0.5, 1e-12);
+  EXPECT_NEAR(m->y, 2.0, 1e-12);
+  EXPECT_NEAR(m->theta, 0.2, 1e-12);
+  EXPECT_FALSE(compact_mean(p, 2, 0.5).has_value());  // spread 0.5 is not below 0.5
+  const Headings h = headings_of(p);
+  EXPECT_EQ(compact_mean(p, 2, 1.0, &h)->theta, m->theta);  // the same bits
+  p.log_weight = {-INFINITY, -INFINITY, 0.0};
+  EXPECT_FALSE(compact_mean(p, 2, 1.0).has_value());  // the kept ones weigh nothing
+}
+
 }  // namespace
 }  // namespace localization

@@ -52,40 +52,39 @@ TEST(LikelihoodField, OneBeamByHand) {
   LikelihoodFieldModel m(params(), wall_grid());
   // From (0.5, 2.5) facing +x, a 3.4 m reading ends at (3.9, 2.5): cell
   // (3, 2), half a metre from the wall face.
-  m.set_scan(scan({3.4f}, 0.0, 0.0));
-  ASSERT_EQ(m.beam_count(), 1u);
+  const FieldScan s = m.read(scan({3.4f}, 0.0, 0.0));
+  ASSERT_EQ(s.beam_count(), 1u);
   const double expected = std::log(0.9 * std::exp(-0.25 / (2 * 0.25)) + 0.1 / 10.0);
   // The filter reads distances in steps of 2 m / 255: within 4 mm of 0.5 m.
-  EXPECT_NEAR(m.log_likelihood(0.5, 2.5, 0.0), expected, 0.005);
-  EXPECT_NEAR(m.log_p_at_distance(0.5), expected, 1e-12);
+  EXPECT_NEAR(m.log_likelihood(s, 0.5, 2.5, 0.0), expected, 0.005);
+  EXPECT_NEAR(m.log_p_at_distance(0.5, s.max_range()), expected, 1e-12);
 }
 
 TEST(LikelihoodField, MaxRangeAndInvalidReadingsAreSkipped) {
   LikelihoodFieldModel m(params(), wall_grid());
-  m.set_scan(scan({3.4f, 10.0f, std::nanf(""), 0.05f}, 0.0, 0.0));
-  EXPECT_EQ(m.beam_count(), 1u);
+  EXPECT_EQ(m.read(scan({3.4f, 10.0f, std::nanf(""), 0.05f}, 0.0, 0.0)).beam_count(), 1u);
 }
 
 TEST(LikelihoodField, EndPointsOffTheMapCountAsFarFromObstacles) {
   LikelihoodFieldModel m(params(), wall_grid());
-  m.set_scan(scan({1.0f}, M_PI, 0.0));  // ends at (-0.5, 2.5)
-  EXPECT_NEAR(m.log_likelihood(0.5, 2.5, 0.0), m.log_p_at_distance(2.0), 1e-6);
+  const FieldScan s = m.read(scan({1.0f}, M_PI, 0.0));  // ends at (-0.5, 2.5)
+  EXPECT_NEAR(m.log_likelihood(s, 0.5, 2.5, 0.0), m.log_p_at_distance(2.0, s.max_range()), 1e-6);
 }
 
 TEST(LikelihoodField, ProductOfBeamsIsTheSumOfLogs) {
   LikelihoodFieldModel m(params(), wall_grid());
   // Beams at 0 and pi/2 from (0.5, 0.5): end points (3.9, 0.5), cell (3, 0),
   // d = 0.5; and (0.5, 3.9), cell (0, 3), d = 2 (capped).
-  m.set_scan(scan({3.4f, 3.4f}, 0.0, M_PI / 2));
-  EXPECT_NEAR(m.log_likelihood(0.5, 0.5, 0.0), m.log_p_at_distance(0.5) + m.log_p_at_distance(2.0), 0.005);
+  const FieldScan s = m.read(scan({3.4f, 3.4f}, 0.0, M_PI / 2));
+  EXPECT_NEAR(m.log_likelihood(s, 0.5, 0.5, 0.0), m.log_p_at_distance(0.5, s.max_range()) + m.log_p_at_distance(2.0, s.max_range()), 0.005);
   ParticleSet p;
   p.resize(2);
   p.x = {0.5, 0.5};
   p.y = {0.5, 0.5};
   p.theta = {0.0, 0.0};
   double out[2];
-  m.log_likelihoods(p, 0, 2, out);
-  EXPECT_EQ(out[0], m.log_likelihood(0.5, 0.5, 0.0));
+  m.log_likelihoods(s, Field::kDefault, p, 0, 2, out);
+  EXPECT_EQ(out[0], m.log_likelihood(s, 0.5, 0.5, 0.0));
   EXPECT_EQ(out[1], out[0]);
 }
 
@@ -116,10 +115,10 @@ TEST(LikelihoodField, Avx2KernelGivesThePortableKernelsBits) {
     world::LaserScan s = scan(ranges, -M_PI / 2, beams > 1 ? M_PI / (beams - 1) : 0.0);
     s.range_max = 30.0;
     if (beams == 0) s.ranges = {std::nanf("")};
-    model.set_scan(s);
+    const FieldScan f = model.read(s);
     std::vector<double> fast(p.size()), portable(p.size());
-    model.log_likelihoods(p, 0, p.size(), fast.data());
-    for (std::size_t i = 0; i < p.size(); ++i) portable[i] = model.log_likelihood(p.x[i], p.y[i], p.theta[i]);
+    model.log_likelihoods(f, Field::kDefault, p, 0, p.size(), fast.data());
+    for (std::size_t i = 0; i < p.size(); ++i) portable[i] = model.log_likelihood(f, p.x[i], p.y[i], p.theta[i]);
     for (std::size_t i = 0; i < p.size(); ++i, ++compared)
       ASSERT_EQ(std::memcmp(&fast[i], &portable[i], sizeof(double)), 0)
           << beams << " beams, particle " << i << ": " << fast[i] << " against " << portable[i];
@@ -156,15 +155,15 @@ TEST(LikelihoodField, PairOfFieldsGivesEachFieldsOwnBits) {
   for (float& r : ranges) r = range(rng);
   world::LaserScan s = scan(ranges, -M_PI / 2, M_PI / 66);
   s.range_max = 30.0;
-  for (LikelihoodFieldModel* m : {&pair, &alone, &sharp_alone}) m->set_scan(s);
-  EXPECT_NE(pair.tracking_log_p_at_distance(0.1), pair.log_p_at_distance(0.1));
+  const FieldScan pair_scan = pair.read(s), alone_scan = alone.read(s), sharp_scan = sharp_alone.read(s);
+  EXPECT_NE(pair.tracking_log_p_at_distance(0.1, 30.0), pair.log_p_at_distance(0.1, 30.0));
   for (bool avx2 : {false, true}) {
     if (avx2 && !LikelihoodFieldModel::avx2_available()) continue;
     for (LikelihoodFieldModel* m : {&pair, &alone, &sharp_alone}) m->set_use_avx2(avx2);
     std::vector<double> out(p.size()), tracking(p.size()), want(p.size()), want_sharp(p.size());
-    pair.log_likelihoods(p, 0, p.size(), out.data(), tracking.data());
-    alone.log_likelihoods(p, 0, p.size(), want.data());
-    sharp_alone.log_likelihoods(p, 0, p.size(), want_sharp.data());
+    pair.log_likelihood_pairs(pair_scan, p, 0, p.size(), out.data(), tracking.data());
+    alone.log_likelihoods(alone_scan, Field::kDefault, p, 0, p.size(), want.data());
+    sharp_alone.log_likelihoods(sharp_scan, Field::kDefault, p, 0, p.size(), want_sharp.data());
     for (std::size_t i = 0; i < p.size(); ++i) {
       ASSERT_EQ(std::memcmp(&out[i], &want[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
       ASSERT_EQ(std::memcmp(&tracking[i], &want_sharp[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
@@ -172,8 +171,8 @@ TEST(LikelihoodField, PairOfFieldsGivesEachFieldsOwnBits) {
     // The headings' cos and sin handed in (a range from particle 7 on): the same bits.
     const Headings headings = headings_of(p);
     std::vector<double> given(p.size()), given_tracking(p.size());
-    pair.log_likelihoods(p, 7, p.size(), given.data(), given_tracking.data(), &headings);
-    alone.log_likelihoods(p, 7, p.size(), want.data() + 7, &headings);
+    pair.log_likelihood_pairs(pair_scan, p, 7, p.size(), given.data(), given_tracking.data(), &headings);
+    alone.log_likelihoods(alone_scan, Field::kDefault, p, 7, p.size(), want.data() + 7, &headings);
     for (std::size_t i = 7; i < p.size(); ++i) {
       ASSERT_EQ(std::memcmp(&given[i - 7], &out[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;
       ASSERT_EQ(std::memcmp(&given_tracking[i - 7], &tracking[i], sizeof(double)), 0) << "avx2 " << avx2 << ", particle " << i;

@@ -6,6 +6,7 @@
 // vector, the variance -2 ln R with R the mean resultant length.
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "world/pose2.h"
@@ -60,5 +61,12 @@ struct HeaviestCluster {
 };
 HeaviestCluster heaviest_cluster(const ParticleSet& particles, const std::vector<double>& weights,
                                  const ClusterMembers& members);
+
+// The weighted mean pose of `set`'s first `kept` samples when their
+// position spread (root of the summed x and y variances) is below
+// `max_spread` (metres): one compact hypothesis; nothing otherwise, or when
+// their weights are all 0. `headings`: headings_of(set), or none (the same bits).
+std::optional<world::Pose2> compact_mean(const ParticleSet& set, std::size_t kept, double max_spread,
+                                         const Headings* headings = nullptr);
 
 }  // namespace localization

@@ -12,6 +12,7 @@
 // 2000 particles).
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "localization/estimate.h"
@@ -50,20 +51,27 @@ class ParticleSummary {
   const Headings& kept_headings();
 
   ParticleSet of_;  // the set the figures below came from
-  bool have_estimate_ = false;
-  double bin_xy_ = 0.0, bin_theta_ = 0.0;
-  Estimate estimate_;
-  bool have_members_ = false;  // of of_'s poses, with members_bin_xy_, members_bin_theta_
-  double members_bin_xy_ = 0.0, members_bin_theta_ = 0.0;
-  ClusterMembers members_;
-  bool have_headings_ = false;  // of of_'s poses
-  Headings headings_;
-  bool have_ess_ = false;
-  double ess_ = 0.0;
-  // Per particle: linear weight (while the weights stay), cos and sin of
-  // the heading as Pose2 normalises it (while the poses stay).
-  bool have_weights_ = false, have_pose_trig_ = false;
-  std::vector<double> weight_, cos_, sin_;
+  // Each figure of of_ once computed (with the bins it was computed for);
+  // dropped when of_ changes (the pose figures only when the poses do).
+  struct Binned {
+    double bin_xy = 0.0, bin_theta = 0.0;
+  };
+  struct EstimateOf : Binned {
+    Estimate estimate;
+  };
+  struct MembersOf : Binned {
+    ClusterMembers members;
+  };
+  std::optional<EstimateOf> estimate_;
+  std::optional<MembersOf> members_;    // of the poses
+  std::optional<Headings> headings_;    // of the poses
+  std::optional<double> ess_;
+  std::optional<std::vector<double>> weight_;  // linear, per particle
+  // cos and sin of each heading as Pose2 normalises it (of the poses).
+  struct PoseTrig {
+    std::vector<double> cos, sin;
+  };
+  std::optional<PoseTrig> pose_trig_;
 };
 
 }  // namespace localization

@@ -221,60 +221,64 @@ bool LikelihoodFieldModel::avx2_available() {
 #endif
 }
 
-double LikelihoodFieldModel::mixture_log_p(double d, double hit_stddev, double random_weight) const {
-  assert(table_max_range_ > 0.0);
+double LikelihoodFieldModel::mixture_log_p(double d, double hit_stddev, double random_weight, double max_range) const {
+  assert(max_range > 0.0);
   d = std::min(d, params_.max_obstacle_distance);
   const double s = hit_stddev;
-  return std::log(params_.hit_weight * std::exp(-d * d / (2.0 * s * s)) + random_weight / table_max_range_);
+  return std::log(params_.hit_weight * std::exp(-d * d / (2.0 * s * s)) + random_weight / max_range);
 }
 
-double LikelihoodFieldModel::log_p_at_distance(double d) const {
-  return mixture_log_p(d, params_.hit_stddev, params_.random_weight);
+double LikelihoodFieldModel::log_p_at_distance(double d, double max_range) const {
+  return mixture_log_p(d, params_.hit_stddev, params_.random_weight, max_range);
 }
 
-double LikelihoodFieldModel::tracking_log_p_at_distance(double d) const {
+double LikelihoodFieldModel::tracking_log_p_at_distance(double d, double max_range) const {
   assert(has_tracking_field());
-  return mixture_log_p(d, params_.tracking_hit_stddev, params_.tracking_random_weight);
+  return mixture_log_p(d, params_.tracking_hit_stddev, params_.tracking_random_weight, max_range);
 }
 
-void LikelihoodFieldModel::build_table(double max_range) {
-  table_max_range_ = max_range;
+std::shared_ptr<const FieldTables> LikelihoodFieldModel::build_tables(double max_range) const {
+  auto t = std::make_shared<FieldTables>();
+  t->max_range = max_range;
   for (int code = 0; code < 256; ++code)
-    log_p_of_code_[code] = static_cast<float>(log_p_at_distance(code / 255.0 * params_.max_obstacle_distance));
+    t->log_p_of_code[code] = static_cast<float>(log_p_at_distance(code / 255.0 * params_.max_obstacle_distance, max_range));
   if (has_tracking_field())
     for (int code = 0; code < 256; ++code)
-      tracking_log_p_of_code_[code] =
-          static_cast<float>(tracking_log_p_at_distance(code / 255.0 * params_.max_obstacle_distance));
+      t->tracking_log_p_of_code[code] =
+          static_cast<float>(tracking_log_p_at_distance(code / 255.0 * params_.max_obstacle_distance, max_range));
   for (int code = 0; code < 256; ++code) {
-    const float both[2] = {log_p_of_code_[code], tracking_log_p_of_code_[code]};
-    std::memcpy(&pair_log_p_of_code_[code], both, sizeof both);
+    const float both[2] = {t->log_p_of_code[code], t->tracking_log_p_of_code[code]};
+    std::memcpy(&t->pair_log_p_of_code[code], both, sizeof both);
   }
+  return t;
 }
 
-void LikelihoodFieldModel::set_scan(const world::LaserScan& scan) {
+FieldScan LikelihoodFieldModel::read(const world::LaserScan& scan) {
   const double max_range = effective_max_range(scan, params_.max_range);
-  if (max_range != table_max_range_) build_table(max_range);
-  end_x_.clear();
-  end_y_.clear();
+  if (!tables_ || max_range != tables_->max_range) tables_ = build_tables(max_range);
+  FieldScan s;
+  s.tables = tables_;
   for (const LaserBeam& b : select_beams(scan, params_.max_beams, max_range, false)) {
-    end_x_.push_back(static_cast<float>(b.end_x * inverse_resolution_));
-    end_y_.push_back(static_cast<float>(b.end_y * inverse_resolution_));
+    s.end_x.push_back(static_cast<float>(b.end_x * inverse_resolution_));
+    s.end_y.push_back(static_cast<float>(b.end_y * inverse_resolution_));
   }
+  return s;
 }
 
-FieldKernel LikelihoodFieldModel::kernel() const {
-  const float* selected = use_tracking_field_ ? tracking_log_p_of_code_ : log_p_of_code_;
-  return {end_x_.data(), end_y_.data(), end_x_.size(), distance_code_.data(), selected, pair_log_p_of_code_,
-          origin_x_, origin_y_, inverse_resolution_, width_, height_};
+FieldKernel LikelihoodFieldModel::kernel(const FieldScan& scan, Field field) const {
+  const FieldTables& t = *scan.tables;
+  const float* selected = field == Field::kTracking ? t.tracking_log_p_of_code : t.log_p_of_code;
+  return {scan.end_x.data(), scan.end_y.data(), scan.end_x.size(), distance_code_.data(), selected,
+          t.pair_log_p_of_code, origin_x_, origin_y_, inverse_resolution_, width_, height_};
 }
 
-double LikelihoodFieldModel::log_likelihood(double x, double y, double theta) const {
-  return field_log_likelihood_portable(kernel(), x, y, theta);
+double LikelihoodFieldModel::log_likelihood(const FieldScan& scan, double x, double y, double theta, Field field) const {
+  return field_log_likelihood_portable(kernel(scan, field), x, y, theta);
 }
 
-void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out,
-                                           const Headings* headings) const {
-  const FieldKernel f = kernel();
+void LikelihoodFieldModel::log_likelihoods(const FieldScan& scan, Field field, const ParticleSet& p, std::size_t begin,
+                                           std::size_t end, double* out, const Headings* headings) const {
+  const FieldKernel f = kernel(scan, field);
   const ParticleRange r = range_of(p, begin, end, headings);
 #ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
   if (use_avx2_) {
@@ -285,10 +289,11 @@ void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t beg
   field_range<false>(f, r, out, nullptr);
 }
 
-void LikelihoodFieldModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out,
-                                           double* tracking_out, const Headings* headings) const {
+void LikelihoodFieldModel::log_likelihood_pairs(const FieldScan& scan, const ParticleSet& p, std::size_t begin,
+                                                std::size_t end, double* out, double* tracking_out,
+                                                const Headings* headings) const {
   assert(has_tracking_field());
-  const FieldKernel f = kernel();  // the pair table, whichever field weighs
+  const FieldKernel f = kernel(scan, Field::kDefault);  // the pair table
   const ParticleRange r = range_of(p, begin, end, headings);
 #ifdef DSMCL_LIKELIHOOD_FIELD_AVX2
   if (use_avx2_) {

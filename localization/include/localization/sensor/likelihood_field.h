@@ -15,6 +15,7 @@
 // that biased our estimates by 5 cm towards what the laser sees.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "world/distance_field.h"
@@ -46,67 +47,82 @@ struct LikelihoodFieldParams {
   double tracking_min_ess_fraction = 0.03;
 };
 
+// Which of the model's two fields weighs: the one for finding the robot or
+// the sharper one for tracking it (LikelihoodFieldParams::tracking_hit_stddev).
+enum class Field { kDefault, kTracking };
+
+// log p at each coded distance, for one maximum range (z_rand / max_range).
+struct FieldTables {
+  double max_range = 0.0;                    // metres
+  float log_p_of_code[256] = {};             // the default field
+  float tracking_log_p_of_code[256] = {};    // the tracking field (zeros without one)
+  // Both at each code, as one 8-byte entry (the default field's float in
+  // the low half): the pair kernel reads and sums the two in one operation.
+  double pair_log_p_of_code[256] = {};
+};
+
+// One scan as the model reads it: the selected beams' end points (robot
+// frame, in cells) and the tables of the scan's maximum range. A value: a
+// scan and a copy of it with fewer beams can be weighed side by side.
+struct FieldScan {
+  std::vector<float> end_x, end_y;
+  std::shared_ptr<const FieldTables> tables;
+  std::size_t beam_count() const { return end_x.size(); }
+  double max_range() const { return tables->max_range; }
+};
+
 class LikelihoodFieldModel {
  public:
   LikelihoodFieldModel(const LikelihoodFieldParams& params, const world::OccupancyGrid& grid);
 
-  // Selects the beams of `scan`; rebuilds the table when the maximum range changes.
-  void set_scan(const world::LaserScan& scan);
-  std::size_t beam_count() const { return end_x_.size(); }
+  // Selects the beams of `scan`; builds the tables when its maximum range
+  // is not the last scan's (they are kept for the next ones).
+  FieldScan read(const world::LaserScan& scan);
 
-  // Sum over the selected beams of log p, for a robot at (x, y, theta):
-  // the portable kernel (x86-64 baseline, SSE2).
-  double log_likelihood(double x, double y, double theta) const;
+  // Sum over the scan's beams of log p by `field`, for a robot at (x, y,
+  // theta): the portable kernel (x86-64 baseline, SSE2).
+  double log_likelihood(const FieldScan& scan, double x, double y, double theta, Field field = Field::kDefault) const;
   // out[i - begin] = log_likelihood of particle i, for i in [begin, end):
   // on CPUs with AVX2 by the same code built for AVX2, the same bits.
   // `headings`: headings_of(particles), or none (the kernel takes a sincos
   // per particle then); the same bits either way.
-  void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out,
-                       const Headings* headings = nullptr) const;
-  // out[i - begin] by the field above and tracking_out[i - begin] by the
-  // tracking field, whichever use_tracking_field() chose, in one pass (the
-  // end points' cells are found once; the distance codes are shared).
-  void log_likelihoods(const ParticleSet& particles, std::size_t begin, std::size_t end, double* out,
-                       double* tracking_out, const Headings* headings = nullptr) const;
+  void log_likelihoods(const FieldScan& scan, Field field, const ParticleSet& particles, std::size_t begin,
+                       std::size_t end, double* out, const Headings* headings = nullptr) const;
+  // out[i - begin] by the default field and tracking_out[i - begin] by the
+  // tracking field (has_tracking_field()) in one pass (the end points'
+  // cells are found once; the distance codes are shared).
+  void log_likelihood_pairs(const FieldScan& scan, const ParticleSet& particles, std::size_t begin, std::size_t end,
+                            double* out, double* tracking_out, const Headings* headings = nullptr) const;
   bool has_tracking_field() const { return params_.tracking_hit_stddev > 0.0; }
-  // Which field log_likelihood and the one-output log_likelihoods read: the
-  // tracking one (has_tracking_field()) or, by default, the one above.
-  void use_tracking_field(bool use) { use_tracking_field_ = use && has_tracking_field(); }
-  bool uses_tracking_field() const { return use_tracking_field_; }
+  const LikelihoodFieldParams& params() const { return params_; }
   // Whether log_likelihoods uses the AVX2 build of the kernel (chosen at
   // construction); false makes it use the portable one (tests compare them).
   bool uses_avx2() const { return use_avx2_; }
   void set_use_avx2(bool use) { use_avx2_ = use && avx2_available(); }
   static bool avx2_available();
 
-  // log p for an end point at distance `distance_m` from the nearest obstacle
-  // (exact; the filter reads it quantised to max_obstacle_distance / 255).
-  double log_p_at_distance(double distance_m) const;
+  // log p for an end point at distance `distance_m` from the nearest
+  // obstacle, for a scan of maximum range `max_range` (exact; the filter
+  // reads it quantised to max_obstacle_distance / 255).
+  double log_p_at_distance(double distance_m, double max_range) const;
   // The same by the tracking field (has_tracking_field()).
-  double tracking_log_p_at_distance(double distance_m) const;
+  double tracking_log_p_at_distance(double distance_m, double max_range) const;
   // d of the cell (col, row) in metres (see above).
   double surface_distance(int col, int row) const { return surface_distance_[static_cast<std::size_t>(row) * width_ + col]; }
 
  private:
   // log(hit_weight N(d; 0, hit_stddev) unnormalised + random_weight / range): either field's mixture.
-  double mixture_log_p(double distance_m, double hit_stddev, double random_weight) const;
-  void build_table(double max_range);
-  FieldKernel kernel() const;
+  double mixture_log_p(double distance_m, double hit_stddev, double random_weight, double max_range) const;
+  std::shared_ptr<const FieldTables> build_tables(double max_range) const;
+  FieldKernel kernel(const FieldScan& scan, Field field) const;
 
   LikelihoodFieldParams params_;
   std::vector<float> surface_distance_;  // per cell, row-major as the grid
   std::vector<std::uint8_t> distance_code_;  // per cell: round(d / max_obstacle_distance * 255); then 255 for off-map
-  float log_p_of_code_[256] = {};            // log p at each coded distance
-  float tracking_log_p_of_code_[256] = {};   // the same by the tracking field
-  // Both at each code, as one 8-byte entry (the default field's float in
-  // the low half): the pair kernel reads and sums the two in one operation.
-  double pair_log_p_of_code_[256] = {};
-  double table_max_range_ = -1.0;
+  std::shared_ptr<const FieldTables> tables_;  // the last scan's
   double origin_x_ = 0.0, origin_y_ = 0.0, inverse_resolution_ = 1.0;
   int width_ = 0, height_ = 0;
-  std::vector<float> end_x_, end_y_;  // selected beams' end points, robot frame, in cells
   bool use_avx2_ = false;
-  bool use_tracking_field_ = false;
 };
 
 }  // namespace localization

@@ -1,0 +1,77 @@
+#include "localization/sensor/laser_model.h"
+
+#include <cassert>
+#include <functional>
+
+#include "localization/config.h"
+#include "localization/particle_summary.h"
+#include "localization/sensor/beam_laser.h"
+#include "localization/sensor/likelihood_field_laser.h"
+#include "localization/thread_pool.h"
+
+namespace localization {
+
+void LaserModel::log_likelihood_pairs(const LaserReading&, const ParticleSet&, std::vector<double>&,
+                                      std::vector<double>&, ParticleSummary*) {
+  assert(false && "log_likelihood_pairs without a tracking field");
+}
+
+std::unique_ptr<LaserModel> make_laser_model(const MclConfig& config, std::shared_ptr<const world::OccupancyGrid> map,
+                                             ThreadPool* pool) {
+  if (config.laser_model == "beam") return std::make_unique<BeamLaser>(config.beam, std::move(map), pool);
+  return std::make_unique<LikelihoodFieldLaser>(config.likelihood_field, *map, pool);
+}
+
+LaserReading LikelihoodFieldLaser::read(const world::LaserScan& scan) {
+  LaserReading r;
+  r.field = field_.read(scan);
+  r.beams = r.field.beam_count();
+  return r;
+}
+
+void LikelihoodFieldLaser::log_likelihoods(const LaserReading& reading, Field field, const ParticleSet& set,
+                                           std::vector<double>& out_values, ParticleSummary* summary) {
+  out_values.resize(set.size());
+  double* out = out_values.data();
+  const Headings* headings = summary ? &summary->headings(set) : nullptr;
+  std::function<void(std::size_t, std::size_t)> chunk = [&](std::size_t b, std::size_t e) {
+    field_.log_likelihoods(reading.field, field, set, b, e, out + b, headings);
+  };
+  if (pool_)
+    pool_->parallel_for(set.size(), chunk);
+  else
+    chunk(0, set.size());
+}
+
+void LikelihoodFieldLaser::log_likelihood_pairs(const LaserReading& reading, const ParticleSet& set,
+                                                std::vector<double>& out_values, std::vector<double>& tracking_values,
+                                                ParticleSummary* summary) {
+  const std::size_t n = set.size();
+  out_values.resize(n);
+  tracking_values.resize(n);
+  double* out = out_values.data();
+  double* tracking = tracking_values.data();
+  const Headings* headings = summary ? &summary->headings(set) : nullptr;
+  const auto chunk = [&](std::size_t b, std::size_t e) {
+    field_.log_likelihood_pairs(reading.field, set, b, e, out + b, tracking + b, headings);
+  };
+  if (pool_)
+    pool_->parallel_for(n, chunk);
+  else
+    chunk(0, n);
+}
+
+LaserReading BeamLaser::read(const world::LaserScan& scan) {
+  beam_.set_scan(scan);
+  LaserReading r;
+  r.beams = beam_.beam_count();
+  return r;
+}
+
+void BeamLaser::log_likelihoods(const LaserReading&, Field, const ParticleSet& set, std::vector<double>& out,
+                                ParticleSummary*) {
+  out.resize(set.size());
+  beam_.log_likelihoods(set, out.data());  // casts the ray-table rows the particles need first, on the pool
+}
+
+}  // namespace localization
