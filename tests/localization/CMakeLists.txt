@@ -4,39 +4,41 @@ target_include_directories(localization_test_driver PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(localization_test_driver PUBLIC localization world)
 
 add_executable(localization_tests
+  # The tree of localization/, file for file
+  mcl_test.cpp
+  belief_test.cpp
   particles_test.cpp
-  odometry_model_test.cpp
-  likelihood_field_test.cpp
-  occluded_beams_test.cpp
-  beam_model_test.cpp
-  ray_table_exact_test.cpp
-  resampling_test.cpp
   estimate_test.cpp
+  free_space_test.cpp
   config_test.cpp
   thread_pool_test.cpp
-  mcl_test.cpp
-  filter_test.cpp
-  odometry_history_test.cpp
-  detection_model_test.cpp
-  visibility_raster_test.cpp
-  detection_filter_test.cpp
-  filter_golden_test.cpp
-  belief_test.cpp
-  free_space_test.cpp
+  motion/odometry_model_test.cpp
+  motion/odometry_history_test.cpp
   motion/odometry_track_test.cpp
   sensor/laser_model_test.cpp
+  sensor/likelihood_field_test.cpp
+  sensor/beam_model_test.cpp
+  sensor/ray_table_exact_test.cpp
+  sensor/occluded_beams_test.cpp
+  sensor/detection_model_test.cpp
+  sensor/visibility_raster_test.cpp
   sensor/camera_detection_test.cpp
   sensor/camera_non_detection_test.cpp
   sensor/pose_likelihood_test.cpp
   sensor/measurement_models_test.cpp
-  policies/augmented_mcl_test.cpp
-  policies/sample_size_test.cpp
-  policies/resampler_test.cpp
-  policies/tempering_test.cpp
-  policies/sensor_resetting_test.cpp
   policies/tracking_field_test.cpp
   policies/occlusion_test.cpp
   policies/odometry_check_test.cpp
+  policies/tempering_test.cpp
+  policies/augmented_mcl_test.cpp
+  policies/sample_size_test.cpp
+  policies/resampling_test.cpp
+  policies/resampler_test.cpp
+  policies/sensor_resetting_test.cpp
+  # The whole filter on the office driver, and its golden hashes
+  filter_test.cpp
+  detection_filter_test.cpp
+  filter_golden_test.cpp
 )
 target_link_libraries(localization_tests PRIVATE localization_test_driver test_common GTest::gtest_main GTest::gmock)
 gtest_discover_tests(localization_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,6 @@
 #include "localization/policies/resampler.h"
 
-#include "localization/resampling.h"
+#include "localization/policies/resampling.h"
 
 namespace localization {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "localization/kld.h"
-#include "localization/resampling.h"
+#include "localization/policies/kld.h"
+#include "localization/policies/resampling.h"
 
 namespace localization {
 

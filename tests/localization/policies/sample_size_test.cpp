@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "localization/kld.h"
+#include "localization/policies/kld.h"
 #include "small_world.h"
 
 namespace localization {

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "localization/odometry_history.h"
+#include "localization/motion/odometry_history.h"
 #include "world/measurements.h"
 #include "world/pose2.h"
 

@@ -1,4 +1,4 @@
-#include "localization/resampling.h"
+#include "localization/policies/resampling.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,9 +1,9 @@
-#include "localization/kld.h"
+#include "localization/policies/kld.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "floor_to_long.h"
+#include "../floor_to_long.h"
 
 namespace localization {
 

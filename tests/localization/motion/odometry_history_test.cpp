@@ -1,4 +1,4 @@
-#include "localization/odometry_history.h"
+#include "localization/motion/odometry_history.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "localization/resampling.h"
+#include "localization/policies/resampling.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <set>
 #include <tuple>
 
-#include "localization/kld.h"
+#include "localization/policies/kld.h"
 
 namespace localization {
 namespace {
