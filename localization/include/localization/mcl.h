@@ -180,9 +180,9 @@ class Mcl {
   std::optional<world::Pose2> motion_to(const std::optional<double>& stamp) const {
     return stamp ? motion_to(*stamp) : std::optional<world::Pose2>(odometry_.since_update());
   }
-  // Weighs the moved particles by the scan; `motion`: the odometry's, when
-  // the odometry check may replace it; `reversed`: the odometry went back on
-  // itself since the last update.
+  // Weighs the moved particles by the scan; `check`: the odometry's motion
+  // when the odometry check may replace it; `reversed`: the odometry went
+  // back on itself since the last update.
   void sensor_update(const world::LaserScan& scan, const std::optional<OdometryTrack::Motion>& check, bool reversed);
   // What augmented MCL averages: the occlusion rule's per-beam marginal by
   // the default field, whichever weighs, around `tracked` (`default_values`:
@@ -195,17 +195,22 @@ class Mcl {
   std::optional<world::Pose2> tracked_mean() const;
 
   MclConfig config_;
-  FreeSpace free_space_;
+  FreeSpace free_space_;   // where uniform samples go
   world::Mt19937_64 rng_;  // the filter's draws (std::mt19937_64's numbers, faster: world/random.h)
-  std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<ThreadPool> pool_;  // the laser models' threads (threads > 1)
+  // Belief and estimator.
   Belief belief_;
+  // Motion (OdometryMotionModel is built for each update from config_.motion).
   OdometryTrack odometry_{kOdometryHistorySeconds};
+  // The laser update.
   std::unique_ptr<LaserModel> laser_;
   std::optional<TrackingFieldChoice> tracking_field_;  // with a tracking field
   std::optional<OcclusionRule> occlusion_;              // with the likelihood field and a margin
   OdometryCheck odometry_check_;
   Tempering tempering_;
+  // The other measurements.
   MeasurementModels models_;
+  // Recovery, sample size and resampling.
   AugmentedMcl recovery_;
   Resampler resampler_;
   SensorResetting resetting_;
