@@ -162,18 +162,18 @@ BENCHMARK(BM_LikelihoodFieldBeams)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Arg(181
 
 void BM_BeamModel(benchmark::State& state) {
   localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
-  model.set_scan(big_office_scan(8.0));
+  const localization::BeamScan scan = model.read(big_office_scan(8.0));
   const localization::ParticleSet p = scattered(*big_office(), kParticles);
-  model.prepare(p);  // casts the particles' ray-table rows (not timed)
+  model.prepare(scan, p);  // casts the particles' ray-table rows (not timed)
   std::vector<double> out(kParticles);
   for (auto _ : state) {
-    model.log_likelihoods(p, 0, kParticles, out.data());
+    model.log_likelihoods(scan, p, 0, kParticles, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["table_MB"] = static_cast<double>(model.table()->memory_bytes()) / (1024.0 * 1024.0);
   state.counters["table_angles"] = model.table()->angles();
   // One expected-range lookup per particle-beam.
-  state.counters["casts_per_s"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+  state.counters["casts_per_s"] = benchmark::Counter(static_cast<double>(kParticles * scan.beam_count()),
                                                      benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_BeamModel)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -183,12 +183,12 @@ BENCHMARK(BM_BeamModel)->Unit(benchmark::kMillisecond)->UseRealTime();
 // finds each particle's row first (and the weighing reads the rows found).
 void BM_BeamModelWithPrePass(benchmark::State& state) {
   localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
-  model.set_scan(big_office_scan(8.0));
+  const localization::BeamScan scan = model.read(big_office_scan(8.0));
   const localization::ParticleSet p = scattered(*big_office(), kParticles);
   std::vector<double> out(kParticles);
-  model.log_likelihoods(p, out.data());  // casts the particles' rows (not timed)
+  model.log_likelihoods(scan, p, out.data());  // casts the particles' rows (not timed)
   for (auto _ : state) {
-    model.log_likelihoods(p, out.data());
+    model.log_likelihoods(scan, p, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["rows_cast"] = static_cast<double>(model.table()->filled_rows());
@@ -209,7 +209,7 @@ BENCHMARK(BM_RayTableBuild)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond
 
 // The table of scenarios/office_global.yaml's beam localizer (the default
 // 20 m x 12 m office, 8 m laser, 360 directions) on one thread: CPU time.
-// Setup: what the beam model's first set_scan does (index, distance field,
+// Setup: what the beam model's first read does (index, distance field,
 // the caster's copy of the grid), casting nothing.
 void BM_RayTableOfficeSetup(benchmark::State& state) {
   const auto grid = localization_test::office_grid();
@@ -273,7 +273,7 @@ void BM_RayTableGlobalFirstUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_RayTableGlobalFirstUpdate)->Arg(2000)->Arg(5000)->Arg(20000)->Unit(benchmark::kMillisecond);
 
-// The same through the beam model (set_scan, prepare, weights) as Mcl's
+// The same through the beam model (read, prepare, weights) as Mcl's
 // first update runs it; the rows are cast on every core, so wall time.
 void BM_BeamModelGlobalFirstUpdate(benchmark::State& state) {
   const auto grid = localization_test::office_grid();
@@ -284,9 +284,9 @@ void BM_BeamModelGlobalFirstUpdate(benchmark::State& state) {
   std::vector<double> out(p.size());
   for (auto _ : state) {
     localization::BeamModel model(localization::BeamModelParams{}, grid, nullptr);
-    model.set_scan(scan);
-    model.prepare(p);
-    model.log_likelihoods(p, 0, p.size(), out.data());
+    const localization::BeamScan b = model.read(scan);
+    model.prepare(b, p);
+    model.log_likelihoods(b, p, 0, p.size(), out.data());
     benchmark::DoNotOptimize(out.data());
   }
 }

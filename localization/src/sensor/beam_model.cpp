@@ -1,6 +1,7 @@
 #include "localization/sensor/beam_model.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -51,24 +52,27 @@ void BeamModel::build_tables(double max_range) {
   setup_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void BeamModel::set_scan(const world::LaserScan& scan) {
+BeamScan BeamModel::read(const world::LaserScan& scan) {
   // A longer-ranged laser (the Intel log's SICK reports up to 81.8 m) is
   // read as if it ended at the table's longest range.
   const double max_range = std::min(effective_max_range(scan, params_.max_range), RayTable::kLongestRange);
   if (max_range != max_range_) build_tables(max_range);
-  ranges_.clear();
-  angles_.clear();
-  for (const LaserBeam& b : select_beams(scan, params_.max_beams, max_range, true)) {
-    ranges_.push_back(b.max_range ? bins_ - 1 : std::min(bins_ - 2, static_cast<int>(std::lround(b.range / quantum_))));
-    angles_.push_back(b.angle);
+  BeamScan b;
+  b.max_range = max_range;
+  for (const LaserBeam& beam : select_beams(scan, params_.max_beams, max_range, true)) {
+    b.ranges.push_back(beam.max_range ? bins_ - 1
+                                      : std::min(bins_ - 2, static_cast<int>(std::lround(beam.range / quantum_))));
+    b.angles.push_back(beam.angle);
   }
-  sensor_x_ = scan.sensor_pose.x;
-  sensor_y_ = scan.sensor_pose.y;
+  b.sensor_x = scan.sensor_pose.x;
+  b.sensor_y = scan.sensor_pose.y;
+  return b;
 }
 
-std::int32_t BeamModel::table_row(double x, double y, double theta) const {
+std::int32_t BeamModel::table_row(const BeamScan& scan, double x, double y, double theta) const {
   const double c = std::cos(theta), s = std::sin(theta);
-  const world::CellIndex cell = grid_->cell_of({x + c * sensor_x_ - s * sensor_y_, y + s * sensor_x_ + c * sensor_y_});
+  const double sx = scan.sensor_x, sy = scan.sensor_y;
+  const world::CellIndex cell = grid_->cell_of({x + c * sx - s * sy, y + s * sx + c * sy});
   return grid_->in_bounds(cell.col, cell.row) ? table_->row_of(cell.col, cell.row) : -1;
 }
 
@@ -80,10 +84,10 @@ void BeamModel::fill_rows(const std::vector<std::int32_t>& rows) {
     setup_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void BeamModel::find_rows(const ParticleSet& p) {
+void BeamModel::find_rows(const BeamScan& scan, const ParticleSet& p) {
   needed_rows_.resize(p.size());
   auto rows = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) needed_rows_[i] = table_row(p.x[i], p.y[i], p.theta[i]);
+    for (std::size_t i = begin; i < end; ++i) needed_rows_[i] = table_row(scan, p.x[i], p.y[i], p.theta[i]);
   };
   if (pool_)
     pool_->parallel_for(p.size(), rows);
@@ -91,22 +95,24 @@ void BeamModel::find_rows(const ParticleSet& p) {
     rows(0, p.size());
 }
 
-void BeamModel::prepare(const ParticleSet& p) {
+void BeamModel::prepare(const BeamScan& scan, const ParticleSet& p) {
+  assert(scan.max_range == max_range_);
   if (table_->filled_rows() == table_->rows()) return;  // complete: nothing left to cast
-  find_rows(p);
+  find_rows(scan, p);
   fill_rows(needed_rows_);
 }
 
-void BeamModel::log_likelihoods(const ParticleSet& p, double* out) {
+void BeamModel::log_likelihoods(const BeamScan& scan, const ParticleSet& p, double* out) {
+  assert(scan.max_range == max_range_);
   std::function<void(std::size_t, std::size_t)> chunk;
   if (table_->filled_rows() == table_->rows()) {
     // Complete: one pass, each particle's row found as it is weighed.
-    chunk = [&](std::size_t begin, std::size_t end) { log_likelihoods(p, begin, end, out + begin); };
+    chunk = [&](std::size_t begin, std::size_t end) { log_likelihoods(scan, p, begin, end, out + begin); };
   } else {
-    find_rows(p);
+    find_rows(scan, p);
     fill_rows(needed_rows_);
     chunk = [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) out[i] = weigh_row(needed_rows_[i], p.theta[i]);
+      for (std::size_t i = begin; i < end; ++i) out[i] = weigh_row(scan, needed_rows_[i], p.theta[i]);
     };
   }
   if (pool_)
@@ -121,26 +127,30 @@ void BeamModel::fill_table() {
   setup_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double BeamModel::expected_range(double x, double y, double theta, std::size_t beam) {
-  const std::int32_t row = table_row(x, y, theta);
+double BeamModel::expected_range(const BeamScan& scan, double x, double y, double theta, std::size_t beam) {
+  assert(scan.max_range == max_range_);
+  const std::int32_t row = table_row(scan, x, y, theta);
   if (row < 0) return 0.0;
   fill_rows({row});
-  return table_->range(row, table_->angle_index(theta + angles_[beam]));
+  return table_->range(row, table_->angle_index(theta + scan.angles[beam]));
 }
 
-double BeamModel::log_likelihood(double x, double y, double theta) {
-  const std::int32_t row = table_row(x, y, theta);
+double BeamModel::log_likelihood(const BeamScan& scan, double x, double y, double theta) {
+  assert(scan.max_range == max_range_);
+  const std::int32_t row = table_row(scan, x, y, theta);
   fill_rows({row});
-  return weigh_row(row, theta);
+  return weigh_row(scan, row, theta);
 }
 
-double BeamModel::weigh_row(std::int32_t row, double theta) const {
-  const std::size_t n = ranges_.size();
+double BeamModel::weigh_row(const BeamScan& scan, std::int32_t row, double theta) const {
+  const std::vector<int>& ranges = scan.ranges;
+  const std::vector<double>& angles_of = scan.angles;
+  const std::size_t n = ranges.size();
   const float* log_p = log_p_.data();
   double sum = 0.0;
   if (row < 0) {
     // Inside an obstacle or off the free space: every expected range is 0.
-    for (std::size_t b = 0; b < n; ++b) sum += log_p[static_cast<std::size_t>(ranges_[b]) * bins_];
+    for (std::size_t b = 0; b < n; ++b) sum += log_p[static_cast<std::size_t>(ranges[b]) * bins_];
     return sum;
   }
   const std::uint16_t* expected_mm = table_->row_data(row);
@@ -148,16 +158,18 @@ double BeamModel::weigh_row(std::int32_t row, double theta) const {
   const double per_radian = angles / (2.0 * M_PI);
   const double inverse_quantum_mm = 0.001 / quantum_;
   for (std::size_t b = 0; b < n; ++b) {
-    long k = std::lround((theta + angles_[b]) * per_radian) % angles;
+    long k = std::lround((theta + angles_of[b]) * per_radian) % angles;
     if (k < 0) k += angles;
     const int expected_bin = static_cast<int>(expected_mm[k] * inverse_quantum_mm + 0.5);
-    sum += log_p[static_cast<std::size_t>(ranges_[b]) * bins_ + expected_bin];
+    sum += log_p[static_cast<std::size_t>(ranges[b]) * bins_ + expected_bin];
   }
   return sum;
 }
 
-void BeamModel::log_likelihoods(const ParticleSet& p, std::size_t begin, std::size_t end, double* out) const {
-  for (std::size_t i = begin; i < end; ++i) out[i - begin] = weigh(p.x[i], p.y[i], p.theta[i]);
+void BeamModel::log_likelihoods(const BeamScan& scan, const ParticleSet& p, std::size_t begin, std::size_t end,
+                                double* out) const {
+  assert(scan.max_range == max_range_);
+  for (std::size_t i = begin; i < end; ++i) out[i - begin] = weigh(scan, p.x[i], p.y[i], p.theta[i]);
 }
 
 }  // namespace localization

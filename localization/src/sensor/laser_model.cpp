@@ -24,8 +24,9 @@ std::unique_ptr<LaserModel> make_laser_model(const MclConfig& config, std::share
 
 LaserReading LikelihoodFieldLaser::read(const world::LaserScan& scan) {
   LaserReading r;
-  r.field = field_.read(scan);
-  r.beams = r.field.beam_count();
+  FieldScan f = field_.read(scan);
+  r.beams = f.beam_count();
+  r.scan = std::move(f);
   return r;
 }
 
@@ -35,7 +36,7 @@ void LikelihoodFieldLaser::log_likelihoods(const LaserReading& reading, Field fi
   double* out = out_values.data();
   const Headings* headings = summary ? &summary->headings(set) : nullptr;
   std::function<void(std::size_t, std::size_t)> chunk = [&](std::size_t b, std::size_t e) {
-    field_.log_likelihoods(reading.field, field, set, b, e, out + b, headings);
+    field_.log_likelihoods(std::get<FieldScan>(reading.scan), field, set, b, e, out + b, headings);
   };
   if (pool_)
     pool_->parallel_for(set.size(), chunk);
@@ -53,7 +54,7 @@ void LikelihoodFieldLaser::log_likelihood_pairs(const LaserReading& reading, con
   double* tracking = tracking_values.data();
   const Headings* headings = summary ? &summary->headings(set) : nullptr;
   const auto chunk = [&](std::size_t b, std::size_t e) {
-    field_.log_likelihood_pairs(reading.field, set, b, e, out + b, tracking + b, headings);
+    field_.log_likelihood_pairs(std::get<FieldScan>(reading.scan), set, b, e, out + b, tracking + b, headings);
   };
   if (pool_)
     pool_->parallel_for(n, chunk);
@@ -62,16 +63,17 @@ void LikelihoodFieldLaser::log_likelihood_pairs(const LaserReading& reading, con
 }
 
 LaserReading BeamLaser::read(const world::LaserScan& scan) {
-  beam_.set_scan(scan);
   LaserReading r;
-  r.beams = beam_.beam_count();
+  BeamScan b = beam_.read(scan);
+  r.beams = b.beam_count();
+  r.scan = std::move(b);
   return r;
 }
 
-void BeamLaser::log_likelihoods(const LaserReading&, Field, const ParticleSet& set, std::vector<double>& out,
+void BeamLaser::log_likelihoods(const LaserReading& reading, Field, const ParticleSet& set, std::vector<double>& out,
                                 ParticleSummary*) {
   out.resize(set.size());
-  beam_.log_likelihoods(set, out.data());  // casts the ray-table rows the particles need first, on the pool
+  beam_.log_likelihoods(std::get<BeamScan>(reading.scan), set, out.data());  // casts the ray-table rows the particles need first, on the pool
 }
 
 }  // namespace localization

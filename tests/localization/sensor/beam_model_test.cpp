@@ -85,7 +85,7 @@ TEST(RayTable, AngleIndexWrapsAround) {
 TEST(BeamModel, MixtureByHand) {
   BeamModelParams p;  // hit 0.85, short 0.05, max 0.05, random 0.05, sigma 0.2, lambda 0.1
   BeamModel m(p, wall_at_zero(), nullptr);
-  m.set_scan(one_beam(4.0f));
+  m.read(one_beam(4.0f));
   const double gauss_peak = 1.0 / (0.2 * std::sqrt(2.0 * M_PI));
   // On the expected range: Gaussian peak + uniform.
   EXPECT_NEAR(m.probability(4.0, 4.0), 0.85 * gauss_peak + 0.05 / 10.0, 1e-12);
@@ -98,26 +98,27 @@ TEST(BeamModel, MixtureByHand) {
 
 TEST(BeamModel, LogLikelihoodUsesTheExpectedRange) {
   BeamModel m(BeamModelParams{}, wall_at_zero(), nullptr);
-  m.set_scan(one_beam(4.05f));
-  EXPECT_NEAR(m.expected_range(-4.05, 0.05, 0.0, 0), 4.05, 0.0005);
-  EXPECT_NEAR(m.log_likelihood(-4.05, 0.05, 0.0), std::log(m.probability(4.05, 4.05)), 1e-5);
+  const BeamScan s = m.read(one_beam(4.05f));
+  EXPECT_NEAR(m.expected_range(s, -4.05, 0.05, 0.0, 0), 4.05, 0.0005);
+  EXPECT_NEAR(m.log_likelihood(s, -4.05, 0.05, 0.0), std::log(m.probability(4.05, 4.05)), 1e-5);
   // Seen from 1 m farther back the same reading is 1 m short.
-  EXPECT_NEAR(m.log_likelihood(-5.0 + 0.05, 0.05, 0.0), std::log(m.probability(4.05, 4.95)), 1e-3);
+  EXPECT_NEAR(m.log_likelihood(s, -5.0 + 0.05, 0.05, 0.0), std::log(m.probability(4.05, 4.95)), 1e-3);
 }
 
 TEST(BeamModel, LasersReachingPastTheTableAreCutAtItsLongestRange) {
   BeamModel m(BeamModelParams{}, wall_at_zero(), nullptr);
   world::LaserScan s = one_beam(4.05f);
   s.range_max = 81.83;  // the Intel log's SICK
-  ASSERT_NO_THROW(m.set_scan(s));
-  EXPECT_NEAR(m.log_likelihood(-4.05, 0.05, 0.0), std::log(m.probability(4.05, 4.05)), 1e-5);
+  BeamScan b;
+  ASSERT_NO_THROW(b = m.read(s));
+  EXPECT_NEAR(m.log_likelihood(b, -4.05, 0.05, 0.0), std::log(m.probability(4.05, 4.05)), 1e-5);
 }
 
 TEST(BeamModel, ParticleInsideAWallExpectsZero) {
   BeamModel m(BeamModelParams{}, wall_at_zero(), nullptr);
-  m.set_scan(one_beam(4.0f));
-  EXPECT_EQ(m.expected_range(0.5, 0.05, 0.0, 0), 0.0);
-  EXPECT_NEAR(m.log_likelihood(0.5, 0.05, 0.0), std::log(m.probability(4.0, 0.0)), 1e-5);
+  const BeamScan s = m.read(one_beam(4.0f));
+  EXPECT_EQ(m.expected_range(s, 0.5, 0.05, 0.0, 0), 0.0);
+  EXPECT_NEAR(m.log_likelihood(s, 0.5, 0.05, 0.0), std::log(m.probability(4.0, 0.0)), 1e-5);
 }
 
 // n particles uniform over the office (a global localization's first
@@ -136,13 +137,13 @@ ParticleSet scattered_over(const world::OccupancyGrid& g, std::size_t n) {
   return p;
 }
 
-std::vector<double> weights(BeamModel& m, const ParticleSet& p, ThreadPool* pool) {
+std::vector<double> weights(BeamModel& m, const BeamScan& s, const ParticleSet& p, ThreadPool* pool) {
   std::vector<double> out(p.size());
-  m.prepare(p);
+  m.prepare(s, p);
   if (pool)
-    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e) { m.log_likelihoods(p, b, e, out.data() + b); });
+    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e) { m.log_likelihoods(s, p, b, e, out.data() + b); });
   else
-    m.log_likelihoods(p, 0, p.size(), out.data());
+    m.log_likelihoods(s, p, 0, p.size(), out.data());
   return out;
 }
 
@@ -164,41 +165,41 @@ TEST(BeamModel, LazyTableGivesTheWeightsOfTheFullTable) {
   params.table_angles = 90;  // a quarter of the default's casting; the same code
 
   BeamModel full(params, g, nullptr);
-  full.set_scan(scan);
+  const BeamScan s = full.read(scan);
   full.fill_table();
   ASSERT_EQ(full.table()->filled_rows(), full.table()->rows());
-  const std::vector<double> want = weights(full, p, nullptr);
+  const std::vector<double> want = weights(full, s, p, nullptr);
 
   BeamModel lazy(params, g, nullptr);
-  lazy.set_scan(scan);
+  lazy.read(scan);
   EXPECT_EQ(lazy.table()->filled_rows(), 0u);
-  EXPECT_TRUE(same_bits(weights(lazy, p, nullptr), want));
+  EXPECT_TRUE(same_bits(weights(lazy, s, p, nullptr), want));
   EXPECT_GT(lazy.table()->filled_rows(), 1000u);
   EXPECT_LT(lazy.table()->filled_rows(), 3000u);
   EXPECT_GT(lazy.setup_seconds(), 0.0);
 
   ThreadPool three(3);
   BeamModel threaded(params, g, &three);
-  threaded.set_scan(scan);
-  EXPECT_TRUE(same_bits(weights(threaded, p, &three), want));
+  threaded.read(scan);
+  EXPECT_TRUE(same_bits(weights(threaded, s, p, &three), want));
   // Half the particles first, then all: the same again.
   ParticleSet half = p;
   half.resize(p.size() / 2);
   BeamModel in_steps(params, g, &three);
-  in_steps.set_scan(scan);
-  weights(in_steps, half, &three);
-  EXPECT_TRUE(same_bits(weights(in_steps, p, &three), want));
+  in_steps.read(scan);
+  weights(in_steps, s, half, &three);
+  EXPECT_TRUE(same_bits(weights(in_steps, s, p, &three), want));
   EXPECT_EQ(in_steps.table()->filled_rows(), lazy.table()->filled_rows());
 
   // The whole-set call Mcl makes (pre-pass rows reused by the weighing),
   // with the table incomplete and complete, on 1 and 3 threads.
   BeamModel whole(params, g, nullptr), whole3(params, g, &three);
-  whole.set_scan(scan);
-  whole3.set_scan(scan);
+  whole.read(scan);
+  whole3.read(scan);
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<double> one(p.size()), three_threads(p.size());
-    whole.log_likelihoods(p, one.data());
-    whole3.log_likelihoods(p, three_threads.data());
+    whole.log_likelihoods(s, p, one.data());
+    whole3.log_likelihoods(s, p, three_threads.data());
     EXPECT_TRUE(same_bits(one, want)) << "pass " << pass;
     EXPECT_TRUE(same_bits(three_threads, want)) << "pass " << pass;
     whole.fill_table();
@@ -209,13 +210,13 @@ TEST(BeamModel, LazyTableGivesTheWeightsOfTheFullTable) {
 // The single-pose calls cast their own row.
 TEST(BeamModel, SinglePoseCallsCastTheirRow) {
   BeamModel m(BeamModelParams{}, wall_at_zero(), nullptr);
-  m.set_scan(one_beam(4.05f));
+  const BeamScan s = m.read(one_beam(4.05f));
   EXPECT_EQ(m.table()->filled_rows(), 0u);
-  m.log_likelihood(-4.05, 0.05, 0.0);
+  m.log_likelihood(s, -4.05, 0.05, 0.0);
   EXPECT_EQ(m.table()->filled_rows(), 1u);
-  m.expected_range(-3.05, 0.05, 0.0, 0);
+  m.expected_range(s, -3.05, 0.05, 0.0, 0);
   EXPECT_EQ(m.table()->filled_rows(), 2u);
-  m.expected_range(0.5, 0.05, 0.0, 0);  // inside the wall: no row
+  m.expected_range(s, 0.5, 0.05, 0.0, 0);  // inside the wall: no row
   EXPECT_EQ(m.table()->filled_rows(), 2u);
 }
 

@@ -8,8 +8,10 @@
 
 #include <cstddef>
 #include <memory>
+#include <variant>
 #include <vector>
 
+#include "localization/sensor/beam_model.h"
 #include "localization/sensor/likelihood_field.h"
 #include "world/measurements.h"
 #include "world/occupancy_grid.h"
@@ -24,14 +26,14 @@ class ThreadPool;
 // One scan as the model weighs by it.
 struct LaserReading {
   std::size_t beams = 0;  // the beams each pose is weighed by (0: nothing to weigh)
-  FieldScan field;        // the likelihood field's selected beams (empty for the beam model)
+  std::variant<FieldScan, BeamScan> scan;  // as the model that read it selected them
 };
 
 class LaserModel {
  public:
   virtual ~LaserModel() = default;
 
-  // Selects the beams of `scan`. The beam model weighs by the last scan read.
+  // Selects the beams of `scan`.
   virtual LaserReading read(const world::LaserScan& scan) = 0;
   // out[i]: the log-likelihood of `set`'s pose i by `reading` and `field`
   // (the beam model has one). `summary`: the set's summary when `set` is
