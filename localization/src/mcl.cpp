@@ -100,9 +100,8 @@ bool Mcl::on_laser(const world::LaserScan& scan) {
   if (check) odometry_check_.remember(particles);
   const std::optional<OdometryTrack::Motion> motion = odometry_.take_motion();
   if (motion) {
-    OdometryMotionModel model(config_.motion);
-    model.set_motion(OdometryMotionModel::decompose(motion->from, motion->to));
-    model.sample(particles.x.data(), particles.y.data(), particles.theta.data(), particles.size(), rng_);
+    const OdometryMotion m = OdometryMotionModel(config_.motion)(OdometryMotionModel::decompose(motion->from, motion->to));
+    m.sample(particles.x.data(), particles.y.data(), particles.theta.data(), particles.size(), rng_);
   }
   sensor_update(scan, check ? motion : std::optional<OdometryTrack::Motion>(), reversed);
   update_pending_ = false;

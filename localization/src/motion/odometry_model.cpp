@@ -19,24 +19,26 @@ OdometryDelta OdometryMotionModel::decompose(const world::Pose2& previous, const
   return d;
 }
 
-void OdometryMotionModel::set_motion(const OdometryDelta& delta) {
-  delta_ = delta;
+OdometryMotion OdometryMotionModel::operator()(const OdometryDelta& delta) const {
+  OdometryMotion m;
+  m.delta_ = delta;
   // Driving backwards reads as a half turn, travel, half turn back; the noise
   // must follow the small turn actually made (amcl does the same).
   auto turn_size = [](double r) { return std::min(std::abs(r), std::abs(world::angle_difference(r, M_PI))); };
   const double r1 = turn_size(delta.rotation1), r2 = turn_size(delta.rotation2), t = delta.translation;
   const OdometryMotionParams& p = params_;
-  rotation1_stddev_ = std::sqrt(p.rotation_noise_from_rotation * r1 * r1 + p.rotation_noise_from_translation * t * t);
-  translation_stddev_ = std::sqrt(p.translation_noise_from_translation * t * t +
-                                  p.translation_noise_from_rotation * (r1 * r1 + r2 * r2));
-  rotation2_stddev_ = std::sqrt(p.rotation_noise_from_rotation * r2 * r2 + p.rotation_noise_from_translation * t * t);
+  m.rotation1_stddev_ = std::sqrt(p.rotation_noise_from_rotation * r1 * r1 + p.rotation_noise_from_translation * t * t);
+  m.translation_stddev_ = std::sqrt(p.translation_noise_from_translation * t * t +
+                                    p.translation_noise_from_rotation * (r1 * r1 + r2 * r2));
+  m.rotation2_stddev_ = std::sqrt(p.rotation_noise_from_rotation * r2 * r2 + p.rotation_noise_from_translation * t * t);
+  return m;
 }
 
-void OdometryMotionModel::sample(double& x, double& y, double& theta, world::Mt19937_64& rng) const {
+void OdometryMotion::sample(double& x, double& y, double& theta, world::Mt19937_64& rng) const {
   sample(&x, &y, &theta, 1, rng);
 }
 
-void OdometryMotionModel::sample(double* x, double* y, double* theta, std::size_t n, world::Mt19937_64& rng) const {
+void OdometryMotion::sample(double* x, double* y, double* theta, std::size_t n, world::Mt19937_64& rng) const {
   // By chunks: the draws (the ziggurat: three normals per particle cost a
   // third of the update with the polar method), then the headings' sin
   // and cos several at a time (world/portable_math.h).

@@ -69,8 +69,7 @@ std::optional<OdometryCheck::Replacement> OdometryCheck::check(LaserModel& laser
     return log_sum_exp(set_joint);
   };
   ParticleSet hypothesis = before_motion_;
-  OdometryMotionModel motion(motion_);
-  motion.set_motion(OdometryMotionModel::decompose(previous, best));
+  const OdometryMotion motion = OdometryMotionModel(motion_)(OdometryMotionModel::decompose(previous, best));
   motion.sample(hypothesis.x.data(), hypothesis.y.data(), hypothesis.theta.data(), hypothesis.size(), rng_);
   std::vector<double> likelihoods, hypothesis_joint;
   const double hypothesis_marginal = marginal_of(hypothesis, likelihoods, hypothesis_joint);

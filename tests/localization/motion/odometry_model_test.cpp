@@ -25,8 +25,8 @@ TEST(OdometryDecompose, TurnOnTheSpotGoesToSecondRotation) {
 }
 
 TEST(OdometryModel, NoiselessMotionIsExact) {
-  OdometryMotionModel m(OdometryMotionParams{0, 0, 0, 0});
-  m.set_motion(OdometryMotionModel::decompose({0, 0, 0}, {1, 1, M_PI / 2}));
+  const OdometryMotion m =
+      OdometryMotionModel(OdometryMotionParams{0, 0, 0, 0})(OdometryMotionModel::decompose({0, 0, 0}, {1, 1, M_PI / 2}));
   world::Mt19937_64 rng(1);
   double x = 5, y = 5, theta = M_PI / 2;  // the same motion, turned by 90 deg
   m.sample(x, y, theta, rng);
@@ -38,8 +38,8 @@ TEST(OdometryModel, NoiselessMotionIsExact) {
 // The array form (the filter's) moves every particle as one call per
 // particle would, bit for bit, across its chunks and their tail.
 TEST(OdometryModel, ArraySampleIsOneCallPerParticle) {
-  OdometryMotionModel m(OdometryMotionParams{0.2, 0.05, 0.04, 0.02});
-  m.set_motion(OdometryMotionModel::decompose({0, 0, 0.3}, {0.4, 0.1, 0.5}));
+  const OdometryMotion m = OdometryMotionModel(OdometryMotionParams{0.2, 0.05, 0.04, 0.02})(
+      OdometryMotionModel::decompose({0, 0, 0.3}, {0.4, 0.1, 0.5}));
   const std::size_t n = 700;
   std::vector<double> x(n), y(n), theta(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -60,8 +60,8 @@ TEST(OdometryModel, ArraySampleIsOneCallPerParticle) {
 }
 
 TEST(OdometryModel, BackwardsMotionUsesTheSmallTurnForNoise) {
-  OdometryMotionModel m(OdometryMotionParams{0.1, 0.0, 0.0, 0.0});
-  m.set_motion(OdometryMotionModel::decompose({0, 0, 0}, {-1, 0, 0}));
+  const OdometryMotion m =
+      OdometryMotionModel(OdometryMotionParams{0.1, 0.0, 0.0, 0.0})(OdometryMotionModel::decompose({0, 0, 0}, {-1, 0, 0}));
   // rotation1 = pi, but the robot did not turn: no rotation noise.
   EXPECT_NEAR(m.rotation1_stddev(), 0.0, 1e-12);
 }
@@ -71,9 +71,8 @@ TEST(OdometryModel, BackwardsMotionUsesTheSmallTurnForNoise) {
 // deviation with PR Table 5.6's closed form.
 TEST(OdometryModel, SampleMomentsMatchClosedForm) {
   const OdometryMotionParams p{0.2, 0.05, 0.04, 0.02};
-  OdometryMotionModel m(p);
   const OdometryDelta d{0.3, 0.5, -0.2};
-  m.set_motion(d);
+  const OdometryMotion m = OdometryMotionModel(p)(d);
   const double sd_rot1 = std::sqrt(0.2 * 0.09 + 0.05 * 0.25);
   const double sd_trans = std::sqrt(0.04 * 0.25 + 0.02 * (0.09 + 0.04));
   const double sd_rot2 = std::sqrt(0.2 * 0.04 + 0.05 * 0.25);

@@ -29,20 +29,10 @@ struct OdometryDelta {
   double rotation2 = 0.0;    // radians, the remaining turn
 };
 
-class OdometryMotionModel {
+// One odometric motion with the noise the model gives it: what moves the
+// particles (PR Table 5.6, lines 5-10). A small value.
+class OdometryMotion {
  public:
-  explicit OdometryMotionModel(const OdometryMotionParams& params) : params_(params) {}
-
-  // Below this travel the direction of travel is meaningless: rotation1 is
-  // taken as 0 and the whole turn goes to rotation2 (as amcl does).
-  static constexpr double kMinTranslationForHeading = 0.01;  // metres
-
-  // Splits the motion from `previous` to `current` (odometry frame).
-  static OdometryDelta decompose(const world::Pose2& previous, const world::Pose2& current);
-
-  // Prepares the noise standard deviations for one motion; then sample()
-  // applies it to particles.
-  void set_motion(const OdometryDelta& delta);
   // Moves (x, y, theta) by the noisy motion; theta stays in [-pi, pi).
   void sample(double& x, double& y, double& theta, world::Mt19937_64& rng) const;
   // The same for n particles (arrays), bit for bit n calls of the above
@@ -55,9 +45,27 @@ class OdometryMotionModel {
   double rotation2_stddev() const { return rotation2_stddev_; }
 
  private:
-  OdometryMotionParams params_;
+  friend class OdometryMotionModel;
   OdometryDelta delta_;
-  double rotation1_stddev_ = 0.0, translation_stddev_ = 0.0, rotation2_stddev_ = 0.0;
+  double rotation1_stddev_ = 0.0, translation_stddev_ = 0.0, rotation2_stddev_ = 0.0;  // radians, metres, radians
+};
+
+class OdometryMotionModel {
+ public:
+  explicit OdometryMotionModel(const OdometryMotionParams& params) : params_(params) {}
+
+  // Below this travel the direction of travel is meaningless: rotation1 is
+  // taken as 0 and the whole turn goes to rotation2 (as amcl does).
+  static constexpr double kMinTranslationForHeading = 0.01;  // metres
+
+  // Splits the motion from `previous` to `current` (odometry frame).
+  static OdometryDelta decompose(const world::Pose2& previous, const world::Pose2& current);
+
+  // The motion `delta` with its noise standard deviations.
+  OdometryMotion operator()(const OdometryDelta& delta) const;
+
+ private:
+  OdometryMotionParams params_;
 };
 
 }  // namespace localization
