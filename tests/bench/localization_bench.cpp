@@ -95,18 +95,20 @@ void BM_LikelihoodField(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
   model.set_use_avx2(state.range(2) == 0);
-  model.set_scan(big_office_scan(30.0));  // every beam returns: 60 used
+  const localization::FieldScan scan = model.read(big_office_scan(30.0));  // every beam returns: 60 used
   const localization::ParticleSet p = state.range(1) ? clustered(kParticles) : scattered(*big_office(), kParticles);
   std::vector<double> out(kParticles);
   localization::ThreadPool pool(threads);
   for (auto _ : state) {
-    pool.parallel_for(kParticles, [&](std::size_t b, std::size_t e) { model.log_likelihoods(p, b, e, out.data() + b); });
+    pool.parallel_for(kParticles, [&](std::size_t b, std::size_t e) {
+      model.log_likelihoods(scan, localization::Field::kDefault, p, b, e, out.data() + b);
+    });
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["beams"] = static_cast<double>(model.beam_count());
+  state.counters["beams"] = static_cast<double>(scan.beam_count());
   state.counters["avx2"] = model.uses_avx2();
   // Shown in seconds per particle-beam: "2.5n" reads 2.5 ns.
-  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * scan.beam_count()),
                                                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 // Args: threads, particles clustered (1: tracking, within 0.5 m) or
@@ -119,21 +121,21 @@ BENCHMARK(BM_LikelihoodField)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Both fields in one pass (Mcl::choose_field, while a compact hypothesis is
+// Both fields in one pass (TrackingFieldChoice, while a compact hypothesis is
 // tracked): 100 000 particles around one pose, one thread; arg: the kernel
 // as above (0 chosen at run time, 1 portable).
 void BM_LikelihoodFieldWithTrackingField(benchmark::State& state) {
   localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
   model.set_use_avx2(state.range(0) == 0);
-  model.set_scan(big_office_scan(30.0));
+  const localization::FieldScan scan = model.read(big_office_scan(30.0));
   const localization::ParticleSet p = clustered(kParticles);
   std::vector<double> out(kParticles), tracking(kParticles);
   for (auto _ : state) {
-    model.log_likelihoods(p, 0, kParticles, out.data(), tracking.data());
+    model.log_likelihood_pairs(scan, p, 0, kParticles, out.data(), tracking.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::DoNotOptimize(tracking.data());
   }
-  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(kParticles * scan.beam_count()),
                                                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_LikelihoodFieldWithTrackingField)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -144,34 +146,34 @@ void BM_LikelihoodFieldBeams(benchmark::State& state) {
   localization::LikelihoodFieldParams params;
   params.max_beams = static_cast<int>(state.range(0));
   localization::LikelihoodFieldModel model(params, *big_office());
-  model.set_scan(big_office_scan(30.0));
+  const localization::FieldScan scan = model.read(big_office_scan(30.0));
   constexpr std::size_t n = 10000;
   const localization::ParticleSet p = clustered(n);
   std::vector<double> out(n);
   for (auto _ : state) {
-    model.log_likelihoods(p, 0, n, out.data());
+    model.log_likelihoods(scan, localization::Field::kDefault, p, 0, n, out.data());
     benchmark::DoNotOptimize(out.data());
   }
-  state.SetComplexityN(static_cast<benchmark::IterationCount>(model.beam_count()));
-  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(n * model.beam_count()),
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(scan.beam_count()));
+  state.counters["per_particle_beam"] = benchmark::Counter(static_cast<double>(n * scan.beam_count()),
                                                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_LikelihoodFieldBeams)->Arg(15)->Arg(30)->Arg(60)->Arg(120)->Arg(181)->Complexity(benchmark::oN)->Unit(benchmark::kMicrosecond);
 
 void BM_BeamModel(benchmark::State& state) {
   localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
-  model.set_scan(big_office_scan(8.0));
+  const localization::BeamScan scan = model.read(big_office_scan(8.0));
   const localization::ParticleSet p = scattered(*big_office(), kParticles);
-  model.prepare(p);  // casts the particles' ray-table rows (not timed)
+  model.prepare(scan, p);  // casts the particles' ray-table rows (not timed)
   std::vector<double> out(kParticles);
   for (auto _ : state) {
-    model.log_likelihoods(p, 0, kParticles, out.data());
+    model.log_likelihoods(scan, p, 0, kParticles, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["table_MB"] = static_cast<double>(model.table()->memory_bytes()) / (1024.0 * 1024.0);
   state.counters["table_angles"] = model.table()->angles();
   // One expected-range lookup per particle-beam.
-  state.counters["casts_per_s"] = benchmark::Counter(static_cast<double>(kParticles * model.beam_count()),
+  state.counters["casts_per_s"] = benchmark::Counter(static_cast<double>(kParticles * scan.beam_count()),
                                                      benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_BeamModel)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -181,12 +183,12 @@ BENCHMARK(BM_BeamModel)->Unit(benchmark::kMillisecond)->UseRealTime();
 // finds each particle's row first (and the weighing reads the rows found).
 void BM_BeamModelWithPrePass(benchmark::State& state) {
   localization::BeamModel model(localization::BeamModelParams{}, big_office(), nullptr);
-  model.set_scan(big_office_scan(8.0));
+  const localization::BeamScan scan = model.read(big_office_scan(8.0));
   const localization::ParticleSet p = scattered(*big_office(), kParticles);
   std::vector<double> out(kParticles);
-  model.log_likelihoods(p, out.data());  // casts the particles' rows (not timed)
+  model.log_likelihoods(scan, p, out.data());  // casts the particles' rows (not timed)
   for (auto _ : state) {
-    model.log_likelihoods(p, out.data());
+    model.log_likelihoods(scan, p, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["rows_cast"] = static_cast<double>(model.table()->filled_rows());
@@ -207,7 +209,7 @@ BENCHMARK(BM_RayTableBuild)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond
 
 // The table of scenarios/office_global.yaml's beam localizer (the default
 // 20 m x 12 m office, 8 m laser, 360 directions) on one thread: CPU time.
-// Setup: what the beam model's first set_scan does (index, distance field,
+// Setup: what the beam model's first read does (index, distance field,
 // the caster's copy of the grid), casting nothing.
 void BM_RayTableOfficeSetup(benchmark::State& state) {
   const auto grid = localization_test::office_grid();
@@ -271,7 +273,7 @@ void BM_RayTableGlobalFirstUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_RayTableGlobalFirstUpdate)->Arg(2000)->Arg(5000)->Arg(20000)->Unit(benchmark::kMillisecond);
 
-// The same through the beam model (set_scan, prepare, weights) as Mcl's
+// The same through the beam model (read, prepare, weights) as Mcl's
 // first update runs it; the rows are cast on every core, so wall time.
 void BM_BeamModelGlobalFirstUpdate(benchmark::State& state) {
   const auto grid = localization_test::office_grid();
@@ -282,9 +284,9 @@ void BM_BeamModelGlobalFirstUpdate(benchmark::State& state) {
   std::vector<double> out(p.size());
   for (auto _ : state) {
     localization::BeamModel model(localization::BeamModelParams{}, grid, nullptr);
-    model.set_scan(scan);
-    model.prepare(p);
-    model.log_likelihoods(p, 0, p.size(), out.data());
+    const localization::BeamScan b = model.read(scan);
+    model.prepare(b, p);
+    model.log_likelihoods(b, p, 0, p.size(), out.data());
     benchmark::DoNotOptimize(out.data());
   }
 }
@@ -546,11 +548,11 @@ BENCHMARK(BM_PositiveDetection)->Arg(2000)->Arg(20000)->Arg(100000)->Unit(benchm
 void BM_LaserPerParticle(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   localization::LikelihoodFieldModel model(localization::LikelihoodFieldParams{}, *big_office());
-  model.set_scan(big_office_scan(30.0));
+  const localization::FieldScan scan = model.read(big_office_scan(30.0));
   const localization::ParticleSet p = scattered(*big_office(), n);
   std::vector<double> out(n);
   for (auto _ : state) {
-    model.log_likelihoods(p, 0, n, out.data());
+    model.log_likelihoods(scan, localization::Field::kDefault, p, 0, n, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["per_particle"] = per_particle(n);
