@@ -11,7 +11,6 @@ add_subdirectory(logs)
 
 # The simulator. Box2D stays private to this library (src/physics.*).
 add_library(sim
-  src/seeding.cpp
   src/config.cpp
   src/laser_noise.cpp
   src/odometry_noise.cpp

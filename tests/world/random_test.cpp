@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -158,6 +159,51 @@ TEST(Random, ZigguratBatchGivesTheSingleCallsNumbers) {
   }
   EXPECT_GT(tails, 0);  // the slow path ran
   EXPECT_EQ(batch(), single());
+}
+
+}  // namespace
+
+namespace {
+
+// The seed derivation, against numbers computed by hand from the code it
+// replaced (sim/src/seeding.cpp's derive_seed and the odometry faults' and
+// the filter's own splitmix64): the same seeds bit for bit.
+TEST(Random, Splitmix64MatchesTheReferenceAndTheOldCopies) {
+  EXPECT_EQ(world::splitmix64(0), 0xE220A8397B1DCDAFULL);  // the reference generator's first output
+  EXPECT_EQ(world::splitmix64(1), 0x910A2DEC89025CC1ULL);
+  EXPECT_EQ(world::splitmix64(42), 0xBDD732262FEB6E95ULL);
+  EXPECT_EQ(world::splitmix64(~0ULL), 0xE4D971771B652C20ULL);
+  // The odometry faults' engine for seed 7 and the first fault kind.
+  EXPECT_EQ(world::splitmix64(7 ^ world::splitmix64(0 + 1)), 0x7716DA39CBA275B2ULL);
+}
+
+TEST(Random, Fnv1aMatchesThePublishedTestVector) {
+  EXPECT_EQ(world::fnv1a("a", 1), 0xaf63dc4c8601ec8cULL);  // Fowler, Noll, Vo reference suite
+  EXPECT_EQ(world::fnv1a("", 0), world::kFnvOffsetBasis);
+  // Continuing from a hash is hashing the concatenation.
+  EXPECT_EQ(world::fnv1a("b", 1, world::fnv1a("a", 1)), world::fnv1a("ab", 2));
+}
+
+TEST(Random, DeriveSeedGivesTheOldSeedsBitForBit) {
+  struct Case {
+    std::uint64_t seed;
+    const char* name;
+    std::uint64_t expected;
+  };
+  const Case cases[] = {
+      {0ULL, "", 0xC3817C016BA4FF30ULL},
+      {0ULL, "laser", 0xAC0877812F1F8BADULL},
+      {1ULL, "odometry", 0x1D506EC3B053F657ULL},
+      {42ULL, "laser", 0x38A115C29044C5BBULL},
+      {42ULL, "odometry", 0x579E434321124A4DULL},
+      {42ULL, "camera:east", 0xA82FFE754A61EC05ULL},
+      {42ULL, "odometry_faults", 0xD2D02DDF1588953AULL},
+      {~0ULL, "camera:east", 0xF31C58508D74ECBAULL},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(world::derive_seed(c.seed, c.name), c.expected) << c.seed << " " << c.name;
+    EXPECT_EQ(world::derive_seed(c.seed, c.name), world::splitmix64(c.seed ^ world::fnv1a(c.name, std::strlen(c.name))));
+  }
 }
 
 }  // namespace

@@ -7,6 +7,26 @@
 
 namespace world {
 
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= bytes[i];
+    hash *= 1099511628211ULL;
+  }
+  return hash;
+}
+
+std::uint64_t derive_seed(std::uint64_t seed, const std::string& name) {
+  return splitmix64(seed ^ fnv1a(name.data(), name.size()));
+}
+
 void Mt19937_64::seed(result_type seed_value) {
   state_[0] = seed_value;
   for (std::size_t i = 1; i < kStateSize; ++i)

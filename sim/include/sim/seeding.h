@@ -2,8 +2,8 @@
 // Per-component random engines (DESIGN.md "Randomness"): each noise source
 // draws from its own std::mt19937_64 seeded from (scenario seed, component
 // name), so adding a sensor never shifts another sensor's noise.
-// The samplers are world's (world/random.h), written out so that the
-// golden-hash test is portable across standard libraries.
+// The samplers and the seed derivation are world's (world/random.h), written
+// out so that the golden-hash test is portable across standard libraries.
 
 #include <cstdint>
 #include <random>
@@ -16,13 +16,12 @@ namespace sim {
 using world::standard_normal;
 using world::uniform01;
 
-// A well-mixed 64-bit seed from the scenario seed and a component name
-// ("laser", "odometry", "camera:east", ...): FNV-1a of the name, then
-// splitmix64 of (seed xor hash).
-std::uint64_t derive_seed(std::uint64_t scenario_seed, const std::string& component_name);
+// world::derive_seed: FNV-1a of the component name, then splitmix64 of
+// (scenario seed xor hash).
+using world::derive_seed;
 
-// 64-bit FNV-1a over raw bytes, continuing from `hash` (for golden hashes).
-constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ULL;
-std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = kFnvOffsetBasis);
+// world::fnv1a: 64-bit FNV-1a over raw bytes (for golden hashes).
+using world::fnv1a;
+using world::kFnvOffsetBasis;
 
 }  // namespace sim

@@ -51,14 +51,6 @@ FaultJumpConfig parse_jump(const world::YamlNode& n) {
   return c;
 }
 
-// splitmix64: one well-mixed engine seed per fault kind.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
 double uniform_in(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * world::uniform01(rng); }
 
 // Start times and durations: `count` in equal slots, or a Poisson process.
@@ -123,14 +115,15 @@ std::vector<OdometryFault> schedule_odometry_faults(const OdometryFaultsConfig& 
                                                     std::uint64_t seed) {
   std::vector<OdometryFault> out;
   auto stretches = [&](const FaultStretchConfig& s, OdometryFault::Kind kind) {
-    std::mt19937_64 rng(mix(seed ^ mix(static_cast<std::uint64_t>(kind) + 1)));
+    std::mt19937_64 rng(world::splitmix64(seed ^ world::splitmix64(static_cast<std::uint64_t>(kind) + 1)));  // one engine a fault kind
     for (const auto& [a, b] : place(s.timing, begin, end, rng, [&] { return uniform_in(rng, s.min_duration, s.max_duration); }))
       out.push_back({kind, a, b, {}});
   };
   stretches(c.sign_flips, OdometryFault::Kind::kSignFlip);
   stretches(c.stalls, OdometryFault::Kind::kStall);
   stretches(c.gaps, OdometryFault::Kind::kGap);
-  std::mt19937_64 rng(mix(seed ^ mix(static_cast<std::uint64_t>(OdometryFault::Kind::kJump) + 1)));
+  const auto jump_kind = static_cast<std::uint64_t>(OdometryFault::Kind::kJump);
+  std::mt19937_64 rng(world::splitmix64(seed ^ world::splitmix64(jump_kind + 1)));
   for (const auto& [a, b] : place(c.jumps.timing, begin, end, rng, [] { return 0.0; })) {
     (void)b;
     const FaultJumpConfig& j = c.jumps;

@@ -9,8 +9,25 @@
 #include <cstddef>
 #include <cstdint>
 #include <random>
+#include <string>
 
 namespace world {
+
+// splitmix64's output function (Steele, Lea, Flood 2014): a bijection of
+// 64-bit words that sends neighbouring inputs to unrelated outputs. The one
+// mixer every seed derivation goes through (splitmix64(0) is
+// 0xE220A8397B1DCDAF, the first output of the reference generator).
+std::uint64_t splitmix64(std::uint64_t x);
+
+// 64-bit FNV-1a over raw bytes, continuing from `hash` (names, golden hashes).
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ULL;
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t hash = kFnvOffsetBasis);
+
+// A well-mixed 64-bit seed from a run's seed and a component name ("laser",
+// "odometry", "camera:east", ...): splitmix64(seed xor FNV-1a(name)). Each
+// noise source seeds its own engine from it (DESIGN.md "Randomness"), so
+// adding a sensor never shifts another sensor's noise.
+std::uint64_t derive_seed(std::uint64_t seed, const std::string& name);
 
 // std::mt19937_64, the same numbers for the same seed (the standard fixes
 // them), about three times faster: its twist is written as two loops
