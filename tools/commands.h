@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.h"
+#include "world/robot_description.h"
 
 namespace tools {
 
@@ -113,7 +114,7 @@ struct CalibrateCommandOptions {
   std::vector<std::string> sets;          // scenario overrides
   int pairs = 200;                        // pairs per camera
   double spacing = 0.2;                   // metres between kept pairs
-  double marker_height = 0.405;           // log: metres (a scenario knows its robot)
+  double marker_height = world::default_marker_height();  // log: metres (a scenario knows its robot)
   bool overwrite = false;
   bool quiet = false;
 };

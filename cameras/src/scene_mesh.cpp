@@ -97,7 +97,7 @@ Mesh world_mesh(const world::WorldGeometry& world) {
 
 Mesh robot_body_mesh(const RobotAppearance& robot) {
   Mesh mesh;
-  append_prism(mesh, circle(robot.body_radius, 40), 0.0, robot.body_height, robot.body_color);
+  append_prism(mesh, circle(robot.footprint_radius, 40), 0.0, robot.body_height, robot.body_color);
   return mesh;
 }
 

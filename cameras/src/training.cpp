@@ -35,7 +35,7 @@ std::optional<world::Pose2> random_pose_in_view(const PinholeCamera& camera, con
     const Eigen::Vector2d pixel(world::uniform01(rng) * k.width - 0.5, world::uniform01(rng) * k.height - 0.5);
     const double heading = (2.0 * world::uniform01(rng) - 1.0) * M_PI;
     const auto p = camera.back_project_to_plane(pixel, robot.marker_height());
-    if (!p || !robot_fits(world, p->head<2>(), robot.body_radius)) continue;
+    if (!p || !robot_fits(world, p->head<2>(), robot.footprint_radius)) continue;
     if (!sight.clear(camera.pose().position, *p)) continue;  // a wall or furniture in between
     return world::Pose2(p->x(), p->y(), heading);
   }

@@ -84,9 +84,9 @@ void CameraPipeline::set_calibration(const std::string& camera_id, const cameras
 
 CameraPipeline::CameraPipeline(const cameras::CalibrationFile& file, std::shared_ptr<const world::OccupancyGrid> map,
                                const CameraPipelineParams& params)
-    : params_(params), map_(std::move(map)), robot_(sim::robot_appearance(sim::RobotConfig{})) {
+    : params_(params), map_(std::move(map)), robot_() {
   marker_height_ = file.marker_height;
-  robot_.body_height = marker_height_ - 0.005;  // RobotAppearance::marker_height(): the file's plane
+  robot_.body_height = marker_height_ - world::RobotDescription::kMarkerLift;  // marker_height(): the file's plane
   // The map's occupied cells as walls: what hides the floor from a camera.
   geometry_ = world::geometry_from_grid(*map_);
   for (const auto& c : file.cameras) {
@@ -98,7 +98,7 @@ CameraPipeline::CameraPipeline(const cameras::CalibrationFile& file, std::shared
 }
 
 CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& params)
-    : params_(params), map_(sc.map), geometry_(sc.geometry), robot_(sim::robot_appearance(sc.sim.robot)) {
+    : params_(params), map_(sc.map), geometry_(sc.geometry), robot_(sc.sim.robot.description) {
   marker_height_ = robot_.marker_height();
   bool any_rendered = false;
   for (const auto& c : sc.cameras) {

@@ -9,8 +9,7 @@
 namespace scenarios {
 
 OnlineCalibration::OnlineCalibration(const Scenario& sc, const OnlineCalibrationParams& params)
-    : scenario_(sc), params_(params) {
-  marker_height_ = sim::robot_appearance(sc.sim.robot).marker_height();
+    : scenario_(sc), params_(params), marker_height_(sc.sim.robot.description.marker_height()) {
   calibrated_.source = sc.file;
   calibrated_.pose_source = "estimate";  // a localizer's own estimate, online
   calibrated_.marker_height = marker_height_;

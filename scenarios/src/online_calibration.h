@@ -59,7 +59,7 @@ class OnlineCalibration {
   const Scenario& scenario_;
   OnlineCalibrationParams params_;
   std::map<std::string, Camera> cameras_;
-  double marker_height_ = 0.405;
+  double marker_height_;  // metres: the scenario robot's marker plane
   cameras::CalibrationFile calibrated_;
 };
 

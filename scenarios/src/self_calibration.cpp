@@ -166,7 +166,7 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   pipeline.attach(simulator);
 
   CollectorParams params = opt.collector;
-  params.marker_height = sim::robot_appearance(sc.sim.robot).marker_height();
+  params.marker_height = sc.sim.robot.description.marker_height();
   const double clearance = sim::planning_clearance(sc.sim.robot);
   const world::DistanceField field(*sc.map, std::max(2.0, 2.0 * clearance));
   std::vector<sim::CameraRoute> routes;

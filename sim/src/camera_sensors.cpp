@@ -9,11 +9,7 @@
 
 namespace sim {
 
-cameras::RobotAppearance robot_appearance(const RobotConfig& robot) {
-  cameras::RobotAppearance a;
-  a.body_radius = robot.footprint_radius;
-  return a;
-}
+cameras::RobotAppearance robot_appearance(const RobotConfig& robot) { return robot.description; }
 
 cameras::DynamicScene dynamic_scene(const SceneState& scene) {
   cameras::DynamicScene d;

@@ -58,7 +58,7 @@ RobotConfig parse_robot_config(const YamlNode& n) {
   c.start = parse_pose(n["start"]);
   if (auto v = n.child("wheel_base")) c.wheel_base = world::positive(*v);
   if (auto v = n.child("wheel_radius")) c.wheel_radius = world::positive(*v);
-  if (auto v = n.child("footprint_radius")) c.footprint_radius = world::positive(*v);
+  if (auto v = n.child("footprint_radius")) c.description.footprint_radius = world::positive(*v);
   if (auto v = n.child("max_wheel_speed")) c.max_wheel_speed = world::positive(*v);
   if (auto v = n.child("max_wheel_acceleration")) c.max_wheel_acceleration = world::positive(*v);
   if (auto v = n.child("mass")) c.mass = world::positive(*v);
@@ -296,10 +296,10 @@ SimulatorConfig parse_simulator_config(const YamlNode& root, const world::WorldG
   const YamlNode robot = root["robot"];
   c.robot = parse_robot_config(robot);
   auto check_pose = [&](const world::Pose2& pose, const YamlNode& where) {
-    const std::string problem = robot_placement_problem(world, pose.translation(), c.robot.footprint_radius);
+    const std::string problem = robot_placement_problem(world, pose.translation(), c.robot.description.footprint_radius);
     if (!problem.empty()) {
       std::ostringstream os;
-      os << "expected a pose where the robot (radius " << c.robot.footprint_radius << " m) fits, but ("
+      os << "expected a pose where the robot (radius " << c.robot.description.footprint_radius << " m) fits, but ("
          << pose.x << ", " << pose.y << ") is " << problem;
       where.fail(os.str());
     }
@@ -309,7 +309,7 @@ SimulatorConfig parse_simulator_config(const YamlNode& root, const world::WorldG
   if (auto v = root.child("odometry")) c.odometry = parse_odometry_config(*v);
   if (auto v = root.child("controller")) {
     c.controller = parse_controller_config(*v);
-    check_waypoints(c.controller, *v, world, c.robot.footprint_radius);
+    check_waypoints(c.controller, *v, world, c.robot.description.footprint_radius);
   }
   if (auto v = root.child("obstacles"))
     for (const auto& e : v->elements()) {

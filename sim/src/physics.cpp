@@ -68,10 +68,11 @@ Physics::Physics(const world::WorldGeometry& world, const RobotConfig& robot,
   robot_def.bullet = true;  // no tunnelling through a moving obstacle either
   robot_ = world_->CreateBody(&robot_def);
   b2CircleShape disc;
-  disc.m_radius = static_cast<float>(robot.footprint_radius);
+  const double radius = robot.description.footprint_radius;
+  disc.m_radius = static_cast<float>(radius);
   b2FixtureDef robot_fixture;
   robot_fixture.shape = &disc;
-  robot_fixture.density = static_cast<float>(robot.mass / (M_PI * robot.footprint_radius * robot.footprint_radius));
+  robot_fixture.density = static_cast<float>(robot.mass / (M_PI * radius * radius));
   robot_fixture.friction = 0.3f;
   robot_->CreateFixture(&robot_fixture);
 

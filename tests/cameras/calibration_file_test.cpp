@@ -100,6 +100,19 @@ void expect_error(const std::string& text, const std::string& key_part) {
   }
 }
 
+TEST(CalibrationFile, WithoutMarkerHeightTheDefaultRobotsPlane) {
+  CalibrationFile f = example();
+  f.marker_height = 0.5;
+  std::string text = format_calibration_file(f);
+  const auto key = text.find("marker_height:");
+  ASSERT_NE(key, std::string::npos);
+  text.erase(key, text.find('\n', key) + 1 - key);
+  const CalibrationFile g = load_calibration_file(write("no_marker_height.yaml", text));
+  EXPECT_EQ(g.marker_height, 0.405);  // the default robot: a 0.4 m body, the marker 5 mm above it
+  EXPECT_EQ(g.marker_height, world::default_marker_height());
+  EXPECT_EQ(CalibrationFile{}.marker_height, world::default_marker_height());
+}
+
 TEST(CalibrationFile, BadFilesNameTheKey) {
   const std::string good = format_calibration_file(example());
   auto replaced = [&](const std::string& from, const std::string& to) {

@@ -54,7 +54,7 @@ MovingObstacle distractor(const PinholeCamera& camera, const RobotAppearance& ro
     const auto pose = random_pose_in_view(camera, rig::office(), robot, rng);
     if (!pose) continue;
     o.pose = *pose;
-    if (!robot_pose || (pose->translation() - robot_pose->translation()).norm() > 1.0 + robot.body_radius + 0.6) break;
+    if (!robot_pose || (pose->translation() - robot_pose->translation()).norm() > 1.0 + robot.footprint_radius + 0.6) break;
   }
   return o;
 }

@@ -29,7 +29,7 @@ TEST(Training, RandomPosesAreInViewAndFree) {
       const auto pose = random_pose_in_view(cam, rig::office(), robot, rng);
       ASSERT_TRUE(pose);
       EXPECT_TRUE(cam.in_view(marker_centre(robot, *pose)));
-      EXPECT_TRUE(robot_fits(rig::office(), pose->translation(), robot.body_radius));
+      EXPECT_TRUE(robot_fits(rig::office(), pose->translation(), robot.footprint_radius));
     }
   }
 }

@@ -153,7 +153,7 @@ TEST(CalibrationDrive, OfficeSweepsBothCamerasWithoutTouchingWalls) {
   EXPECT_GE(log.metres_in_view.at("west"), 40.0);
   EXPECT_GE(log.metres_in_view.at("east"), 40.0);
   // Footprint 0.25 m: never against a wall, and never stalled.
-  EXPECT_GT(log.min_wall_distance, o.robot.footprint_radius + 0.02);
+  EXPECT_GT(log.min_wall_distance, o.robot.description.footprint_radius + 0.02);
   EXPECT_GT(log.least_progress_30s, 1.0);
   ASSERT_EQ(log.legs.size(), 3u);
   EXPECT_EQ(log.legs[0].second, "west");

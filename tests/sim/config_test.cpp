@@ -77,7 +77,7 @@ events:
 TEST(SimulatorConfig, DefaultsArePioneerAndPaperValues) {
   const sim::SimulatorConfig c = parse("robot: {start: [1.0, 5.2, 0.0]}");
   EXPECT_DOUBLE_EQ(c.robot.wheel_radius, 0.0975);
-  EXPECT_DOUBLE_EQ(c.robot.footprint_radius, 0.25);
+  EXPECT_DOUBLE_EQ(c.robot.description.footprint_radius, 0.25);
   EXPECT_DOUBLE_EQ(c.robot.max_wheel_speed, 0.6);
   EXPECT_EQ(c.laser.beam_count, 181);
   EXPECT_DOUBLE_EQ(c.laser.range_max, 8.0);

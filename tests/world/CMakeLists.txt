@@ -11,6 +11,7 @@ add_executable(world_tests
   atomic_file_test.cpp
   mapping_test.cpp
   random_test.cpp
+  robot_description_test.cpp
   portable_math_test.cpp
   png_encoder_test.cpp
   decimal_text_test.cpp

@@ -12,6 +12,7 @@
 
 #include "cameras/camera_model.h"
 #include "cameras/detection_model.h"
+#include "world/robot_description.h"
 
 namespace cameras {
 
@@ -43,7 +44,7 @@ struct CameraCalibration {
 struct CalibrationFile {
   std::string source;            // what was calibrated from: a scenario or log path
   std::string pose_source;       // "truth" or "estimate"
-  double marker_height = 0.405;  // metres: the plane the pairs lie on
+  double marker_height = world::default_marker_height();  // metres: the plane the pairs lie on (key absent: the default robot's)
   std::vector<CameraCalibration> cameras;
 
   const CameraCalibration* find(const std::string& name) const;

@@ -9,31 +9,13 @@
 
 #include "world/geometry.h"
 #include "world/pose2.h"
+#include "world/robot_description.h"
 
 namespace cameras {
 
-// The marker the detector looks for: a flat shape split through its centre
-// into two saturated colours (the colour transition the detector checks).
-// The split line is the robot's lateral axis: `front_color` faces the
-// robot's heading, `back_color` the other way.
-struct MarkerStyle {
-  enum class Shape { disc, square };
-  Shape shape = Shape::disc;
-  double radius = 0.12;  // metres: the disc's radius, or half the square's side
-  world::Color front_color{235, 20, 235};  // magenta
-  world::Color back_color{20, 200, 40};    // green
-};
-
-struct RobotAppearance {
-  double body_radius = 0.25;  // metres (the footprint radius)
-  double body_height = 0.4;   // metres: the marker lies on top
-  world::Color body_color{128, 128, 128};
-  MarkerStyle marker;
-
-  // Height of the marker's plane above the floor (metres): what the
-  // detections are back-projected onto.
-  double marker_height() const { return body_height + 0.005; }
-};
+// The robot and its marker: world's one description (world/robot_description.h).
+using MarkerStyle = world::MarkerStyle;
+using RobotAppearance = world::RobotDescription;
 
 struct MovingObstacle {
   enum class Shape { cylinder, box };

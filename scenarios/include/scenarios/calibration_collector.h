@@ -25,6 +25,7 @@
 #include "localization/mcl.h"
 #include "scenarios/position_history.h"
 #include "world/measurements.h"
+#include "world/robot_description.h"
 
 namespace scenarios {
 
@@ -36,7 +37,7 @@ struct CollectorParams {
   PoseSource pose_source = PoseSource::kTruth;
   cameras::PairCollectorParams pairs;
   double max_position_sd_m = 0.1;  // estimate: sqrt(var x + var y) of the localizer's estimate, metres
-  double marker_height = 0.405;    // metres: the plane the marker moves in
+  double marker_height = world::default_marker_height();  // metres: the plane the marker moves in
 };
 
 // One marker detection with the robot's position at its stamp.

@@ -25,6 +25,7 @@
 #include "scenarios/scenario.h"
 #include "sim/logs/carmen_writer.h"
 #include "sim/source.h"
+#include "world/robot_description.h"
 
 namespace scenarios {
 
@@ -46,7 +47,7 @@ struct Collection {
   std::vector<CameraObservations> cameras;  // simulation: in the order asked for; log: by camera id
   std::map<std::string, std::pair<int, int>> image_sizes;  // camera -> (width, height), pixels
   std::vector<std::string> notes;  // what a user should know (a leg skipped, the drive ran out of time)
-  double marker_height = 0.405;    // metres: the plane of every pair
+  double marker_height = world::default_marker_height();  // metres: the plane of every pair
   double sim_seconds = 0.0;
   double wall_seconds = 0.0;
 };

@@ -27,7 +27,7 @@ namespace sim {
 
 class Simulator;
 
-// How cameras draw the robot: its collision disc as the body, the default marker.
+// How cameras draw the robot: its description (RobotConfig::description).
 cameras::RobotAppearance robot_appearance(const RobotConfig& robot);
 // The moving part of a scene as the renderer takes it.
 cameras::DynamicScene dynamic_scene(const SceneState& scene);

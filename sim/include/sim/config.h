@@ -13,6 +13,7 @@
 #include "sim/odometry_faults.h"
 #include "world/geometry.h"
 #include "world/pose2.h"
+#include "world/robot_description.h"
 #include "world/yaml_reader.h"
 
 namespace sim {
@@ -22,7 +23,7 @@ struct RobotConfig {
   world::Pose2 start;                // world frame; YAML robot.start [x m, y m, theta rad], required
   double wheel_base = 0.33;          // metres between the two wheels' contact points
   double wheel_radius = 0.0975;      // metres
-  double footprint_radius = 0.25;    // metres, the circle that collides
+  world::RobotDescription description;  // footprint (YAML footprint_radius, the circle that collides) and marker
   double max_wheel_speed = 0.6;      // m/s, rim speed limit of each wheel
   double max_wheel_acceleration = 1.0;  // m/s^2, how fast a wheel's rim speed may change
   double mass = 9.0;                 // kg (what obstacles push against)

@@ -22,7 +22,7 @@ namespace sim {
 // walls rasterized to whole cells: ~0.05 m at 0.05 m cells) and for the
 // controller's cutting and rounding of corners.
 inline double planning_clearance(const RobotConfig& robot, double safety_margin = 0.1) {
-  return robot.footprint_radius + safety_margin;
+  return robot.description.footprint_radius + safety_margin;
 }
 
 bool passable(const world::OccupancyGrid& map, const world::DistanceField& field, const Eigen::Vector2d& point,
