@@ -15,6 +15,7 @@ add_library(scenarios
   src/online_calibration.cpp
   src/calibration_collector.cpp
   src/estimate_at.cpp
+  src/confidence.cpp
   src/position_history.cpp
   src/self_calibration.cpp
   src/calibrate_collection.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scenarios/confidence.h"
 #include "scenarios/estimate_at.h"
 
 namespace scenarios {
@@ -63,8 +64,7 @@ void CalibrationCollector::on_pixel(const std::string& camera, double stamp, con
     return;
   }
   const std::optional<localization::Estimate> est = estimate_at(*localizer_, stamp);  // nothing: too old
-  const double spread = est ? std::sqrt(est->covariance(0, 0) + est->covariance(1, 1)) : NAN;
-  if (!(spread <= params_.max_position_sd_m)) {
+  if (!est || !confident(*est, params_.max_position_sd_m)) {
     ++obs.unconfident;
     return;
   }

@@ -3,13 +3,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "scenarios/confidence.h"
 #include "sim/seeding.h"
 
 namespace scenarios {
 namespace {
-
-// Position standard deviation of a confident estimate (FitFigures).
-constexpr double kConfidentStdM = 0.3;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -46,12 +44,12 @@ MetricsRow LocalizerRun::on_scan(const world::LaserScan& scan, double stamp, dou
   last_estimate_ = mcl_->estimate();
   const localization::Estimate& est = last_estimate_;
   // At every scan, so the figure can be taken after convergence and over the
-  // whole run; confident: position standard deviation below 0.3 m.
+  // whole run; confident: position spread below kConvergedSpreadM (confidence.h).
   const double fit = beams_within_10cm(fit_field, scan, est.pose);
-  const double position_sd = std::sqrt(est.covariance(0, 0) + est.covariance(1, 1));
+  const double position_sd = position_spread(est);
   fit_t_.push_back(rel);
   fit_.push_back(fit);
-  confident_.push_back(position_sd < kConfidentStdM);
+  confident_.push_back(position_sd < kConvergedSpreadM);
   path_.push_back(est.pose.translation());
 
   MetricsRow row;

@@ -34,8 +34,7 @@ std::optional<OnlineCalibration::Outcome> OnlineCalibration::on_marker(const std
   Camera& cam = it->second;
   CameraObservations& obs = cam.observations;
   ++obs.seen;
-  const double sd = std::sqrt(std::max(0.0, estimate.covariance(0, 0) + estimate.covariance(1, 1)));
-  if (estimate.clusters.empty() || !(sd <= params_.max_position_sd_m)) {
+  if (estimate.clusters.empty() || !confident(estimate, params_.max_position_sd_m)) {
     ++obs.unconfident;
     return std::nullopt;
   }

@@ -18,13 +18,14 @@
 #include "cameras/calibration_file.h"
 #include "localization/estimate.h"
 #include "scenarios/calibration_collector.h"
+#include "scenarios/confidence.h"
 #include "scenarios/scenario.h"
 
 namespace scenarios {
 
 struct OnlineCalibrationParams {
   cameras::PairCollectorParams pairs;  // 0.2 m, 200
-  double max_position_sd_m = 0.1;      // metres: the estimate pose source's bound
+  double max_position_sd_m = kConfidentSpreadM;  // metres: the estimate pose source's bound (confidence.h)
 };
 
 class OnlineCalibration {

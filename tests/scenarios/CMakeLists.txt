@@ -9,6 +9,7 @@ add_executable(scenarios_tests
   out_dir_test.cpp
   position_history_test.cpp
   estimate_at_test.cpp
+  confidence_test.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE scenarios test_common GTest::gtest_main GTest::gmock)
 gtest_discover_tests(scenarios_tests DISCOVERY_TIMEOUT 60)

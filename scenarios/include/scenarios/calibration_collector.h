@@ -23,6 +23,7 @@
 
 #include "cameras/pair_collector.h"
 #include "localization/mcl.h"
+#include "scenarios/confidence.h"
 #include "scenarios/position_history.h"
 #include "world/measurements.h"
 #include "world/robot_description.h"
@@ -36,7 +37,7 @@ std::optional<PoseSource> parse_pose_source(const std::string& name);
 struct CollectorParams {
   PoseSource pose_source = PoseSource::kTruth;
   cameras::PairCollectorParams pairs;
-  double max_position_sd_m = 0.1;  // estimate: sqrt(var x + var y) of the localizer's estimate, metres
+  double max_position_sd_m = kConfidentSpreadM;  // estimate: bound on position_spread (confidence.h), metres
   double marker_height = world::default_marker_height();  // metres: the plane the marker moves in
 };
 
