@@ -28,7 +28,8 @@ TEST(RobotDescription, MarkerLiesFiveMillimetresAboveTheBody) {
 
 TEST(RobotDescription, DefaultMarkerHeightIsTheDefaultRobots) {
   EXPECT_EQ(world::default_marker_height(), world::RobotDescription{}.marker_height());
-  EXPECT_DOUBLE_EQ(world::default_marker_height(), 0.405);
+  // Bit for bit the 0.405 the calibration defaults wrote out before.
+  EXPECT_EQ(world::default_marker_height(), 0.405);
 }
 
 }  // namespace
