@@ -9,8 +9,7 @@
 namespace scenarios {
 
 OnlineCalibration::OnlineCalibration(const Scenario& sc, const OnlineCalibrationParams& params)
-    : scenario_(sc), params_(params) {
-  marker_height_ = sim::robot_appearance(sc.sim.robot).marker_height();
+    : scenario_(sc), params_(params), marker_height_(sc.sim.robot.description.marker_height()) {
   calibrated_.source = sc.file;
   calibrated_.pose_source = "estimate";  // a localizer's own estimate, online
   calibrated_.marker_height = marker_height_;
@@ -35,8 +34,7 @@ std::optional<OnlineCalibration::Outcome> OnlineCalibration::on_marker(const std
   Camera& cam = it->second;
   CameraObservations& obs = cam.observations;
   ++obs.seen;
-  const double sd = std::sqrt(std::max(0.0, estimate.covariance(0, 0) + estimate.covariance(1, 1)));
-  if (estimate.clusters.empty() || !(sd <= params_.max_position_sd_m)) {
+  if (estimate.clusters.empty() || !confident(estimate, params_.max_position_sd_m)) {
     ++obs.unconfident;
     return std::nullopt;
   }
