@@ -7,25 +7,18 @@
 #include "localization/motion/odometry_model.h"
 #include "localization/policies/occlusion.h"
 #include "localization/sensor/occluded_beams.h"
+#include "world/random.h"
 
 namespace localization {
 
 namespace {
 // The recent per-beam log marginal's moving average, rate per update.
 constexpr double kRecentRate = 0.1;
-
-// splitmix64, for the check's own engine.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 }  // namespace
 
 OdometryCheck::OdometryCheck(const OdometryCheckParams& params, const OdometryMotionParams& motion, double max_spread,
                              std::uint64_t seed)
-    : params_(params), motion_(motion), max_spread_(max_spread), rng_(mix(seed ^ 0x6F646F6D65747279ULL)) {}  // "odometry"
+    : params_(params), motion_(motion), max_spread_(max_spread), rng_(world::splitmix64(seed ^ 0x6F646F6D65747279ULL)) {}  // "odometry" in ASCII: the check's own engine
 
 void OdometryCheck::record(double log_per_beam) {
   recent_ = recent_ ? *recent_ + kRecentRate * (log_per_beam - *recent_) : log_per_beam;
