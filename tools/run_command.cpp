@@ -99,8 +99,12 @@ int run_run_command(const RunCommandOptions& o) {
   ro.progress = !o.quiet;
   ro.record_log = o.record_log;
   ro.profile_in_summary = o.profile;
-  std::printf("dsmcl run: %s (seed %llu, %.0f s simulated, %zu localizers) -> %s\n", s.name.c_str(),
-              static_cast<unsigned long long>(s.seed), s.duration_s, s.localizers.size(), ro.out_dir.c_str());
+  if (s.log)
+    std::printf("dsmcl run: %s (seed %llu, the log %s, %zu localizers) -> %s\n", s.name.c_str(),
+                static_cast<unsigned long long>(s.seed), s.log->log.c_str(), s.localizers.size(), ro.out_dir.c_str());
+  else
+    std::printf("dsmcl run: %s (seed %llu, %.0f s simulated, %zu localizers) -> %s\n", s.name.c_str(),
+                static_cast<unsigned long long>(s.seed), s.duration_s, s.localizers.size(), ro.out_dir.c_str());
   std::fflush(stdout);
   ro.stop = install_interrupt_handlers();
   const scenarios::RunResult r = scenarios::run_scenario(s, ro);

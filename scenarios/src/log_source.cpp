@@ -33,38 +33,42 @@ std::optional<world::Pose2> first_reference_pose(const std::vector<world::Measur
   return std::nullopt;
 }
 
-OpenedLog open_player(const LogSourceSpec& spec, std::uint64_t seed) {
+// The player of either kind, its faults drawn from the run's seed, with
+// the counters both kinds keep.
+template <class Player, class Options>
+OpenedLog open_with(const std::string& log, Options options, std::uint64_t seed,
+                    std::map<std::string, double> (*counters_of)(const Player&)) {
+  options.odometry_faults_seed = seed;  // injected faults are drawn from the run's seed
+  auto player = std::make_unique<Player>(log, options);
   OpenedLog out;
-  auto& counters = out.counters;
-  if (const auto* bag_options = std::get_if<sim::RosBagOptions>(&spec.player)) {
-    sim::RosBagOptions options = *bag_options;
-    options.odometry_faults_seed = seed;  // injected faults are drawn from the run's seed
-    auto p = std::make_unique<sim::RosBagPlayer>(spec.log, options);
-    out.stream = &p->measurements();
-    counters["log_reordered_measurements"] = static_cast<double>(p->stats().reordered);
-    counters["log_record_time_steps_back"] = static_cast<double>(p->stats().record_time_steps_back);
-    counters["log_odometry_interpolated"] = static_cast<double>(p->stats().odometry_interpolated);
-    if (options.odometry_faults.any()) {
-      counters["log_odometry_faulty"] = static_cast<double>(p->stats().odometry_faulty);
-      counters["log_odometry_dropped"] = static_cast<double>(p->stats().odometry_dropped);
-    }
-    out.source = std::move(p);
-    return out;
-  }
-  sim::CarmenLogOptions options = std::get<sim::CarmenLogOptions>(spec.player);
-  options.odometry_faults_seed = seed;
-  auto p = std::make_unique<sim::CarmenLogPlayer>(spec.log, options);
-  out.stream = &p->measurements();
-  counters["log_stamps_adjusted"] = static_cast<double>(p->stats().stamps_adjusted);
-  counters["log_scan_stamps_adjusted"] = static_cast<double>(p->stats().scan_stamps_adjusted);
-  counters["log_corrupt_lines_skipped"] = static_cast<double>(p->stats().corrupt_lines);
-  counters["log_camera_lines"] = static_cast<double>(p->stats().camera_lines);
+  out.stream = &player->measurements();
+  out.counters = counters_of(*player);
   if (options.odometry_faults.any()) {
-    counters["log_odometry_faulty"] = static_cast<double>(p->stats().odometry_faulty);
-    counters["log_odometry_dropped"] = static_cast<double>(p->stats().odometry_dropped);
+    out.counters["log_odometry_faulty"] = static_cast<double>(player->stats().odometry_faulty);
+    out.counters["log_odometry_dropped"] = static_cast<double>(player->stats().odometry_dropped);
   }
-  out.source = std::move(p);
+  out.source = std::move(player);
   return out;
+}
+
+std::map<std::string, double> bag_counters(const sim::RosBagPlayer& p) {
+  return {{"log_reordered_measurements", static_cast<double>(p.stats().reordered)},
+          {"log_record_time_steps_back", static_cast<double>(p.stats().record_time_steps_back)},
+          {"log_odometry_interpolated", static_cast<double>(p.stats().odometry_interpolated)}};
+}
+
+std::map<std::string, double> carmen_counters(const sim::CarmenLogPlayer& p) {
+  return {{"log_stamps_adjusted", static_cast<double>(p.stats().stamps_adjusted)},
+          {"log_scan_stamps_adjusted", static_cast<double>(p.stats().scan_stamps_adjusted)},
+          {"log_corrupt_lines_skipped", static_cast<double>(p.stats().corrupt_lines)},
+          {"log_camera_lines", static_cast<double>(p.stats().camera_lines)}};
+}
+
+OpenedLog open_player(const LogSourceSpec& spec, std::uint64_t seed) {
+  if (const auto* bag = std::get_if<sim::RosBagOptions>(&spec.player))
+    return open_with<sim::RosBagPlayer>(spec.log, *bag, seed, bag_counters);
+  return open_with<sim::CarmenLogPlayer>(spec.log, std::get<sim::CarmenLogOptions>(spec.player), seed,
+                                         carmen_counters);
 }
 
 }  // namespace
@@ -90,11 +94,20 @@ LogSourceSpec parse_log_source(const world::YamlNode& node) {
   node.expect_map();
   node.allow_only({"log", "map", "options", "calibration"});
   const world::YamlNode log = node["log"], map = node["map"];
+  // Checked here, so the error names this file's line and key.
+  const std::string log_path = log.resolve_path(log.as_string());
+  try {
+    world::check_input_file(log_path, "a CARMEN log or a ROS 1 bag (.bag)");
+  } catch (const world::InputError& e) {
+    log.fail(e.what());
+  }
   const std::string calibration =
       node.has("calibration") ? node["calibration"].resolve_path(node["calibration"].as_string()) : "";
+  if (!calibration.empty() && is_bag(log_path))
+    node["calibration"].fail("camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
   const world::YamlNode options =
       node.has("options") ? node["options"] : world::YamlNode::load_string("{}", node.file());
-  return make_log_source(log.resolve_path(log.as_string()), map.resolve_path(map.as_string()), options, calibration);
+  return make_log_source(log_path, map.resolve_path(map.as_string()), options, calibration);
 }
 
 OpenedLog open_log(Scenario& s) {

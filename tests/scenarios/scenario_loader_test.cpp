@@ -200,6 +200,14 @@ TEST(ScenarioLoader, LogSourceScenario) {
             "source.map");
   EXPECT_EQ(error_of("name: t\n" + source.substr(0, source.size() - 2) + ", bogus: 1}\nlocalizers: [{name: a}]\n").key(),
             "source.bogus");
+  // A missing log, and camera lines asked of a bag, are the scenario's keys.
+  EXPECT_EQ(error_of("name: t\nsource: {log: " + (dir / "none.log").string() + ", map: " + (dir / "m.yaml").string() +
+                     "}\nlocalizers: [{name: a}]\n").key(),
+            "source.log");
+  std::ofstream(dir / "r.bag") << "#ROSBAG V2.0\n";
+  EXPECT_EQ(error_of("name: t\nsource: {log: " + (dir / "r.bag").string() + ", map: " + (dir / "m.yaml").string() +
+                     ", calibration: c.yaml}\nlocalizers: [{name: a}]\n").key(),
+            "source.calibration");
   // `first` needs a log.
   EXPECT_EQ(error_of(std::string(kMinimal) + "init: {mode: first}\n").key(), "init.mode");
 }
