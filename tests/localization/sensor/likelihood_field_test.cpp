@@ -9,16 +9,13 @@
 #include "localization/particles.h"
 #include "localization/sensor/laser_beams.h"
 #include "office_driver.h"
+#include "small_world.h"
 
 namespace localization {
 namespace {
 
-// 5 x 5 cells of 1 m from the origin; column 4 (x in [4, 5]) is a wall.
-world::OccupancyGrid wall_grid() {
-  world::OccupancyGrid g(5, 5, 1.0, Eigen::Vector2d(0, 0));
-  for (int r = 0; r < 5; ++r) g.set(4, r, world::OccupancyGrid::kOccupied);
-  return g;
-}
+// The small world (small_world.h): 5 x 5 cells of 1 m, column 4 a wall.
+world::OccupancyGrid wall_grid() { return *localization_test::wall_grid(); }
 
 LikelihoodFieldParams params() {
   LikelihoodFieldParams p;
@@ -31,13 +28,7 @@ LikelihoodFieldParams params() {
 }
 
 world::LaserScan scan(std::vector<float> ranges, double angle_min, double increment) {
-  world::LaserScan s;
-  s.ranges = std::move(ranges);
-  s.angle_min = angle_min;
-  s.angle_increment = increment;
-  s.range_min = 0.1;
-  s.range_max = 10.0;
-  return s;
+  return localization_test::hand_scan(std::move(ranges), angle_min, increment);
 }
 
 TEST(LikelihoodField, SurfaceDistanceOnBothSidesOfTheWall) {
