@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version arrive here as "errors" with exit code 0.
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "dsmcl: " << e.what() << " (see dsmcl --help)\n";
+    std::cerr << "dsmcl: " << world::one_line(e.what()) << " (see dsmcl --help)\n";
     return 2;
   }
 
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     std::cerr << "dsmcl: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "dsmcl: internal error: " << e.what() << "\n";
+    std::cerr << "dsmcl: internal error: " << world::one_line(e.what()) << "\n";
     return 1;
   }
 }

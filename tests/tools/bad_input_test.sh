@@ -31,6 +31,14 @@ refused() {
   ok "$name"
 }
 
+# random_bytes N SEED: N bytes from bash's generator seeded with SEED, the
+# same bytes on every run (a test that draws new garbage each run fails on
+# one draw in many and cannot be repeated).
+random_bytes() {
+  local n=$1 i h; RANDOM=$2
+  for ((i = 0; i < n; i++)); do printf -v h '%02x' $((RANDOM % 256)); printf "\\x$h"; done
+}
+
 scen="$src/scenarios/office_global.yaml"
 cams="$src/scenarios/office_cameras.yaml"
 run() { "$dsmcl" run "$@" --out "$work/out_run" --quiet; }
@@ -43,8 +51,16 @@ printf '' > "$w/empty.yaml"
 refused "scenario: empty file" "empty.yaml: expected a scenario mapping" run "$w/empty.yaml"
 head -c 300 "$scen" > "$w/truncated.yaml"
 refused "scenario: truncated file" "truncated.yaml" run "$w/truncated.yaml"
-head -c 2000 /dev/urandom > "$w/binary.yaml"; printf '\x00\xff' >> "$w/binary.yaml"
-refused "scenario: binary garbage" "binary.yaml" run "$w/binary.yaml"
+# Seeds 149, 226 and 275 (bash 5.2's generator) hold a backslash before a line
+# feed that yaml-cpp calls an unknown escape and quotes: a two-line message
+# before one_line.
+for seed in 1 2 149 226 275; do
+  random_bytes 2000 "$seed" > "$w/binary$seed.yaml"; printf '\x00\xff' >> "$w/binary$seed.yaml"
+  refused "scenario: binary garbage (seed $seed)" "binary$seed.yaml" run "$w/binary$seed.yaml"
+done
+# The byte quoted is written as \xNN.
+printf 'duration: "\\\r"\n' > "$w/escape.yaml"
+refused "scenario: an escaped carriage return" "escape.yaml:1: YAML syntax error: unknown escape character: \\x0d" run "$w/escape.yaml"
 sed 's/^duration: 60/duration: [60]/' "$scen" > "$w/wrong_type.yaml"
 refused "scenario: wrong type" "wrong_type.yaml:7: 'duration'" run "$w/wrong_type.yaml"
 sed 's/^duration: 60/duration: -5/' "$scen" > "$w/negative.yaml"
@@ -177,7 +193,7 @@ export l
 export -f replay
 : > "$l/empty.log"
 refused "CARMEN: empty log" "empty.log: expected a CARMEN log, found no measurement records" replay "$l/empty.log"
-head -c 3000 /dev/urandom | tr -d '\n' > "$l/garbage.log"
+random_bytes 3000 11 | tr -d '\n' > "$l/garbage.log"
 refused "CARMEN: garbage" "garbage.log" replay "$l/garbage.log"
 refused "CARMEN: missing" "none.log: no such file" replay "$l/none.log"
 refused "CARMEN: a folder" "is a folder" replay "$l"
@@ -218,7 +234,7 @@ printf '#ROSBAG V1.2\n' > "$l/v12.bag"
 refused "bag: other format version" "expected ROS bag format 2.0" replay "$l/v12.bag"
 { printf '#ROSBAG V2.0\n'; printf '\xff\xff\xff\x7f'; head -c 64 /dev/zero; } > "$l/huge_header.bag"
 refused "bag: record header claims 2 GB" "huge_header.bag" replay "$l/huge_header.bag"
-head -c 5000 /dev/urandom > "$l/random.bag"
+random_bytes 5000 12 > "$l/random.bag"
 refused "bag: random bytes" "random.bag" replay "$l/random.bag"
 mkdir -p "$l/dir.bag"
 refused "bag: a folder" "is a folder" replay "$l/dir.bag"

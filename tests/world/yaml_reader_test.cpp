@@ -77,6 +77,27 @@ TEST(YamlNode, SyntaxErrorHasLine) {
   EXPECT_NE(std::string(e.what()).find("syntax"), std::string::npos);
 }
 
+// yaml-cpp quotes the offending byte ("unknown escape character: " and a
+// carriage return, a form feed, an escape); the message stays one line, the
+// byte written as \xNN. A random-bytes file found this in CI. (A backslash
+// before a line feed is YAML's line continuation, no error.)
+TEST(YamlNode, ASyntaxErrorQuotingAControlCharacterIsOneLine) {
+  for (const char c : {'\r', '\f', '\v', '\x01', '\x1b'}) {
+    const std::string text = std::string("a: \"\\") + c + "\"\n";
+    const InputError e = error_of([&] { YamlNode::load_string(text, "esc.yaml"); });
+    const std::string what = e.what();
+    EXPECT_EQ(what.find_first_of("\n\r\f\v\x01\x1b"), std::string::npos) << what;
+    EXPECT_EQ(what.rfind("esc.yaml:1: YAML syntax error: ", 0), 0u) << what;
+  }
+}
+
+TEST(InputError, ControlCharactersAreWrittenAsHexAndTheRestIsKept) {
+  EXPECT_EQ(world::one_line("a\nb\tc\x7f d\xc3\xa9"), "a\\x0ab\\x09c\\x7f d\xc3\xa9");
+  const InputError e("f\n.yaml", 3, "k\x1b", "expected x\r");
+  EXPECT_STREQ(e.what(), "f\\x0a.yaml:3: 'k\\x1b': expected x\\x0d");
+  EXPECT_EQ(e.file(), "f\n.yaml");  // the fields keep the bytes
+}
+
 TEST(YamlNode, RangeHelpers) {
   const YamlNode n = YamlNode::load_string("a: -1\nb: 0\nc: 5\n", "r.yaml");
   EXPECT_THROW(world::positive(n["a"]), InputError);

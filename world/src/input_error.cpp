@@ -3,6 +3,24 @@
 #include <utility>
 
 namespace world {
+
+std::string one_line(const std::string& text) {
+  static const char kHex[] = "0123456789abcdef";
+  std::string s;
+  s.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      s += c;
+    } else {
+      s += "\\x";
+      s += kHex[u >> 4];
+      s += kHex[u & 0xf];
+    }
+  }
+  return s;
+}
+
 namespace {
 
 std::string format(const std::string& file, int line, const std::string& key, const std::string& expected) {
@@ -10,7 +28,7 @@ std::string format(const std::string& file, int line, const std::string& key, co
   if (line > 0) s += ":" + std::to_string(line);
   s += ": ";
   if (!key.empty()) s += "'" + key + "': ";
-  return s + expected;
+  return one_line(s + expected);
 }
 
 }  // namespace

@@ -8,9 +8,14 @@
 
 namespace world {
 
+// The text with every control character (a line break, a tab, an escape)
+// written as \xNN, so a message quoting a file's bytes stays one line.
+std::string one_line(const std::string& text);
+
 class InputError : public std::runtime_error {
  public:
   // line is 1-based; 0 when the problem has no line (a missing file).
+  // what() is one line: file, key and expectation pass through one_line.
   InputError(std::string file, int line, std::string key, std::string what_expected);
 
   const std::string& file() const { return file_; }
