@@ -19,6 +19,10 @@ add_library(cameras
   src/detection_model.cpp
   src/calibration_file.cpp
   src/pair_collector.cpp
+  src/camera_pipeline.cpp
+  src/calibration_collection.cpp
+  src/calibration_collector.cpp
+  src/online_calibration.cpp
 )
 target_include_directories(cameras PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cameras

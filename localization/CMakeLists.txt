@@ -21,7 +21,6 @@ add_library(localization
   src/sensor/ray_table.cpp
   src/sensor/occluded_beams.cpp
   src/sensor/detection_model.cpp
-  src/sensor/visibility_raster.cpp
   src/sensor/camera_detection.cpp
   src/sensor/camera_non_detection.cpp
   src/sensor/pose_likelihood.cpp

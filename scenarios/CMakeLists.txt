@@ -10,14 +10,12 @@ add_library(scenarios
   src/run_outputs.cpp
   src/camera_input.cpp
   src/localizer_run.cpp
-  src/camera_pipeline.cpp
-  src/online_calibration.cpp
+  src/camera_wiring.cpp
   src/calibration_collector.cpp
   src/estimate_at.cpp
   src/confidence.cpp
   src/position_history.cpp
   src/self_calibration.cpp
-  src/calibrate_collection.cpp
 )
 target_include_directories(scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(scenarios PRIVATE DSMCL_VERSION_STRING="${PROJECT_VERSION}")

@@ -84,7 +84,7 @@ std::map<std::string, std::pair<int, int>> parse_sizes(const std::vector<std::st
 
 scenarios::SelfCalibrationOptions options_from(const CalibrateCommandOptions& o) {
   scenarios::SelfCalibrationOptions opt;
-  const auto source = scenarios::parse_pose_source(o.pose_source);
+  const auto source = cameras::parse_pose_source(o.pose_source);
   if (!source) throw world::InputError("--pose-source", 0, o.pose_source, "expected truth or estimate");
   opt.collector.pose_source = *source;
   const auto method = cameras::parse_method(o.method);
@@ -120,7 +120,7 @@ cameras::CalibrationFile from_scenario(const CalibrateCommandOptions& o, scenari
   std::fflush(stdout);
   std::ostringstream log;
   sim::CarmenLogWriter writer(log);
-  const scenarios::Collection c =
+  const cameras::Collection c =
       scenarios::collect_from_simulation(s, o.cameras, opt, o.record_log.empty() ? nullptr : &writer);
   if (!o.record_log.empty()) {
     world::write_file_atomically(o.record_log, log.str());
@@ -130,7 +130,7 @@ cameras::CalibrationFile from_scenario(const CalibrateCommandOptions& o, scenari
   for (const auto& n : c.notes) std::printf("note: %s\n", n.c_str());
   std::map<std::string, cameras::PinholeCamera> truth;
   for (const auto& cam : s.cameras) truth.emplace(cam.id, cam.camera());
-  return scenarios::calibrate_collection(c, truth, &s.geometry, opt, o.scenario);
+  return cameras::calibrate_collection(c, truth, &s.geometry, opt, o.scenario);
 }
 
 cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenarios::SelfCalibrationOptions& opt) {
@@ -139,7 +139,7 @@ cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenar
     throw world::InputError("--camera-size", 0, "", "expected id=WIDTHxHEIGHT for each camera of the log");
   sim::CarmenLogPlayer player(o.log);
   std::unique_ptr<localization::Mcl> localizer;
-  if (opt.collector.pose_source == scenarios::PoseSource::kEstimate) {
+  if (opt.collector.pose_source == cameras::PoseSource::kEstimate) {
     if (o.map.empty()) throw world::InputError("--map", 0, "", "the estimate pose source on a log needs --map");
     auto map = std::make_shared<const world::OccupancyGrid>(world::load_map_server(o.map));
     localizer = std::make_unique<localization::Mcl>(scenarios::calibration_tracking_config({}), map, 1);
@@ -153,8 +153,8 @@ cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenar
   }
   std::printf("dsmcl calibrate: %s (%zu camera lines), pose source %s\n", o.log.c_str(), player.stats().camera_lines,
               o.pose_source.c_str());
-  const scenarios::Collection c = scenarios::collect_from_log(player, sizes, opt, std::move(localizer));
-  return scenarios::calibrate_collection(c, {}, nullptr, opt, o.log);
+  const cameras::Collection c = scenarios::collect_from_log(player, sizes, opt, std::move(localizer));
+  return cameras::calibrate_collection(c, {}, nullptr, opt, o.log);
 }
 
 }  // namespace

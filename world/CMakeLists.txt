@@ -22,6 +22,7 @@ add_library(world
   src/image_codecs.cpp
   src/png_encoder.cpp
   src/decimal_text.cpp
+  src/visibility_raster.cpp
 )
 target_include_directories(world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(world PUBLIC Eigen3::Eigen opencv_core opencv_imgproc ${DSMCL_YAML} PRIVATE PNG::PNG ${CMAKE_DL_LIBS})

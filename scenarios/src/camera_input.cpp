@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "scenarios/confidence.h"
 #include "scenarios/estimate_at.h"
 
 namespace scenarios {
@@ -21,8 +22,9 @@ void RecentDetections::drop_before(double t) {
   while (!recent_.empty() && recent_.front().stamp < t) recent_.pop_front();
 }
 
-CameraInput::CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec,
-                         OnlineCalibration* online, const RunWindow& window, sim::StageClock& clock, double& localizers_s)
+CameraInput::CameraInput(cameras::CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec,
+                         cameras::OnlineCalibration* online, const RunWindow& window, sim::StageClock& clock,
+                         double& localizers_s)
     : cameras_(cameras), locs_(locs), rec_(rec), online_(online), window_(window), clock_(clock),
       localizers_s_(localizers_s) {
   // Online calibration pairs come from the first localizer that weighs
@@ -89,7 +91,9 @@ void CameraInput::calibrate_online(const std::string& camera, double capture, co
   // At the capture stamp; older than the filter's odometry: no clusters, so unconfident.
   const localization::Mcl& filter = locs_[calibrating_localizer_].filter();
   const localization::Estimate then = estimate_at(filter, capture).value_or(localization::Estimate{});
-  const auto outcome = online_->on_marker(camera, capture, pixel, then);
+  std::optional<Eigen::Vector2d> position;
+  if (!then.clusters.empty() && confident(then)) position = then.pose.translation();
+  const auto outcome = online_->on_marker(camera, capture, pixel, position);
   if (!outcome) return;
   if (outcome->calibration) cameras_->set_calibration(camera, *outcome->calibration);
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "localizer_run.h"
-#include "online_calibration.h"
 #include "run_window.h"
-#include "scenarios/camera_pipeline.h"
+#include "cameras/camera_pipeline.h"
+#include "cameras/online_calibration.h"
 #include "scenarios/recorder.h"
 #include "sim/stream_loop.h"
 #include "world/measurements.h"
@@ -41,8 +41,9 @@ class RecentDetections {
 // may be null.
 class CameraInput : public sim::StreamConsumer {
  public:
-  CameraInput(CameraPipeline* cameras, std::vector<LocalizerRun>& localizers, RunRecorder& recorder,
-              OnlineCalibration* online, const RunWindow& window, sim::StageClock& clock, double& localizers_s);
+  CameraInput(cameras::CameraPipeline* cameras, std::vector<LocalizerRun>& localizers, RunRecorder& recorder,
+              cameras::OnlineCalibration* online, const RunWindow& window, sim::StageClock& clock,
+              double& localizers_s);
 
   void consume(const world::Measurement& m) override;
   // The empty frames held back to be weighed together (consume does it
@@ -56,15 +57,15 @@ class CameraInput : public sim::StreamConsumer {
   void on_detection(const world::Detection& detection, double stamp, double rel);
   void calibrate_online(const std::string& camera, double capture, const Eigen::Vector2d& pixel, double stamp);
 
-  CameraPipeline* cameras_;
+  cameras::CameraPipeline* cameras_;
   std::vector<LocalizerRun>& locs_;
   RunRecorder& rec_;
-  OnlineCalibration* online_;
+  cameras::OnlineCalibration* online_;
   const RunWindow& window_;
   sim::StageClock& clock_;
   double& localizers_s_;
   std::size_t calibrating_localizer_ = 0;
-  std::vector<const localization::VisibilityRaster*> empty_rasters_;
+  std::vector<const world::VisibilityRaster*> empty_rasters_;
   double empty_stamp_ = 0.0;
   RecentDetections recent_;
   std::set<std::string> empty_;  // cameras whose latest frame showed no robot

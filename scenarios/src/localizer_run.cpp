@@ -84,7 +84,7 @@ void LocalizerRun::on_detection(const world::Detection& d, bool learned, double 
   if (!first_detection_s_) first_detection_s_ = rel;
 }
 
-void LocalizerRun::on_empty_frames(const std::vector<const localization::VisibilityRaster*>& rasters, double stamp) {
+void LocalizerRun::on_empty_frames(const std::vector<const world::VisibilityRaster*>& rasters, double stamp) {
   if (!cameras_.negative || rasters.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   if (mcl_->apply_negative_detections(rasters, stamp)) negative_frames_applied_ += rasters.size();

@@ -56,7 +56,7 @@ class LocalizerRun {
   // Cameras that are on processed frames captured at `stamp` without finding
   // the robot: weighed by their rasters when this localizer uses negative
   // ones, in one pass over the particles (Mcl::apply_negative_detections).
-  void on_empty_frames(const std::vector<const localization::VisibilityRaster*>& rasters, double stamp);
+  void on_empty_frames(const std::vector<const world::VisibilityRaster*>& rasters, double stamp);
 
   SnapshotInput snapshot(const SnapshotScene& scene) const;
   // Cost per update and the reference-free fit figures (LocalizerSummary's runner fields).

@@ -80,7 +80,8 @@ void LocalizerFeed::on_scan(const world::LaserScan& scan) {
 void LocalizerFeed::write_snapshots(const world::LaserScan& scan, double stamp, double rel) {
   SnapshotScene scene{rel, &p_.scenario, &scan, truth_, &true_path_, p_.camera_input.recent(stamp), {}, {},
                       p_.camera_input.empty_cameras()};
-  if (p_.cameras) scene.cameras = p_.cameras->views();
+  if (p_.cameras)
+    for (const cameras::CameraView& v : p_.cameras->views()) scene.cameras.push_back({v.id, v.floor_polygon, v.on});
   for (const auto& v : scene.cameras)
     if (p_.cameras->learned_model(v.id)) scene.learned_cameras.insert(v.id);
   for (const auto& l : p_.localizers)

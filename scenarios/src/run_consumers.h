@@ -18,7 +18,7 @@
 #include "localizer_run.h"
 #include "run_outputs.h"
 #include "run_window.h"
-#include "scenarios/camera_pipeline.h"
+#include "cameras/camera_pipeline.h"
 #include "scenarios/recorder.h"
 #include "scenarios/run_profile.h"
 #include "scenarios/runner.h"
@@ -67,7 +67,7 @@ class LocalizerFeed : public sim::StreamConsumer {
     std::vector<LocalizerRun>& localizers;
     RunRecorder& recorder;
     CameraInput& camera_input;
-    CameraPipeline* cameras;  // may be null (a log without cameras)
+    cameras::CameraPipeline* cameras;  // may be null (a log without cameras)
     sim::StageClock& clock;
     RunProfile& profile;
     double& localizers_s;  // every call into the localizers

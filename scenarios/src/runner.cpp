@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
+#include <string>
 
-#include "online_calibration.h"
+#include "cameras/online_calibration.h"
 #include "run_consumers.h"
-#include "scenarios/camera_pipeline.h"
+#include "scenarios/camera_wiring.h"
 #include "sim/stream_loop.h"
 #include "sim/simulator.h"
 #include "world/atomic_file.h"
@@ -58,6 +60,15 @@ RunInfo make_run_info(const Scenario& sc, const sim::MeasurementSource& source) 
   return info;
 }
 
+// The scenario's cameras with `calibration: online` but those a calibration
+// file calibrates (--calibration FILE wins).
+cameras::OnlineCalibration online_calibration(const Scenario& sc) {
+  std::set<std::string> calibrated;
+  for (const auto& [id, calibration] : sc.calibrations) calibrated.insert(id);
+  return cameras::OnlineCalibration(sc.cameras, calibrated, sc.geometry, sc.sim.robot.description.marker_height(),
+                                    sc.file);
+}
+
 // A run: the run loop with the run's consumers (run_consumers.h), then the
 // run folder's closing files. `cameras` (may be null) turns the stream's
 // camera observations into detections and supplies the cameras' views.
@@ -65,7 +76,7 @@ RunInfo make_run_info(const Scenario& sc, const sim::MeasurementSource& source) 
 // detector training). The profile's clock charges every second to one stage.
 class Run {
  public:
-  Run(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt, CameraPipeline* cameras,
+  Run(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt, cameras::CameraPipeline* cameras,
       double setup_s)
       : source_(source),
         opt_(opt),
@@ -77,7 +88,7 @@ class Run {
         rec_(opt.out_dir, info_),
         end_s_(opt.stop_at_s >= 0 ? opt.stop_at_s : sc.duration_s),
         window_(rec_, info_, opt.stop_at_s),
-        online_(cameras ? std::optional<OnlineCalibration>(std::in_place, sc) : std::nullopt),
+        online_(cameras ? std::make_optional(online_calibration(sc)) : std::nullopt),
         camera_input_(cameras, locs_, rec_, online_ ? &*online_ : nullptr, window_, clock_, localizers_s_),
         frames_(sc, opt, window_, rec_, clock_, profile_),
         feed_({sc, opt, window_, locs_, rec_, camera_input_, cameras, clock_, profile_, localizers_s_}, end_s_),
@@ -141,7 +152,7 @@ class Run {
 
   sim::MeasurementSource& source_;
   const RunOptions& opt_;
-  CameraPipeline* cameras_;
+  cameras::CameraPipeline* cameras_;
   const std::chrono::steady_clock::time_point wall_start_;
   RunProfile profile_;
   sim::StageClock clock_;
@@ -151,7 +162,7 @@ class Run {
   RunRecorder rec_;
   const double end_s_;
   RunWindow window_;
-  std::optional<OnlineCalibration> online_;  // with cameras
+  std::optional<cameras::OnlineCalibration> online_;  // with cameras
   CameraInput camera_input_;
   std::optional<LogRecording> log_;          // with RunOptions::record_log
   FrameRecording frames_;
@@ -161,7 +172,7 @@ class Run {
 };
 
 RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt,
-                     CameraPipeline* cameras, double setup_s) {
+                     cameras::CameraPipeline* cameras, double setup_s) {
   prepare_out_dir(opt);
   return Run(source, sc, opt, cameras, setup_s).run();
 }
@@ -169,12 +180,12 @@ RunResult run_stream(sim::MeasurementSource& source, const Scenario& sc, const R
 }  // namespace
 
 RunResult run_source(sim::MeasurementSource& source, const Scenario& sc, const RunOptions& opt,
-                     CameraPipeline* cameras) {
+                     cameras::CameraPipeline* cameras) {
   return run_stream(source, sc, opt, cameras, 0.0);
 }
 
 RunResult run_log(const Scenario& sc, OpenedLog& log, const RunOptions& opt) {
-  std::optional<CameraPipeline> cameras;
+  std::optional<cameras::CameraPipeline> cameras;
   if (log.calibration) cameras.emplace(*log.calibration, sc.map);
   RunOptions options = opt;
   for (const auto& [key, value] : log.counters) options.summary_numbers[key] = value;
@@ -192,8 +203,8 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
   sim::Simulator simulator(sc.sim);
   // Built before the run (renderer, detector training: a few tenths of a second per camera).
-  CameraPipeline cameras(sc);
-  cameras.attach(simulator);
+  cameras::CameraPipeline cameras(camera_setup(sc));
+  attach_cameras(cameras, simulator);
   MarkerFinding stream(simulator, cameras);
   const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run_stream(stream, sc, opt, &cameras, setup_s);

@@ -10,7 +10,7 @@
 
 #include "cameras/detection_model.h"
 #include "cameras/visibility.h"
-#include "scenarios/camera_pipeline.h"
+#include "scenarios/camera_wiring.h"
 #include "sim/stream_loop.h"
 #include "sim/calibration_drive.h"
 #include "sim/camera_sensors.h"
@@ -143,7 +143,7 @@ class DriveSupervision : public sim::StreamConsumer {
   double next_progress_ = 0.0;
 };
 
-Collection finish(CalibrationCollector& collector, Collection out, Clock::time_point start) {
+cameras::Collection finish(CalibrationCollector& collector, cameras::Collection out, Clock::time_point start) {
   collector.finish();
   out.cameras = collector.cameras();
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -152,8 +152,8 @@ Collection finish(CalibrationCollector& collector, Collection out, Clock::time_p
 
 }  // namespace
 
-Collection collect_from_simulation(const Scenario& sc, const std::vector<std::string>& camera_ids,
-                                   const SelfCalibrationOptions& opt, sim::CarmenLogWriter* record) {
+cameras::Collection collect_from_simulation(const Scenario& sc, const std::vector<std::string>& camera_ids,
+                                            const SelfCalibrationOptions& opt, sim::CarmenLogWriter* record) {
   const auto start = Clock::now();
   const std::vector<const cameras::CameraConfig*> chosen = chosen_cameras(sc, camera_ids);
   sim::SimulatorConfig config = sc.sim;
@@ -162,8 +162,8 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   // kidnap, a camera switched off) would break the known pose or hide the robot.
   config.events.clear();
   sim::Simulator simulator(config);
-  CameraPipeline pipeline(sc);
-  pipeline.attach(simulator);
+  cameras::CameraPipeline pipeline(camera_setup(sc));
+  attach_cameras(pipeline, simulator);
 
   CollectorParams params = opt.collector;
   params.marker_height = sc.sim.robot.description.marker_height();
@@ -171,7 +171,8 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   const world::DistanceField field(*sc.map, std::max(2.0, 2.0 * clearance));
   std::vector<sim::CameraRoute> routes;
   std::vector<std::string> ids;
-  Collection out;
+  cameras::Collection out;
+  out.pose_source = params.pose_source;
   sim::CoverageParams coverage;
   coverage.clearance = clearance;
   // Enough sweep for the target: pairs are kept 0.2 m apart along the path,
@@ -191,7 +192,7 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   simulator.set_controller(std::move(owned));
 
   CalibrationCollector collector(
-      ids, params, params.pose_source == PoseSource::kEstimate ? tracking_localizer(sc) : nullptr);
+      ids, params, params.pose_source == cameras::PoseSource::kEstimate ? tracking_localizer(sc) : nullptr);
   MarkerFinding stream(simulator, pipeline);
   Collecting collecting(collector);
   std::optional<Recording> recording;
@@ -210,15 +211,17 @@ Collection collect_from_simulation(const Scenario& sc, const std::vector<std::st
   return finish(collector, std::move(out), start);
 }
 
-Collection collect_from_log(sim::MeasurementSource& source, const std::map<std::string, std::pair<int, int>>& image_sizes,
-                            const SelfCalibrationOptions& opt, std::unique_ptr<localization::Mcl> localizer) {
+cameras::Collection collect_from_log(sim::MeasurementSource& source,
+                                     const std::map<std::string, std::pair<int, int>>& image_sizes,
+                                     const SelfCalibrationOptions& opt, std::unique_ptr<localization::Mcl> localizer) {
   const auto start = Clock::now();
   std::vector<std::string> ids;
   for (const auto& [id, size] : image_sizes) ids.push_back(id);
   CalibrationCollector collector(ids, opt.collector, std::move(localizer));
   Collecting collecting(collector);
   sim::run_loop(source, {&collecting});
-  Collection out;
+  cameras::Collection out;
+  out.pose_source = opt.collector.pose_source;
   out.image_sizes = image_sizes;
   out.marker_height = opt.collector.marker_height;
   out.sim_seconds = collecting.seconds();

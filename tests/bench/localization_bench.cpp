@@ -13,7 +13,7 @@
 
 #include "localization/mcl.h"
 #include "localization/sensor/detection_model.h"
-#include "localization/sensor/visibility_raster.h"
+#include "world/visibility_raster.h"
 #include "localization/sensor/beam_model.h"
 #include "localization/sensor/likelihood_field.h"
 #include "localization/thread_pool.h"
@@ -478,14 +478,14 @@ localization::MclConfig fixed_count(std::size_t n) {
 // Four cameras, each seeing one quadrant of the office (15 m x 15 m, 90 KB
 // of raster each): every particle is in exactly one view, so applying them
 // in turn keeps the weights bounded however long the loop runs.
-std::vector<localization::VisibilityRaster> quadrant_views() {
-  localization::VisibilityRasterParams p;
+std::vector<world::VisibilityRaster> quadrant_views() {
+  world::VisibilityRasterParams p;
   p.detection_rate = 0.995;
-  std::vector<localization::VisibilityRaster> views;
+  std::vector<world::VisibilityRaster> views;
   for (int q = 0; q < 4; ++q) {
     const double x0 = q % 2 ? 15.0 : -1.0, y0 = q / 2 ? 15.0 : -1.0, x1 = q % 2 ? 31.0 : 15.0, y1 = q / 2 ? 31.0 : 15.0;
-    views.emplace_back("q" + std::to_string(q), std::vector<localization::VisibilityRaster::Ring>{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}},
-                       std::vector<localization::VisibilityRaster::Ring>{}, *big_office(), p);
+    views.emplace_back("q" + std::to_string(q), std::vector<world::VisibilityRaster::Ring>{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}},
+                       std::vector<world::VisibilityRaster::Ring>{}, *big_office(), p);
   }
   return views;
 }
@@ -505,8 +505,8 @@ void BM_NegativeDetection(benchmark::State& state) {
   mcl.initialize_global();
   mcl.on_odometry({0.0, world::Pose2(0, 0, 0)});
   mcl.on_odometry({0.1, world::Pose2(0.03, 0, 0.01)});
-  const std::vector<localization::VisibilityRaster> views = quadrant_views();
-  const std::vector<const localization::VisibilityRaster*> all{&views[0], &views[1], &views[2], &views[3]};
+  const std::vector<world::VisibilityRaster> views = quadrant_views();
+  const std::vector<const world::VisibilityRaster*> all{&views[0], &views[1], &views[2], &views[3]};
   std::size_t k = 0;
   for (auto _ : state)
     benchmark::DoNotOptimize(cameras == 1 ? mcl.apply_negative_detection(views[k++ % 4], 0.05)
@@ -519,8 +519,8 @@ BENCHMARK(BM_NegativeDetection)->ArgsProduct({{2000, 20000, 100000}, {1, 4}})->U
 void BM_NegativeDetectionLookup(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   const localization::ParticleSet p = scattered(*big_office(), n);
-  const std::vector<localization::VisibilityRaster> views = quadrant_views();
-  const localization::VisibilityRaster::Lookup view = views[0].lookup();
+  const std::vector<world::VisibilityRaster> views = quadrant_views();
+  const world::VisibilityRaster::Lookup view = views[0].lookup();
   std::vector<double> out(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = view.log_factors[view.code_at(p.x[i], p.y[i])];

@@ -11,6 +11,9 @@ add_executable(cameras_tests
   calibration_test.cpp
   detection_model_test.cpp
   calibration_file_test.cpp
+  calibration_collector_test.cpp
+  online_calibration_test.cpp
+  camera_pipeline_test.cpp
 )
 # scene_mesh_test reaches the renderer's internal mesh header.
 target_include_directories(cameras_tests PRIVATE ${PROJECT_SOURCE_DIR}/cameras/src)

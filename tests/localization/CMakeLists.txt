@@ -21,7 +21,7 @@ add_executable(localization_tests
   sensor/ray_table_exact_test.cpp
   sensor/occluded_beams_test.cpp
   sensor/detection_model_test.cpp
-  sensor/visibility_raster_test.cpp
+  sensor/negative_update_test.cpp
   sensor/camera_detection_test.cpp
   sensor/camera_non_detection_test.cpp
   sensor/pose_likelihood_test.cpp

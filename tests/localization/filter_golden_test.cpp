@@ -15,7 +15,7 @@
 
 #include "localization/mcl.h"
 #include "localization/sensor/detection_model.h"
-#include "localization/sensor/visibility_raster.h"
+#include "world/visibility_raster.h"
 #include "office_driver.h"
 
 namespace localization {
@@ -91,10 +91,10 @@ std::uint64_t run(const GoldenRun& g) {
   else
     mcl.initialize_gaussian(driver.truth(), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
   const DetectionModel detections({}, *grid);
-  VisibilityRasterParams vp;
+  world::VisibilityRasterParams vp;
   vp.detection_rate = 0.995;
-  const VisibilityRaster west("west", {{{1.0, 1.0}, {9.0, 1.0}, {9.0, 9.0}, {1.0, 9.0}}}, {}, *grid, vp);
-  const VisibilityRaster east("east", {{{8.0, 0.5}, {16.0, 0.5}, {16.0, 6.0}, {8.0, 6.0}}}, {}, *grid, vp);
+  const world::VisibilityRaster west("west", {{{1.0, 1.0}, {9.0, 1.0}, {9.0, 9.0}, {1.0, 9.0}}}, {}, *grid, vp);
+  const world::VisibilityRaster east("east", {{{8.0, 0.5}, {16.0, 0.5}, {16.0, 6.0}, {8.0, 6.0}}}, {}, *grid, vp);
   Hash h;
   mcl.on_odometry(driver.odometry());
   world::Pose2 previous = driver.odometry().pose, reported = previous;

@@ -14,7 +14,7 @@
 #include "run_folder/events_csv.h"
 #include "sim/stream_loop.h"
 #include "run_folder/metrics_csv.h"
-#include "scenarios/camera_pipeline.h"
+#include "scenarios/camera_wiring.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "sim/camera_sensors.h"
@@ -132,9 +132,9 @@ TEST(OfficeCameras, AnalyticAndRenderedDetectionsAgree) {
   scenarios::LoadOptions lo;
   lo.overrides = {"duration=25"};
   const auto s = scenarios::load_scenario(scenario_path(), lo);
-  scenarios::CameraPipeline pipeline(s);
+  cameras::CameraPipeline pipeline(scenarios::camera_setup(s));
   sim::Simulator simulator(s.sim);
-  pipeline.attach(simulator);
+  scenarios::attach_cameras(pipeline, simulator);
   const cameras::RobotAppearance robot = sim::robot_appearance(s.sim.robot);
   std::map<std::string, std::unique_ptr<sim::AnalyticCamera>> analytic;
   for (cameras::CameraConfig c : s.cameras) {

@@ -11,7 +11,7 @@
 #include <filesystem>
 
 #include "cameras/calibration_file.h"
-#include "scenarios/camera_pipeline.h"
+#include "scenarios/camera_wiring.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scratch_dir.h"
@@ -64,11 +64,11 @@ TEST(RecordReplay, PaperOfficeFromItsLogGivesTheRunsFigures) {
   sim::CarmenLogOptions options;
   options.range_min = s.sim.laser.range_min;
   sim::CarmenLogPlayer player(ro.record_log, options);
-  CameraPipeline cameras(cameras::load_calibration_file(calibration), s.map);
+  cameras::CameraPipeline pipeline(cameras::load_calibration_file(calibration), s.map);
   RunOptions replay_options = ro;
   replay_options.out_dir = (dir / "replay").string();
   replay_options.record_log.clear();
-  const RunResult replay = run_source(player, s, replay_options, &cameras);
+  const RunResult replay = run_source(player, s, replay_options, &pipeline);
 
   ASSERT_EQ(replay.localizers, run.localizers);
   for (std::size_t i = 0; i < run.localizers.size(); ++i) {

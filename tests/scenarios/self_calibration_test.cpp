@@ -14,7 +14,7 @@
 
 #include "cameras/floor_detection.h"
 #include "scenarios/calibration_collector.h"
-#include "scenarios/camera_pipeline.h"
+#include "scenarios/camera_wiring.h"
 #include "scenarios/scenario.h"
 #include "scenarios/self_calibration.h"
 #include "scratch_dir.h"
@@ -25,6 +25,13 @@
 
 namespace scenarios {
 namespace {
+
+using cameras::calibrate_collection;
+using cameras::CameraObservations;
+using cameras::Collection;
+using cameras::ObservedDetection;
+using cameras::pose_source_name;
+using cameras::PoseSource;
 
 std::string office_cameras() { return std::string(DSMCL_SOURCE_DIR) + "/scenarios/office_cameras.yaml"; }
 
@@ -215,7 +222,7 @@ TEST(SelfCalibration, CalibrationFileLoadsIntoTheScenarioAndReplacesTheTrueCamer
 
   const Scenario s = load(1, path);
   ASSERT_EQ(s.calibrations.size(), 2u);
-  CameraPipeline pipeline(s);
+  cameras::CameraPipeline pipeline(scenarios::camera_setup(s));
   // A marker pixel of the east camera goes through the calibrated camera.
   const cameras::PinholeCamera& east = s.cameras[1].camera();
   const Eigen::Vector3d marker(14.5, 5.6, 0.405);

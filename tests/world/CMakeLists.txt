@@ -1,6 +1,7 @@
 add_executable(world_tests
   pose2_test.cpp
   yaml_reader_test.cpp
+  visibility_raster_test.cpp
   geometry_test.cpp
   occupancy_grid_test.cpp
   map_server_test.cpp

@@ -111,13 +111,13 @@ class Mcl {
                        const DetectionResetting& resetting);
   // A camera that is on processed a frame captured at `stamp` and did not
   // find the robot: weights times the raster's factor, one lookup per particle.
-  bool apply_negative_detection(const VisibilityRaster& raster, double stamp) {
+  bool apply_negative_detection(const world::VisibilityRaster& raster, double stamp) {
     return apply_negative_detections({&raster}, stamp);
   }
   // Several cameras' frames captured at `stamp`, none with the robot: the
   // product of their factors, in one pass over the particles (cheaper per
   // camera than one call each; the same weights up to rounding).
-  bool apply_negative_detections(const std::vector<const VisibilityRaster*>& rasters, double stamp) {
+  bool apply_negative_detections(const std::vector<const world::VisibilityRaster*>& rasters, double stamp) {
     return weigh(CameraNonDetection{stamp, rasters}).has_value();
   }
   // The odometry pose at `stamp` as the camera updates use it (nothing when

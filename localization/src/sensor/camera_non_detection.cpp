@@ -7,7 +7,7 @@
 namespace localization {
 
 std::size_t CameraNonDetectionModel::weigh(Belief& belief, const world::Pose2& motion, const CameraNonDetection& frames) {
-  const std::vector<const VisibilityRaster*>& rasters = frames.rasters;
+  const std::vector<const world::VisibilityRaster*>& rasters = frames.rasters;
   const Belief::FloatHeadings& headings = belief.float_headings();
   const Belief::WeightsInStep in_step = belief.weights_in_step();
   const ParticleSet& p = belief.particles();
@@ -21,7 +21,7 @@ std::size_t CameraNonDetectionModel::weigh(Belief& belief, const world::Pose2& m
   const float* s = headings.sin.data();
   const std::size_t n = p.size();
   if (rasters.size() == 1) {
-    const VisibilityRaster::Lookup view = rasters.front()->lookup();
+    const world::VisibilityRaster::Lookup view = rasters.front()->lookup();
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint8_t code = view.code_at(px[i] + c[i] * dx - s[i] * dy, py[i] + s[i] * dx + c[i] * dy);
       lw[i] += view.log_factors[code];
@@ -29,12 +29,12 @@ std::size_t CameraNonDetectionModel::weigh(Belief& belief, const world::Pose2& m
       total += w[i];
     }
   } else {
-    std::vector<VisibilityRaster::Lookup> views;
-    for (const VisibilityRaster* r : rasters) views.push_back(r->lookup());
+    std::vector<world::VisibilityRaster::Lookup> views;
+    for (const world::VisibilityRaster* r : rasters) views.push_back(r->lookup());
     for (std::size_t i = 0; i < n; ++i) {
       const double x = px[i] + c[i] * dx - s[i] * dy, y = py[i] + s[i] * dx + c[i] * dy;
       double factor = 1.0, log_factor = 0.0;
-      for (const VisibilityRaster::Lookup& view : views) {
+      for (const world::VisibilityRaster::Lookup& view : views) {
         const std::uint8_t code = view.code_at(x, y);
         factor *= view.factors[code];
         log_factor += view.log_factors[code];

@@ -14,6 +14,10 @@
 #include "scenarios/scenario.h"
 #include "sim/source.h"
 
+namespace cameras {
+class CameraPipeline;
+}
+
 namespace scenarios {
 
 struct RunOptions {
@@ -69,13 +73,11 @@ RunResult run_log(const Scenario& scenario, OpenedLog& log, const RunOptions& op
 // to do first (loading a long log), so the error comes before it.
 void check_out_dir(const RunOptions& options);
 
-class CameraPipeline;
-
 // The same loop on any source (for tests that bring their own): the map and
 // localizers come from the scenario. The stream's camera observations go
 // through `cameras` to the localizers that weigh camera detections; null:
 // they are ignored.
 RunResult run_source(sim::MeasurementSource& source, const Scenario& scenario, const RunOptions& options,
-                     CameraPipeline* cameras = nullptr);
+                     cameras::CameraPipeline* cameras = nullptr);
 
 }  // namespace scenarios

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "localization/sensor/visibility_raster.h"
+#include "world/visibility_raster.h"
 #include "world/pose2.h"
 
 namespace localization {
@@ -18,7 +18,7 @@ class Belief;
 // The measurement: the cameras' rasters and the frames' capture stamp.
 struct CameraNonDetection {
   double stamp = 0.0;  // seconds
-  const std::vector<const VisibilityRaster*>& rasters;
+  const std::vector<const world::VisibilityRaster*>& rasters;
 };
 
 class CameraNonDetectionModel {

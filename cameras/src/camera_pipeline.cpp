@@ -1,4 +1,4 @@
-#include "scenarios/camera_pipeline.h"
+#include "cameras/camera_pipeline.h"
 
 #include <cassert>
 #include <chrono>
@@ -10,11 +10,9 @@
 #include "cameras/floor_detection.h"
 #include "cameras/training.h"
 #include "cameras/visibility.h"
-#include "sim/camera_sensors.h"
-#include "sim/seeding.h"
-#include "sim/simulator.h"
+#include "world/random.h"
 
-namespace scenarios {
+namespace cameras {
 namespace {
 
 bool rendered(const cameras::CameraConfig& c) { return c.detector == cameras::CameraConfig::Detector::kRendered; }
@@ -50,7 +48,7 @@ void CameraPipeline::build_views(Camera& cam) const {
   cameras::VisibleFloorParams marker_plane;
   marker_plane.plane_height = marker_height_;
   const cameras::FloorRegion view = cameras::visible_floor_region(cam.model(), geometry_, marker_plane);
-  localization::VisibilityRasterParams rp;
+  world::VisibilityRasterParams rp;
   rp.detection_rate = params_.detection_rate;
   // Where the detector finds the robot at its measured rate
   // (cameras/README.md: frames with >= 80 % of the marker in view and an
@@ -69,7 +67,7 @@ void CameraPipeline::build_views(Camera& cam) const {
     const auto diameter = cameras::marker_diameter_px(model, robot, {p.x(), p.y(), 0.0});
     return diameter && *diameter >= min_diameter_px ? 1.0 : 0.0;
   };
-  cam.raster = std::make_shared<const localization::VisibilityRaster>(cam.config.id, view.outer, view.holes, *map_,
+  cam.raster = std::make_shared<const world::VisibilityRaster>(cam.config.id, view.outer, view.holes, *map_,
                                                                       rp, detectable);
 }
 
@@ -97,8 +95,8 @@ CameraPipeline::CameraPipeline(const cameras::CalibrationFile& file, std::shared
   }
 }
 
-CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& params)
-    : params_(params), map_(sc.map), geometry_(sc.geometry), robot_(sc.sim.robot.description) {
+CameraPipeline::CameraPipeline(const CameraSetup& sc, const CameraPipelineParams& params)
+    : params_(params), map_(sc.map), geometry_(sc.geometry), robot_(sc.robot) {
   marker_height_ = robot_.marker_height();
   bool any_rendered = false;
   for (const auto& c : sc.cameras) {
@@ -112,24 +110,24 @@ CameraPipeline::CameraPipeline(const Scenario& sc, const CameraPipelineParams& p
   cameras::RendererParams rp;
   rp.robot = robot_;
   renderer_ = std::make_shared<cameras::SceneRenderer>(sc.geometry, rp);
-  const std::uint64_t seed = sim::derive_seed(sc.seed, "detector");
+  const std::uint64_t seed = world::derive_seed(sc.seed, "detector");
   cv::RNG noise(seed);
   std::vector<cameras::LabelledFrame> training;
   for (const Camera& c : cameras_) {
     if (!rendered(c.config)) continue;
     std::vector<cameras::LabelledFrame> frames = cameras::render_training_frames(
         *renderer_, sc.geometry, {c.camera}, params.training_frames_per_camera,
-        sim::derive_seed(seed, "training:" + c.config.id));
+        world::derive_seed(seed, "training:" + c.config.id));
     add_image_noise(frames, c.config.image_noise, noise);
     training.insert(training.end(), frames.begin(), frames.end());
   }
   detector_ = cameras::MarkerDetector::train(training, {}, seed);
 }
 
-void CameraPipeline::attach(sim::Simulator& simulator) const {
-  std::vector<cameras::CameraConfig> configs;
+std::vector<CameraConfig> CameraPipeline::configs() const {
+  std::vector<CameraConfig> configs;
   for (const Camera& c : cameras_) configs.push_back(c.config);
-  sim::add_cameras(simulator, configs, renderer_);
+  return configs;
 }
 
 std::optional<cameras::MarkerDetection> CameraPipeline::find_marker(const world::CameraFrame& frame) const {
@@ -138,18 +136,6 @@ std::optional<cameras::MarkerDetection> CameraPipeline::find_marker(const world:
   std::optional<cameras::MarkerDetection> marker = detector_->detect(frame.image);
   detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return marker;
-}
-
-std::optional<world::Measurement> MarkerFinding::next() {
-  if (unexamined_) {
-    const world::CameraFrame frame = std::move(*unexamined_);
-    unexamined_.reset();
-    return world::MarkerObservation{frame.stamp, frame.camera_id, pipeline_.find_marker(frame)};
-  }
-  std::optional<world::Measurement> m = frames_.next();
-  if (m)
-    if (const auto* frame = std::get_if<world::CameraFrame>(&*m)) unexamined_ = *frame;
-  return m;
 }
 
 std::optional<world::Detection> CameraPipeline::detect(const world::CameraFrame& frame) const {
@@ -186,7 +172,7 @@ bool CameraPipeline::learned_model(const std::string& camera_id) const {
   return it != index_.end() && cameras_[it->second].calibration.has_value();
 }
 
-const localization::VisibilityRaster* CameraPipeline::raster(const std::string& camera_id) const {
+const world::VisibilityRaster* CameraPipeline::raster(const std::string& camera_id) const {
   const auto it = index_.find(camera_id);
   return it == index_.end() ? nullptr : cameras_[it->second].raster.get();
 }
@@ -205,4 +191,4 @@ std::vector<CameraView> CameraPipeline::views() const {
   return out;
 }
 
-}  // namespace scenarios
+}  // namespace cameras

@@ -1,21 +1,22 @@
-#include "online_calibration.h"
+#include "cameras/online_calibration.h"
 
 #include <cmath>
+#include <cstdio>
 
-#include "scenarios/self_calibration.h"
-#include "sim/camera_sensors.h"
 #include "world/input_error.h"
 
-namespace scenarios {
+namespace cameras {
 
-OnlineCalibration::OnlineCalibration(const Scenario& sc, const OnlineCalibrationParams& params)
-    : scenario_(sc), params_(params), marker_height_(sc.sim.robot.description.marker_height()) {
-  calibrated_.source = sc.file;
-  calibrated_.pose_source = "estimate";  // a localizer's own estimate, online
+OnlineCalibration::OnlineCalibration(const std::vector<CameraConfig>& cameras, const std::set<std::string>& calibrated,
+                                     const world::WorldGeometry& world, double marker_height, const std::string& source,
+                                     const OnlineCalibrationParams& params)
+    : world_(world), source_(source), params_(params), marker_height_(marker_height) {
+  calibrated_.source = source;
+  calibrated_.pose_source = pose_source_name(PoseSource::kEstimate);  // a localizer's own estimate, online
   calibrated_.marker_height = marker_height_;
-  for (const auto& c : sc.cameras) {
-    if (!c.calibration_online || sc.calibrations.count(c.id) != 0) continue;  // --calibration FILE wins
-    Camera cam{CameraObservations{c.id, cameras::PairCollector(params.pairs), {}, 0, 0, std::nullopt},
+  for (const auto& c : cameras) {
+    if (!c.calibration_online || calibrated.count(c.id) != 0) continue;  // --calibration FILE wins
+    Camera cam{CameraObservations{c.id, PairCollector(params.pairs), {}, 0, 0, std::nullopt},
                {c.intrinsics.width, c.intrinsics.height}, c.camera(), false};
     cameras_.emplace(c.id, std::move(cam));
   }
@@ -28,36 +29,28 @@ bool OnlineCalibration::collecting(const std::string& camera) const {
 
 std::optional<OnlineCalibration::Outcome> OnlineCalibration::on_marker(const std::string& camera, double stamp,
                                                                        const Eigen::Vector2d& pixel,
-                                                                       const localization::Estimate& estimate) {
+                                                                       const std::optional<Eigen::Vector2d>& position) {
   const auto it = cameras_.find(camera);
   if (it == cameras_.end() || it->second.done) return std::nullopt;
   Camera& cam = it->second;
   CameraObservations& obs = cam.observations;
   ++obs.seen;
-  if (estimate.clusters.empty() || !confident(estimate, params_.max_position_sd_m)) {
+  if (!position) {
     ++obs.unconfident;
     return std::nullopt;
   }
-  const Eigen::Vector2d at = estimate.pose.translation();
-  obs.detections.push_back({stamp, pixel, at, std::nullopt});
-  obs.collector.offer({{at.x(), at.y(), marker_height_}, pixel});
+  obs.add({stamp, pixel, *position, std::nullopt}, marker_height_);
   if (!obs.collector.full()) return std::nullopt;
-  obs.full_at = stamp;
   cam.done = true;
 
   Collection one;
   one.cameras.push_back(obs);
   one.image_sizes[camera] = cam.image_size;
   one.marker_height = marker_height_;
-  SelfCalibrationOptions options;
-  options.collector.pose_source = PoseSource::kEstimate;
-  options.collector.pairs = params_.pairs;
-  options.collector.max_position_sd_m = params_.max_position_sd_m;
-  options.collector.marker_height = marker_height_;
+  one.pose_source = PoseSource::kEstimate;
   Outcome out;
   try {
-    const cameras::CalibrationFile file =
-        calibrate_collection(one, {{camera, cam.truth}}, &scenario_.geometry, options, scenario_.file);
+    const CalibrationFile file = calibrate_collection(one, {{camera, cam.truth}}, &world_, {}, source_);
     out.calibration = file.cameras.front();
     calibrated_.cameras.push_back(*out.calibration);
     char text[160];
@@ -72,4 +65,4 @@ std::optional<OnlineCalibration::Outcome> OnlineCalibration::on_marker(const std
   return out;
 }
 
-}  // namespace scenarios
+}  // namespace cameras

@@ -1,11 +1,11 @@
-#include "localization/sensor/visibility_raster.h"
+#include "world/visibility_raster.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
-namespace localization {
+namespace world {
 
 namespace {
 
@@ -120,4 +120,4 @@ double VisibilityRaster::detection_probability(const Eigen::Vector2d& p) const {
   return detect_[static_cast<std::size_t>(fr) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(fc)];
 }
 
-}  // namespace localization
+}  // namespace world

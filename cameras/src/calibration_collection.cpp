@@ -1,71 +1,86 @@
-// calibrate_collection (self_calibration.h): the three methods side by side
-// on each camera's pairs, and the detection model through the chosen camera.
+// calibrate_collection (calibration_collection.h): the three methods side by
+// side on each camera's pairs, and the detection model through the chosen
+// camera; and the collection's small pieces.
 
 #include <algorithm>
 #include <stdexcept>
 
+#include "cameras/calibration_collection.h"
 #include "cameras/detection_model.h"
 #include "cameras/visibility.h"
-#include "scenarios/self_calibration.h"
 #include "world/input_error.h"
 
-namespace scenarios {
+namespace cameras {
+
+std::string pose_source_name(PoseSource source) { return source == PoseSource::kTruth ? "truth" : "estimate"; }
+
+std::optional<PoseSource> parse_pose_source(const std::string& name) {
+  if (name == "truth") return PoseSource::kTruth;
+  if (name == "estimate") return PoseSource::kEstimate;
+  return std::nullopt;
+}
+
+void CameraObservations::add(const ObservedDetection& d, double plane) {
+  detections.push_back(d);
+  if (collector.offer({{d.reference.x(), d.reference.y(), plane}, d.pixel}) && collector.full()) full_at = d.stamp;
+}
+
 namespace {
 
-const cameras::CalibrationMethod kMethods[] = {cameras::CalibrationMethod::kTsai, cameras::CalibrationMethod::kOpenCv,
-                                               cameras::CalibrationMethod::kHomography};
+const CalibrationMethod kMethods[] = {CalibrationMethod::kTsai, CalibrationMethod::kOpenCv,
+                                               CalibrationMethod::kHomography};
 
 struct MethodOutcome {
-  std::optional<cameras::CalibrationResult> result;
-  cameras::MethodReport report;
+  std::optional<CalibrationResult> result;
+  MethodReport report;
   std::size_t dropped = 0;  // pairs left out as gross errors
 };
 
-MethodOutcome run_method(cameras::CalibrationMethod method, const std::vector<cameras::CalibrationPair>& pairs,
-                         std::pair<int, int> size, const cameras::PinholeCamera* truth,
-                         const cameras::FloorRegion& region, double plane, const SelfCalibrationOptions& opt) {
+MethodOutcome run_method(CalibrationMethod method, const std::vector<CalibrationPair>& pairs,
+                         std::pair<int, int> size, const PinholeCamera* truth,
+                         const FloorRegion& region, double plane, const CollectionCalibrationOptions& opt) {
   MethodOutcome out;
-  out.report.method = cameras::method_name(method);
+  out.report.method = method_name(method);
   try {
-    out.result = cameras::calibrate_robust(method, pairs, size.first, size.second, opt.calibration,
+    out.result = calibrate_robust(method, pairs, size.first, size.second, opt.calibration,
                                            opt.outlier_threshold_px, &out.dropped);
-  } catch (const cameras::CalibrationError& e) {
+  } catch (const CalibrationError& e) {
     out.report.error = e.what();
     return out;
   }
-  const cameras::PinholeCamera& cam = out.result->camera;
+  const PinholeCamera& cam = out.result->camera;
   out.report.reprojection_rms_px = out.result->reprojection_rms_px;
   out.report.fx = cam.intrinsics().fx;
   out.report.k1 = cam.intrinsics().k1;
   out.report.position = cam.pose().position;
-  if (truth) out.report.floor_rms_m = cameras::floor_rms_m(cam, *truth, region, plane);
+  if (truth) out.report.floor_rms_m = floor_rms_m(cam, *truth, region, plane);
   return out;
 }
 
 // Every detection through the calibrated camera, but those the calibration
 // would have dropped as gross errors (more than max_error_px from where the
 // camera puts the robot's position).
-std::vector<cameras::DetectionSample> detection_samples(const CameraObservations& obs,
-                                                        const cameras::PinholeCamera& camera, double plane,
+std::vector<DetectionSample> detection_samples(const CameraObservations& obs,
+                                                        const PinholeCamera& camera, double plane,
                                                         double max_error_px) {
-  std::vector<cameras::DetectionSample> out;
+  std::vector<DetectionSample> out;
   for (const auto& d : obs.detections) {
     const auto px = camera.project({d.reference.x(), d.reference.y(), plane});
     if (!px || (*px - d.pixel).norm() > max_error_px) continue;
-    if (auto s = cameras::make_detection_sample(camera, d.pixel, plane, d.reference)) out.push_back(*s);
+    if (auto s = make_detection_sample(camera, d.pixel, plane, d.reference)) out.push_back(*s);
   }
   return out;
 }
 
 }  // namespace
 
-cameras::CalibrationFile calibrate_collection(const Collection& collection,
-                                              const std::map<std::string, cameras::PinholeCamera>& true_cameras,
-                                              const world::WorldGeometry* world, const SelfCalibrationOptions& opt,
-                                              const std::string& source) {
-  cameras::CalibrationFile file;
+CalibrationFile calibrate_collection(const Collection& collection,
+                                     const std::map<std::string, PinholeCamera>& true_cameras,
+                                     const world::WorldGeometry* world, const CollectionCalibrationOptions& opt,
+                                     const std::string& source) {
+  CalibrationFile file;
   file.source = source;
-  file.pose_source = pose_source_name(opt.collector.pose_source);
+  file.pose_source = pose_source_name(collection.pose_source);
   const double plane = collection.marker_height;
   file.marker_height = plane;
   for (const CameraObservations& obs : collection.cameras) {
@@ -76,36 +91,36 @@ cameras::CalibrationFile calibrate_collection(const Collection& collection,
       if (obs.unconfident > 0) why += " (" + std::to_string(obs.unconfident) + " sightings while the localizer was unsure)";
       throw world::InputError(source, 0, key, why);
     }
-    const std::vector<cameras::CalibrationPair>& pairs = collected;
+    const std::vector<CalibrationPair>& pairs = collected;
     try {
-      cameras::check_pairs(pairs, opt.calibration);
-    } catch (const cameras::CalibrationError& e) {
+      check_pairs(pairs, opt.calibration);
+    } catch (const CalibrationError& e) {
       throw world::InputError(source, 0, key, e.what());
     }
     const auto truth_it = true_cameras.find(obs.camera);
-    const cameras::PinholeCamera* truth = truth_it == true_cameras.end() ? nullptr : &truth_it->second;
-    cameras::FloorRegion region;
+    const PinholeCamera* truth = truth_it == true_cameras.end() ? nullptr : &truth_it->second;
+    FloorRegion region;
     if (truth && world) {
-      cameras::VisibleFloorParams vp;
+      VisibleFloorParams vp;
       vp.plane_height = plane;
-      region = cameras::visible_floor_region(*truth, *world, vp);
+      region = visible_floor_region(*truth, *world, vp);
     }
     const std::pair<int, int> size = collection.image_sizes.at(obs.camera);
 
-    cameras::CameraCalibration cal;
+    CameraCalibration cal;
     cal.name = obs.camera;
-    std::optional<cameras::CalibrationResult> chosen;
+    std::optional<CalibrationResult> chosen;
     for (const auto method : kMethods) {
       MethodOutcome m = run_method(method, pairs, size, truth && world ? truth : nullptr, region, plane, opt);
       if (method == opt.method) {
-        if (!m.result) throw world::InputError(source, 0, key, cameras::method_name(method) + ": " + m.report.error);
+        if (!m.result) throw world::InputError(source, 0, key, method_name(method) + ": " + m.report.error);
         chosen = m.result;
         cal.floor_rms_m = m.report.floor_rms_m;
         cal.outliers = m.dropped;
       }
       cal.comparison.push_back(m.report);
     }
-    cal.method = cameras::method_name(opt.method);
+    cal.method = method_name(opt.method);
     cal.pairs = chosen->pairs;
     cal.reprojection_rms_px = chosen->reprojection_rms_px;
     cal.camera = chosen->camera;
@@ -115,7 +130,7 @@ cameras::CalibrationFile calibrate_collection(const Collection& collection,
     // at least two of each even for a short drive.
     const std::size_t block = std::max<std::size_t>(1, std::min(opt.model_block_size, samples.size() / 4));
     try {
-      const cameras::DetectionModelFit fit = cameras::fit_detection_models(samples, block);
+      const DetectionModelFit fit = fit_detection_models(samples, block);
       // Both forms are written (the file's `type` says which one is used).
       cal.detection_model = fit.projected;
       cal.detection_model.mean = fit.gaussian.mean;
@@ -132,4 +147,4 @@ cameras::CalibrationFile calibrate_collection(const Collection& collection,
   return file;
 }
 
-}  // namespace scenarios
+}  // namespace cameras

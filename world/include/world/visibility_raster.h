@@ -5,6 +5,9 @@
 // Precomputed once per camera on the map's lattice, so a frame costs one cell
 // lookup per particle:
 //   factor(cell) = max(1 - p_detect(cell), min_miss_factor), 1 outside the view.
+// Here in world because two libraries that may not link each other share
+// it: cameras::CameraPipeline builds it, the filter's non-detection model
+// reads it (docs/decisions/0035).
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -16,7 +19,7 @@
 
 #include "world/occupancy_grid.h"
 
-namespace localization {
+namespace world {
 
 struct VisibilityRasterParams {
   // Probability that the detector finds the robot in a frame where it is in
@@ -112,4 +115,4 @@ class VisibilityRaster {
   double factor_[256] = {1.0};
 };
 
-}  // namespace localization
+}  // namespace world
