@@ -24,6 +24,8 @@ add_library(localization
   src/sensor/camera_detection.cpp
   src/sensor/camera_non_detection.cpp
   src/sensor/pose_likelihood.cpp
+  src/sensor/team_density.cpp
+  src/sensor/robot_detection.cpp
   # Policies
   src/policies/tracking_field.cpp
   src/policies/occlusion.cpp
@@ -35,6 +37,7 @@ add_library(localization
   src/policies/resampling.cpp
   src/policies/resampler.cpp
   src/policies/sensor_resetting.cpp
+  src/policies/team_exchange.cpp
 )
 # The likelihood field's index loop is written to vectorize (SSE2, no
 # -march): exact integer and float work, no reassociation, same results.

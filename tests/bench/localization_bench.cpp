@@ -13,6 +13,7 @@
 
 #include "localization/mcl.h"
 #include "localization/sensor/detection_model.h"
+#include "localization/sensor/robot_detection.h"
 #include "world/visibility_raster.h"
 #include "localization/sensor/beam_model.h"
 #include "localization/sensor/likelihood_field.h"
@@ -560,5 +561,34 @@ void BM_LaserPerParticle(benchmark::State& state) {
 BENCHMARK(BM_LaserPerParticle)->Arg(2000)->Arg(20000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// A team member's detection (issue 28's bound: at most 1 ms at 2,000
+// particles on each side): the detector's density tree built from its
+// particles, then the detected robot's 2,000 particles weighed by it.
+// Arg 1: 0 the detector tracks (0.3 m, 0.1 rad), 1 it is global.
+void BM_RobotDetection(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  localization::Mcl detector(fixed_count(n), big_office(), 1), detected(fixed_count(n), big_office(), 2);
+  if (state.range(1)) {
+    detector.initialize_global();
+  } else {
+    const Eigen::Vector3d sd(0.3, 0.3, 0.1);
+    detector.initialize_gaussian({10.0, 13.5, 0.0}, sd.cwiseProduct(sd).asDiagonal());
+  }
+  detected.initialize_global();
+  detector.on_odometry({0.0, world::Pose2(0, 0, 0)});
+  detected.on_odometry({0.0, world::Pose2(0, 0, 0)});
+  localization::RelativeObservation seen;
+  seen.position = {2.0, 0.3};
+  seen.covariance = Eigen::Vector2d(0.04, 0.01).asDiagonal();
+  const double free_area = static_cast<double>(big_office()->count(world::OccupancyGrid::kFree)) *
+                           big_office()->resolution() * big_office()->resolution();
+  for (auto _ : state) {
+    auto density = std::make_shared<const localization::TeamDensity>(localization::TeamDensity::of_detected(
+        detector.particles(), world::Pose2(), seen, 1.0 / free_area));
+    benchmark::DoNotOptimize(detected.weigh(localization::RobotDetection{0.0, density}));
+  }
+}
+BENCHMARK(BM_RobotDetection)->ArgsProduct({{2000}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

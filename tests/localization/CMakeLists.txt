@@ -26,6 +26,9 @@ add_executable(localization_tests
   sensor/camera_non_detection_test.cpp
   sensor/pose_likelihood_test.cpp
   sensor/measurement_models_test.cpp
+  sensor/team_density_test.cpp
+  sensor/robot_detection_test.cpp
+  policies/team_exchange_test.cpp
   policies/tracking_field_test.cpp
   policies/occlusion_test.cpp
   policies/odometry_check_test.cpp

@@ -120,6 +120,11 @@ class Mcl {
   bool apply_negative_detections(const std::vector<const world::VisibilityRaster*>& rasters, double stamp) {
     return weigh(CameraNonDetection{stamp, rasters}).has_value();
   }
+  // The odometry from the last update to `stamp`: what moves particles() to
+  // the robot's poses then, as weigh() moves them (for another robot's
+  // TeamDensity of this one's belief); nothing when `stamp` is older than
+  // the history.
+  std::optional<world::Pose2> motion_since_update(double stamp) const { return motion_to(stamp); }
   // The odometry pose at `stamp` as the camera updates use it (nothing when
   // no odometry was received or `stamp` is older than the history).
   std::optional<world::Pose2> odometry_at(double stamp) const { return odometry_.at(stamp); }

@@ -13,13 +13,15 @@
 #include "localization/sensor/camera_detection.h"
 #include "localization/sensor/camera_non_detection.h"
 #include "localization/sensor/pose_likelihood.h"
+#include "localization/sensor/robot_detection.h"
 
 namespace localization {
 
 using MeasurementModels = std::tuple<
     CameraDetectionModel,     // a camera saw the robot
     CameraNonDetectionModel,  // cameras that are on did not
-    PoseLikelihoodModel>;     // a log-likelihood of the pose, as a function
+    PoseLikelihoodModel,      // a log-likelihood of the pose, as a function
+    RobotDetectionModel>;     // another robot of the team saw this one, or this one it
 
 // The model of MeasurementModels whose Measurement is M.
 template <class M, class Models = MeasurementModels>
