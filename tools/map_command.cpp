@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "sim/logs/log_map.h"
+#include "world/atomic_file.h"
 #include "world/input_error.h"
 #include "world/map_server.h"
 
@@ -15,6 +16,7 @@ int run_map_command(const MapCommandOptions& o) {
   if (o.log.empty()) throw world::InputError("dsmcl map", 0, "--log", "expected a log file");
   if (o.out_yaml.empty()) throw world::InputError("dsmcl map", 0, "--out", "expected the map YAML to write");
   if (!(o.resolution > 0.0)) throw world::InputError("dsmcl map", 0, "--resolution", "expected a number > 0");
+  world::check_output_file(o.out_yaml);  // before a log that may take seconds to read
   const sim::LogMap map = sim::map_from_log(o.log, o.resolution);
   const world::OccupancyGrid& grid = map.grid;
   world::save_map_server(grid, o.out_yaml);

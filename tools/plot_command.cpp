@@ -53,6 +53,9 @@ int run_plot_command(const PlotCommandOptions& o) {
   if (out.extension() != ".png" && out.extension() != ".pdf")
     throw world::InputError("--out", 0, "", "expected a .png or .pdf file, got '" + o.out + "'");
   if (o.inputs.empty()) throw world::InputError("plot", 0, "", "expected sweep folders or run folders to merge");
+  // The figure and the tables beside it, checked before any is written.
+  const fs::path stem = out.parent_path() / out.stem();
+  for (const std::string& file : {o.out, stem.string() + ".csv", stem.string() + ".md"}) world::check_output_file(file);
 
   experiments::Collected found = experiments::collect_runs(o.inputs);
   const std::vector<std::string> by = comma_list(o.by, "--by", "varied keys");
@@ -73,7 +76,6 @@ int run_plot_command(const PlotCommandOptions& o) {
   fo.title = o.title.empty() ? default_title(a, !by.empty()) : o.title;
   fo.log_y = o.log_y;
   experiments::draw_figure(a.curves, fo);
-  const fs::path stem = out.parent_path() / out.stem();
   std::string md = experiments::table_markdown(a);
   if (!by.empty()) {
     std::string keys;

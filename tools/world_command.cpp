@@ -60,6 +60,11 @@ int run_world_command(const WorldCommandOptions& o) {
     throw world::InputError("dsmcl world", 0, "--ppm",
                             "expected a picture of at most 10^8 pixels, this map at this scale would be " +
                                 std::to_string(static_cast<long long>(picture_px)) + ": lower --ppm");
+  // Every output checked before the first is written: a bad --save-map
+  // leaves no picture behind.
+  world::check_output_file(o.out_png);
+  if (!o.save_map.empty()) world::check_output_file(o.save_map);
+  if (!o.save_world.empty()) world::check_output_file(o.save_world);
   world::MapCanvas canvas(grid, o.pixels_per_metre);
   if (geometry) canvas.draw_footprints(geometry->footprints());
   canvas.draw_scale_bar();

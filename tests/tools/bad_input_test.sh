@@ -125,6 +125,17 @@ refused "world: --ppm 10^6 (a 10^13-pixel picture)" "--ppm" "$dsmcl" world --wor
 printf 'world: {file: huge_world.yaml}\n' > "$w/scen_huge.yaml"; sed -n '/^name/,$p' "$scen" | grep -v "^world:\|generator:" >> "$w/scen_huge.yaml"
 refused "scenario: world file of 10^6 m" "scen_huge.yaml:1: 'world': expected a world of at most" run "$w/scen_huge.yaml"
 refused "world: generator of 10^6 m" "at most 5e+07 cells" "$dsmcl" world --generator office --param width=1000000 --param depth=1000000 --out "$work/out.png"
+# An output that cannot be written is the user's to fix (exit 2, its cause
+# named), checked before the first output is written.
+refused "world: --save-map into a missing folder" "no_such_dir/m.yaml: cannot write: its folder does not exist" \
+  "$dsmcl" world --generator office --out "$work/out.png" --save-map "$work/no_such_dir/m.yaml"
+refused "world: --out into a missing folder" "no_such_dir/a.png: cannot write: its folder does not exist" \
+  "$dsmcl" world --generator office --out "$work/no_such_dir/a.png"
+refused "world: --out a folder" "expected a file to write, found a folder" "$dsmcl" world --generator office --out "$w"
+refused "map: --out into a missing folder" "no_such_dir/m.yaml: cannot write: its folder does not exist" \
+  "$dsmcl" map --log "$w/none.log" --out "$work/no_such_dir/m.yaml"
+refused "plot: --out into a missing folder" "no_such_dir/p.png: cannot write: its folder does not exist" \
+  "$dsmcl" plot "$w" --out "$work/no_such_dir/p.png"
 
 # --- map_server YAML + image --------------------------------------------------
 m="$work/m"; mkdir -p "$m"
