@@ -8,6 +8,8 @@
 // compared with the corrected poses.
 #include <gtest/gtest.h>
 
+#include "shared_data.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -86,7 +88,7 @@ std::shared_ptr<const world::OccupancyGrid> map_from_corrected_poses(const std::
 
 TEST(IntelLab, DefaultsTrackTheScansOnAnEndPointMap) {
   const std::string path = std::string(DSMCL_SHARED_DIR) + "/data/real/intel_lab/intel-corrected.log";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  DSMCL_REQUIRE_SHARED_FILE(path);
   const std::vector<IntelScan> scans = read_intel_log(path);
   ASSERT_EQ(scans.size(), 910u);
   Mcl mcl(MclConfig{}, map_from_corrected_poses(scans), 1);

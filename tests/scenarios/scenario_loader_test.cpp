@@ -1,6 +1,8 @@
 #include "scenarios/scenario.h"
 
 #include <gtest/gtest.h>
+
+#include "shared_data.h"
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -156,7 +158,7 @@ TEST(ScenarioLoader, ErrorsNameFileLineAndKey) {
 
 TEST(ScenarioLoader, MapServerWorld) {
   const std::string map = std::string(DSMCL_SHARED_DIR) + "/data/real/uob_lgfloor/lgfloor.yaml";
-  if (!fs::exists(map)) GTEST_SKIP() << "no shared data";
+  DSMCL_REQUIRE_SHARED_FILE(map);
   const auto s = load_scenario(
       write_scenario("map.yaml", "name: uob\nworld: {map: " + map +
                                      "}\nrobot: {start: [13.0, 13.0, 0]}\nlocalizers: [{name: a}]\n")

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "shared_data.h"
+
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -29,8 +31,8 @@ std::string damaged(std::string bytes, std::mt19937_64& rng, int changes) {
 }
 
 TEST(Robustness, DamagedCarmenLinesAreSkippedOrFatal) {
+  DSMCL_REQUIRE_SHARED_FILE(logs_test::shared_data("intel_lab/intel-corrected.log"));
   std::ifstream in(logs_test::shared_data("intel_lab/intel-corrected.log"));
-  if (!in) GTEST_SKIP() << "shared data not present";
   std::string head, line;
   for (int i = 0; i < 400 && std::getline(in, line); ++i) head += line + "\n";
   const logs_test::TempDir dir;

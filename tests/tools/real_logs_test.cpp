@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "shared_data.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -69,7 +71,7 @@ class IntelLab : public ::testing::Test {
     dsmcl("map --log " + kIntelLog + " --out " + map_);
   }
   void SetUp() override {
-    if (!fs::exists(kIntelLog)) GTEST_SKIP() << "no " << kIntelLog;
+    DSMCL_REQUIRE_SHARED_FILE(kIntelLog);
   }
   static fs::path replay(const std::string& init, int seed, const std::string& tag = "", const std::string& extra = "") {
     const fs::path out = work_dir() / ("intel_" + init + tag + "_" + std::to_string(seed));
@@ -146,7 +148,7 @@ constexpr double kUobLogSeconds = 163.0;
 // less what 15 s of an unconverged start can cost (as the dense_laser guard
 // below): 0.80 * (1 - 15/163).
 TEST(UobLgfloor, TheDefaultsConvergeWithin15sThenBeamsFitTheMap) {
-  if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
+  DSMCL_REQUIRE_SHARED_FILE(kUobBag);
   constexpr double kTarget = 0.80;
   constexpr double kConvergedBy = 15.0;
   for (int seed = 1; seed <= 10; ++seed) {
@@ -174,7 +176,7 @@ TEST(UobLgfloor, TheDefaultsConvergeWithin15sThenBeamsFitTheMap) {
 // default translation noise alpha3 0.1 lost them at 125-145 s, 79.3-79.5%):
 // they guard the file's alpha3 0.03.
 TEST(UobLgfloor, DenseLaserRegressionGuardOnItsTuningBag) {
-  if (!fs::exists(kUobBag)) GTEST_SKIP() << "no " << kUobBag;
+  DSMCL_REQUIRE_SHARED_FILE(kUobBag);
   const std::string localizer = std::string(DSMCL_SOURCE_DIR) + "/scenarios/localizers/dense_laser.yaml";
   constexpr double kTarget = 0.80;
   constexpr double kConvergedBy = 15.0;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "shared_data.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -39,7 +41,7 @@ TEST(MapServer, RoundTripKeepsEveryCell) {
 
 TEST(MapServer, ReadsTheUobFloorMap) {
   const std::string path = std::string(DSMCL_SHARED_DIR) + "/data/real/uob_lgfloor/lgfloor.yaml";
-  if (!fs::exists(path)) GTEST_SKIP() << "shared data not present: " << path;
+  DSMCL_REQUIRE_SHARED_FILE(path);
   const OccupancyGrid g = world::load_map_server(path);
   EXPECT_DOUBLE_EQ(g.resolution(), 0.05);
   EXPECT_GT(g.width(), 100);
