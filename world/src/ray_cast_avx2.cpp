@@ -17,8 +17,14 @@ namespace world::ray_cast_simd {
 // in four-lane vectors. Every lane's state is a double, col, row and ray
 // index too (exact integers), so one compare mask serves every field and
 // one permutation table does AVX-512's expand and compress.
+// GCC takes the target for the whole block; clang wants it on each function
+// (lambdas included), which its attribute pragma does.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 namespace {
 
 // A Ray's state, four lanes; masks are all-ones lanes of doubles. The
@@ -252,7 +258,11 @@ void cast_block(const float* cells, int w, int h, double res, double inverse_res
 }
 
 }  // namespace
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 
 void cast_block_avx2(const float* cells, int w, int h, double res, double inverse_res, const RayCaster::Origin* origins,
                      std::size_t n, const RayCaster::Direction& d, double t_limit, std::optional<double>* out) {

@@ -19,11 +19,17 @@ namespace {
 // the cell step and keeping the one its lane takes, so no branch depends on
 // the map. With -ffp-contract=off these are the scalar Ray's operations in
 // vector form (IEEE add, mul, floor), so every range has the same bits.
+// GCC takes the target for the whole block; clang wants it on each function
+// (lambdas included), which its attribute pragma does.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512vl,avx512dq"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512vl,avx512dq")
 // GCC 12's own _mm512_undefined_pd trips this (GCC bug 105593).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 // A Ray's state, eight lanes; `ray` indexes origins and out.
 struct RayLanes {
@@ -200,8 +206,12 @@ void cast_block_avx512(const float* cells, int w, int h, double res, double inve
   flush();
 }
 
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC diagnostic pop
 #pragma GCC pop_options
+#endif
 
 }  // namespace world::ray_cast_simd
 
