@@ -184,6 +184,7 @@ Command calibrate_command() {
   Command c("calibrate",
             "Calibrate the cameras from the robot: a scenario's calibration drive, or a log's CAMDET lines",
             [o] { return run_calibrate_command(*o); });
+  c.example("dsmcl calibrate scenarios/office_cameras.yaml --out calibration.yaml");
   c.option("scenario", o->scenario, "Scenario YAML (or use --log)");
   c.option("--log", o->log, "CARMEN log with CAMDET lines and reference poses (TRUEPOS)");
   c.option("--out", o->out, "Calibration YAML to write").required();

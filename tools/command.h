@@ -60,6 +60,14 @@ class Command {
     options_.back().show_default = true;
     return *this;
   }
+  // One command line that works as written from the project's folder
+  // (with ../shared beside it), shown at the end of --help and run by
+  // tests/tools/help_examples_test.sh.
+  Command& example(std::string line) {
+    example_ = std::move(line);
+    return *this;
+  }
+  const std::string& example() const { return example_; }
 
   const std::string& name() const { return name_; }
   const std::string& help() const { return help_; }
@@ -71,6 +79,7 @@ class Command {
   std::string help_;
   std::function<int()> run_;
   std::vector<Option> options_;
+  std::string example_;
 };
 
 }  // namespace tools

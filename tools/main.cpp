@@ -20,6 +20,7 @@ namespace {
 
 CLI::App* add_command(CLI::App& app, const tools::Command& command) {
   CLI::App* sub = app.add_subcommand(command.name(), command.help());
+  if (!command.example().empty()) sub->footer("Example (from the project's folder):\n  " + command.example());
   for (const tools::Command::Option& o : command.options()) {
     std::visit(
         [&](auto* target) {

@@ -99,6 +99,7 @@ Command plot_command() {
   auto o = std::make_shared<PlotCommandOptions>();
   Command c("plot", "Merge sweep or run folders into an error-against-time figure (mean, 95% band) and a table",
             [o] { return run_plot_command(*o); });
+  c.example("dsmcl plot sweeps/tracking --out tracking.png");
   c.option("folders", o->inputs, "Sweep folders (with sweep.json) or run folders (with summary.json)").required();
   c.option("--out", o->out, "Figure: FILE.png or FILE.pdf; the table goes beside it as FILE.csv and FILE.md").required();
   c.option("--metric", o->metric, "error (of the estimate), sample_error (the paper's: mean over all samples) or particles")

@@ -147,6 +147,7 @@ Command replay_command() {
   auto o = std::make_shared<ReplayCommandOptions>();
   Command c("replay", "Run a localizer on a real log (CARMEN or ROS 1 bag) against a map",
             [o] { return run_replay_command(*o); });
+  c.example("dsmcl replay --log ../shared/data/real/intel_lab/intel-corrected.log --map intel.yaml --init first --out runs/intel");
   c.option("--log", o->log, "CARMEN log, or ROS 1 bag (.bag)").required();
   c.option("--map", o->map, "map_server map YAML").required();
   c.option("--localizer", o->localizer, "YAML with the keys of one scenario localizer");

@@ -153,6 +153,7 @@ int run_render_command(const RenderCommandOptions& o) {
 Command run_command() {
   auto o = std::make_shared<RunCommandOptions>();
   Command c("run", "Run a scenario headless and write its run folder", [o] { return run_run_command(*o); });
+  c.example("dsmcl run scenarios/office_tracking.yaml --set duration=20 --out runs/tracking");
   c.option("scenario", o->scenario, "Scenario YAML").required();
   c.option("--out", o->out_dir, "Run folder (default runs/<name>_seed<seed>)");
   c.option("--seed", o->seed, "Replace the scenario's seed");
@@ -170,6 +171,7 @@ Command render_command() {
   auto o = std::make_shared<RenderCommandOptions>();
   Command c("render", "Write belief snapshots (and camera frames) at given times",
             [o] { return run_render_command(*o); });
+  c.example("dsmcl render scenarios/office_cameras.yaml --at 12,30 --out render/office_cameras");
   c.option("scenario", o->scenario, "Scenario YAML").required();
   c.option("--at", o->at, "Times in seconds, comma separated: 5,10,30").required();
   c.option("--out", o->out_dir, "Output folder").required();

@@ -248,6 +248,7 @@ Command sweep_command() {
   auto o = std::make_shared<SweepCommandOptions>();
   Command c("sweep", "Run a scenario over seeds and varied keys, one run folder each, on worker processes",
             [o] { return run_sweep_command(*o); });
+  c.example("dsmcl sweep scenarios/office_tracking.yaml --seeds 1-4 --set duration=20 --out sweeps/tracking");
   c.option("scenario", o->scenario, "Scenario YAML").required();
   c.option("--seeds", o->seeds, "Seeds: 1-20, 1,3,5 or 1-5,10").required();
   c.option("--vary", o->vary, "key.path=v1,v2,...: one condition per value (repeatable: every combination)");

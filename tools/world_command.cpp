@@ -80,6 +80,7 @@ Command world_command() {
   auto o = std::make_shared<WorldCommandOptions>();
   Command c("world", "Draw a world file, a map or a generated world to PNG (bird's-eye)",
             [o] { return run_world_command(*o); });
+  c.example("dsmcl world --generator office --out office.png");
   c.option("--world", o->world_file, "World geometry YAML or map_server map YAML");
   c.option("--generator", o->generator, "Generator: office, corridor, symmetric_corridor");
   c.option("--param", o->params, "Generator parameter key=value (repeatable)");

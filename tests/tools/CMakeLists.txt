@@ -10,6 +10,12 @@ add_test(NAME dsmcl_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<T
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
 set_tests_properties(dsmcl_cli PROPERTIES TIMEOUT ${DSMCL_SCRIPT_TIMEOUT})
 
+# Every command's --help example, run as written (issue 31; about 35 s: a
+# sweep, a calibration drive and the Intel log's replay among them).
+add_test(NAME dsmcl_help_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help_examples_test.sh $<TARGET_FILE:dsmcl>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/help_examples_work)
+set_tests_properties(dsmcl_help_examples PROPERTIES TIMEOUT ${DSMCL_RUN_TEST_TIMEOUT} SKIP_RETURN_CODE 77 LABELS slow)
+
 # Issue 6's figures on the shipped real logs, through the dsmcl binary (~50 s).
 add_executable(real_logs_tests real_logs_test.cpp)
 target_compile_definitions(real_logs_tests PRIVATE DSMCL_BINARY="$<TARGET_FILE:dsmcl>")
