@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -222,15 +223,15 @@ int run_sweep_command(const SweepCommandOptions& o) {
     po.tick_s = 1.0;
     po.on_tick();
   }
-  bool interrupted = false;
-  experiments::run_jobs(jobs, po, &interrupted);
+  int stop_signal = 0;
+  experiments::run_jobs(jobs, po, &stop_signal);
   if (tty) std::fprintf(stderr, "\n");
 
   const std::size_t complete = skipped + finished - failed;
-  if (interrupted) {
-    std::fprintf(stderr, "sweep: interrupted with %zu of %zu runs complete: the same command resumes it\n",
-                 complete, total);
-    return 130;
+  if (stop_signal) {
+    std::fprintf(stderr, "sweep: interrupted by %s with %zu of %zu runs complete: the same command resumes it\n",
+                 stop_signal == SIGTERM ? "SIGTERM" : "SIGINT", complete, total);
+    return 128 + stop_signal;  // 130 for SIGINT, 143 for SIGTERM, as run and replay
   }
   if (failed) {
     std::fprintf(stderr, "sweep: %zu of %zu runs failed (their logs are named above): the same command retries them\n",

@@ -433,9 +433,9 @@ TEST_F(Workers, SigtermStopsStartingAndEndsTheRunning) {
   o.on_tick = [&] {
     if (!raised) raised = true, std::raise(SIGTERM);  // as a batch system's time limit would
   };
-  bool interrupted = false;
-  const auto r = ex::run_jobs({sh("sleep 20", dir_ / "1.log"), sh("exit 0", dir_ / "2.log")}, o, &interrupted);
-  EXPECT_TRUE(interrupted);
+  int stop_signal = 0;
+  const auto r = ex::run_jobs({sh("sleep 20", dir_ / "1.log"), sh("exit 0", dir_ / "2.log")}, o, &stop_signal);
+  EXPECT_EQ(stop_signal, SIGTERM);
   EXPECT_TRUE(r[0].started);
   EXPECT_EQ(r[0].exit_code, 128 + SIGTERM);
   EXPECT_FALSE(r[1].started);

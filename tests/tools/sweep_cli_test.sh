@@ -108,7 +108,7 @@ kill -TERM $sweep_pid
 wait $sweep_pid
 code=$?
 before=$(count_complete C)
-[ $code -eq 130 ] && grep -q "interrupted" C.err && ! grep -q FAILED C.err && [ "$before" -ge 1 ] && [ "$before" -lt 3 ] \
+[ $code -eq 143 ] && grep -q "interrupted by SIGTERM" C.err && ! grep -q FAILED C.err && [ "$before" -ge 1 ] && [ "$before" -lt 3 ] \
   && ok "SIGTERM stops the sweep ($before of 3 complete)" || bad "interrupt: exit $code, $before complete: $(cat C.err)"
 expect_code 0 "the same command resumes it" "$dsmcl" sweep "$scen" --seeds 1-3 --set duration=3 \
   --set localizers.0.max_particles=3000 --jobs 2 --out C

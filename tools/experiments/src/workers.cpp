@@ -22,9 +22,12 @@ namespace experiments {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
-void on_stop_signal(int) { g_stop = 1; }
+void on_stop_signal(int sig) {
+  if (!g_stop) g_stop = sig;  // the first signal names the exit code (128 + it)
+}
 
-// SIGINT and SIGTERM set g_stop while this lives; the old handlers come back after.
+// SIGINT and SIGTERM set g_stop (to the first one) while this lives; the old
+// handlers come back after.
 class StopSignals {
  public:
   StopSignals() {
@@ -78,7 +81,7 @@ int exit_code_of(int status) {
 
 }  // namespace
 
-std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, const PoolOptions& o, bool* interrupted) {
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, const PoolOptions& o, int* stop_signal) {
   using clock = std::chrono::steady_clock;
   struct Running {
     std::size_t job;
@@ -138,7 +141,7 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, const PoolOptions&
     }
     if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  if (interrupted) *interrupted = g_stop != 0;
+  if (stop_signal) *stop_signal = static_cast<int>(g_stop);
   return results;
 }
 

@@ -34,9 +34,10 @@ struct PoolOptions {
 
 // Runs every job; returns their results in job order. SIGINT or SIGTERM to
 // this process stops it starting new jobs and passes SIGTERM on to the
-// running children; `interrupted` then says so (jobs never started have
-// started == false). The signal handlers are restored on return.
-std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, const PoolOptions& options, bool* interrupted = nullptr);
+// running children; `stop_signal` then says which came first (SIGINT or
+// SIGTERM; 0 when none did; jobs never started have started == false). The
+// signal handlers are restored on return.
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, const PoolOptions& options, int* stop_signal = nullptr);
 
 // Runs argv (argv[0] looked up in PATH) to its end with stdin from
 // /dev/null; its stdout and stderr into *output. Returns its exit code
