@@ -84,7 +84,10 @@ int run_plot_command(const PlotCommandOptions& options);
 Command plot_command();
 
 struct ReplayCommandOptions {
-  std::string log;        // CARMEN log or ROS 1 bag (.bag)
+  std::string log;        // CARMEN log, ROS 1 bag (.bag), ROS 2 bag (.mcap, .db3, folder): --log or positional
+  std::string log_positional;
+  std::vector<std::string> topics;       // role=name: scan, odom, reference (the bag players' *_topic options)
+  bool list = false;                     // print the bag's topics and stop
   std::string map;        // map_server YAML
   std::string localizer;  // YAML: the keys of one scenario localizers entry (optional)
   std::string init;       // global | first | x,y,theta; empty: the localizer file's init, else global

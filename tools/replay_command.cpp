@@ -1,5 +1,5 @@
 // `dsmcl replay`: the localizers of the simulator runs, unchanged, on a real
-// log (CARMEN text log or ROS 1 bag) against a map_server map: the flags
+// log (CARMEN text log, ROS 1 or ROS 2 bag) against a map_server map: the flags
 // become a scenario with a log source (scenarios::log_scenario), run by the
 // same loop as `dsmcl run`.
 
@@ -18,6 +18,7 @@
 #include "scenarios/overrides.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
+#include "sim/logs/bag_info.h"
 #include "world/input_error.h"
 #include "world/yaml_reader.h"
 
@@ -36,6 +37,21 @@ world::YamlNode options_node(const std::vector<std::string>& kvs) {
     text += kv.substr(0, eq) + ": " + kv.substr(eq + 1) + "\n";
   }
   return world::YamlNode::load_string(text.empty() ? "{}" : text, "--log-option");
+}
+
+// --topic role=name as the bag players' option of that role.
+std::vector<std::string> topic_options(const std::vector<std::string>& topics) {
+  static const std::map<std::string, std::string> kRoles = {
+      {"scan", "scan_topic"}, {"odom", "odometry_topic"}, {"reference", "reference_topic"}};
+  std::vector<std::string> out;
+  for (const auto& kv : topics) {
+    const auto eq = kv.find('=');
+    const auto role = eq == std::string::npos ? kRoles.end() : kRoles.find(kv.substr(0, eq));
+    if (role == kRoles.end() || eq + 1 == kv.size())
+      throw world::InputError("--topic", 0, kv, "expected scan=NAME, odom=NAME or reference=NAME");
+    out.push_back(role->second + "=\"" + kv.substr(eq + 1) + "\"");
+  }
+  return out;
 }
 
 // --init TEXT: global | first | x,y,theta (the init block of a file is
@@ -80,7 +96,19 @@ std::string opt_text(const std::optional<double>& v, const char* fmt) {
 
 }  // namespace
 
-int run_replay_command(const ReplayCommandOptions& o) {
+int run_replay_command(const ReplayCommandOptions& given) {
+  ReplayCommandOptions o = given;
+  if (!o.log_positional.empty() && !o.log.empty())
+    throw world::InputError("dsmcl replay", 0, "", "expected the log once: as --log FILE or as the argument");
+  if (o.log.empty()) o.log = o.log_positional;
+  if (o.log.empty()) throw world::InputError("dsmcl replay", 0, "", "expected a log: --log FILE (or the argument)");
+  if (o.list) {
+    std::fputs(sim::bag_info(o.log).c_str(), stdout);
+    return 0;
+  }
+  if (o.map.empty()) throw world::InputError("dsmcl replay", 0, "", "expected --map FILE (only --list goes without)");
+  if (o.out_dir.empty()) throw world::InputError("dsmcl replay", 0, "", "expected --out DIR (only --list goes without)");
+  for (const std::string& t : topic_options(o.topics)) o.log_options.push_back(t);
   // The localizer: one entry of a scenario's localizers list, with --set overrides.
   YAML::Node tree = o.localizer.empty() ? YAML::Node(YAML::NodeType::Map) : world::YamlNode::load_file(o.localizer).raw();
   std::vector<scenarios::Override> overrides;
@@ -145,20 +173,26 @@ int run_replay_command(const ReplayCommandOptions& o) {
 
 Command replay_command() {
   auto o = std::make_shared<ReplayCommandOptions>();
-  Command c("replay", "Run a localizer on a real log (CARMEN or ROS 1 bag) against a map",
+  Command c("replay", "Run a localizer on a real log (CARMEN, ROS 1 or ROS 2 bag) against a map",
             [o] { return run_replay_command(*o); });
-  c.option("--log", o->log, "CARMEN log, or ROS 1 bag (.bag)").required();
-  c.option("--map", o->map, "map_server map YAML").required();
+  c.option("log", o->log_positional, "The log, as --log");
+  c.option("--log", o->log, "CARMEN log, ROS 1 bag (.bag), or ROS 2 bag (.mcap, .db3, a folder with metadata.yaml)");
+  c.flag("--list", o->list, "Print the bag's topics, types, counts and rates (as ros2 bag info) and stop");
+  c.option("--topic", o->topics,
+           "A bag's topic of a role, role=NAME: scan, odom, reference (needed when a ROS 2 bag has several of a type; "
+           "repeatable)");
+  c.option("--map", o->map, "map_server map YAML (required but with --list)");
   c.option("--localizer", o->localizer, "YAML with the keys of one scenario localizer");
   c.option("--init", o->init,
            "global, first (the log's first reference pose) or x,y,theta; replaces the localizer file's init "
            "(default: that, else global)");
-  c.option("--out", o->out_dir, "Run folder").required();
+  c.option("--out", o->out_dir, "Run folder (required but with --list)");
   c.option("--seed", o->seed, "Random seed (default 1)");
   c.option("--set", o->sets, "Override a localizer key: key.path=value (repeatable)");
   c.option("--log-option", o->log_options,
            "Log player option key=value (CARMEN: beam_angles, range_max, range_min, corrected_log, "
-           "corrupt_lines; bag: scan_topic, odometry, odometry_topic, odom_frame, base_frame, interpolate_odometry; "
+           "corrupt_lines; bags: scan_topic, odometry, odometry_topic, reference_topic, odom_frame, base_frame, "
+           "interpolate_odometry; "
            "both: odometry_faults={sign_flips: {count: 20, duration: [1, 7]}}, drawn from --seed)");
   c.option("--snapshot-interval", o->snapshot_interval, "Seconds of log time between snapshots");
   c.option("--calibration", o->calibration,

@@ -14,6 +14,9 @@ namespace {
 
 bool is_bag(const std::string& path) { return fs::path(path).extension() == ".bag"; }
 
+// ROS 1 or ROS 2: neither has camera lines.
+bool is_any_bag(const std::string& path) { return is_bag(path) || sim::Ros2Bag::is_ros2_bag(path); }
+
 // The filter starts at the first measurement and applies all odometry from
 // there, so it starts at the first reference pose moved back by the
 // odometry before it: the Intel log drives 0.6 m before its first scan (and
@@ -51,7 +54,8 @@ OpenedLog open_with(const std::string& log, Options options, std::uint64_t seed,
   return out;
 }
 
-std::map<std::string, double> bag_counters(const sim::RosBagPlayer& p) {
+template <class Player>
+std::map<std::string, double> bag_counters(const Player& p) {
   return {{"log_reordered_measurements", static_cast<double>(p.stats().reordered)},
           {"log_record_time_steps_back", static_cast<double>(p.stats().record_time_steps_back)},
           {"log_odometry_interpolated", static_cast<double>(p.stats().odometry_interpolated)}};
@@ -66,7 +70,9 @@ std::map<std::string, double> carmen_counters(const sim::CarmenLogPlayer& p) {
 
 OpenedLog open_player(const LogSourceSpec& spec, std::uint64_t seed) {
   if (const auto* bag = std::get_if<sim::RosBagOptions>(&spec.player))
-    return open_with<sim::RosBagPlayer>(spec.log, *bag, seed, bag_counters);
+    return open_with<sim::RosBagPlayer>(spec.log, *bag, seed, bag_counters<sim::RosBagPlayer>);
+  if (const auto* bag = std::get_if<sim::Ros2BagOptions>(&spec.player))
+    return open_with<sim::Ros2BagPlayer>(spec.log, *bag, seed, bag_counters<sim::Ros2BagPlayer>);
   return open_with<sim::CarmenLogPlayer>(spec.log, std::get<sim::CarmenLogOptions>(spec.player), seed,
                                          carmen_counters);
 }
@@ -79,11 +85,12 @@ LogSourceSpec make_log_source(const std::string& log, const std::string& map, co
   spec.log = log;
   spec.map = map;
   spec.calibration = calibration;
+  if (is_any_bag(log) && !calibration.empty())
+    throw world::InputError(calibration, 0, "", "camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
   if (is_bag(log)) {
-    if (!calibration.empty())
-      throw world::InputError(calibration, 0, "",
-                              "camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
     spec.player = sim::load_ros_bag_options(options);
+  } else if (sim::Ros2Bag::is_ros2_bag(log)) {
+    spec.player = sim::load_ros2_bag_options(options);
   } else {
     spec.player = sim::load_carmen_log_options(options);
   }
@@ -97,13 +104,15 @@ LogSourceSpec parse_log_source(const world::YamlNode& node) {
   // Checked here, so the error names this file's line and key.
   const std::string log_path = log.resolve_path(log.as_string());
   try {
-    world::check_input_file(log_path, "a CARMEN log or a ROS 1 bag (.bag)");
+    // A ROS 2 bag may be a folder (metadata.yaml and its files).
+    if (!sim::Ros2Bag::is_ros2_bag(log_path) || !fs::is_directory(log_path))
+      world::check_input_file(log_path, "a CARMEN log, a ROS 1 bag (.bag) or a ROS 2 bag (.mcap, .db3, a bag folder)");
   } catch (const world::InputError& e) {
     log.fail(e.what());
   }
   const std::string calibration =
       node.has("calibration") ? node["calibration"].resolve_path(node["calibration"].as_string()) : "";
-  if (!calibration.empty() && is_bag(log_path))
+  if (!calibration.empty() && is_any_bag(log_path))
     node["calibration"].fail("camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
   const world::YamlNode options =
       node.has("options") ? node["options"] : world::YamlNode::load_string("{}", node.file());

@@ -1,7 +1,7 @@
 #pragma once
 // A run over a recorded log is a scenario whose source is the log (its
 // `source:` section; `dsmcl replay` builds the same from its flags): the
-// log's player (CARMEN text log or ROS 1 bag) takes the simulator's place,
+// log's player (CARMEN text log, ROS 1 or ROS 2 bag) takes the simulator's place,
 // the localizers run against a map_server map, and the log's camera lines
 // go through the cameras of a calibration file. Nothing after the source
 // knows which one it has (DESIGN.md).
@@ -16,6 +16,7 @@
 
 #include "cameras/calibration_file.h"
 #include "sim/logs/carmen_log.h"
+#include "sim/logs/ros2_bag_player.h"
 #include "sim/logs/ros_bag_player.h"
 #include "sim/source.h"
 #include "world/measurements.h"
@@ -29,11 +30,11 @@ namespace scenarios {
 struct Scenario;
 
 struct LogSourceSpec {
-  std::string log;  // CARMEN log, or ROS 1 bag (.bag)
+  std::string log;  // CARMEN log, ROS 1 bag (.bag), or ROS 2 bag (.mcap, .db3, a folder with metadata.yaml)
   std::string map;  // the map_server YAML the localizers use
-  // The player's options (sim::load_carmen_log_options, sim::load_ros_bag_options),
-  // the odometry faults' seed still to be set from the run's.
-  std::variant<sim::CarmenLogOptions, sim::RosBagOptions> player;
+  // The player's options (sim::load_carmen_log_options, load_ros_bag_options,
+  // load_ros2_bag_options), the odometry faults' seed still to be set from the run's.
+  std::variant<sim::CarmenLogOptions, sim::RosBagOptions, sim::Ros2BagOptions> player;
   // The cameras of the log's CAMDET / CAMNODET lines (dsmcl calibrate); empty: none.
   std::string calibration;
 };

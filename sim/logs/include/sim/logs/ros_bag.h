@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/logs/decompress.h"
+
 namespace sim {
 
 struct RosBagConnection {
@@ -55,14 +57,5 @@ class RosBag {
   RosBagChunkCounts chunks_;
   friend class RosBagParser;
 };
-
-// Chunk decompression, exposed for tests. `expected_size` is the chunk
-// header's uncompressed size; a different result is an error. `where` names
-// the chunk in the world::InputError message.
-std::string decompress_bz2(const std::string& compressed, std::size_t expected_size, const std::string& file,
-                           const std::string& where);
-// LZ4 frame format (what rosbag's roslz4 writes).
-std::string decompress_lz4(const std::string& compressed, std::size_t expected_size, const std::string& file,
-                           const std::string& where);
 
 }  // namespace sim

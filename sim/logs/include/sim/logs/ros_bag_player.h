@@ -1,8 +1,10 @@
 #pragma once
 // The ROS 1 bag player: sensor_msgs/LaserScan on one topic, odometry from a
-// nav_msgs/Odometry topic or from /tf (odom -> base_link), and the laser's
+// nav_msgs/Odometry topic or from /tf (odom -> base_link), the laser's
 // mounting pose from /tf (base_link -> the scans' frame) when the bag has it,
-// replayed as world:: measurements ordered by their header stamps.
+// reference poses from a PoseStamped topic when asked, replayed as world::
+// measurements ordered by their header stamps (the rules: bag_stream.h,
+// shared with the ROS 2 player, ros2_bag_player.h).
 
 #include <cstddef>
 #include <cstdint>
@@ -27,6 +29,9 @@ struct RosBagOptions {
   std::string scan_topic = "/base_scan";
   RosOdometrySource odometry = RosOdometrySource::kAuto;
   std::string odometry_topic = "/odom";
+  // geometry_msgs/PoseStamped or PoseWithCovarianceStamped as world::GroundTruth;
+  // empty: none (ROS 2: the bag's one topic of those types, if any).
+  std::string reference_topic;
   // tf frame names, matched with or without tf 1's leading '/'.
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
@@ -41,15 +46,16 @@ struct RosBagOptions {
 };
 
 // Strict YAML: keys scan_topic, odometry (auto | topic | tf), odometry_topic,
-// odom_frame, base_frame, interpolate_odometry (bool), odometry_faults
-// (parse_odometry_faults).
-RosBagOptions load_ros_bag_options(const world::YamlNode& node);
+// reference_topic, odom_frame, base_frame, interpolate_odometry (bool),
+// odometry_faults (parse_odometry_faults); keys not given keep `defaults`'.
+RosBagOptions load_ros_bag_options(const world::YamlNode& node, const RosBagOptions& defaults = {});
 
 struct RosBagStats {
   std::size_t scans = 0;              // LaserScan messages on scan_topic
   std::size_t odometry = 0;           // odometry readings from the bag
   std::size_t odometry_interpolated = 0;  // readings added at scan stamps (interpolate_odometry)
   std::size_t tf_messages = 0;        // messages on /tf and /tf_static
+  std::size_t reference_poses = 0;    // PoseStamped messages on reference_topic
   bool laser_offset_from_tf = false;  // false: the laser sits at base_frame's origin
   std::size_t record_time_steps_back = 0;  // messages received before the one before them
   std::size_t reordered = 0;               // measurements whose header stamp is older than one before it in the file
@@ -81,12 +87,6 @@ class RosBagPlayer : public MeasurementSource {
   void rewind() { cursor_ = 0; }
 
  private:
-  struct BagFrames {
-    std::string odom, base;  // tf frame names without the leading /
-  };
-  std::vector<world::Measurement> decode(const RosBag& bag, const RosBagOptions& options, const BagFrames& frames,
-                                         bool odometry_topic_used, std::string& scan_frame);
-
   std::string path_, scan_topic_;
   RosBagStats stats_;
   world::Pose2 laser_offset_;

@@ -1,8 +1,10 @@
 #pragma once
-// Decoders for the few ROS 1 message layouts the bag player needs, from the
-// serialized bytes (little-endian; strings and variable arrays prefixed by a
-// uint32 length). Each throws world::InputError when the bytes do not hold
-// exactly one message of that layout.
+// Decoders for the few ROS message layouts the bag players need, from the
+// serialized bytes: ROS 1's serialization (little-endian; strings and
+// variable arrays prefixed by a uint32 length) or ROS 2's CDR (XCDR1, either
+// endianness, after its 4-byte encapsulation header). Each throws
+// world::InputError when the bytes do not hold exactly one message of that
+// layout (CDR: up to 3 bytes of padding may follow).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -42,10 +44,24 @@ struct RosOdometry {
   Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // x, y, z, w
 };
 
+// geometry_msgs/PoseStamped and PoseWithCovarianceStamped (covariance read past)
+struct RosPoseStamped {
+  RosHeader header;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector4d orientation = Eigen::Vector4d(0, 0, 0, 1);  // x, y, z, w
+};
+
+enum class MessageEncoding { kRos1, kCdr };
+
 // `where` (e.g. "message 12 on /base_scan") goes into the error's key.
-RosLaserScan decode_laser_scan(const std::string& data, const std::string& file, const std::string& where);
-std::vector<RosTransform> decode_tf_message(const std::string& data, const std::string& file, const std::string& where);
-RosOdometry decode_odometry(const std::string& data, const std::string& file, const std::string& where);
+RosLaserScan decode_laser_scan(const std::string& data, const std::string& file, const std::string& where,
+                               MessageEncoding encoding = MessageEncoding::kRos1);
+std::vector<RosTransform> decode_tf_message(const std::string& data, const std::string& file, const std::string& where,
+                                            MessageEncoding encoding = MessageEncoding::kRos1);
+RosOdometry decode_odometry(const std::string& data, const std::string& file, const std::string& where,
+                            MessageEncoding encoding = MessageEncoding::kRos1);
+RosPoseStamped decode_pose_stamped(const std::string& data, const std::string& file, const std::string& where,
+                                   bool with_covariance, MessageEncoding encoding = MessageEncoding::kRos1);
 
 // Rotation about z of a quaternion (x, y, z, w), radians in [-pi, pi]:
 // the heading of a 3D orientation projected onto the floor.

@@ -1,0 +1,57 @@
+#include "sim/logs/ros2_bag_player.h"
+
+#include <filesystem>
+
+#include "bag_stream.h"
+#include "world/input_error.h"
+
+namespace sim {
+namespace {
+
+// The types we decode: their topics must hold CDR.
+bool decoded_type(const std::string& type) {
+  return is_ros_type(type, "sensor_msgs", "LaserScan") || is_ros_type(type, "nav_msgs", "Odometry") ||
+         is_ros_type(type, "tf2_msgs", "TFMessage") || is_ros_type(type, "geometry_msgs", "PoseStamped") ||
+         is_ros_type(type, "geometry_msgs", "PoseWithCovarianceStamped");
+}
+
+}  // namespace
+
+Ros2BagPlayer::Ros2BagPlayer(const std::string& path, const Ros2BagOptions& o) : path_(path) {
+  const Ros2Bag bag = Ros2Bag::open(path);
+  for (const Ros2Topic& t : bag.topics())
+    if (decoded_type(t.type) && t.serialization_format != "cdr")
+      throw world::InputError(path, 0, t.name, "CDR messages (serialization format cdr), got '" +
+                                                   t.serialization_format + "'");
+  std::vector<BagMessageRef> refs;
+  refs.reserve(bag.messages().size());
+  for (const Ros2Message& m : bag.messages()) {
+    const Ros2Topic& t = bag.topics()[m.topic];
+    refs.push_back({&t.name, &t.type, &m.data, 1e-9 * static_cast<double>(m.log_time)});
+  }
+  BagStream s = build_bag_stream(refs, MessageEncoding::kCdr, o, path, true);
+  stats_ = s.stats;
+  chunks_ = bag.chunks();
+  laser_offset_ = s.laser_offset;
+  scan_topic_ = s.scan_topic;
+  odometry_topic_ = s.odometry_topic;
+  reference_topic_ = s.reference_topic;
+  stream_ = std::move(s.stream);
+}
+
+std::optional<world::Measurement> Ros2BagPlayer::next() {
+  if (cursor_ >= stream_.size()) return std::nullopt;
+  return stream_[cursor_++];
+}
+
+std::string Ros2BagPlayer::description() const {
+  return "ros2 bag: " + std::filesystem::path(path_).filename().string() + " (" + scan_topic_ + ")";
+}
+
+Ros2BagOptions load_ros2_bag_options(const world::YamlNode& node) {
+  Ros2BagOptions o;
+  static_cast<RosBagOptions&>(o) = load_ros_bag_options(node, o);
+  return o;
+}
+
+}  // namespace sim
