@@ -23,9 +23,11 @@ foreach(dir world localization cameras sim sim_logs scenarios tools)
     add_subdirectory(${dir})
   endif()
 endforeach()
-# The golden-run hashes (the dsmcl command on every shipped scenario and log).
+# The golden-run hashes (the dsmcl command on every shipped scenario and log),
+# and the oracle replays (reference libraries from npm, label node).
 if("tools" IN_LIST DSMCL_COMPONENTS)
   add_subdirectory(golden)
+  add_subdirectory(oracles)
 endif()
 # The fuzz targets on their committed corpus and regressions (fuzz/CMakeLists.txt).
 if("scenarios" IN_LIST DSMCL_COMPONENTS)
