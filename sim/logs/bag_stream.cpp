@@ -122,7 +122,7 @@ class Decoder {
       } else if (!out_.reference_topic.empty() && topic == out_.reference_topic) {
         if (!is_pose_type(*m.type))
           throw world::InputError(path_, 0, topic,
-                                  "a geometry_msgs/PoseStamped or PoseWithCovarianceStamped topic, got " + *m.type);
+                                  "expected a geometry_msgs/PoseStamped or PoseWithCovarianceStamped topic, got " + *m.type);
         const bool covariance = is_ros_type(*m.type, "geometry_msgs", "PoseWithCovarianceStamped");
         const RosPoseStamped p = decode_pose_stamped(*m.data, path_, where, covariance, e_);
         in_order.push_back(world::GroundTruth{p.header.stamp, planar_pose(p.position, p.orientation)});
@@ -220,13 +220,13 @@ BagStream build_bag_stream(const std::vector<BagMessageRef>& messages, MessageEn
                               [](const std::string& t) { return is_ros_type(t, "sensor_msgs", "LaserScan"); },
                               "sensor_msgs/LaserScan", "scan", "scan_topic", path);
   if (out.scan_topic.empty())
-    throw world::InputError(path, 0, "scan_topic", "a sensor_msgs/LaserScan topic, the bag has none");
+    throw world::InputError(path, 0, "scan_topic", "expected a sensor_msgs/LaserScan topic, the bag has none");
   if (o.odometry != RosOdometrySource::kTf)
     out.odometry_topic = pick_topic(messages, o.odometry_topic, by_type,
                                     [](const std::string& t) { return is_ros_type(t, "nav_msgs", "Odometry"); },
                                     "nav_msgs/Odometry", "odom", "odometry_topic", path);
   if (o.odometry == RosOdometrySource::kOdometryTopic && out.odometry_topic.empty())
-    throw world::InputError(path, 0, "odometry_topic", "a nav_msgs/Odometry topic (odometry: topic), the bag has none");
+    throw world::InputError(path, 0, "odometry_topic", "expected a nav_msgs/Odometry topic (odometry: topic), the bag has none");
   // auto: the odometry topic only when it has messages, /tf otherwise.
   if (o.odometry == RosOdometrySource::kAuto &&
       std::none_of(messages.begin(), messages.end(),

@@ -1,4 +1,4 @@
-#include "crc32.h"
+#include "sim/logs/crc32.h"
 
 #include <array>
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "crc32.h"
+#include "sim/logs/crc32.h"
 #include "sim/logs/decompress.h"
 #include "world/input_error.h"
 #include "world/input_file.h"

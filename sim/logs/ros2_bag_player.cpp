@@ -21,7 +21,7 @@ Ros2BagPlayer::Ros2BagPlayer(const std::string& path, const Ros2BagOptions& o) :
   const Ros2Bag bag = Ros2Bag::open(path);
   for (const Ros2Topic& t : bag.topics())
     if (decoded_type(t.type) && t.serialization_format != "cdr")
-      throw world::InputError(path, 0, t.name, "CDR messages (serialization format cdr), got '" +
+      throw world::InputError(path, 0, t.name, "expected CDR messages (serialization format cdr), got '" +
                                                    t.serialization_format + "'");
   std::vector<BagMessageRef> refs;
   refs.reserve(bag.messages().size());

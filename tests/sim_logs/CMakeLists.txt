@@ -4,6 +4,9 @@ add_executable(sim_logs_tests
   intel_log_test.cpp
   camera_detections_test.cpp
   ros_bag_test.cpp
+  mcap_reader_test.cpp
+  cdr_messages_test.cpp
+  ros2_bag_test.cpp
   lgfloor_bag_test.cpp
   log_map_test.cpp
   robustness_test.cpp
@@ -12,10 +15,12 @@ add_executable(sim_logs_tests
 find_package(BZip2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
-# bz2 and lz4 here too: the tests compress handmade chunks.
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+# bz2, lz4, zstd here too: the tests compress handmade chunks (and write a .db3).
 # sim_logs, not sim: these tests link no Box2D and no OSMesa.
-target_link_libraries(sim_logs_tests PRIVATE sim_logs world test_common BZip2::BZip2 PkgConfig::LZ4
-  GTest::gtest_main GTest::gmock)
+target_link_libraries(sim_logs_tests PRIVATE sim_logs world test_common BZip2::BZip2 PkgConfig::LZ4 PkgConfig::ZSTD
+  PkgConfig::SQLITE3 GTest::gtest_main GTest::gmock)
 gtest_discover_tests(sim_logs_tests DISCOVERY_TIMEOUT 60)
 
 # Handmade bags (bag_writer.h) for the dsmcl command's checks, which cannot

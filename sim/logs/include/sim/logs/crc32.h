@@ -1,6 +1,7 @@
 #pragma once
 // CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320: zlib's crc32), the
-// checksum MCAP puts on chunks, the data section and the summary.
+// checksum MCAP puts on chunks, the data section and the summary (public
+// for the tests' handmade files).
 
 #include <cstddef>
 #include <cstdint>
