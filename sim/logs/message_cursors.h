@@ -24,7 +24,9 @@ class CursorBase {
   CursorBase(const std::string& data, const std::string& file, const std::string& where)
       : data_(data), file_(file), where_(where) {}
   [[noreturn]] void fail(const std::string& expected) const {
-    throw world::InputError(file_, 0, where_, "expected " + expected + " (a message of another type or layout?)");
+    throw world::InputError(file_, 0, where_,
+                            "expected " + expected + " (at byte " + std::to_string(pos_) +
+                                " of the message: a message of another type or layout?)");
   }
   std::size_t size() const { return data_.size(); }
 

@@ -111,8 +111,11 @@ void Ros2Bag::add_sqlite(const std::string& file) {
   {
     Statement st;
     if (sqlite3_prepare_v2(db.db, "SELECT id, name, type, serialization_format FROM topics", -1, &st.s, nullptr) !=
-        SQLITE_OK)
+        SQLITE_OK) {
+      // SQLite reads the file only now: another file fails here.
+      if (sqlite3_errcode(db.db) == SQLITE_NOTADB) fail("", "an SQLite3 database (a rosbag2 .db3)");
       fail("topics", "a rosbag2 SQLite3 file with a table topics(id, name, type, serialization_format)");
+    }
     int rc;
     while ((rc = sqlite3_step(st.s)) == SQLITE_ROW) {
       const auto text = [&](int col) {

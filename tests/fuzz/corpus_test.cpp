@@ -20,6 +20,8 @@ int fuzz_scenario(const std::uint8_t* data, std::size_t size);
 int fuzz_map(const std::uint8_t* data, std::size_t size);
 int fuzz_carmen(const std::uint8_t* data, std::size_t size);
 int fuzz_bag(const std::uint8_t* data, std::size_t size);
+int fuzz_mcap(const std::uint8_t* data, std::size_t size);
+int fuzz_cdr(const std::uint8_t* data, std::size_t size);
 int fuzz_run_folder(const std::uint8_t* data, std::size_t size);
 
 namespace {
@@ -58,6 +60,8 @@ TEST(FuzzCorpus, Scenario) { run_all("scenario", fuzz_scenario, 4); }
 TEST(FuzzCorpus, Map) { run_all("map", fuzz_map, 3); }
 TEST(FuzzCorpus, Carmen) { run_all("carmen", fuzz_carmen, 3); }
 TEST(FuzzCorpus, Bag) { run_all("bag", fuzz_bag, 3); }
+TEST(FuzzCorpus, Mcap) { run_all("mcap", fuzz_mcap, 3); }
+TEST(FuzzCorpus, Cdr) { run_all("cdr", fuzz_cdr, 5); }
 TEST(FuzzCorpus, RunFolder) { run_all("run_folder", fuzz_run_folder, 4); }
 
 }  // namespace

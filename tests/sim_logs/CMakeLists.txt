@@ -23,10 +23,10 @@ target_link_libraries(sim_logs_tests PRIVATE sim_logs world test_common BZip2::B
   PkgConfig::SQLITE3 GTest::gtest_main GTest::gmock)
 gtest_discover_tests(sim_logs_tests DISCOVERY_TIMEOUT 60)
 
-# Handmade bags (bag_writer.h) for the dsmcl command's checks, which cannot
+# Handmade bags (bag_writer.h, mcap_writer.h) for the dsmcl command's checks, which cannot
 # write a binary bag from bash (tests/tools/bad_input_test.sh).
 add_executable(write_test_bag write_test_bag.cpp)
-target_link_libraries(write_test_bag PRIVATE BZip2::BZip2 PkgConfig::LZ4)
+target_link_libraries(write_test_bag PRIVATE sim_logs BZip2::BZip2 PkgConfig::LZ4 PkgConfig::ZSTD)
 
 # The layering (sim/logs/README.md): nothing the log-player tests link may
 # bring in the simulator, Box2D, the cameras or OSMesa. Checked when CMake

@@ -246,6 +246,33 @@ refused "bag: clock runs backwards for 5 minutes" \
 refused "bag: clock stalls while the robot drives" \
   "stalled.bag: expected header stamps that advance: scans 1001 to 1011 (in file order) are all stamped 1100.000 s" \
   replay "$l/stalled.bag" --init global
+# --- ROS 2 bags (MCAP, SQLite3, bag folders) -----------------------------------
+for kind in truncated crc chunk-length long-string compression; do "$write_bag" "mcap-$kind" "$l/$kind.mcap"; done
+refused "mcap: truncated in a chunk" "truncated.mcap: 'opcode 0x06 at offset 17984': expected 2712 bytes of record content" \
+  replay "$l/truncated.mcap" --init global
+refused "mcap: a chunk's CRC" "crc.mcap: 'opcode 0x06 at offset 291': expected the chunk's records to match its uncompressed CRC32" \
+  replay "$l/crc.mcap" --init global
+refused "mcap: a chunk length past its record" "chunk-length.mcap: 'opcode 0x06 at offset 291': expected the chunk's records within its record" \
+  replay "$l/chunk-length.mcap" --init global
+refused "mcap: a CDR string longer than its message" \
+  "long-string.mcap: 'message 247 on /scan': expected an array or string length within the message, got 112 (at byte 16" \
+  replay "$l/long-string.mcap" --init global
+refused "mcap: unknown compression" "compression.mcap: 'opcode 0x06 at offset 291': expected chunk compression '' (none), 'zstd' or 'lz4', got 'brotli'" \
+  replay "$l/compression.mcap" --init global
+head -c 100 "$l/crc.mcap" > "$l/head.mcap"
+refused "mcap: only its first 100 bytes" "head.mcap: 'opcode 0x03 at offset 40': expected 55 bytes of record content, only 51 left" replay "$l/head.mcap"
+random_bytes 3000 13 > "$l/random.mcap"
+refused "mcap: random bytes" "random.mcap: expected an MCAP file" replay "$l/random.mcap"
+refused "mcap: --list of a damaged file" "crc.mcap: 'opcode 0x06" "$dsmcl" replay --list "$l/crc.mcap"
+random_bytes 3000 14 > "$l/random.db3"
+refused "db3: not a database" "random.db3: expected an SQLite3 database" replay "$l/random.db3"
+mkdir -p "$l/bag_folder"; printf 'rosbag2_bagfile_information:\n  storage_identifier: rosbag_v2\n  relative_file_paths: [a.db3]\n' > "$l/bag_folder/metadata.yaml"
+refused "bag folder: unknown storage" "metadata.yaml:2: 'rosbag2_bagfile_information.storage_identifier': expected mcap or sqlite3" \
+  replay "$l/bag_folder"
+printf 'rosbag2_bagfile_information:\n  storage_identifier: mcap\n  relative_file_paths: [gone.mcap]\n' > "$l/bag_folder/metadata.yaml"
+refused "bag folder: a file it names is missing" "gone.mcap" replay "$l/bag_folder"
+refused "replay --topic: unknown role" "--topic: 'laser=/scan': expected scan=NAME, odom=NAME or reference=NAME" \
+  replay "$l/crc.mcap" --topic laser=/scan
 
 echo "dsmcl_bad_input: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
