@@ -120,7 +120,9 @@ int run_replay_command(const ReplayCommandOptions& given) {
 
   // A run over a log is a scenario with a log source: the same one a file's `source:` section describes.
   scenarios::LogRunRequest request;
-  request.name = fs::path(o.log).stem().string();
+  fs::path log_path(o.log);
+  if (log_path.filename().empty()) log_path = log_path.parent_path();  // a bag folder given as "run/"
+  request.name = log_path.stem().string();
   request.seed = o.seed.value_or(1);
   request.source = scenarios::make_log_source(o.log, o.map, options_node(o.log_options), o.calibration);
   request.localizer = &localizer;

@@ -45,7 +45,9 @@ std::optional<world::Measurement> Ros2BagPlayer::next() {
 }
 
 std::string Ros2BagPlayer::description() const {
-  return "ros2 bag: " + std::filesystem::path(path_).filename().string() + " (" + scan_topic_ + ")";
+  std::filesystem::path p(path_);
+  if (p.filename().empty()) p = p.parent_path();  // a bag folder given as "run/"
+  return "ros2 bag: " + p.filename().string() + " (" + scan_topic_ + ")";
 }
 
 Ros2BagOptions load_ros2_bag_options(const world::YamlNode& node) {

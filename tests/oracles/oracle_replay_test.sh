@@ -7,7 +7,8 @@
 # bag folder whose .db3 Python's sqlite3 module wrote (db3, write_db3.py,
 # its /tf big-endian CDR); our replay of it must give the ROS 1 replay's
 # metrics.csv, trajectory and events.csv byte for byte, and --list its
-# topics and counts. The oracles come from the committed lock file (npm ci).
+# topics and counts; the MCAP also as a scenario's `source: {log: ...}`.
+# The oracles come from the committed lock file (npm ci).
 # Exit 77 (ctest's skip) without the shared log or node; in CI (CI=true)
 # both are failures.
 set -euo pipefail
@@ -57,6 +58,16 @@ args=(--map "$uob/lgfloor.yaml" --init global --seed 2 --quiet)
 for f in metrics.csv trajectory_mcl.tum events.csv; do
   if cmp -s "ros1/$f" "ros2/$f"; then echo "ok: $f identical"; else echo "FAIL: ros2/$f differs from the ROS 1 replay's"; failed=1; fi
 done
+# The same bag as a scenario's source, its topic named through source.options.
+if [ "$kind" = mcap ]; then
+  printf 'name: uob_mcap\nseed: 2\nsource:\n  log: %s\n  map: %s\n  options: {scan_topic: /base_scan}\ninit: {mode: global}\nlocalizers:\n  - name: mcl\n' \
+    "$bag" "$uob/lgfloor.yaml" > uob_mcap.yaml
+  "$dsmcl" run uob_mcap.yaml --out scenario --quiet > scenario.stdout
+  for f in metrics.csv trajectory_mcl.tum events.csv; do
+    if cmp -s "ros1/$f" "scenario/$f"; then echo "ok: scenario source $f identical"
+    else echo "FAIL: scenario/$f (source: {log: $bag}) differs from the ROS 1 replay's"; failed=1; fi
+  done
+fi
 [ "$(tail -n +2 ros2/metrics.csv | wc -l)" -eq 1640 ] || { echo "FAIL: expected 1640 metrics rows"; failed=1; }
 grep -h "scans in" ros1.stdout ros2.stdout
 exit $failed
