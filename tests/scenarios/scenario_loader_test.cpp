@@ -211,3 +211,33 @@ TEST(ScenarioLoader, LogSourceScenario) {
   // `first` needs a log.
   EXPECT_EQ(error_of(std::string(kMinimal) + "init: {mode: first}\n").key(), "init.mode");
 }
+
+// A ROS 2 bag as the source: a .mcap, a .db3 or a bag folder (metadata.yaml),
+// the ROS 2 player's options (topics picked by type unless named).
+TEST(ScenarioLoader, Ros2BagSource) {
+  const fs::path dir = testing_util::scratch_dir("loader_ros2_source");
+  std::ofstream(dir / "m.pgm") << "P2\n2 2\n255\n254 254\n254 254\n";
+  std::ofstream(dir / "m.yaml") << "image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 0\n"
+                                   "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  std::ofstream(dir / "r.mcap") << "\x89MCAP0\r\n";
+  fs::create_directories(dir / "bag");
+  std::ofstream(dir / "bag" / "metadata.yaml") << "rosbag2_bagfile_information: {}\n";
+  const auto source = [&](const std::string& log, const std::string& more) {
+    return "name: t\nsource: {log: " + log + ", map: " + (dir / "m.yaml").string() + more + "}\nlocalizers: [{name: a}]\n";
+  };
+  for (const std::string log : {(dir / "r.mcap").string(), (dir / "bag").string()}) {
+    SCOPED_TRACE(log);
+    const scenarios::Scenario s = load_scenario(write_scenario("r2.yaml", source(log, "")).string());
+    const auto& o = std::get<sim::Ros2BagOptions>(s.log->player);
+    EXPECT_EQ(o.scan_topic, "");  // by type
+    EXPECT_EQ(o.odometry_topic, "");
+  }
+  const scenarios::Scenario named = load_scenario(
+      write_scenario("r2.yaml", source((dir / "r.mcap").string(), ", options: {scan_topic: /front, reference_topic: /gt}"))
+          .string());
+  EXPECT_EQ(std::get<sim::Ros2BagOptions>(named.log->player).scan_topic, "/front");
+  EXPECT_EQ(std::get<sim::Ros2BagOptions>(named.log->player).reference_topic, "/gt");
+  EXPECT_EQ(error_of(source((dir / "r.mcap").string(), ", options: {scan_topics: /x}")).key(), "source.options.scan_topics");
+  EXPECT_EQ(error_of(source((dir / "r.mcap").string(), ", calibration: c.yaml")).key(), "source.calibration");
+  EXPECT_EQ(error_of(source((dir / "none.mcap").string(), "")).key(), "source.log");
+}
