@@ -28,7 +28,7 @@ Command map_command() {
   auto o = std::make_shared<MapCommandOptions>();
   Command c("map", "Build an occupancy map (map_server YAML + PGM) from a log with reference poses",
             [o] { return run_map_command(*o); });
-  c.option("--log", o->log, "CARMEN log with reference poses").required();
+  c.option("--log", o->log, "CARMEN log with reference poses, or ROS 2 bag with a PoseStamped topic").required();
   c.option("--out", o->out_yaml, "Map YAML to write (the PGM goes beside it)").required();
   c.option("--resolution", o->resolution, "Metres per cell").show_default();
   return c;

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "sim/logs/carmen_log.h"
+#include "sim/logs/ros2_bag_player.h"
 #include "world/input_error.h"
 
 namespace sim {
@@ -53,8 +54,11 @@ LogMap map_from_log(const std::string& log, double resolution) {
     throw world::InputError(log, 0, "--log",
                             "a log with reference poses (a corrected CARMEN log or one with TRUEPOS lines); "
                             "a ROS bag has none");
-  const CarmenLogPlayer player(log);
-  const std::vector<world::Measurement>& stream = player.measurements();
+  // A ROS 2 bag's reference poses: its one PoseStamped (or
+  // PoseWithCovarianceStamped) topic.
+  const bool ros2 = Ros2Bag::is_ros2_bag(log);
+  std::vector<world::Measurement> stream =
+      ros2 ? Ros2BagPlayer(log).measurements() : CarmenLogPlayer(log).measurements();
   LogMap out;
   for (const auto& m : stream) {
     out.scans += std::holds_alternative<world::LaserScan>(m);
@@ -63,7 +67,8 @@ LogMap map_from_log(const std::string& log, double resolution) {
   const std::vector<world::PosedScan> posed = scans_at_reference_poses(stream, kMaxReferenceGap);
   if (posed.empty())
     throw world::InputError(log, 0, "--log",
-                            "scans with reference poses (FLASER in a corrected log, or TRUEPOS lines), found " +
+                            std::string(ros2 ? "scans with reference poses (a geometry_msgs/msg/PoseStamped topic), found "
+                                             : "scans with reference poses (FLASER in a corrected log, or TRUEPOS lines), found ") +
                                 std::to_string(out.scans) + " scans and " + std::to_string(out.references) +
                                 " reference poses that do not pair");
   out.posed = posed.size();

@@ -85,7 +85,7 @@ std::size_t Ros2Bag::topic_index(const Ros2Topic& t, const std::string& file) {
 }
 
 void Ros2Bag::add_mcap(const std::string& file) {
-  const McapFile mcap = McapFile::read_file(file);
+  McapFile mcap = McapFile::read_file(file);
   files_.push_back(file);
   chunks_.uncompressed += mcap.chunks().uncompressed;
   chunks_.zstd += mcap.chunks().zstd;
@@ -95,8 +95,9 @@ void Ros2Bag::add_mcap(const std::string& file) {
     const McapSchema* schema = mcap.schema_of(c);
     index[id] = topic_index({c.topic, schema ? schema->name : "", c.message_encoding}, file);
   }
-  messages_.reserve(messages_.size() + mcap.messages().size());
-  for (const McapMessage& m : mcap.messages()) messages_.push_back({index.at(m.channel), m.log_time, m.data});
+  std::vector<McapMessage> messages = mcap.release_messages();
+  messages_.reserve(messages_.size() + messages.size());
+  for (McapMessage& m : messages) messages_.push_back({index.at(m.channel), m.log_time, std::move(m.data)});
 }
 
 void Ros2Bag::add_sqlite(const std::string& file) {

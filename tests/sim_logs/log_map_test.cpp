@@ -5,7 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "cdr_writer.h"
 #include "log_test_files.h"
+#include "mcap_writer.h"
 #include "sim/logs/carmen_log.h"
 #include "world/input_error.h"
 #include "world/map_server.h"
@@ -27,6 +31,28 @@ TEST(LogMap, MapsScansAtInterpolatedTruePoses) {
   EXPECT_TRUE(g.is_occupied({1.025, -2.025}));
   EXPECT_TRUE(g.is_free({1.025, -1.0}));
   EXPECT_EQ(g.count(world::OccupancyGrid::kFree), 41u);  // the robot's cell and 40 below it
+}
+
+// The same from a ROS 2 bag: its PoseStamped topic is the reference.
+TEST(LogMap, MapsARos2BagsScansAtItsReferencePoses) {
+  const logs_test::TempDir dir;
+  const std::vector<mcap_test::Channel> channels = {{1, "/tf", "tf2_msgs/msg/TFMessage"},
+                                                    {2, "/scan", "sensor_msgs/msg/LaserScan"},
+                                                    {3, "/ground_truth", "geometry_msgs/msg/PoseStamped"}};
+  const std::uint64_t s = 1000000000;
+  const std::string bag = dir.write(
+      "t.mcap", mcap_test::make_mcap(channels, {{{1, s, cdr_test::tf_message({{1.0, "odom", "base_link", 0, 0, 0}})},
+                                                 {3, s, cdr_test::pose_stamped(1.0, 0, 0, 0, false)},
+                                                 {2, s + s / 2, cdr_test::laser_scan(1.5, "base_link", {2.025f}, false,
+                                                                                     static_cast<float>(-M_PI / 2))},
+                                                 {1, 2 * s, cdr_test::tf_message({{2.0, "odom", "base_link", 2, 0, 0}})},
+                                                 {3, 2 * s, cdr_test::pose_stamped(2.0, 2.05, 0, 0, false)}}}));
+  const sim::LogMap map = sim::map_from_log(bag, 0.05);
+  EXPECT_EQ(map.posed, 1u);
+  EXPECT_EQ(map.references, 2u);
+  EXPECT_EQ(map.grid.count(world::OccupancyGrid::kOccupied), 1u);
+  EXPECT_TRUE(map.grid.is_occupied({1.025, -2.025}));
+  EXPECT_EQ(map.grid.count(world::OccupancyGrid::kFree), 41u);
 }
 
 // Two scans whose stamps the stamp rule made equal (the second went back in

@@ -28,9 +28,9 @@ struct LogMap {
 };
 
 // The map of a CARMEN log with reference poses (a corrected log, or TRUEPOS
-// lines), `resolution` metres per cell. Throws world::InputError for a ROS
-// bag or a log whose scans pair with no reference pose, a resolution <= 0,
-// and what the player refuses.
+// lines), or of a ROS 2 bag with a PoseStamped topic, `resolution` metres
+// per cell. Throws world::InputError for a ROS 1 bag or a log whose scans
+// pair with no reference pose, a resolution <= 0, and what the player refuses.
 LogMap map_from_log(const std::string& log, double resolution);
 
 }  // namespace sim

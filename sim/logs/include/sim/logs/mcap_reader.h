@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sim {
@@ -61,6 +62,8 @@ class McapFile {
   const std::map<std::uint16_t, McapChannel>& channels() const { return channels_; }
   // In log-time order; messages with the same log time in file order.
   const std::vector<McapMessage>& messages() const { return messages_; }
+  // The messages moved out (their bytes are not copied again); messages() is empty after.
+  std::vector<McapMessage> release_messages() { return std::move(messages_); }
   const McapChunkCounts& chunks() const { return chunks_; }
   bool has_summary() const { return has_summary_; }
   // The schema of a channel; nullptr for schema 0.
