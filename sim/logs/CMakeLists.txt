@@ -21,6 +21,7 @@ add_library(sim_logs
   bag_stream.cpp
   ros_bag_player.cpp
   mcap_reader.cpp
+  mcap_summary.cpp
   ros2_bag.cpp
   ros2_bag_player.cpp
   bag_info.cpp

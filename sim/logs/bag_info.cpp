@@ -3,9 +3,12 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <vector>
 
+#include "sim/logs/mcap_summary.h"
 #include "sim/logs/ros2_bag.h"
 #include "sim/logs/ros_bag.h"
 
@@ -30,20 +33,28 @@ std::string utc(double t) {
   return out;
 }
 
-// `times[i]`: the log time of message i, seconds; `topic_of[i]` its topic.
-std::string format(const std::vector<std::string>& files, std::uintmax_t bytes, const std::string& storage,
-                   std::vector<TopicInfo> topics, const std::vector<double>& times,
-                   const std::vector<std::size_t>& topic_of) {
+// Each topic's messages counted (and their first and last log times) from
+// `times[i]`, the log time of message i, seconds, and `topic_of[i]` its topic.
+void count(std::vector<TopicInfo>& topics, const std::vector<double>& times, const std::vector<std::size_t>& topic_of) {
   for (std::size_t i = 0; i < times.size(); ++i) {
     TopicInfo& t = topics[topic_of[i]];
     if (t.count == 0) t.first = times[i];
     t.last = times[i];
     ++t.count;
   }
+}
+
+std::string format(const std::vector<std::string>& files, std::uintmax_t bytes, const std::string& storage,
+                   const std::vector<TopicInfo>& topics) {
+  std::size_t messages = 0;
+  for (const TopicInfo& t : topics) messages += t.count;
   double start = 0.0, end = 0.0;
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    if (i == 0 || times[i] < start) start = times[i];
-    if (i == 0 || times[i] > end) end = times[i];
+  bool any = false;
+  for (const TopicInfo& t : topics) {
+    if (t.count == 0) continue;
+    start = any ? std::min(start, t.first) : t.first;
+    end = any ? std::max(end, t.last) : t.last;
+    any = true;
   }
   std::string s;
   char line[512];
@@ -54,8 +65,8 @@ std::string format(const std::vector<std::string>& files, std::uintmax_t bytes, 
   std::snprintf(line, sizeof line, "%-19s%.1f MiB\n%-19s%s\n%-19s%.3f s\n", "Bag size:", bytes / 1048576.0,
                 "Storage id:", storage.c_str(), "Duration:", end - start);
   s += line;
-  if (!times.empty()) s += "Start:             " + utc(start) + "\nEnd:               " + utc(end) + "\n";
-  std::snprintf(line, sizeof line, "%-19s%zu\n", "Messages:", times.size());
+  if (any) s += "Start:             " + utc(start) + "\nEnd:               " + utc(end) + "\n";
+  std::snprintf(line, sizeof line, "%-19s%zu\n", "Messages:", messages);
   s += line;
   for (std::size_t i = 0; i < topics.size(); ++i) {
     const TopicInfo& t = topics[i];
@@ -74,6 +85,18 @@ std::uintmax_t size_of(const std::vector<std::string>& files) {
   std::uintmax_t n = 0;
   for (const auto& f : files) n += fs::file_size(f);
   return n;
+}
+
+// A bare MCAP file listed from its summary and message indexes, when it has them.
+std::optional<std::string> from_summary(const std::string& path) {
+  if (fs::path(path).extension() != ".mcap" || fs::is_directory(path)) return std::nullopt;
+  const auto summary = read_mcap_summary(path);
+  if (!summary) return std::nullopt;
+  std::vector<TopicInfo> topics;
+  for (const McapTopicSummary& t : *summary)
+    topics.push_back({t.topic, t.type, t.message_encoding, t.count, 1e-9 * static_cast<double>(t.first_time),
+                      1e-9 * static_cast<double>(t.last_time)});
+  return format({path}, size_of({path}), "mcap", topics);
 }
 
 }  // namespace
@@ -95,15 +118,25 @@ std::string bag_info(const std::string& path) {
       times.push_back(m.record_time);
       topic_of.push_back(index.at(bag.connection_of(m).id));
     }
-    return format({path}, size_of({path}), "rosbag v2.0", topics, times, topic_of);
+    count(topics, times, topic_of);
+    return format({path}, size_of({path}), "rosbag v2.0", topics);
   }
+  if (auto listed = from_summary(path)) return *listed;
+  return bag_info_read_whole(path);
+}
+
+std::string bag_info_read_whole(const std::string& path) {
+  std::vector<TopicInfo> topics;
+  std::vector<double> times;
+  std::vector<std::size_t> topic_of;
   const Ros2Bag bag = Ros2Bag::open(path);
   for (const Ros2Topic& t : bag.topics()) topics.push_back({t.name, t.type, t.serialization_format});
   for (const Ros2Message& m : bag.messages()) {
     times.push_back(1e-9 * static_cast<double>(m.log_time));
     topic_of.push_back(m.topic);
   }
-  return format(bag.files(), size_of(bag.files()), bag.storage(), topics, times, topic_of);
+  count(topics, times, topic_of);
+  return format(bag.files(), size_of(bag.files()), bag.storage(), topics);
 }
 
 }  // namespace sim

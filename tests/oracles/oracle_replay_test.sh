@@ -8,7 +8,8 @@
 # bag folder whose .db3 Python's sqlite3 module wrote (db3, write_db3.py,
 # its /tf big-endian CDR); our replay of it must give the ROS 1 replay's
 # metrics.csv, trajectory and events.csv byte for byte, and --list its
-# topics and counts; the MCAP also as a scenario's `source: {log: ...}`.
+# topics and counts (an MCAP: from its summary and message indexes, which
+# @mcap/core wrote); the MCAP also as a scenario's `source: {log: ...}`.
 # The oracles come from the committed lock file (npm ci).
 # Exit 77 (ctest's skip) without the shared log or node; in CI (CI=true)
 # both are failures.

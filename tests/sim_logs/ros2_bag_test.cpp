@@ -8,6 +8,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -18,6 +19,7 @@
 #include "matchers.h"
 #include "mcap_writer.h"
 #include "sim/logs/bag_info.h"
+#include "sim/logs/mcap_summary.h"
 #include "sim/logs/ros2_bag_player.h"
 #include "sim/logs/ros_bag_player.h"
 
@@ -201,6 +203,28 @@ TEST(BagInfo, TopicsTypesCountsRates) {
                               "Serialization Format: cdr\n"));
   EXPECT_THAT(info, HasSubstr("Topic: /tf_static | Type: tf2_msgs/msg/TFMessage | Count: 1 | Rate: - |"));
   EXPECT_THAT(info, HasSubstr("Duration:          3.050 s\n"));  // 99.9 to the last scan at 102.95
+}
+
+// The summary and message indexes list what reading every message does;
+// without them (or with messages outside chunks) the file is read whole.
+TEST(BagInfo, FromTheSummaryAsFromEveryMessage) {
+  const logs_test::TempDir dir;
+  const std::string with = dir.write("with.mcap", drive_mcap());
+  ASSERT_TRUE(sim::read_mcap_summary(with).has_value());
+  EXPECT_EQ(sim::read_mcap_summary(with)->at(2).count, 30u);
+  EXPECT_EQ(sim::bag_info(with), sim::bag_info_read_whole(with));
+  mcap_test::Options o;
+  o.summary = false;
+  const std::string without = dir.write("without.mcap", mcap_test::make_mcap(kChannels, {drive()}, o));
+  EXPECT_FALSE(sim::read_mcap_summary(without).has_value());
+  EXPECT_THAT(sim::bag_info(without), HasSubstr("Messages:          64\n"));
+  // A damaged summary is an error of its own, named by offset.
+  std::string damaged = drive_mcap();
+  std::uint64_t summary_start;
+  std::memcpy(&summary_start, damaged.data() + damaged.size() - 8 - 20, 8);  // the footer's first field
+  damaged[summary_start + 20] ^= 1;
+  EXPECT_THAT(input_error_of([&] { sim::read_mcap_summary(dir.write("d.mcap", damaged)); }),
+              HasSubstr("d.mcap: 'offset " + std::to_string(summary_start) + "': expected the summary's CRC32 to match"));
 }
 
 }  // namespace

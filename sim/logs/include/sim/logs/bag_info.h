@@ -9,7 +9,11 @@
 
 namespace sim {
 
-// Throws world::InputError for a bag that does not read (as the players do).
+// A bare MCAP file with a summary and message indexes is listed from them
+// (mcap_summary.h: no chunk read); anything else is read whole. Throws
+// world::InputError for a bag that does not read (as the players do).
 std::string bag_info(const std::string& path);
+// The same, reading every message (what the summary must agree with).
+std::string bag_info_read_whole(const std::string& path);
 
 }  // namespace sim
