@@ -195,7 +195,7 @@ Command replay_command() {
            "Log player option key=value (CARMEN: beam_angles, range_max, range_min, corrected_log, "
            "corrupt_lines; bags: scan_topic, odometry, odometry_topic, reference_topic, odom_frame, base_frame, "
            "interpolate_odometry; "
-           "both: odometry_faults={sign_flips: {count: 20, duration: [1, 7]}}, drawn from --seed)");
+           "every player: odometry_faults={sign_flips: {count: 20, duration: [1, 7]}}, drawn from --seed)");
   c.option("--snapshot-interval", o->snapshot_interval, "Seconds of log time between snapshots");
   c.option("--calibration", o->calibration,
            "Calibration file (dsmcl calibrate) of the cameras of the log's CAMDET / CAMNODET lines, for a localizer "

@@ -116,6 +116,20 @@ TEST(McapReader, AFlippedByteInTheDataSectionFailsItsCrc) {
               testing::HasSubstr("data section's CRC32"));
 }
 
+// A writer without chunks puts messages straight into the data section.
+TEST(McapReader, MessagesOutsideChunks) {
+  std::string f = "\x89MCAP0\r\n" + record(0x01, str("ros2") + str("t"));
+  f += schema_record(kChannels[0]) + channel_record(kChannels[0]);
+  f += message_record({1, 20, "late"}, 0) + message_record({1, 10, "early"}, 1);
+  f += record(0x0F, Bytes().put(sim::crc32(f.data(), f.size())).str());
+  f += record(0x02, Bytes().put<std::uint64_t>(0).put<std::uint64_t>(0).put<std::uint32_t>(0).str()) + "\x89MCAP0\r\n";
+  const sim::McapFile file = sim::McapFile::read_bytes(f, "t.mcap");
+  ASSERT_EQ(file.messages().size(), 2u);
+  EXPECT_EQ(file.messages()[0].data, "early");
+  EXPECT_EQ(file.messages()[1].sequence, 0u);
+  EXPECT_EQ(file.chunks().uncompressed + file.chunks().zstd + file.chunks().lz4, 0u);
+}
+
 TEST(McapReader, AMessageOnAnUnknownChannel) {
   const std::string e = input_error_of(
       [] { sim::McapFile::read_bytes(make_mcap({kChannels[0]}, {{{1, 1, "a"}, {7, 2, "b"}}}), "t.mcap"); });
