@@ -164,8 +164,8 @@ class McapParser {
         f_.profile_ = r.text();
         f_.library_ = r.text();
         break;
-      case kSchema: schema(r, at); break;
-      case kChannel: channel(r, at); break;
+      case kSchema: schema(r); break;
+      case kChannel: channel(r); break;
       case kMessage: message(r, at); break;
       case kChunk: chunk(r, at); break;
       case kMessageIndex: message_index(r); break;
@@ -188,7 +188,7 @@ class McapParser {
     }
   }
 
-  void schema(Fields& r, const Place& at) {
+  void schema(Fields& r) {
     McapSchema s;
     s.id = r.scalar<std::uint16_t>();
     s.name = r.text();
@@ -198,10 +198,9 @@ class McapParser {
     const auto [it, added] = f_.schemas_.emplace(s.id, s);
     if (!added && (it->second.name != s.name || it->second.data != s.data))
       r.fail("schema " + std::to_string(s.id) + " to repeat as first written, got another (" + s.name + ")");
-    (void)at;
   }
 
-  void channel(Fields& r, const Place& at) {
+  void channel(Fields& r) {
     McapChannel c;
     c.id = r.scalar<std::uint16_t>();
     c.schema_id = r.scalar<std::uint16_t>();
@@ -214,7 +213,6 @@ class McapParser {
     if (!added && (it->second.topic != c.topic || it->second.schema_id != c.schema_id))
       r.fail("channel " + std::to_string(c.id) + " to repeat as first written (" + it->second.topic + "), got " +
              c.topic);
-    (void)at;
   }
 
   void message(Fields& r, const Place& at) {
@@ -268,8 +266,8 @@ class McapParser {
         throw world::InputError(f_.name_, 0, inner.str(), "expected a record within the chunk's records");
       Fields rec(plain.data() + pos + 9, static_cast<std::size_t>(len), f_.name_, inner);
       pos += 9 + static_cast<std::size_t>(len);
-      if (inner.op == kSchema) schema(rec, inner);
-      else if (inner.op == kChannel) channel(rec, inner);
+      if (inner.op == kSchema) schema(rec);
+      else if (inner.op == kChannel) channel(rec);
       else if (inner.op == kMessage) message(rec, inner);
       // Other records in a chunk: allowed by the spec for later versions and private use; skipped.
     }
@@ -315,8 +313,8 @@ class McapParser {
         }
         break;
       }
-      if (at.op == kSchema) schema(r, at);
-      else if (at.op == kChannel) channel(r, at);
+      if (at.op == kSchema) schema(r);
+      else if (at.op == kChannel) channel(r);
       else if (at.op == kChunkIndex) {
         r.scalar<std::uint64_t>();
         r.scalar<std::uint64_t>();
