@@ -2,7 +2,7 @@
 # the committed package-lock.json; oracle_replay_test.sh runs npm ci) convert
 # the shared UoB bag to ROS 2, our replay must match. Label node: they need
 # node and npm (tools/setup.sh), never the demo command.
-foreach(kind mcap mcap-lz4 db3)
+foreach(kind mcap mcap-lz4 mcap-plain db3)
   add_test(NAME oracle_replay_${kind} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracle_replay_test.sh
            $<TARGET_FILE:dsmcl> ${kind} ${CMAKE_CURRENT_BINARY_DIR}/work_${kind})
   set_tests_properties(oracle_replay_${kind} PROPERTIES LABELS "node" SKIP_RETURN_CODE 77 TIMEOUT 120)

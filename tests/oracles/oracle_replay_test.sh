@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Usage: oracle_replay_test.sh DSMCL mcap|mcap-lz4|db3 WORK_DIR
+# Usage: oracle_replay_test.sh DSMCL mcap|mcap-lz4|mcap-plain|db3 WORK_DIR
 # Issue 29, "Prove it against someone else's code", 1 and 2: the shared UoB
 # ROS 1 bag converted by the reference libraries (ros1_to_ros2.mjs:
 # @foxglove/rosbag, @foxglove/rosmsg2-serialization, @foxglove/cdr,
-# @mcap/core) into a ROS 2 MCAP file with zstd chunks (mcap) or lz4 chunks
-# (mcap-lz4, lz4js), or into a
+# @mcap/core) into a ROS 2 MCAP file with zstd chunks (mcap), lz4 chunks
+# (mcap-lz4, lz4js) or none (mcap-plain), or into a
 # bag folder whose .db3 Python's sqlite3 module wrote (db3, write_db3.py,
 # its /tf big-endian CDR); our replay of it must give the ROS 1 replay's
 # metrics.csv, trajectory and events.csv byte for byte, and --list its

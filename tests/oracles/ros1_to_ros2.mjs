@@ -5,6 +5,8 @@
 //   mcap OUT.mcap   a ROS 2 MCAP file by @mcap/core, zstd chunks
 //                   (@foxglove/wasm-zstd), message indexes and summary;
 //   mcap-lz4 OUT    the same with lz4 chunks (lz4js: LZ4 frames, pure JS);
+//   mcap-plain OUT  no chunks: messages in the data section, a summary
+//                   without chunk or message indexes;
 //   cdr OUT.jsonl   one JSON line per message (topic, type, log time in ns,
 //                   CDR bytes in base64), for write_db3.py to store in a
 //                   rosbag2 SQLite3 file; its /tf messages big-endian,
@@ -13,7 +15,7 @@
 // would hold: frame names without tf 1's leading '/', the header's seq
 // gone, the laser's static transform once on /tf_static (ROS 1 republished
 // it on /tf at 10 Hz). Log times are the ROS 1 record times.
-// Usage: node ros1_to_ros2.mjs mcap|mcap-lz4|cdr IN.bag OUT
+// Usage: node ros1_to_ros2.mjs mcap|mcap-lz4|mcap-plain|cdr IN.bag OUT
 import { readFileSync, writeFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { parse } from "@foxglove/rosmsg";
@@ -28,8 +30,8 @@ const zstd = require("@foxglove/wasm-zstd");
 const lz4 = require("lz4js");
 
 const [mode, input, output] = process.argv.slice(2);
-if (!["mcap", "mcap-lz4", "cdr"].includes(mode) || !input || !output) {
-  console.error("usage: node ros1_to_ros2.mjs mcap|mcap-lz4|cdr IN.bag OUT");
+if (!["mcap", "mcap-lz4", "mcap-plain", "cdr"].includes(mode) || !input || !output) {
+  console.error("usage: node ros1_to_ros2.mjs mcap|mcap-lz4|mcap-plain|cdr IN.bag OUT");
   process.exit(2);
 }
 
@@ -111,9 +113,9 @@ if (mode === "cdr") {
   const writer = new McapWriter({
     writable,
     useStatistics: true,
-    useChunks: true,
-    useChunkIndex: true,
-    useMessageIndex: true,
+    useChunks: mode !== "mcap-plain",
+    useChunkIndex: mode !== "mcap-plain",
+    useMessageIndex: mode !== "mcap-plain",
     useSummaryOffsets: true,
     chunkSize: 1024 * 1024,
     compressChunk: (data) => mode === "mcap-lz4"
