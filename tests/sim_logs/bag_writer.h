@@ -83,6 +83,13 @@ inline std::string odometry(double stamp, double x, double y, double yaw) {
   return b.str();
 }
 
+inline std::string pose_stamped(double stamp, double x, double y, double yaw) {
+  Bytes b;
+  b.header(0, stamp, "map");
+  b.put(x).put(y).put(0.0).put(0.0).put(0.0).put(std::sin(yaw / 2)).put(std::cos(yaw / 2));
+  return b.str();
+}
+
 // One record: header fields (name=value) and data, each length-prefixed.
 inline std::string record(const std::vector<std::pair<std::string, std::string>>& fields, const std::string& data) {
   Bytes h;

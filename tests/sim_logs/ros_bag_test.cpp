@@ -73,6 +73,27 @@ TEST(RosBagPlayer, ScansAndOdometryFromTfInStampOrder) {
   EXPECT_EQ(p.description(), "rosbag: t.bag (/base_scan)");
 }
 
+// Reference poses only from a topic named (reference_topic): a ROS 1 bag's
+// PoseStamped topic may be anything, amcl's estimate among them.
+TEST(RosBagPlayer, ReferencePosesFromANamedTopic) {
+  const logs_test::TempDir dir;
+  auto chunks = tf_messages();
+  chunks.back().push_back({3, 100.2, pose_stamped(100.2, 4.0, 5.0, 0.25)});
+  const std::string path = dir.write(
+      "t.bag", make_bag({kConnections[0], kConnections[1], {3, "/truth", "geometry_msgs/PoseStamped"}}, chunks));
+  EXPECT_EQ(sim::RosBagPlayer(path).stats().reference_poses, 0u);
+  sim::RosBagOptions o;
+  o.reference_topic = "/truth";
+  const sim::RosBagPlayer p(path, o);
+  EXPECT_EQ(p.stats().reference_poses, 1u);
+  EXPECT_EQ(p.stats().odometry, 2u);
+  const auto& last = p.measurements().back();
+  const auto* truth = std::get_if<world::GroundTruth>(&p.measurements()[p.measurements().size() - 2]);
+  ASSERT_NE(truth, nullptr);  // before the scan of its stamp
+  EXPECT_TRUE(std::holds_alternative<world::LaserScan>(last));
+  EXPECT_THAT(truth->pose, PoseNear(world::Pose2(4.0, 5.0, 0.25), 1e-12));
+}
+
 // A turning ramp through theta = +-pi: odometry every 0.1 s, scans in between.
 std::string odometry_ramp_bag() {
   std::vector<Message> m;
