@@ -225,7 +225,7 @@ TEST(ScenarioLoader, Ros2BagSource) {
   const auto source = [&](const std::string& log, const std::string& more) {
     return "name: t\nsource: {log: " + log + ", map: " + (dir / "m.yaml").string() + more + "}\nlocalizers: [{name: a}]\n";
   };
-  for (const std::string log : {(dir / "r.mcap").string(), (dir / "bag").string()}) {
+  for (const std::string& log : {(dir / "r.mcap").string(), (dir / "bag").string()}) {
     SCOPED_TRACE(log);
     const scenarios::Scenario s = load_scenario(write_scenario("r2.yaml", source(log, "")).string());
     const auto& o = std::get<sim::Ros2BagOptions>(s.log->player);
