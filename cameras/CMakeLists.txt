@@ -16,6 +16,7 @@ add_library(cameras
   src/calibration.cpp
   src/calibration_tsai.cpp
   src/calibration_opencv.cpp
+  src/calibration_refine.cpp
   src/detection_model.cpp
   src/calibration_file.cpp
   src/pair_collector.cpp
@@ -23,7 +24,7 @@ add_library(cameras
 target_include_directories(cameras PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cameras
   PUBLIC world Eigen3::Eigen opencv_core opencv_imgproc opencv_ml
-  PRIVATE opencv_calib3d ${CMAKE_DL_LIBS})
+  PRIVATE opencv_calib3d Ceres::ceres ${CMAKE_DL_LIBS})
 # libOSMesa is loaded when the first renderer is made, not linked
 # (src/osmesa_api.h): its headers only, and where to find it at run time.
 list(GET OSMESA_LINK_LIBRARIES 0 dsmcl_osmesa_link)

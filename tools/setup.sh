@@ -6,6 +6,7 @@ packages=(build-essential cmake pkg-config ccache
           libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libyaml-cpp-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
           libbz2-dev liblz4-dev
+          libceres-dev                               # calibration's joint refinement and covariance (issue 32)
           libpng-dev                                 # PNG written without OpenCV's imgcodecs (start-up)
           libplplot-dev plplot-driver-cairo          # dsmcl plot
           slurmctld slurmd slurm-client munge)       # the Slurm test (a cluster on localhost)

@@ -37,6 +37,10 @@ std::optional<CalibrationMethod> parse_method(const std::string& name) {
   return std::nullopt;
 }
 
+std::string LensModel::name() const {
+  return std::string(k2 ? "k1 k2" : "k1") + (principal_point ? ", principal point" : "");
+}
+
 void check_pairs(const std::vector<CalibrationPair>& pairs, const CalibrationOptions& options) {
   // Fewer than 6 pairs (12 values) leave Tsai's up to 9 unknowns barely
   // determined and radial alignment's 5 without a check.
@@ -44,6 +48,8 @@ void check_pairs(const std::vector<CalibrationPair>& pairs, const CalibrationOpt
     throw CalibrationError(format("min_pairs %zu is below 6, the fewest that determine a camera", options.min_pairs));
   if (options.fixed_focal_px && !(*options.fixed_focal_px > 0.0))
     throw CalibrationError(format("fixed_focal_px %g is not a positive focal length", *options.fixed_focal_px));
+  if (options.folds < 2 || options.folds > options.min_pairs)
+    throw CalibrationError(format("folds %zu: expected 2 to min_pairs (%zu)", options.folds, options.min_pairs));
   if (pairs.empty()) throw CalibrationError("no pairs: the camera never saw the robot");
   if (pairs.size() < options.min_pairs)
     throw CalibrationError(format("%zu pairs; at least %zu needed", pairs.size(), options.min_pairs));
@@ -205,7 +211,8 @@ CalibrationResult finish(CalibrationMethod method, const CameraIntrinsics& intri
         format("%s calibration gave a camera that cannot project %zu of %zu pairs (behind it or "
                "past the lens's fold-back)",
                name.c_str(), unseen, pairs.size()));
-  return {method, camera, pairs.size(), reprojection_rms_px(camera, pairs), std::move(stages)};
+  return {method,   camera,       pairs.size(), reprojection_rms_px(camera, pairs), std::move(stages),
+          LensModel{}, std::nullopt, std::nullopt, std::numeric_limits<double>::quiet_NaN()};
 }
 
 }  // namespace calibration_detail

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration_refine.h"
 #include "cameras/calibration.h"
 
 namespace cameras::calibration_detail {
@@ -38,5 +39,29 @@ CameraPose pose_from_plane(const Eigen::Matrix3d& camera_from_plane, const Eigen
 // not above the plane or does not see every pair in front of it.
 CalibrationResult finish(CalibrationMethod method, const CameraIntrinsics& intrinsics, const CameraPose& pose,
                          const std::vector<CalibrationPair>& pairs, std::vector<CalibrationStage> stages);
+
+// Tsai's closed-form stages and the f, Tz, k1 refinement after them (the
+// principal point at the image centre), in world terms: where the joint
+// refinement starts (calibration_tsai.cpp). check_pairs first.
+struct TsaiStart {
+  CameraIntrinsics linear;   // f of the linear stage, no distortion
+  CameraPose linear_pose;    // radial alignment's rotation, Tx, Ty; the linear Tz
+  CameraIntrinsics intrinsics;  // after f, Tz, k1
+  CameraPose pose;
+  std::vector<CalibrationStage> stages;  // radial alignment, f Tz, f Tz k1
+};
+TsaiStart tsai_start(const std::vector<CalibrationPair>& pairs, int width, int height,
+                     const CalibrationOptions& options);
+
+// The lens model for the joint refinement from Tsai's start (chosen by
+// held-out error unless options say it) and the settings it is fitted with.
+struct TsaiModel {
+  LensModel model;
+  std::optional<ModelSelection> selection;
+  double heldout_rms_px = 0;
+  RefineSettings settings;
+};
+TsaiModel tsai_model(const std::vector<CalibrationPair>& pairs, const TsaiStart& start,
+                     const CalibrationOptions& options);
 
 }  // namespace cameras::calibration_detail

@@ -1,13 +1,17 @@
 // Calibration through OpenCV: a plain homography decomposed in closed form,
-// and cv::calibrateCamera on the one planar view, started from it.
+// and cv::calibrateCamera on the one planar view, started from Tsai's
+// closed-form stages with the lens model ours chooses (so the two sides
+// estimate the same parameters and differ only in the solver).
 #include <Eigen/SVD>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/calib3d.hpp>
+#include <limits>
 #include <optional>
 
 #include "calibration_internal.h"
+#include "calibration_refine.h"
 #include "cameras/calibration.h"
 
 namespace cameras {
@@ -119,57 +123,99 @@ CalibrationResult calibrate_homography(const std::vector<CalibrationPair>& pairs
   return finish(CalibrationMethod::kHomography, k, pose, pairs, {{"homography", rms}});
 }
 
-CalibrationResult calibrate_opencv(const std::vector<CalibrationPair>& pairs, int width, int height,
-                                   const CalibrationOptions& options) {
-  // Near a squarely faced plane, distortion can leave the homography without a
-  // focal length, or fake or hide a tilt: calibrateCamera, which models k1,
-  // starts from a nominal 60 deg lens then, and the tilt is checked on its result.
-  const double nominal_f = 0.5 * width / std::tan(M_PI / 6.0);
-  CalibrationOptions guess_options = options;
-  guess_options.min_tilt_rad = 0.0;
-  const HomographyCamera h = homography_camera(pairs, width, height, guess_options, nominal_f);
-  const CameraIntrinsics guess = centred_intrinsics(width, height, h.pose.f);
-  std::vector<CalibrationStage> stages{
-      {"homography",
-       reprojection_rms_px(PinholeCamera(guess, pose_from_plane(h.pose.rotation, h.pose.translation, h.plane.origin)),
-                           pairs)}};
+namespace {
 
+struct OpenCvFit {
+  CameraIntrinsics intrinsics;
+  CameraPose pose;
+  std::optional<CalibrationSigmas> sigmas;
+};
+
+// calibrateCamera on `pairs` from `start` (intrinsics and distortion as the
+// guess; OpenCV finds the pose from them), estimating what `model` frees.
+std::optional<OpenCvFit> opencv_fit(const std::vector<CalibrationPair>& pairs, const CameraIntrinsics& start,
+                                    const LensModel& model, const CalibrationOptions& options) {
+  const PlanePoints plane = plane_points(pairs, centroid_xy(pairs));
   std::vector<std::vector<cv::Point3f>> object(1);
   std::vector<std::vector<cv::Point2f>> image(1);
   for (std::size_t i = 0; i < pairs.size(); ++i) {
-    object[0].emplace_back(h.plane.xy[i].x(), h.plane.xy[i].y(), 0.0f);
+    object[0].emplace_back(plane.xy[i].x(), plane.xy[i].y(), 0.0f);
     image[0].emplace_back(pairs[i].pixel.x(), pairs[i].pixel.y());
   }
-  // One plane: the principal point and aspect ratio cannot be told apart from
-  // the pose, so they stay as guessed; Brown's k1 (and k2) only, as ours.
-  int flags = cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_FIX_PRINCIPAL_POINT | cv::CALIB_FIX_ASPECT_RATIO |
-              cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K3;
-  if (!options.estimate_k2) flags |= cv::CALIB_FIX_K2;
+  int flags = cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_ZERO_TANGENT_DIST | cv::CALIB_FIX_K3;
+  if (!model.principal_point) flags |= cv::CALIB_FIX_PRINCIPAL_POINT;
+  if (!model.k2) flags |= cv::CALIB_FIX_K2;
+  if (!options.separate_fy) flags |= cv::CALIB_FIX_ASPECT_RATIO;
   if (options.fixed_focal_px) flags |= cv::CALIB_FIX_FOCAL_LENGTH;
-  cv::Mat camera_matrix = (cv::Mat_<double>(3, 3) << guess.fx, 0, guess.cx, 0, guess.fy, guess.cy, 0, 0, 1);
+  cv::Mat camera_matrix = (cv::Mat_<double>(3, 3) << start.fx, 0, start.cx, 0, start.fy, start.cy, 0, 0, 1);
   cv::Mat distortion = cv::Mat::zeros(5, 1, CV_64F);
+  distortion.at<double>(0) = start.k1;
+  distortion.at<double>(1) = model.k2 ? start.k2 : 0.0;
   std::vector<cv::Mat> rvecs, tvecs;
+  cv::Mat sd_intrinsics, sd_extrinsics, per_view;
   try {
-    cv::calibrateCamera(object, image, cv::Size(width, height), camera_matrix, distortion, rvecs, tvecs, flags,
-                        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, DBL_EPSILON));
-  } catch (const cv::Exception& e) {
-    throw CalibrationError(std::string("calibrateCamera failed: ") + e.what());
+    cv::calibrateCamera(object, image, cv::Size(start.width, start.height), camera_matrix, distortion, rvecs, tvecs,
+                        sd_intrinsics, sd_extrinsics, per_view, flags,
+                        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 300, DBL_EPSILON));
+  } catch (const cv::Exception&) {
+    return std::nullopt;
   }
-
-  CameraIntrinsics k = centred_intrinsics(width, height, camera_matrix.at<double>(0, 0));
-  k.fy = camera_matrix.at<double>(1, 1);
-  k.k1 = distortion.at<double>(0);
-  k.k2 = distortion.at<double>(1);
+  OpenCvFit fit;
+  fit.intrinsics = start;
+  fit.intrinsics.fx = camera_matrix.at<double>(0, 0);
+  fit.intrinsics.fy = camera_matrix.at<double>(1, 1);
+  fit.intrinsics.cx = camera_matrix.at<double>(0, 2);
+  fit.intrinsics.cy = camera_matrix.at<double>(1, 2);
+  fit.intrinsics.k1 = distortion.at<double>(0);
+  fit.intrinsics.k2 = distortion.at<double>(1);
   cv::Matx33d r;
   cv::Rodrigues(rvecs[0], r);
   Eigen::Matrix3d rotation;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) rotation(i, j) = r(i, j);
-  check_tilt(plane_tilt_rad(rotation), options);
   const Eigen::Vector3d t(tvecs[0].at<double>(0), tvecs[0].at<double>(1), tvecs[0].at<double>(2));
-  const CameraPose pose = pose_from_plane(rotation, t, h.plane.origin);
-  CalibrationResult result = finish(CalibrationMethod::kOpenCv, k, pose, pairs, std::move(stages));
+  fit.pose = pose_from_plane(rotation, t, plane.origin);
+  // OpenCV's own standard deviations (calibrateCameraExtended), intrinsics
+  // only: its pose is an angle-axis and translation of another frame.
+  if (sd_intrinsics.total() >= 6) {
+    CalibrationSigmas sg;
+    sg.fx = sd_intrinsics.at<double>(0);
+    sg.fy = options.separate_fy ? sd_intrinsics.at<double>(1) : sg.fx;
+    sg.cx = sd_intrinsics.at<double>(2);
+    sg.cy = sd_intrinsics.at<double>(3);
+    sg.k1 = sd_intrinsics.at<double>(4);
+    sg.k2 = sd_intrinsics.at<double>(5);
+    sg.position.setConstant(std::numeric_limits<double>::quiet_NaN());
+    sg.rotation.setConstant(std::numeric_limits<double>::quiet_NaN());
+    sg.pixel_noise_px = std::sqrt(0.5) * reprojection_rms_px(PinholeCamera(fit.intrinsics, fit.pose), pairs);
+    fit.sigmas = sg;
+  }
+  return fit;
+}
+
+}  // namespace
+
+CalibrationResult calibrate_opencv(const std::vector<CalibrationPair>& pairs, int width, int height,
+                                   const CalibrationOptions& options) {
+  // Tsai's closed-form stages (f, and k1 with the pose held): distortion is
+  // in the guess, so the refinement does not start 20% low in f as from the
+  // plain homography; and the same lens model as ours.
+  const TsaiStart start = tsai_start(pairs, width, height, options);
+  const TsaiModel chosen = tsai_model(pairs, start, options);
+  std::vector<CalibrationStage> stages{
+      {"tsai closed form", rms_of(squared_errors(start.intrinsics, start.pose, pairs))}};
+  const auto fit = opencv_fit(pairs, start.intrinsics, chosen.model, options);
+  if (!fit) throw CalibrationError("calibrateCamera failed on the pairs");
+  check_tilt(plane_tilt_rad(fit->pose.world_from_camera.transpose()), options);
+  CalibrationResult result = finish(CalibrationMethod::kOpenCv, fit->intrinsics, fit->pose, pairs, std::move(stages));
   result.stages.push_back({"calibrateCamera", result.reprojection_rms_px});
+  result.model = chosen.model;
+  result.sigmas = fit->sigmas;
+  const ModelFitter fitter = [&](const std::vector<CalibrationPair>& train, const LensModel& model) {
+    const auto f = opencv_fit(train, start.intrinsics, model, options);
+    return f ? std::optional<std::pair<CameraIntrinsics, CameraPose>>({f->intrinsics, f->pose}) : std::nullopt;
+  };
+  result.heldout_rms_px = rms_of(heldout_squared_errors(pairs, options.folds, fitter, chosen.model));
   return result;
 }
 

@@ -1,10 +1,12 @@
 // Tsai's coplanar calibration (R. Tsai, IEEE J. Robotics and Automation 3(4),
 // 1987, section IV): radial alignment for the rotation and Tx, Ty, a linear
-// f, Tz, then nonlinear refinement. The nonlinear stages use OUR distortion
+// f, Tz, then nonlinear refinement (calibration_refine.h: Ceres, the lens
+// model chosen by held-out error). The nonlinear stages use OUR distortion
 // model (PinholeCamera's Brown k1, k2 on normalized coordinates), not Tsai's
 // (which distorts sensor coordinates the other way round), so the result
 // plugs into PinholeCamera directly. Radial alignment is exact for it too:
-// radial distortion about the principal point keeps a pixel on its radial line.
+// radial distortion about the principal point keeps a pixel on its radial line;
+// it assumes the principal point at the image centre, which the last stage frees.
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <Eigen/SVD>
@@ -13,7 +15,7 @@
 
 #include "calibration_internal.h"
 #include "cameras/calibration.h"
-#include "levenberg_marquardt.h"
+#include "calibration_refine.h"
 
 namespace cameras {
 
@@ -39,26 +41,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Eigen::Vector3d to_camera(const TsaiCamera& cam, const Eigen::Vector2d& p) {
   return cam.rotation.leftCols<2>() * p + cam.translation;
-}
-
-Eigen::VectorXd residuals(const TsaiProblem& problem, const TsaiCamera& cam) {
-  Eigen::VectorXd r(2 * problem.plane.size());
-  for (std::size_t i = 0; i < problem.plane.size(); ++i) {
-    const Eigen::Vector3d c = to_camera(cam, problem.plane[i]);
-    if (c.z() <= 1e-9) {
-      r.segment<2>(2 * i).setConstant(kNaN);
-      continue;
-    }
-    const Eigen::Vector2d n = c.head<2>() / c.z();
-    const double r2 = n.squaredNorm();
-    r.segment<2>(2 * i) = cam.f * (1.0 + r2 * (cam.k1 + r2 * cam.k2)) * n - problem.offsets[i];
-  }
-  return r;
-}
-
-double rms_px(const TsaiProblem& problem, const TsaiCamera& cam) {
-  const double sum = residuals(problem, cam).squaredNorm();
-  return std::isfinite(sum) ? std::sqrt(sum / problem.plane.size()) : std::numeric_limits<double>::infinity();
 }
 
 // RMS distance of the offsets from the half-lines from the principal point
@@ -157,55 +139,12 @@ void choose_f_tz(const TsaiProblem& problem, TsaiCamera& cam, const std::optiona
   if (solve_f_tz(problem, other, fixed_f) < solve_f_tz(problem, cam, fixed_f)) cam = other;
 }
 
-Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& w) {
-  const double angle = w.norm();
-  return angle == 0.0 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
-}
-
-// Stage 3: f, Tz, k1 with the rotation, Tx and Ty of radial alignment.
-TsaiCamera refine_f_tz_k1(const TsaiProblem& problem, TsaiCamera cam, bool fix_f) {
-  const auto apply = [&](const Eigen::VectorXd& x) {
-    TsaiCamera c = cam;
-    c.translation.z() = x(0);
-    c.k1 = x(1);
-    if (!fix_f) c.f = x(2);
-    return c;
-  };
-  Eigen::VectorXd x0(fix_f ? 2 : 3);
-  x0.head<2>() << cam.translation.z(), cam.k1;
-  if (!fix_f) x0(2) = cam.f;
-  const auto fit = levenberg_marquardt([&](const Eigen::VectorXd& x) { return residuals(problem, apply(x)); }, x0);
-  return apply(fit.params);
-}
-
-// Stage 4: everything: rotation (a rotation vector applied to the current
-// one), translation, f, k1 and optionally k2.
-TsaiCamera refine_all(const TsaiProblem& problem, TsaiCamera cam, bool fix_f, bool estimate_k2) {
-  const auto apply = [&](const Eigen::VectorXd& x) {
-    TsaiCamera c = cam;
-    c.rotation = rotation_from_vector(x.head<3>()) * cam.rotation;
-    c.translation = x.segment<3>(3);
-    c.k1 = x(6);
-    Eigen::Index next = 7;
-    if (!fix_f) c.f = x(next++);
-    if (estimate_k2) c.k2 = x(next++);
-    return c;
-  };
-  Eigen::VectorXd x0(7 + (fix_f ? 0 : 1) + (estimate_k2 ? 1 : 0));
-  x0.head<3>().setZero();
-  x0.segment<3>(3) = cam.translation;
-  x0(6) = cam.k1;
-  Eigen::Index next = 7;
-  if (!fix_f) x0(next++) = cam.f;
-  if (estimate_k2) x0(next++) = cam.k2;
-  const auto fit = levenberg_marquardt([&](const Eigen::VectorXd& x) { return residuals(problem, apply(x)); }, x0);
-  return apply(fit.params);
-}
-
 }  // namespace
 
-CalibrationResult calibrate_tsai(const std::vector<CalibrationPair>& pairs, int width, int height,
-                                 const CalibrationOptions& options) {
+namespace calibration_detail {
+
+TsaiStart tsai_start(const std::vector<CalibrationPair>& pairs, int width, int height,
+                     const CalibrationOptions& options) {
   check_pairs(pairs, options);
   const Eigen::Vector2d centre(0.5 * (width - 1), 0.5 * (height - 1));
   // Plane origin at the pair farthest from the centre in x or y, so |Ty| (or
@@ -227,29 +166,76 @@ CalibrationResult calibrate_tsai(const std::vector<CalibrationPair>& pairs, int 
   TsaiProblem problem{plane.xy, {}};
   for (const auto& p : pairs) problem.offsets.push_back(turn.topLeftCorner<2, 2>() * (p.pixel - centre));
 
-  std::vector<CalibrationStage> stages;
+  TsaiStart out;
   TsaiCamera cam = radial_alignment(problem, origin, 2.0 / width);
-  stages.push_back({"radial alignment", radial_alignment_rms_px(problem, cam)});
+  out.stages.push_back({"radial alignment", radial_alignment_rms_px(problem, cam)});
   check_tilt(plane_tilt_rad(cam.rotation), options);
   choose_f_tz(problem, cam, options.fixed_focal_px);
-  stages.push_back({"f, Tz", rms_px(problem, cam)});
-  const bool fix_f = options.fixed_focal_px.has_value();
-  cam = refine_f_tz_k1(problem, cam, fix_f);
-  stages.push_back({"f, Tz, k1", rms_px(problem, cam)});
-  cam = refine_all(problem, cam, fix_f, options.estimate_k2);
-  stages.push_back({"all", rms_px(problem, cam)});
+  out.linear = CameraIntrinsics::from_hfov(width, height, M_PI / 2.0);
+  out.linear.fx = out.linear.fy = cam.f;
+  out.linear_pose = pose_from_plane(turn.transpose() * cam.rotation, turn.transpose() * cam.translation, plane.origin);
+  out.stages.push_back({"f, Tz", rms_of(squared_errors(out.linear, out.linear_pose, pairs))});
+  // Stage 3: f, Tz, k1 with radial alignment's rotation, Tx and Ty.
+  RefineSettings s;
+  s.focal = !options.fixed_focal_px;
+  s.pose = false;
+  s.loss_scale_px = huber_scale_px(robust_noise_px(out.linear, out.linear_pose, pairs));
+  const Refined r = refine(pairs, out.linear, out.linear_pose, s);
+  out.intrinsics = r.intrinsics;
+  out.pose = r.pose;
+  out.stages.push_back({"f, Tz, k1", rms_of(squared_errors(out.intrinsics, out.pose, pairs))});
+  return out;
+}
 
-  CameraIntrinsics k;
-  k.width = width;
-  k.height = height;
-  k.fx = k.fy = cam.f;
-  k.cx = centre.x();
-  k.cy = centre.y();
-  k.k1 = cam.k1;
-  k.k2 = cam.k2;
-  const CameraPose pose =
-      pose_from_plane(turn.transpose() * cam.rotation, turn.transpose() * cam.translation, plane.origin);
-  return finish(CalibrationMethod::kTsai, k, pose, pairs, std::move(stages));
+}  // namespace calibration_detail
+
+namespace calibration_detail {
+
+TsaiModel tsai_model(const std::vector<CalibrationPair>& pairs, const TsaiStart& start,
+                     const CalibrationOptions& options) {
+  TsaiModel out;
+  out.settings.focal = !options.fixed_focal_px;
+  out.settings.separate_fy = options.separate_fy;
+  out.settings.loss_scale_px = huber_scale_px(robust_noise_px(start.intrinsics, start.pose, pairs));
+  const ModelFitter fit = [&](const std::vector<CalibrationPair>& train, const LensModel& model) {
+    RefineSettings s = out.settings;
+    s.model = model;
+    const Refined r = refine(train, start.intrinsics, start.pose, s);
+    return std::optional<std::pair<CameraIntrinsics, CameraPose>>({r.intrinsics, r.pose});
+  };
+  out.model = {options.estimate_k2, options.free_principal_point};
+  if (options.select_model) {
+    out.selection = select_model(pairs, options.folds, fit);
+    out.model = out.selection->candidates[out.selection->chosen].model;
+    out.heldout_rms_px = out.selection->candidates[out.selection->chosen].heldout_rms_px;
+  } else {
+    out.heldout_rms_px = rms_of(heldout_squared_errors(pairs, options.folds, fit, out.model));
+  }
+  out.settings.model = out.model;
+  return out;
+}
+
+}  // namespace calibration_detail
+
+CalibrationResult calibrate_tsai(const std::vector<CalibrationPair>& pairs, int width, int height,
+                                 const CalibrationOptions& options) {
+  TsaiStart start = tsai_start(pairs, width, height, options);
+  // Stage 4: everything the lens model holds, jointly, with the pose.
+  TsaiModel chosen = tsai_model(pairs, start, options);
+  RefineSettings& s = chosen.settings;
+  Refined r = refine(pairs, start.intrinsics, start.pose, s);
+  // Again with Huber's scale from this fit's own residuals, now free of the
+  // lens model's misfit, and the covariance.
+  s.loss_scale_px = huber_scale_px(robust_noise_px(r.intrinsics, r.pose, pairs));
+  s.covariance = options.covariance;
+  r = refine(pairs, r.intrinsics, r.pose, s);
+  start.stages.push_back({"all", rms_of(squared_errors(r.intrinsics, r.pose, pairs))});
+  CalibrationResult result = finish(CalibrationMethod::kTsai, r.intrinsics, r.pose, pairs, std::move(start.stages));
+  result.model = chosen.model;
+  result.selection = std::move(chosen.selection);
+  result.sigmas = r.sigmas;
+  result.heldout_rms_px = chosen.heldout_rms_px;
+  return result;
 }
 
 }  // namespace cameras

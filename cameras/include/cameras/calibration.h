@@ -4,13 +4,15 @@
 // known, the marker's height) and each detection pairs the marker's true
 // centre with the pixel where it was seen.
 //
-// Three methods, all returning a PinholeCamera (principal point at the image
-// centre, square pixels, Brown radial k1 [, k2] as camera_model.h):
+// Three methods, all returning a PinholeCamera (square pixels unless asked,
+// Brown radial k1 [, k2] as camera_model.h):
 // - Tsai's coplanar calibration (R. Tsai, "A versatile camera calibration
 //   technique...", IEEE J. Robotics and Automation 3(4), 1987, section IV),
-//   refined on our own distortion model;
-// - OpenCV's calibrateCamera on the one planar view;
-// - a plain homography decomposed in closed form (no distortion).
+//   then a joint refinement of every parameter with Ceres (robust loss,
+//   covariance), the lens model chosen by held-out error;
+// - OpenCV's calibrateCamera on the one planar view, started from Tsai's
+//   linear stage, with the same lens model;
+// - a plain homography decomposed in closed form (no distortion, centre fixed).
 //
 // One plane cannot separate the focal length from the distance when the
 // plane faces the camera squarely (a ceiling camera looking straight down):
@@ -19,6 +21,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -48,12 +51,49 @@ struct CalibrationStage {
   double reprojection_rms_px;
 };
 
+// One standard deviation of each parameter of the joint refinement (zero:
+// held fixed): ceres::Covariance of the robust fit, scaled by the residuals'
+// variance (pixel_noise_px squared), as OpenCV's calibrateCameraExtended.
+struct CalibrationSigmas {
+  double fx = 0, fy = 0, cx = 0, cy = 0;  // pixels
+  double k1 = 0, k2 = 0;                  // on normalized coordinates
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // metres, world frame axes
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();  // radians, about the camera's x, y, z axes
+  double pixel_noise_px = 0;  // the residuals' standard deviation per axis (robust)
+};
+
+// The lens model the joint refinement estimates, beside f and the pose.
+struct LensModel {
+  bool k2 = false;               // k1 always
+  bool principal_point = false;  // free; else held at the image centre
+  std::string name() const;      // "k1", "k1 k2", "k1, principal point", "k1 k2, principal point"
+};
+
+// The models tried and the held-out error that chose one: each fitted on
+// all pairs but one fold (pairs i % folds), scored on that fold.
+struct ModelSelection {
+  struct Candidate {
+    LensModel model;
+    double heldout_rms_px = 0;  // over every pair, each scored by the fit without its fold
+  };
+  std::vector<Candidate> candidates;  // fewest parameters first
+  std::size_t chosen = 0;             // index into candidates
+  std::size_t folds = 0;
+  std::string reason;                 // one line: why this one (the numbers that decided it)
+};
+
 struct CalibrationResult {
   CalibrationMethod method;
   PinholeCamera camera;            // width/height as given; full intrinsics and pose
   std::size_t pairs = 0;           // pairs used
   double reprojection_rms_px = 0;  // over the pairs used, pixels
   std::vector<CalibrationStage> stages;
+  LensModel model;                          // what was estimated
+  std::optional<ModelSelection> selection;  // how the model was chosen (when it was)
+  std::optional<CalibrationSigmas> sigmas;  // none: not computed, or the covariance is singular
+  // Cross-validated RMS (pixels) of the method with its model, over the same
+  // folds as the selection: the figure methods are compared on. NaN: not run.
+  double heldout_rms_px = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Degenerate input or a failed calibration, in one line ("12 pairs; at least 20 needed").
@@ -68,7 +108,15 @@ struct CalibrationOptions {
   // it the pairs lie on a line and the rotation about it is unknown.
   double min_spread_m = 0.2;
   double max_height_spread_m = 0.001;  // metres: pairs further apart in z are not on one plane
-  bool estimate_k2 = false;            // k1 always; k2 only with many pairs near the image corners
+  // The lens model: chosen from the data by held-out error (k1 or k1 k2,
+  // principal point at the centre or free) unless select_model is false;
+  // then estimate_k2 and free_principal_point say it.
+  bool select_model = true;
+  bool estimate_k2 = false;
+  bool free_principal_point = false;
+  bool separate_fy = false;  // fx and fy estimated apart (non-square pixels); else fx = fy
+  std::size_t folds = 5;     // cross-validation folds for the selection and the held-out figure
+  bool covariance = true;    // standard deviations (CalibrationResult::sigmas)
   // Angle between the marker plane and the image plane below which one plane
   // cannot tell the focal length from the distance (zero when looking
   // straight down at it). Radians.
