@@ -230,6 +230,15 @@ CalibrationResult calibrate_tsai(const std::vector<CalibrationPair>& pairs, int 
   s.covariance = options.covariance;
   r = refine(pairs, r.intrinsics, r.pose, s);
   start.stages.push_back({"all", rms_of(squared_errors(r.intrinsics, r.pose, pairs))});
+  // The standard deviations of the full model (k2 and the principal point
+  // free) where it has them: a term the choice held (the data could not show
+  // it) still leaves its uncertainty in f and the pose.
+  if (options.select_model && options.covariance && !(chosen.model.k2 && chosen.model.principal_point)) {
+    RefineSettings full = s;
+    full.model = {true, true};
+    const Refined f = refine(pairs, r.intrinsics, r.pose, full);
+    if (f.sigmas) r.sigmas = f.sigmas;
+  }
   CalibrationResult result = finish(CalibrationMethod::kTsai, r.intrinsics, r.pose, pairs, std::move(start.stages));
   result.model = chosen.model;
   result.selection = std::move(chosen.selection);

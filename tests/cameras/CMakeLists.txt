@@ -9,6 +9,7 @@ add_executable(cameras_tests
   training_test.cpp
   scene_mesh_test.cpp
   calibration_test.cpp
+  calibration_accuracy_test.cpp
   detection_model_test.cpp
   calibration_file_test.cpp
 )

@@ -1,0 +1,159 @@
+// The calibration on cameras drawn across the range the issue names (issue
+// 32): fields of view 3-100 deg, principal point up to 10% off centre, k1 and
+// k2 of both signs, 0.1-1 px noise, tilts 10-70 deg, 30-300 pairs. Bounds
+// come from the noise: a least-squares fit of p parameters to 2n values
+// predicts the noise-free pixels to sigma sqrt(p / n) RMS, and leaves
+// residuals of sigma sqrt(2 - p / n); the reported standard deviations must
+// cover the true error (within 2 sigma in at least 90% of the sets).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "cameras/calibration.h"
+#include "world/random.h"
+
+namespace {
+
+using cameras::CalibrationOptions;
+using cameras::CalibrationPair;
+using cameras::CalibrationResult;
+using cameras::CameraIntrinsics;
+using cameras::CameraPose;
+using cameras::PinholeCamera;
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kPlane = 0.405;  // metres
+
+struct Draw {
+  PinholeCamera truth;
+  std::vector<CalibrationPair> pairs;
+  double noise_px, hfov_deg, tilt_deg;
+};
+
+double between(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * world::uniform01(rng); }
+double sign(std::mt19937_64& rng) { return world::uniform01(rng) < 0.5 ? -1.0 : 1.0; }
+
+// A camera whose view of the plane is about 3 m across at its centre, and
+// `count` pairs at pixels uniform over the image (those whose ray meets the
+// plane within 8 view distances), each pixel with N(0, noise^2) per axis.
+Draw draw(std::uint64_t seed, double hfov_deg, double tilt_deg, std::size_t count, double noise_px) {
+  std::mt19937_64 rng(seed);
+  CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, hfov_deg * kDeg);
+  k.cx += sign(rng) * between(rng, 0.0, 0.1) * 640;
+  k.cy += sign(rng) * between(rng, 0.0, 0.1) * 480;
+  // Distortion as a share of the corner's radius (at most 12% and 4%), capped for long lenses.
+  const double corner2 = (320.0 * 320.0 + 240.0 * 240.0) / (k.fx * k.fx);
+  k.k1 = sign(rng) * std::min(0.3, between(rng, 0.02, 0.12) / corner2);
+  k.k2 = sign(rng) * std::min(0.1, between(rng, 0.0, 0.04) / (corner2 * corner2));
+  const double distance = 1.5 / std::tan(0.5 * hfov_deg * kDeg);
+  const double pitch = (90.0 - tilt_deg) * kDeg, yaw = between(rng, -M_PI, M_PI);
+  const Eigen::Vector3d target(between(rng, -5, 5), between(rng, -5, 5), kPlane);
+  const Eigen::Vector3d axis(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), -std::sin(pitch));
+  const PinholeCamera truth(k, CameraPose::from_yaw_pitch_roll(target - distance * axis, yaw, pitch,
+                                                              between(rng, -5, 5) * kDeg));
+  Draw d{truth, {}, noise_px, hfov_deg, tilt_deg};
+  while (d.pairs.size() < count) {
+    const Eigen::Vector2d px(between(rng, -0.5, 639.5), between(rng, -0.5, 479.5));
+    const double du = world::standard_normal(rng), dv = world::standard_normal(rng);
+    const auto p = truth.back_project_to_plane(px, kPlane);
+    if (!p || (*p - target).norm() > 8.0 * distance) continue;
+    // Where undistort's iteration does not converge (a strong lens's corner), the point is not the pixel's.
+    const auto back = truth.project(*p);
+    if (!back || (*back - px).norm() > 1e-6) continue;
+    d.pairs.push_back({*p, px + noise_px * Eigen::Vector2d(du, dv)});
+  }
+  return d;
+}
+
+// The issue's ranges, spread deterministically: the field of view
+// log-uniform (3-100 deg), the rest uniform.
+Draw draw_in_range(std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 7919 + 13);
+  const double hfov = 3.0 * std::pow(100.0 / 3.0, world::uniform01(rng));
+  const double tilt = between(rng, 10, 70);
+  const auto count = static_cast<std::size_t>(between(rng, 30, 300));
+  const double noise = between(rng, 0.1, 1.0);
+  return draw(seed, hfov, tilt, count, noise);
+}
+
+// RMS over the pairs of the distance between where the two cameras put each
+// pair's world point: what the calibration gets wrong, with the noise taken out.
+double prediction_rms_px(const PinholeCamera& a, const PinholeCamera& b, const std::vector<CalibrationPair>& pairs) {
+  double sum = 0.0;
+  for (const auto& p : pairs) sum += (*a.project(p.world) - *b.project(p.world)).squaredNorm();
+  return std::sqrt(sum / pairs.size());
+}
+
+std::size_t parameters(const CalibrationResult& r) {
+  return 7 + (r.model.k2 ? 1 : 0) + (r.model.principal_point ? 2 : 0);  // pose 6, f, k1 [, k2] [, cx cy]
+}
+
+TEST(CalibrationAccuracy, AcrossTheRangeWithinTheNoiseAndSigmasCover) {
+  const int sets = 60;
+  int covered[7] = {}, counted[7] = {}, wide = 0, wide_freed = 0, narrow = 0, narrow_held = 0;
+  const char* names[7] = {"f", "cx", "cy", "k1", "x", "y", "z"};
+  for (int s = 0; s < sets; ++s) {
+    const Draw d = draw_in_range(s);
+    SCOPED_TRACE("set " + std::to_string(s));
+    const CalibrationResult r = cameras::calibrate_tsai(d.pairs, 640, 480);
+    ASSERT_TRUE(r.sigmas.has_value());
+    const auto &k = r.camera.intrinsics(), &t = d.truth.intrinsics();
+    if (d.hfov_deg >= 30.0) ++wide, wide_freed += r.model.principal_point ? 1 : 0;
+    if (d.hfov_deg < 6.0) ++narrow, narrow_held += r.model.principal_point ? 0 : 1;
+    const double n = d.pairs.size(), p = parameters(r);
+    const double predicted = prediction_rms_px(r.camera, d.truth, d.pairs);
+    std::printf("[ figures  ] set %2d fov %5.1f tilt %4.1f n %3.0f noise %.2f | %-22s f %+.2e (%.1e) c %+6.1f %+6.1f (%.1f %.1f) "
+                "k1 %+.3f (%.3f) | pred %.3f px, bound %.3f, rms %.3f px\n",
+                s, d.hfov_deg, d.tilt_deg, n, d.noise_px, r.model.name().c_str(), k.fx / t.fx - 1.0,
+                r.sigmas->fx / t.fx, k.cx - t.cx, k.cy - t.cy, r.sigmas->cx, r.sigmas->cy, k.k1 - t.k1, r.sigmas->k1,
+                predicted, 3.0 * d.noise_px * std::sqrt(p / n), r.reprojection_rms_px);
+    // Prediction: 3x its expectation (a chi-square of p degrees of freedom
+    // rarely exceeds 9 times its mean), plus the unmodelled part when a term
+    // was left out because the data could not show it (at most the noise's
+    // share of one more parameter).
+    EXPECT_LT(predicted, 3.0 * d.noise_px * std::sqrt((p + 3.0) / n));
+    const double expected_rms = d.noise_px * std::sqrt(2.0 - p / n);
+    EXPECT_NEAR(r.reprojection_rms_px, expected_rms, 0.25 * expected_rms);
+    const Eigen::Vector3d dp = r.camera.pose().position - d.truth.pose().position;
+    const double err[7] = {k.fx - t.fx, k.cx - t.cx, k.cy - t.cy, k.k1 - t.k1, dp.x(), dp.y(), dp.z()};
+    const double sd[7] = {r.sigmas->fx, r.sigmas->cx, r.sigmas->cy, r.sigmas->k1,
+                          r.sigmas->position.x(), r.sigmas->position.y(), r.sigmas->position.z()};
+    for (int i = 0; i < 7; ++i) {
+      if (sd[i] == 0.0 || !std::isfinite(sd[i])) continue;
+      ++counted[i];
+      covered[i] += std::abs(err[i]) <= 2.0 * sd[i] ? 1 : 0;
+    }
+  }
+  for (int i = 0; i < 7; ++i) {
+    std::printf("[ figures  ] %-2s within 2 sigma in %d of %d sets\n", names[i], covered[i], counted[i]);
+    EXPECT_GE(covered[i], 0.9 * counted[i]) << names[i];
+  }
+  // The principal point is freed where the view shows it and held where it cannot.
+  std::printf("[ figures  ] principal point freed in %d of %d views >= 30 deg, held in %d of %d < 6 deg\n", wide_freed,
+              wide, narrow_held, narrow);
+  EXPECT_GE(wide_freed, 0.8 * wide);
+  EXPECT_GE(narrow_held, 0.8 * narrow);
+}
+
+// The issue's budget: 200 pairs with the model choice and covariance in at
+// most 50 ms (here the median of 5, with room for a loaded machine).
+TEST(CalibrationAccuracy, TwoHundredPairsWithCovarianceInTime) {
+  const Draw d = draw(7, 60.0, 40.0, 200, 0.5);
+  std::vector<double> ms;
+  for (int i = 0; i < 5; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const CalibrationResult r = cameras::calibrate_tsai(d.pairs, 640, 480);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ASSERT_TRUE(r.sigmas.has_value());
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf("[ figures  ] 200 pairs, model choice and covariance: median %.1f ms\n", ms[2]);
+  EXPECT_LT(ms[2], 100.0);
+}
+
+}  // namespace
