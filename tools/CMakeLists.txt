@@ -11,6 +11,7 @@ add_executable(dsmcl
   map_command.cpp
   replay_command.cpp
   calibrate_command.cpp
+  pairs_csv.cpp
   interrupt.cpp
   sweep_command.cpp
   plot_command.cpp

@@ -1,18 +1,21 @@
 // `dsmcl calibrate`: the robot calibrates the cameras itself (issue 12).
 // From a scenario: its world and cameras with the generated calibration
 // drive. From a CARMEN log: its CAMDET lines with its reference poses (or the
-// robot's own estimate against a map). Writes one calibration file and prints
-// the three methods side by side.
+// robot's own estimate against a map). From anyone's pairs: a CSV (issue 32,
+// pairs_csv.h). Writes one calibration file, reads it back through the
+// strict loader, and prints the three methods side by side.
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
 
 #include "cameras/visibility.h"
 #include "commands.h"
+#include "pairs_csv.h"
 #include "scenarios/scenario.h"
 #include "scenarios/self_calibration.h"
 #include "sim/logs/carmen_log.h"
@@ -32,9 +35,39 @@ std::string figure(const std::optional<double>& v, const char* fmt) {
   return b;
 }
 
+void print_refinement(const cameras::CameraCalibration& c) {
+  const char* pad = "";
+  if (c.lens_model)
+    std::printf("%-10s lens model: %s%s\n", pad, c.lens_model->name().c_str(),
+                c.lens_model->principal_point ? "" : " (principal point at the image centre)");
+  if (c.model_selection) std::printf("%-10s   chosen by %s\n", pad, c.model_selection->reason.c_str());
+  if (c.standard_deviations) {
+    const auto& d = *c.standard_deviations;
+    const auto g = [](double v) { return figure(std::isfinite(v) ? std::optional<double>(v) : std::nullopt, "%.3g"); };
+    std::printf("%-10s   standard deviations (0: held): fx %s px, cx %s px, cy %s px, k1 %s, k2 %s, position (%s, %s, %s) "
+                "m; pixel noise %s px\n",
+                pad, g(d.fx).c_str(), g(d.cx).c_str(), g(d.cy).c_str(), g(d.k1).c_str(), g(d.k2).c_str(),
+                g(d.position.x()).c_str(), g(d.position.y()).c_str(), g(d.position.z()).c_str(),
+                g(d.pixel_noise_px).c_str());
+  }
+  // Which side of the comparison predicts held-out pairs better.
+  const cameras::MethodReport* best = nullptr;
+  for (const auto& m : c.comparison)
+    if (m.error.empty() && m.heldout_rms_px && m.method != "homography" &&
+        (!best || *m.heldout_rms_px < *best->heldout_rms_px))
+      best = &m;
+  if (best) {
+    std::printf("%-10s   lower held-out error: %s", pad, best->method.c_str());
+    for (const auto& m : c.comparison)
+      if (m.error.empty() && m.heldout_rms_px && m.method != "homography")
+        std::printf(" (%s %.4f px)", m.method.c_str(), *m.heldout_rms_px);
+    std::printf("\n");
+  }
+}
+
 void print_table(const cameras::CalibrationFile& f) {
-  std::printf("%-10s %6s %-12s %12s %12s %9s %9s  %s\n", "camera", "pairs", "method", "reproj. RMS", "floor RMS",
-              "fx", "k1", "position");
+  std::printf("%-10s %6s %-12s %12s %10s %12s %9s %8s %8s %9s  %s\n", "camera", "pairs", "method", "reproj. RMS",
+              "held-out", "floor RMS", "fx", "cx", "cy", "k1", "position");
   for (const auto& c : f.cameras) {
     for (const auto& m : c.comparison) {
       const bool used = m.method == c.method;
@@ -43,13 +76,15 @@ void print_table(const cameras::CalibrationFile& f) {
         std::printf("%-10s %6zu %-12s failed: %s\n", c.name.c_str(), c.pairs, name.c_str(), m.error.c_str());
         continue;
       }
-      std::printf("%-10s %6zu %-12s %9.3f px %10s %9.2f %9.4f  (%.3f, %.3f, %.3f)\n", c.name.c_str(), c.pairs,
-                  name.c_str(), m.reprojection_rms_px, figure(m.floor_rms_m, "%.4f m").c_str(), m.fx, m.k1,
-                  m.position.x(), m.position.y(), m.position.z());
+      std::printf("%-10s %6zu %-12s %9.3f px %10s %12s %9.2f %8s %8s %9.4f  (%.3f, %.3f, %.3f)\n", c.name.c_str(),
+                  c.pairs, name.c_str(), m.reprojection_rms_px, figure(m.heldout_rms_px, "%.3f px").c_str(),
+                  figure(m.floor_rms_m, "%.4f m").c_str(), m.fx, figure(m.cx, "%.2f").c_str(),
+                  figure(m.cy, "%.2f").c_str(), m.k1, m.position.x(), m.position.y(), m.position.z());
     }
     if (c.outliers > 0)
       std::printf("%-10s %zu pairs dropped: more than %.0f px from the camera the others give\n", "", c.outliers,
                   scenarios::SelfCalibrationOptions{}.outlier_threshold_px);
+    print_refinement(c);
     const auto& d = c.detection_model;
     std::printf("%-10s detection model: %s (held-out log-likelihood per detection: gaussian %s, projected %s; %zu "
                 "detections)\n",
@@ -63,7 +98,19 @@ void print_table(const cameras::CalibrationFile& f) {
       std::printf("%-10s   pixel sigma %.3f px through the camera, plus %.4f m on the floor\n", "", d.pixel_sigma_px,
                   d.floor_sigma_m);
   }
-  std::printf("(* the method whose camera is written; floor RMS against the simulator's true camera)\n");
+  std::printf("(* the method whose camera is written; held-out: RMS on pairs left out of the fit, %s; floor RMS "
+              "against the simulator's true camera)\n",
+              "5-fold cross-validation");
+}
+
+// "WIDTHxHEIGHT", 16..4096 each; nothing when it is not one.
+std::optional<std::pair<int, int>> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 16 || h < 16 || w > 4096 ||
+      h > 4096)
+    return std::nullopt;
+  return std::make_pair(w, h);
 }
 
 // "id=WIDTHxHEIGHT" for a log's cameras (CAMDET lines carry no image size).
@@ -71,15 +118,84 @@ std::map<std::string, std::pair<int, int>> parse_sizes(const std::vector<std::st
   std::map<std::string, std::pair<int, int>> out;
   for (const auto& item : items) {
     const auto eq = item.find('=');
-    int w = 0, h = 0;
-    char x = 0, rest = 0;
-    if (eq == std::string::npos || eq == 0 ||
-        std::sscanf(item.c_str() + eq + 1, "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 16 || h < 16 ||
-        w > 4096 || h > 4096)
-      throw world::InputError("--camera-size", 0, item, "expected id=WIDTHxHEIGHT, e.g. west=480x360");
-    out[item.substr(0, eq)] = {w, h};
+    const auto size = eq == std::string::npos || eq == 0 ? std::nullopt : parse_size(item.substr(eq + 1));
+    if (!size) throw world::InputError("--camera-size", 0, item, "expected id=WIDTHxHEIGHT, e.g. west=480x360");
+    out[item.substr(0, eq)] = *size;
   }
   return out;
+}
+
+// The one of Tsai and OpenCV with the lower held-out RMS on these pairs
+// (Tsai when they tie or OpenCV fails; the checks that refuse the pairs are
+// calibrate_collection's, with their message).
+cameras::CalibrationMethod lower_heldout(const std::vector<cameras::CalibrationPair>& pairs, std::pair<int, int> size,
+                                         const scenarios::SelfCalibrationOptions& opt) {
+  double best = std::numeric_limits<double>::infinity();
+  cameras::CalibrationMethod out = cameras::CalibrationMethod::kTsai;
+  for (const auto m : {cameras::CalibrationMethod::kTsai, cameras::CalibrationMethod::kOpenCv}) {
+    try {
+      const auto r = cameras::calibrate_robust(m, pairs, size.first, size.second, opt.calibration,
+                                               opt.outlier_threshold_px, nullptr);
+      if (r.heldout_rms_px < best) best = r.heldout_rms_px, out = m;
+    } catch (const cameras::CalibrationError&) {
+    }
+  }
+  return out;
+}
+
+// The joint refinement's report (lens model, its choice, standard
+// deviations, held-out RMS) for each camera and method: calibrate_collection
+// (scenarios/) does not carry it yet, so the same deterministic calls run
+// again here. When it does (cameras::record_refinement and
+// cameras::method_report where it keeps the result), this goes.
+void add_refinement_report(cameras::CalibrationFile& file, const scenarios::Collection& c,
+                           const scenarios::SelfCalibrationOptions& opt) {
+  for (auto& cal : file.cameras) {
+    const scenarios::CameraObservations* obs = nullptr;
+    for (const auto& o : c.cameras)
+      if (o.camera == cal.name) obs = &o;
+    if (!obs) continue;
+    const auto size = c.image_sizes.at(cal.name);
+    for (auto& m : cal.comparison) {
+      const auto method = cameras::parse_method(m.method);
+      if (!m.error.empty() || !method) continue;
+      try {
+        const auto r = cameras::calibrate_robust(*method, obs->collector.pairs(), size.first, size.second,
+                                                 opt.calibration, opt.outlier_threshold_px, nullptr);
+        const cameras::MethodReport fresh = cameras::method_report(r);
+        m.cx = fresh.cx;
+        m.cy = fresh.cy;
+        m.k2 = fresh.k2;
+        m.heldout_rms_px = fresh.heldout_rms_px;
+        if (m.method == cal.method) cameras::record_refinement(cal, r);
+      } catch (const cameras::CalibrationError&) {
+      }
+    }
+  }
+}
+
+// calibrate_collection, each camera with the method asked for, or with
+// `both` the one of Tsai and OpenCV with the lower held-out error.
+cameras::CalibrationFile calibrate_all(const scenarios::Collection& c,
+                                       const std::map<std::string, cameras::PinholeCamera>& truth,
+                                       const world::WorldGeometry* world, const scenarios::SelfCalibrationOptions& opt,
+                                       const std::string& source, bool both) {
+  cameras::CalibrationFile file;
+  if (!both) {
+    file = scenarios::calibrate_collection(c, truth, world, opt, source);
+  } else {
+    for (const auto& obs : c.cameras) {
+      scenarios::Collection one = c;
+      one.cameras = {obs};
+      scenarios::SelfCalibrationOptions o = opt;
+      o.method = lower_heldout(obs.collector.pairs(), c.image_sizes.at(obs.camera), opt);
+      const cameras::CalibrationFile f = scenarios::calibrate_collection(one, truth, world, o, source);
+      if (file.cameras.empty()) file = f;
+      else file.cameras.push_back(f.cameras.front());
+    }
+  }
+  add_refinement_report(file, c, opt);
+  return file;
 }
 
 scenarios::SelfCalibrationOptions options_from(const CalibrateCommandOptions& o) {
@@ -88,8 +204,9 @@ scenarios::SelfCalibrationOptions options_from(const CalibrateCommandOptions& o)
   if (!source) throw world::InputError("--pose-source", 0, o.pose_source, "expected truth or estimate");
   opt.collector.pose_source = *source;
   const auto method = cameras::parse_method(o.method);
-  if (!method) throw world::InputError("--method", 0, o.method, "expected tsai, opencv or homography");
-  opt.method = *method;
+  if (!method && o.method != "both")
+    throw world::InputError("--method", 0, o.method, "expected tsai, opencv, homography or both");
+  opt.method = method.value_or(cameras::CalibrationMethod::kTsai);
   if (o.pairs < static_cast<int>(opt.calibration.min_pairs))
     throw world::InputError("--pairs", 0, std::to_string(o.pairs),
                             "expected at least " + std::to_string(opt.calibration.min_pairs) + " pairs (the calibration's minimum)");
@@ -130,7 +247,7 @@ cameras::CalibrationFile from_scenario(const CalibrateCommandOptions& o, scenari
   for (const auto& n : c.notes) std::printf("note: %s\n", n.c_str());
   std::map<std::string, cameras::PinholeCamera> truth;
   for (const auto& cam : s.cameras) truth.emplace(cam.id, cam.camera());
-  return scenarios::calibrate_collection(c, truth, &s.geometry, opt, o.scenario);
+  return calibrate_all(c, truth, &s.geometry, opt, o.scenario, o.method == "both");
 }
 
 cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenarios::SelfCalibrationOptions& opt) {
@@ -154,17 +271,52 @@ cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenar
   std::printf("dsmcl calibrate: %s (%zu camera lines), pose source %s\n", o.log.c_str(), player.stats().camera_lines,
               o.pose_source.c_str());
   const scenarios::Collection c = scenarios::collect_from_log(player, sizes, opt, std::move(localizer));
-  return scenarios::calibrate_collection(c, {}, nullptr, opt, o.log);
+  return calibrate_all(c, {}, nullptr, opt, o.log, o.method == "both");
+}
+
+// Every camera of the CSV as a collection of its pairs (all kept, in file
+// order; each also a detection for the detection model), through the same
+// calibration as a drive.
+cameras::CalibrationFile from_pairs(const CalibrateCommandOptions& o, const scenarios::SelfCalibrationOptions& opt) {
+  const auto size = parse_size(o.image_size);
+  if (!size) throw world::InputError("--image-size", 0, o.image_size, "expected WIDTHxHEIGHT, e.g. 640x480 (16..4096)");
+  const PairsCsv csv = read_pairs_csv(o.from_pairs);
+  scenarios::Collection c;
+  c.marker_height = csv.plane_height;
+  std::size_t total = 0;
+  for (const auto& [id, pairs] : csv.cameras) {
+    scenarios::CameraObservations obs;
+    obs.camera = id;
+    obs.collector = cameras::PairCollector({0.0, pairs.size()});
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      obs.collector.offer(pairs[i]);
+      obs.detections.push_back({static_cast<double>(i), pairs[i].pixel, pairs[i].world.head<2>(), std::nullopt});
+    }
+    obs.seen = pairs.size();
+    total += pairs.size();
+    c.image_sizes[id] = *size;
+    c.cameras.push_back(std::move(obs));
+  }
+  std::printf("dsmcl calibrate: %s (%zu pairs, %zu cameras, %dx%d, plane z = %.4g m)\n", o.from_pairs.c_str(), total,
+              c.cameras.size(), size->first, size->second, csv.plane_height);
+  return calibrate_all(c, {}, nullptr, opt, o.from_pairs, o.method == "both");
 }
 
 }  // namespace
 
 int run_calibrate_command(const CalibrateCommandOptions& o) {
-  if (o.scenario.empty() == o.log.empty())
-    throw world::InputError("dsmcl calibrate", 0, "", "expected a scenario file or --log FILE (one of them)");
+  if (int(!o.scenario.empty()) + int(!o.log.empty()) + int(!o.from_pairs.empty()) != 1)
+    throw world::InputError("dsmcl calibrate", 0, "",
+                            "expected a scenario file, --log FILE or --from-pairs FILE.csv (one of them)");
+  if (o.from_pairs.empty() != o.image_size.empty())
+    throw world::InputError("dsmcl calibrate", 0, "", "--image-size goes with --from-pairs (and it needs one)");
+  if (!o.from_pairs.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed || !o.camera_sizes.empty() ||
+                                !o.map.empty() || !o.record_log.empty() || o.pose_source != "truth"))
+    throw world::InputError("dsmcl calibrate", 0, "",
+                            "--from-pairs takes --image-size, --method and --out (its world points are the truth)");
   if (!o.log.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed))
     throw world::InputError("dsmcl calibrate", 0, "", "--camera, --set and --seed go with a scenario, not with --log");
-  if (o.log.empty() && (!o.camera_sizes.empty() || !o.map.empty()))
+  if (o.log.empty() && o.from_pairs.empty() && (!o.camera_sizes.empty() || !o.map.empty()))
     throw world::InputError("dsmcl calibrate", 0, "", "--camera-size and --map go with --log, not with a scenario");
   scenarios::SelfCalibrationOptions opt = options_from(o);
   check_out_file(o.out, o.overwrite);
@@ -172,9 +324,11 @@ int run_calibrate_command(const CalibrateCommandOptions& o) {
     if (!o.log.empty()) throw world::InputError("--record-log", 0, "", "goes with a scenario, not with --log");
     check_out_file(o.record_log, o.overwrite);
   }
-  const cameras::CalibrationFile f = o.log.empty() ? from_scenario(o, opt) : from_log(o, opt);
+  const cameras::CalibrationFile f =
+      !o.from_pairs.empty() ? from_pairs(o, opt) : o.log.empty() ? from_scenario(o, opt) : from_log(o, opt);
   print_table(f);
   cameras::write_calibration_file(o.out, f);
+  cameras::load_calibration_file(o.out);  // what a run will load: the strict loader takes it
   std::printf("wrote %s\n", o.out.c_str());
   return 0;
 }
@@ -182,13 +336,17 @@ int run_calibrate_command(const CalibrateCommandOptions& o) {
 Command calibrate_command() {
   auto o = std::make_shared<CalibrateCommandOptions>();
   Command c("calibrate",
-            "Calibrate the cameras from the robot: a scenario's calibration drive, or a log's CAMDET lines",
+            "Calibrate the cameras from the robot (a scenario's calibration drive, a log's CAMDET lines) or from pairs",
             [o] { return run_calibrate_command(*o); });
   c.option("scenario", o->scenario, "Scenario YAML (or use --log)");
   c.option("--log", o->log, "CARMEN log with CAMDET lines and reference poses (TRUEPOS)");
+  c.option("--from-pairs", o->from_pairs, "CSV of pairs, header camera,x,y,z,u,v (world metres, pixels)");
+  c.option("--image-size", o->image_size, "--from-pairs: WIDTHxHEIGHT of the cameras' images");
   c.option("--out", o->out, "Calibration YAML to write").required();
   c.option("--pose-source", o->pose_source, "Where the robot's position comes from: truth or estimate").show_default();
-  c.option("--method", o->method, "Method whose camera is written: tsai, opencv, homography").show_default();
+  c.option("--method", o->method,
+           "Method whose camera is written: tsai, opencv, homography, or both (the lower held-out error of the two)")
+      .show_default();
   c.option("--camera", o->cameras, "Scenario: a camera to calibrate (repeatable; default all)");
   c.option("--camera-size", o->camera_sizes, "Log: id=WIDTHxHEIGHT for each camera (repeatable)");
   c.option("--map", o->map, "Log with --pose-source estimate: map_server map YAML");

@@ -102,10 +102,13 @@ Command replay_command();
 
 struct CalibrateCommandOptions {
   std::string scenario;                   // calibrate a scenario's cameras (the simulator), or
-  std::string log;                        // a CARMEN log's CAMDET lines
+  std::string log;                        // a CARMEN log's CAMDET lines, or
+  std::string from_pairs;                 // a CSV of pairs (camera,x,y,z,u,v)
+  std::string image_size;                 // --from-pairs: WIDTHxHEIGHT of every camera
   std::string out;                        // the calibration file to write
   std::string pose_source = "truth";      // truth | estimate
-  std::string method = "tsai";            // whose camera is written: tsai | opencv | homography
+  std::string method = "tsai";            // whose camera is written: tsai | opencv | homography | both
+                                          // (both: the one of tsai and opencv with the lower held-out RMS)
   std::vector<std::string> cameras;       // scenario: which cameras (default all)
   std::vector<std::string> camera_sizes;  // log: id=WIDTHxHEIGHT per camera
   std::string map;                        // log, estimate: map_server YAML

@@ -63,22 +63,32 @@ void check_pairs(const std::vector<CalibrationPair>& pairs, const CalibrationOpt
   if (z_hi - z_lo > options.max_height_spread_m)
     throw CalibrationError(
         format("pairs are not coplanar (z spans %.3f m; at most %.3f m)", z_hi - z_lo, options.max_height_spread_m));
-  // Extent along the minor principal axis of the pairs' xy.
+  // Extents along the major and minor principal axes of the pairs' xy.
   const Eigen::Vector2d mean = calibration_detail::centroid_xy(pairs);
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
   for (const auto& p : pairs) {
     const Eigen::Vector2d d = p.world.head<2>() - mean;
     scatter += d * d.transpose();
   }
-  const Eigen::Vector2d minor = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(0);
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const auto& p : pairs) {
-    const double s = minor.dot(p.world.head<2>() - mean);
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
+  const Eigen::Matrix2d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors();
+  double extent[2];
+  for (int a = 0; a < 2; ++a) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : pairs) {
+      const double s = axes.col(a).dot(p.world.head<2>() - mean);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    extent[a] = hi - lo;
   }
-  if (hi - lo < options.min_spread_m)
-    throw CalibrationError(format("the pairs lie on a line (%.2f m across it)", hi - lo));
+  // extent[1] is along the main axis, extent[0] across it.
+  if (!(extent[1] > 0.0))
+    throw CalibrationError(format("the %zu pairs are all at one point on the plane", pairs.size()));
+  if (extent[0] < options.min_spread_ratio * extent[1])
+    throw CalibrationError(format("the pairs lie on a line: %.3g m along it, %.3g m across it; at least %.3g m "
+                                  "across (%.0f%% of the length) is needed to tell the rotation about it",
+                                  extent[1], extent[0], options.min_spread_ratio * extent[1],
+                                  100.0 * options.min_spread_ratio));
 }
 
 CalibrationResult calibrate(CalibrationMethod method, const std::vector<CalibrationPair>& pairs, int width, int height,

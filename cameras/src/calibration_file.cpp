@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -58,6 +59,38 @@ void write_model(std::ostringstream& o, const CameraCalibration& c) {
     << ", projected: " << exact_or_null(c.heldout_projected) << "}\n";
 }
 
+std::string exact_or_null(double v) { return std::isfinite(v) ? exact(v) : "null"; }
+std::string flag(bool b) { return b ? "true" : "false"; }
+
+void write_refinement(std::ostringstream& o, const CameraCalibration& c) {
+  if (c.lens_model)
+    o << "    lens_model: {k2: " << flag(c.lens_model->k2)
+      << ", principal_point: " << (c.lens_model->principal_point ? "free" : "centre") << "}\n";
+  if (c.heldout_rms_px) o << "    heldout_rms_px: " << figure_or_null(c.heldout_rms_px) << "\n";
+  if (c.model_selection) {
+    const ModelSelection& m = *c.model_selection;
+    o << "    model_selection:   # held-out RMS of each lens model over the folds; the chosen one is written\n"
+      << "      folds: " << m.folds << "\n"
+      << "      chosen: " << m.chosen << "   # index into candidates\n"
+      << "      reason: " << quoted(m.reason) << "\n"
+      << "      candidates:\n";
+    for (const auto& k : m.candidates)
+      o << "        - {k2: " << flag(k.model.k2) << ", principal_point: " << (k.model.principal_point ? "free" : "centre")
+        << ", heldout_rms_px: " << figure_or_null(k.heldout_rms_px) << "}\n";
+  }
+  if (c.standard_deviations) {
+    const CalibrationSigmas& d = *c.standard_deviations;
+    o << "    standard_deviations:   # one sigma (0: held; null: not known), from the covariance scaled by the pixel noise\n"
+      << "      intrinsics: {fx: " << exact_or_null(d.fx) << ", fy: " << exact_or_null(d.fy) << ", cx: " << exact_or_null(d.cx)
+      << ", cy: " << exact_or_null(d.cy) << ", k1: " << exact_or_null(d.k1) << ", k2: " << exact_or_null(d.k2) << "}\n"
+      << "      position: [" << exact_or_null(d.position.x()) << ", " << exact_or_null(d.position.y()) << ", "
+      << exact_or_null(d.position.z()) << "]   # metres, world axes\n"
+      << "      rotation_rad: [" << exact_or_null(d.rotation.x()) << ", " << exact_or_null(d.rotation.y()) << ", "
+      << exact_or_null(d.rotation.z()) << "]   # about the camera's x, y, z axes\n"
+      << "      pixel_noise_px: " << exact_or_null(d.pixel_noise_px) << "\n";
+  }
+}
+
 void write_camera(std::ostringstream& o, const CameraCalibration& c) {
   const CameraIntrinsics& k = c.camera.intrinsics();
   const Eigen::Matrix3d& r = c.camera.pose().world_from_camera;
@@ -75,6 +108,7 @@ void write_camera(std::ostringstream& o, const CameraCalibration& c) {
     << "      position: " << list({p.x(), p.y(), p.z()}) << "   # metres, world frame\n"
     << "      rotation:   # world_from_camera, rows; its columns are the camera's x, y, z axes in the world\n";
   for (int i = 0; i < 3; ++i) o << "        - " << list({r(i, 0), r(i, 1), r(i, 2)}) << "\n";
+  write_refinement(o, c);
   write_model(o, c);
   if (c.comparison.empty()) return;
   o << "    comparison:\n";
@@ -86,7 +120,12 @@ void write_camera(std::ostringstream& o, const CameraCalibration& c) {
     }
     o << ", reprojection_rms_px: " << figure(m.reprojection_rms_px) << ", floor_rms_m: " << figure_or_null(m.floor_rms_m)
       << ", fx: " << figure(m.fx) << ", k1: " << figure(m.k1) << ", position: [" << figure(m.position.x()) << ", "
-      << figure(m.position.y()) << ", " << figure(m.position.z()) << "]}\n";
+      << figure(m.position.y()) << ", " << figure(m.position.z()) << "]";
+    if (m.cx) o << ", cx: " << figure(*m.cx);
+    if (m.cy) o << ", cy: " << figure(*m.cy);
+    if (m.k2) o << ", k2: " << figure(*m.k2);
+    if (m.heldout_rms_px) o << ", heldout_rms_px: " << figure_or_null(m.heldout_rms_px);
+    o << "}\n";
   }
 }
 
@@ -155,10 +194,71 @@ DetectionModel parse_model(const YamlNode& n, CameraCalibration& c) {
   return m;
 }
 
+// A candidate of model_selection also holds its heldout_rms_px.
+LensModel parse_lens_model(const YamlNode& n, bool candidate) {
+  n.expect_map();
+  if (candidate) n.allow_only({"k2", "principal_point", "heldout_rms_px"});
+  else n.allow_only({"k2", "principal_point"});
+  LensModel m;
+  m.k2 = n["k2"].as_bool();
+  const std::string pp = n["principal_point"].as_string();
+  if (pp != "free" && pp != "centre") n["principal_point"].fail("expected free or centre");
+  m.principal_point = pp == "free";
+  return m;
+}
+
+// null reads back as NaN (not known), as written.
+double sigma(const YamlNode& n) {
+  if (n.raw().IsNull()) return std::numeric_limits<double>::quiet_NaN();
+  return world::non_negative(n);
+}
+
+Eigen::Vector3d sigma3(const YamlNode& n) {
+  if (!n.is_sequence() || n.size() != 3) n.fail("expected [x, y, z] standard deviations");
+  return {sigma(n.at(0)), sigma(n.at(1)), sigma(n.at(2))};
+}
+
+CalibrationSigmas parse_sigmas(const YamlNode& n) {
+  n.expect_map();
+  n.allow_only({"intrinsics", "position", "rotation_rad", "pixel_noise_px"});
+  CalibrationSigmas d;
+  const YamlNode k = n["intrinsics"];
+  k.expect_map();
+  k.allow_only({"fx", "fy", "cx", "cy", "k1", "k2"});
+  d.fx = sigma(k["fx"]);
+  d.fy = sigma(k["fy"]);
+  d.cx = sigma(k["cx"]);
+  d.cy = sigma(k["cy"]);
+  d.k1 = sigma(k["k1"]);
+  d.k2 = sigma(k["k2"]);
+  d.position = sigma3(n["position"]);
+  d.rotation = sigma3(n["rotation_rad"]);
+  d.pixel_noise_px = sigma(n["pixel_noise_px"]);
+  return d;
+}
+
+ModelSelection parse_selection(const YamlNode& n) {
+  n.expect_map();
+  n.allow_only({"folds", "chosen", "reason", "candidates"});
+  ModelSelection m;
+  const int folds = n["folds"].as_int();
+  if (folds < 2) n["folds"].fail("expected at least 2 folds");
+  m.folds = static_cast<std::size_t>(folds);
+  m.reason = n.get_string("reason", "");
+  const YamlNode list = n["candidates"];
+  if (!list.is_sequence() || list.size() == 0) list.fail("expected a list of lens models");
+  for (const auto& e : list.elements()) m.candidates.push_back({parse_lens_model(e, true), e["heldout_rms_px"].as_double()});
+  const int chosen = n["chosen"].as_int();
+  if (chosen < 0 || chosen >= static_cast<int>(m.candidates.size())) n["chosen"].fail("expected an index into candidates");
+  m.chosen = static_cast<std::size_t>(chosen);
+  return m;
+}
+
 CameraCalibration parse_camera(const YamlNode& n) {
   n.expect_map();
   n.allow_only({"name", "method", "pairs", "outliers", "reprojection_rms_px", "floor_rms_m", "intrinsics", "pose",
-                "detection_model", "comparison"});
+                "lens_model", "heldout_rms_px", "model_selection", "standard_deviations", "detection_model",
+                "comparison"});
   CameraCalibration c;
   c.name = n["name"].as_string();
   c.method = n["method"].as_string();
@@ -179,11 +279,16 @@ CameraCalibration parse_camera(const YamlNode& n) {
   cp.position = {p[0], p[1], p[2]};
   cp.world_from_camera = parse_rotation(pose["rotation"]);
   c.camera = PinholeCamera(parse_intrinsics(n["intrinsics"]), cp);
+  if (auto m = n.child("lens_model")) c.lens_model = parse_lens_model(*m, false);
+  if (auto h = n.child("heldout_rms_px")) c.heldout_rms_px = optional_double(*h);
+  if (auto m = n.child("model_selection")) c.model_selection = parse_selection(*m);
+  if (auto d = n.child("standard_deviations")) c.standard_deviations = parse_sigmas(*d);
   c.detection_model = parse_model(n["detection_model"], c);
   if (auto cmp = n.child("comparison")) {
     // Report only: read back for tools, not used by a run.
     for (const auto& e : cmp->elements()) {
-      e.allow_only({"method", "reprojection_rms_px", "floor_rms_m", "fx", "k1", "position", "error"});
+      e.allow_only({"method", "reprojection_rms_px", "floor_rms_m", "fx", "k1", "position", "error", "cx", "cy", "k2",
+                    "heldout_rms_px"});
       MethodReport r;
       r.method = e["method"].as_string();
       r.error = e.get_string("error", "");
@@ -192,6 +297,10 @@ CameraCalibration parse_camera(const YamlNode& n) {
         if (auto f = e.child("floor_rms_m")) r.floor_rms_m = optional_double(*f);
         r.fx = e.get_double("fx", 0.0);
         r.k1 = e.get_double("k1", 0.0);
+        if (auto v = e.child("cx")) r.cx = v->as_double();
+        if (auto v = e.child("cy")) r.cy = v->as_double();
+        if (auto v = e.child("k2")) r.k2 = v->as_double();
+        if (auto v = e.child("heldout_rms_px")) r.heldout_rms_px = optional_double(*v);
         if (auto pos = e.child("position")) {
           const std::vector<double> v = pos->as_doubles();
           if (v.size() != 3) pos->fail("expected [x, y, z] in metres");
@@ -205,6 +314,29 @@ CameraCalibration parse_camera(const YamlNode& n) {
 }
 
 }  // namespace
+
+MethodReport method_report(const CalibrationResult& r) {
+  MethodReport m;
+  m.method = method_name(r.method);
+  m.reprojection_rms_px = r.reprojection_rms_px;
+  const CameraIntrinsics& k = r.camera.intrinsics();
+  m.fx = k.fx;
+  m.k1 = k.k1;
+  m.cx = k.cx;
+  m.cy = k.cy;
+  m.k2 = k.k2;
+  m.position = r.camera.pose().position;
+  if (std::isfinite(r.heldout_rms_px)) m.heldout_rms_px = r.heldout_rms_px;
+  return m;
+}
+
+void record_refinement(CameraCalibration& entry, const CalibrationResult& r) {
+  if (r.method != CalibrationMethod::kHomography) entry.lens_model = r.model;
+  entry.model_selection = r.selection;
+  entry.standard_deviations = r.sigmas;
+  entry.heldout_rms_px.reset();
+  if (std::isfinite(r.heldout_rms_px)) entry.heldout_rms_px = r.heldout_rms_px;
+}
 
 const CameraCalibration* CalibrationFile::find(const std::string& name) const {
   for (const auto& c : cameras)

@@ -179,8 +179,9 @@ std::optional<OpenCvFit> opencv_fit(const std::vector<CalibrationPair>& pairs, c
   // only: its pose is an angle-axis and translation of another frame.
   if (sd_intrinsics.total() >= 6) {
     CalibrationSigmas sg;
-    sg.fx = sd_intrinsics.at<double>(0);
-    sg.fy = options.separate_fy ? sd_intrinsics.at<double>(1) : sg.fx;
+    // With the aspect ratio fixed OpenCV frees fy and derives fx from it.
+    sg.fy = sd_intrinsics.at<double>(1);
+    sg.fx = options.separate_fy ? sd_intrinsics.at<double>(0) : sg.fy * fit.intrinsics.fx / fit.intrinsics.fy;
     sg.cx = sd_intrinsics.at<double>(2);
     sg.cy = sd_intrinsics.at<double>(3);
     sg.k1 = sd_intrinsics.at<double>(4);

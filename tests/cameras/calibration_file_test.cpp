@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "cameras/calibration_file.h"
 #include "scratch_dir.h"
@@ -87,6 +89,70 @@ TEST(CalibrationFile, LoadsBackTheSameCamerasBitForBit) {
   EXPECT_FALSE(g.cameras[1].heldout_gaussian);
   EXPECT_NE(g.find("east"), nullptr);
   EXPECT_EQ(g.find("north"), nullptr);
+}
+
+void expect_error(const std::string& text, const std::string& key_part) ;
+
+// The joint refinement's keys (issue 32): standard deviations exactly,
+// figures to their 4 digits, a sigma that is not known (null) as NaN; a file
+// without them (written before) loads as the test above shows.
+TEST(CalibrationFile, RefinementReportRoundTrips) {
+  CalibrationFile f = example();
+  CameraCalibration& c = f.cameras[0];
+  c.lens_model = LensModel{true, false};
+  c.heldout_rms_px = 0.4321;
+  ModelSelection m;
+  m.folds = 5;
+  m.candidates = {{{false, false}, 0.52}, {{true, false}, 0.4321}, {{false, true}, 0.53}, {{true, true}, 0.4318}};
+  m.chosen = 1;
+  m.reason = "held-out RMS over 5 folds: k1 0.52 px, ...; \"k1 k2\" has fewer parameters";
+  c.model_selection = m;
+  CalibrationSigmas d;
+  d.fx = 1.234567890123;
+  d.fy = d.fx;
+  d.cx = 0.75;
+  d.cy = 0.0;
+  d.k1 = 1e-3;
+  d.k2 = 2e-4;
+  d.position = {0.001, std::numeric_limits<double>::quiet_NaN(), 0.003};
+  d.rotation = {1e-4, 2e-4, 3e-4};
+  d.pixel_noise_px = 0.3;
+  c.standard_deviations = d;
+  c.comparison[0].cx = 241.5;
+  c.comparison[0].heldout_rms_px = 0.44;
+  const CalibrationFile g = load_calibration_file(write("refined.yaml", format_calibration_file(f)));
+  const CameraCalibration& b = g.cameras[0];
+  ASSERT_TRUE(b.lens_model && b.model_selection && b.standard_deviations && b.heldout_rms_px);
+  EXPECT_TRUE(b.lens_model->k2);
+  EXPECT_FALSE(b.lens_model->principal_point);
+  EXPECT_EQ(*b.heldout_rms_px, 0.4321);
+  EXPECT_EQ(b.model_selection->folds, 5u);
+  EXPECT_EQ(b.model_selection->chosen, 1u);
+  EXPECT_EQ(b.model_selection->reason, m.reason);
+  ASSERT_EQ(b.model_selection->candidates.size(), 4u);
+  EXPECT_TRUE(b.model_selection->candidates[3].model.principal_point);
+  EXPECT_EQ(b.model_selection->candidates[3].heldout_rms_px, 0.4318);
+  const CalibrationSigmas& e = *b.standard_deviations;
+  EXPECT_EQ(e.fx, d.fx);
+  EXPECT_EQ(e.cx, d.cx);
+  EXPECT_EQ(e.k2, d.k2);
+  EXPECT_EQ(e.position.x(), d.position.x());
+  EXPECT_TRUE(std::isnan(e.position.y()));
+  EXPECT_EQ(e.rotation, d.rotation);
+  EXPECT_EQ(e.pixel_noise_px, d.pixel_noise_px);
+  EXPECT_EQ(*b.comparison[0].cx, 241.5);
+  EXPECT_EQ(*b.comparison[0].heldout_rms_px, 0.44);
+  EXPECT_FALSE(b.comparison[0].k2);
+  EXPECT_FALSE(g.cameras[1].lens_model);  // the other camera: none written, none read
+  // Bad values name their key.
+  std::string text = format_calibration_file(f);
+  const auto at = text.find("principal_point: centre}");
+  ASSERT_NE(at, std::string::npos);
+  expect_error(text.substr(0, at) + "principal_point: middle}" + text.substr(at + 24), "principal_point");
+  std::string negative = format_calibration_file(f);
+  const auto cx = negative.find("cx: 0.75");
+  ASSERT_NE(cx, std::string::npos);
+  expect_error(negative.replace(cx, 8, "cx: -0.75"), "cx");
 }
 
 void expect_error(const std::string& text, const std::string& key_part) {

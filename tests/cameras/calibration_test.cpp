@@ -300,7 +300,7 @@ TEST(CalibrationChecks, DegenerateInputsSayWhatIsWrong) {
     const Eigen::Vector3d p(2.0 + 0.1 * i, 5.8 + (i % 2 ? 0.005 : -0.005), kMarkerHeight);
     line.push_back({p, *truth.project(p)});
   }
-  expect_error(line, "the pairs lie on a line (0.01 m across it)");
+  expect_error(line, "the pairs lie on a line: 3.9 m along it, 0.01 m across it; at least 0.078 m across (2% of the length)");
   for (CalibrationPair p : sample_pairs(truth, 0.0, 7)) {
     p.world.z() += 0.05 * p.world.x() / 10.0;  // a plane tilted by 0.3 deg: centimetres apart
     tilted.push_back(p);

@@ -227,6 +227,32 @@ refused "replay --init off the map" "--init" replay "$l/good.log" --init -40,-40
 refused "replay --log-option unknown key" "'bogus'" replay "$l/good.log" --log-option bogus=1
 refused "replay --seed -1" "--seed" replay "$l/good.log" --seed -1
 
+# --- Calibration pairs CSV (dsmcl calibrate --from-pairs) -------------------
+p="$work/p"; mkdir -p "$p"
+pairs() { "$dsmcl" calibrate --from-pairs "$1" --image-size 640x480 --out "$work/out_calib.yaml" --quiet; }
+export -f pairs
+printf 'cam,x,y,z,u,v\n' > "$p/no_header.csv"
+refused "pairs: no header" "no_header.csv:1: expected the header camera,x,y,z,u,v" pairs "$p/no_header.csv"
+printf 'camera,x,y,z,u,v\n' > "$p/header_only.csv"
+refused "pairs: header only" "header_only.csv:1: no pairs under the header" pairs "$p/header_only.csv"
+printf 'camera,x,y,z,u,v\ncam,1,2,0.4,100,200\ncam,1,2,0.4,1OO,200\n' > "$p/letter.csv"
+refused "pairs: a letter in a number" "letter.csv:3: 'u': expected a finite number (column 5), found '1OO'" pairs "$p/letter.csv"
+printf 'camera,x,y,z,u,v\ncam,1,2,0.4,100\n' > "$p/short.csv"
+refused "pairs: a short row" "short.csv:2: expected 6 columns (camera,x,y,z,u,v), found 5" pairs "$p/short.csv"
+printf 'camera,x,y,z,u,v\ncam,nan,2,0.4,100,200\n' > "$p/nan.csv"
+refused "pairs: NaN" "nan.csv:2: 'x': expected a finite number (column 2)" pairs "$p/nan.csv"
+printf 'camera,x,y,z,u,v\n,1,2,0.4,100,200\n' > "$p/no_id.csv"
+refused "pairs: no camera id" "no_id.csv:2: 'camera': expected a camera id (column 1)" pairs "$p/no_id.csv"
+printf 'camera,x,y,z,u,v\ncam,1,2,0.4,100,200\ncam,1,3,0.9,100,250\n' > "$p/two_planes.csv"
+refused "pairs: two planes" "two_planes.csv:3: 'z': expected z = 0.4 as on line 2 (column 4)" pairs "$p/two_planes.csv"
+awk 'BEGIN { print "camera,x,y,z,u,v"; for (i = 0; i < 40; i++) printf "cam,%.3f,%.4f,0.4,%.1f,240\n", 0.1 * i, 0.001 * (i % 2), 100 + 10 * i }' > "$p/line.csv"
+refused "pairs: on a line, the spread in both directions" "'cameras.cam': the pairs lie on a line: 3.9 m along it, 0.00107 m across it; at least 0.078 m across" pairs "$p/line.csv"
+awk 'BEGIN { print "camera,x,y,z,u,v"; for (i = 0; i < 10; i++) printf "cam,%d,%d,0.4,%d,%d\n", i % 3, i / 3, 100 + i, 200 + i }' > "$p/few.csv"
+refused "pairs: too few" "'cameras.cam': 10 pairs; at least 20 needed" pairs "$p/few.csv"
+refused "pairs: missing file" "missing.csv" pairs "$p/missing.csv"
+refused "pairs: bad --image-size" "--image-size" "$dsmcl" calibrate --from-pairs "$p/few.csv" --image-size 640x --out "$work/out_calib.yaml"
+refused "pairs: with a scenario" "one of them" "$dsmcl" calibrate "$scen" --from-pairs "$p/few.csv" --image-size 640x480 --out "$work/out_calib.yaml"
+
 # --- ROS bags -----------------------------------------------------------------
 printf '#ROSBAG V2.0\n' > "$l/header_only.bag"
 refused "bag: header only (truncated)" "header_only.bag" replay "$l/header_only.bag"

@@ -200,6 +200,28 @@ expect_code 2 "replay with a calibration lacking a logged camera" "$dsmcl" repla
   --map "$work/office_rec.yaml" --localizer "$work/cam_localizer.yaml" --calibration "$work/west_only.yaml" \
   --out "$work/replay_cams3"
 expect_err_has "names the camera" "east"
+# dsmcl calibrate --from-pairs (issue 32): a 640x480 camera (f 800, principal point (330, 250), k1 -0.12, k2 0.03)
+# 40 deg down from (0, -3, 2.5), 150 exact pairs on z = 0.405 from a grid of pixels.
+awk 'BEGIN { f = 800; cx = 330; cy = 250; k1 = -0.12; k2 = 0.03; t = 40 * atan2(0, -1) / 180; s = sin(t); c = cos(t);
+  print "camera,x,y,z,u,v"; n = 0;
+  for (j = 0; j < 15; j++) for (i = 0; i < 10; i++) {
+    X = -2 + 4 * i / 9; Y = -0.5 + 3.5 * j / 14; dx = X; dy = Y + 3; dz = 0.405 - 2.5;
+    x = dx; y = -s * dy - c * dz; z = c * dy - s * dz; xn = x / z; yn = y / z; r2 = xn * xn + yn * yn;
+    d = 1 + k1 * r2 + k2 * r2 * r2; u = f * d * xn + cx; v = f * d * yn + cy;
+    if (u >= 0 && u < 640 && v >= 0 && v < 480) printf "cam,%.6f,%.6f,0.405,%.6f,%.6f\n", X, Y, u, v } }' > "$work/pairs.csv"
+expect_code 0 "calibrate from pairs" "$dsmcl" calibrate --from-pairs "$work/pairs.csv" --image-size 640x480 \
+  --method both --out "$work/calib_pairs.yaml"
+grep -q "lens model: k1 k2, principal point" "$work/out.txt" && grep -q "standard deviations" "$work/out.txt" \
+  && grep -q "lower held-out error" "$work/out.txt" && ok "calibrate from pairs prints the model, sigmas and the winner" \
+  || bad "from-pairs printout: $(cat "$work/out.txt")"
+fx=$(grep -o 'fx: [0-9.e+-]*' "$work/calib_pairs.yaml" | head -1 | cut -d' ' -f2)
+cx=$(grep -o 'cx: [0-9.e+-]*' "$work/calib_pairs.yaml" | head -1 | cut -d' ' -f2)
+awk -v f="$fx" -v c="$cx" 'BEGIN { exit !(f > 799.9 && f < 800.1 && c > 329.9 && c < 330.1) }' \
+  && ok "from pairs: f and the principal point recovered" || bad "from pairs: fx $fx, cx $cx"
+grep -q "^    lens_model: {k2: true, principal_point: free}" "$work/calib_pairs.yaml" && grep -q "^    standard_deviations:" "$work/calib_pairs.yaml" \
+  && grep -q "^    model_selection:" "$work/calib_pairs.yaml" && ok "from pairs: the file has the model and sigmas" \
+  || bad "from-pairs file lacks the new keys"
+grep -q "lens_model" "$work/calib.yaml" && ok "a drive's file has the lens model too" || bad "drive's file lacks lens_model"
 expect_code 2 "calibrate unknown camera" "$dsmcl" calibrate "$cams" --camera north --out "$work/c2.yaml"
 expect_err_has "unknown camera named" "north"
 expect_code 2 "calibrate bad pose source" "$dsmcl" calibrate "$cams" --pose-source guess --out "$work/c2.yaml"

@@ -104,9 +104,11 @@ class CalibrationError : public std::runtime_error {
 
 struct CalibrationOptions {
   std::size_t min_pairs = 20;
-  // Extent of the pairs across their main axis (metres, on the plane): below
-  // it the pairs lie on a line and the rotation about it is unknown.
-  double min_spread_m = 0.2;
+  // Extent of the pairs across their main axis as a share of the extent
+  // along it: below it the pairs lie on a line and the rotation about it is
+  // unknown. A share, not metres: a 0.18 m target seen from close by is as
+  // good as a room's floor seen from afar.
+  double min_spread_ratio = 0.02;
   double max_height_spread_m = 0.001;  // metres: pairs further apart in z are not on one plane
   // The lens model: chosen from the data by held-out error (k1 or k1 k2,
   // principal point at the centre or free) unless select_model is false;
@@ -127,7 +129,8 @@ struct CalibrationOptions {
 };
 
 // Throws CalibrationError when the pairs cannot calibrate a camera: none, too
-// few, not finite, not on one horizontal plane, or on a line.
+// few, not finite, not on one horizontal plane, or on a line (the message
+// gives the extent found in both directions and what is needed).
 void check_pairs(const std::vector<CalibrationPair>& pairs, const CalibrationOptions& options);
 
 // Each calibrates a width x height camera from the pairs (check_pairs first)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cameras/calibration.h"
 #include "cameras/camera_model.h"
 #include "cameras/detection_model.h"
 #include "world/robot_description.h"
@@ -24,7 +25,13 @@ struct MethodReport {
   double fx = 0.0, k1 = 0.0;           // what it found (pixels; on normalized coordinates)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // camera centre found, metres
   std::string error;                   // non-empty: the method failed on these pairs (why)
+  // Written when known, read back when present (older files lack them):
+  std::optional<double> cx, cy, k2;              // principal point (pixels), k2
+  std::optional<double> heldout_rms_px;          // cross-validated, the figure methods are compared on
 };
+
+// A method's figures for the comparison (floor_rms_m left to the caller).
+MethodReport method_report(const CalibrationResult& result);
 
 struct CameraCalibration {
   std::string name;                    // the camera's id in the scenario
@@ -39,7 +46,18 @@ struct CameraCalibration {
   std::optional<double> heldout_gaussian, heldout_projected;  // mean log-likelihood per held-out detection
   std::size_t detection_samples = 0;
   std::vector<MethodReport> comparison;
+  // The joint refinement's report (written when known, read back when
+  // present; older files lack them): the lens model estimated, how it was
+  // chosen, the parameters' standard deviations, the held-out RMS.
+  std::optional<LensModel> lens_model;
+  std::optional<ModelSelection> model_selection;
+  std::optional<CalibrationSigmas> standard_deviations;
+  std::optional<double> heldout_rms_px;
 };
+
+// The result's lens model, selection, standard deviations and held-out RMS
+// into its entry (the camera and figures are the caller's).
+void record_refinement(CameraCalibration& entry, const CalibrationResult& result);
 
 struct CalibrationFile {
   std::string source;            // what was calibrated from: a scenario or log path
