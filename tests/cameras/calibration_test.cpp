@@ -300,12 +300,28 @@ TEST(CalibrationChecks, DegenerateInputsSayWhatIsWrong) {
     const Eigen::Vector3d p(2.0 + 0.1 * i, 5.8 + (i % 2 ? 0.005 : -0.005), kMarkerHeight);
     line.push_back({p, *truth.project(p)});
   }
-  expect_error(line, "the pairs lie on a line: 3.9 m along it, 0.01 m across it; at least 0.078 m across (2% of the length)");
+  expect_error(line, "the pairs lie on a line: 3.9 m along it, 0.0107 m across it; at least 0.078 m across (2% of the length)");
   for (CalibrationPair p : sample_pairs(truth, 0.0, 7)) {
     p.world.z() += 0.05 * p.world.x() / 10.0;  // a plane tilted by 0.3 deg: centimetres apart
     tilted.push_back(p);
   }
   expect_error(tilted, "pairs are not coplanar");
+}
+
+// A small target seen from close by (all pairs within 0.18 m, as a printed
+// board): no line, a camera; its extents are what the check looks at, as a
+// share, not in metres.
+TEST(CalibrationChecks, SmallTargetFromCloseByIsNotALine) {
+  const PinholeCamera truth(lens(-0.05), CameraPose::look_at({0.0, -0.5, kMarkerHeight + 0.5}, {0.0, 0.0, kMarkerHeight}));
+  std::vector<CalibrationPair> pairs;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const Eigen::Vector3d p(-0.09 + 0.02 * i, -0.09 + 0.02 * j, kMarkerHeight);
+      pairs.push_back({p, *truth.project(p)});
+    }
+  const CalibrationResult r = calibrate(CalibrationMethod::kTsai, pairs, truth);
+  EXPECT_NEAR(r.camera.intrinsics().fx, truth.intrinsics().fx, 1e-6 * truth.intrinsics().fx);
+  EXPECT_LT(r.reprojection_rms_px, 1e-6);
 }
 
 // A camera below the marker plane looking up sees a consistent image, but not
