@@ -44,9 +44,9 @@ void print_refinement(const cameras::CameraCalibration& c) {
   if (c.standard_deviations) {
     const auto& d = *c.standard_deviations;
     const auto g = [](double v) { return figure(std::isfinite(v) ? std::optional<double>(v) : std::nullopt, "%.3g"); };
-    std::printf("%-10s   standard deviations (0: held): fx %s px, cx %s px, cy %s px, k1 %s, k2 %s, position (%s, %s, %s) "
+    std::printf("%-10s   standard deviations of %s (0: held): fx %s px, cx %s px, cy %s px, k1 %s, k2 %s, position (%s, %s, %s) "
                 "m; pixel noise %s px\n",
-                pad, g(d.fx).c_str(), g(d.cx).c_str(), g(d.cy).c_str(), g(d.k1).c_str(), g(d.k2).c_str(),
+                pad, d.model.c_str(), g(d.fx).c_str(), g(d.cx).c_str(), g(d.cy).c_str(), g(d.k1).c_str(), g(d.k2).c_str(),
                 g(d.position.x()).c_str(), g(d.position.y()).c_str(), g(d.position.z()).c_str(),
                 g(d.pixel_noise_px).c_str());
   }

@@ -81,6 +81,7 @@ void write_refinement(std::ostringstream& o, const CameraCalibration& c) {
   if (c.standard_deviations) {
     const CalibrationSigmas& d = *c.standard_deviations;
     o << "    standard_deviations:   # one sigma (0: held; null: not known), from the covariance scaled by the pixel noise\n"
+      << "      model: " << quoted(d.model) << "   # the lens model they are of\n"
       << "      intrinsics: {fx: " << exact_or_null(d.fx) << ", fy: " << exact_or_null(d.fy) << ", cx: " << exact_or_null(d.cx)
       << ", cy: " << exact_or_null(d.cy) << ", k1: " << exact_or_null(d.k1) << ", k2: " << exact_or_null(d.k2) << "}\n"
       << "      position: [" << exact_or_null(d.position.x()) << ", " << exact_or_null(d.position.y()) << ", "
@@ -220,8 +221,9 @@ Eigen::Vector3d sigma3(const YamlNode& n) {
 
 CalibrationSigmas parse_sigmas(const YamlNode& n) {
   n.expect_map();
-  n.allow_only({"intrinsics", "position", "rotation_rad", "pixel_noise_px"});
+  n.allow_only({"model", "intrinsics", "position", "rotation_rad", "pixel_noise_px"});
   CalibrationSigmas d;
+  d.model = n.get_string("model", "");
   const YamlNode k = n["intrinsics"];
   k.expect_map();
   k.allow_only({"fx", "fy", "cx", "cy", "k1", "k2"});

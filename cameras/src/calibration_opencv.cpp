@@ -189,6 +189,7 @@ std::optional<OpenCvFit> opencv_fit(const std::vector<CalibrationPair>& pairs, c
     sg.position.setConstant(std::numeric_limits<double>::quiet_NaN());
     sg.rotation.setConstant(std::numeric_limits<double>::quiet_NaN());
     sg.pixel_noise_px = std::sqrt(0.5) * reprojection_rms_px(PinholeCamera(fit.intrinsics, fit.pose), pairs);
+    sg.model = model.name();
     fit.sigmas = sg;
   }
   return fit;

@@ -151,12 +151,12 @@ Refined refine(const std::vector<CalibrationPair>& pairs, const CameraIntrinsics
     row += sizes[i];
   }
   // Ceres's covariance is (J^T J)^-1 for unit residual variance: scale by the
-  // residuals' own, each counted through Huber's rho (a gross error as a
-  // linear, not a squared, term).
+  // residuals' own, every residual counted squared. Huber's rho would count a
+  // heavy tail (a detector's occasional pixel off) linearly and give sigmas
+  // several times too small; this errs the other way.
   const std::vector<double> e2 = squared_errors(out.intrinsics, out.pose, pairs);
-  const double a2 = s.loss_scale_px * s.loss_scale_px;
   double sum = 0.0;
-  for (double e : e2) sum += e <= a2 ? e : 2.0 * std::sqrt(a2 * e) - a2;
+  for (double e : e2) sum += e;
   const int free_parameters = problem.NumParameters() - [&] {
     int held = 0;
     for (int i = 0; i < 8; ++i) held += problem.IsParameterBlockConstant(const_cast<double*>(blocks[i])) ? sizes[i] : 0;
@@ -193,6 +193,7 @@ Refined refine(const std::vector<CalibrationPair>& pairs, const CameraIntrinsics
   sg.rotation = c.block<3, 3>(6, 6).diagonal().cwiseSqrt();
   sg.position = position_cov.diagonal().cwiseMax(0.0).cwiseSqrt();
   sg.pixel_noise_px = std::sqrt(variance);
+  sg.model = s.model.name();
   out.sigmas = sg;
   return out;
 }

@@ -117,6 +117,7 @@ TEST(CalibrationFile, RefinementReportRoundTrips) {
   d.position = {0.001, std::numeric_limits<double>::quiet_NaN(), 0.003};
   d.rotation = {1e-4, 2e-4, 3e-4};
   d.pixel_noise_px = 0.3;
+  d.model = "k1 k2, principal point";
   c.standard_deviations = d;
   c.comparison[0].cx = 241.5;
   c.comparison[0].heldout_rms_px = 0.44;
@@ -140,6 +141,7 @@ TEST(CalibrationFile, RefinementReportRoundTrips) {
   EXPECT_TRUE(std::isnan(e.position.y()));
   EXPECT_EQ(e.rotation, d.rotation);
   EXPECT_EQ(e.pixel_noise_px, d.pixel_noise_px);
+  EXPECT_EQ(e.model, d.model);
   EXPECT_EQ(*b.comparison[0].cx, 241.5);
   EXPECT_EQ(*b.comparison[0].heldout_rms_px, 0.44);
   EXPECT_FALSE(b.comparison[0].k2);

@@ -52,14 +52,19 @@ struct CalibrationStage {
 };
 
 // One standard deviation of each parameter of the joint refinement (zero:
-// held fixed): ceres::Covariance of the robust fit, scaled by the residuals'
-// variance (pixel_noise_px squared), as OpenCV's calibrateCameraExtended.
+// held fixed; NaN: not known): ceres::Covariance of the robust fit, scaled by
+// the residuals' variance (pixel_noise_px squared), as OpenCV's
+// calibrateCameraExtended.
 struct CalibrationSigmas {
   double fx = 0, fy = 0, cx = 0, cy = 0;  // pixels
   double k1 = 0, k2 = 0;                  // on normalized coordinates
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // metres, world frame axes
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();  // radians, about the camera's x, y, z axes
-  double pixel_noise_px = 0;  // the residuals' standard deviation per axis (robust)
+  double pixel_noise_px = 0;  // the residuals' standard deviation per axis
+  // The lens model they are of: Tsai reports the full model's (k1 k2,
+  // principal point) where it has them, whatever the choice held, so a term
+  // the data cannot show still counts in f and the pose.
+  std::string model;
 };
 
 // The lens model the joint refinement estimates, beside f and the pose.
