@@ -41,7 +41,7 @@ double sign(std::mt19937_64& rng) { return world::uniform01(rng) < 0.5 ? -1.0 : 
 // A camera whose view of the plane is about 3 m across at its centre, and
 // `count` pairs at pixels uniform over the image (those whose ray meets the
 // plane within 8 view distances), each pixel with N(0, noise^2) per axis.
-Draw draw(std::uint64_t seed, double hfov_deg, double tilt_deg, std::size_t count, double noise_px) {
+Draw draw(std::uint64_t seed, double hfov_deg, double tilt_deg, std::size_t count, double noise_px, bool with_k2 = true) {
   std::mt19937_64 rng(seed);
   CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, hfov_deg * kDeg);
   k.cx += sign(rng) * between(rng, 0.0, 0.1) * 640;
@@ -49,7 +49,7 @@ Draw draw(std::uint64_t seed, double hfov_deg, double tilt_deg, std::size_t coun
   // Distortion as a share of the corner's radius (at most 12% and 4%), capped for long lenses.
   const double corner2 = (320.0 * 320.0 + 240.0 * 240.0) / (k.fx * k.fx);
   k.k1 = sign(rng) * std::min(0.3, between(rng, 0.02, 0.12) / corner2);
-  k.k2 = sign(rng) * std::min(0.1, between(rng, 0.0, 0.04) / (corner2 * corner2));
+  k.k2 = sign(rng) * std::min(0.1, between(rng, 0.0, 0.04) / (corner2 * corner2)) * (with_k2 ? 1.0 : 0.0);
   const double distance = 1.5 / std::tan(0.5 * hfov_deg * kDeg);
   const double pitch = (90.0 - tilt_deg) * kDeg, yaw = between(rng, -M_PI, M_PI);
   const Eigen::Vector3d target(between(rng, -5, 5), between(rng, -5, 5), kPlane);
@@ -138,6 +138,31 @@ TEST(CalibrationAccuracy, AcrossTheRangeWithinTheNoiseAndSigmasCover) {
               wide, narrow_held, narrow);
   EXPECT_GE(wide_freed, 0.8 * wide);
   EXPECT_GE(narrow_held, 0.8 * narrow);
+}
+
+// On good data (a wide view, a clear tilt, many pairs, a lens every
+// candidate model can represent: k1 only) OpenCV started from Tsai's closed
+// form with the same lens model lands where ours does: within 0.5% in f and
+// 1 px in the principal point (issue 32). With a k2 the chosen model leaves
+// out, Huber's loss (ours) and least squares (OpenCV's) weigh the misfit at
+// the corners differently, and they part by up to ~1 px.
+TEST(CalibrationAccuracy, OpenCvAgreesWithTsaiOnGoodData) {
+  for (int s = 0; s < 8; ++s) {
+    std::mt19937_64 rng(1000 + s);
+    const Draw d = draw(500 + s, between(rng, 40, 90), between(rng, 25, 60), static_cast<std::size_t>(between(rng, 100, 200)),
+                        between(rng, 0.2, 0.5), false);
+    SCOPED_TRACE("set " + std::to_string(s));
+    const CalibrationResult t = cameras::calibrate_tsai(d.pairs, 640, 480);
+    const CalibrationResult o = cameras::calibrate_opencv(d.pairs, 640, 480);
+    EXPECT_EQ(o.model.name(), t.model.name());
+    const auto &a = t.camera.intrinsics(), &b = o.camera.intrinsics();
+    std::printf("[ figures  ] set %2d %-22s f %+.2e rel, principal point (%+.3f, %+.3f) px, held-out tsai %.4f opencv %.4f px\n",
+                s, t.model.name().c_str(), b.fx / a.fx - 1.0, b.cx - a.cx, b.cy - a.cy, t.heldout_rms_px,
+                o.heldout_rms_px);
+    EXPECT_NEAR(b.fx, a.fx, 0.005 * a.fx);
+    EXPECT_NEAR(b.cx, a.cx, 1.0);
+    EXPECT_NEAR(b.cy, a.cy, 1.0);
+  }
 }
 
 // The issue's budget: 200 pairs with the model choice and covariance in at
