@@ -140,6 +140,57 @@ TEST(CalibrationAccuracy, AcrossTheRangeWithinTheNoiseAndSigmasCover) {
   EXPECT_GE(narrow_held, 0.8 * narrow);
 }
 
+// The choice says itself: a wide view frees a principal point 10% off the
+// centre and finds it; a 3 deg lens keeps it at the centre and says why,
+// with every candidate's held-out figure.
+TEST(CalibrationAccuracy, ModelChoiceFreesThePrincipalPointWhereItShowsAndSaysWhy) {
+  const Draw wide = draw(21, 70.0, 45.0, 200, 0.3);
+  const CalibrationResult w = cameras::calibrate_tsai(wide.pairs, 640, 480);
+  ASSERT_TRUE(w.selection && w.sigmas);
+  EXPECT_TRUE(w.model.principal_point);
+  EXPECT_EQ(w.selection->candidates.size(), 4u);
+  EXPECT_EQ(w.selection->candidates[w.selection->chosen].model.name(), w.model.name());
+  const auto &k = w.camera.intrinsics(), &t = wide.truth.intrinsics();
+  std::printf("[ figures  ] 70 deg: principal point off by (%.1f, %.1f) px, found within (%.2f, %.2f) px (sigma %.2f, %.2f)\n",
+              t.cx - 319.5, t.cy - 239.5, k.cx - t.cx, k.cy - t.cy, w.sigmas->cx, w.sigmas->cy);
+  EXPECT_LT(std::abs(k.cx - t.cx), 3.0 * w.sigmas->cx);
+  EXPECT_LT(std::abs(k.cy - t.cy), 3.0 * w.sigmas->cy);
+  EXPECT_NE(w.selection->reason.find("held-out RMS over 5 folds"), std::string::npos);
+
+  const Draw narrow = draw(22, 3.0, 40.0, 200, 0.3);
+  const CalibrationResult n = cameras::calibrate_tsai(narrow.pairs, 640, 480);
+  ASSERT_TRUE(n.selection);
+  EXPECT_FALSE(n.model.principal_point);
+  EXPECT_EQ(n.camera.intrinsics().cx, 319.5);
+  EXPECT_NE(n.selection->reason.find("principal point held at the image centre"), std::string::npos) << n.selection->reason;
+  std::printf("[ figures  ] 3 deg: %s\n", n.selection->reason.c_str());
+}
+
+// Pairs whose world point is a few centimetres off (the robot's estimate
+// gone astray for a while, below the 20 px gross-error cut): Huber's loss
+// keeps them from dragging the camera; least squares (OpenCV, the same
+// model) is dragged.
+TEST(CalibrationAccuracy, RobustLossResistsWrongWorldPoints) {
+  Draw d = draw(31, 60.0, 40.0, 200, 0.3, false);
+  std::mt19937_64 rng(32);
+  for (std::size_t i = 0; i < d.pairs.size(); i += 7) {  // one in 7
+    const double a = between(rng, -M_PI, M_PI), r = between(rng, 0.05, 0.1);
+    d.pairs[i].world += Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+  }
+  CalibrationOptions fixed;  // both sides estimate the same parameters
+  fixed.select_model = false;
+  fixed.free_principal_point = true;
+  const CalibrationResult t = cameras::calibrate_tsai(d.pairs, 640, 480, fixed);
+  const CalibrationResult o = cameras::calibrate_opencv(d.pairs, 640, 480, fixed);
+  const double f = d.truth.intrinsics().fx;
+  const double et = std::abs(t.camera.intrinsics().fx / f - 1.0), eo = std::abs(o.camera.intrinsics().fx / f - 1.0);
+  const double pt = prediction_rms_px(t.camera, d.truth, d.pairs), po = prediction_rms_px(o.camera, d.truth, d.pairs);
+  std::printf("[ figures  ] one pair in 7 moved 5-10 cm: f error tsai %.2e, opencv %.2e; prediction tsai %.3f px, opencv %.3f px\n",
+              et, eo, pt, po);
+  EXPECT_LT(pt, 0.6 * po);
+  EXPECT_LT(pt, 3.0 * 0.3 * std::sqrt(10.0 / 170.0) + 0.1);  // near what the good pairs alone would give
+}
+
 // On good data (a wide view, a clear tilt, many pairs, a lens every
 // candidate model can represent: k1 only) OpenCV started from Tsai's closed
 // form with the same lens model lands where ours does: within 0.5% in f and
