@@ -56,8 +56,12 @@ void print_refinement(const cameras::CameraCalibration& c) {
     if (m.error.empty() && m.heldout_rms_px && m.method != "homography" &&
         (!best || *m.heldout_rms_px < *best->heldout_rms_px))
       best = &m;
+  bool tie = true;  // to the printed digits
+  for (const auto& m : c.comparison)
+    if (best && m.error.empty() && m.heldout_rms_px && m.method != "homography" && &m != best)
+      tie = tie && std::abs(*m.heldout_rms_px - *best->heldout_rms_px) < 5e-5;
   if (best) {
-    std::printf("%-10s   lower held-out error: %s", pad, best->method.c_str());
+    std::printf("%-10s   %s", pad, tie ? "held-out error equal to 4 digits:" : ("lower held-out error: " + best->method).c_str());
     for (const auto& m : c.comparison)
       if (m.error.empty() && m.heldout_rms_px && m.method != "homography")
         std::printf(" (%s %.4f px)", m.method.c_str(), *m.heldout_rms_px);
@@ -217,6 +221,7 @@ scenarios::SelfCalibrationOptions options_from(const CalibrateCommandOptions& o)
     throw world::InputError("--marker-height", 0, std::to_string(o.marker_height), "expected metres in (0, 10]");
   opt.collector.marker_height = o.marker_height;
   opt.progress = !o.quiet;
+  opt.calibration.separate_fy = o.separate_fy;
   return opt;
 }
 
@@ -281,6 +286,8 @@ cameras::CalibrationFile from_pairs(const CalibrateCommandOptions& o, const scen
   const auto size = parse_size(o.image_size);
   if (!size) throw world::InputError("--image-size", 0, o.image_size, "expected WIDTHxHEIGHT, e.g. 640x480 (16..4096)");
   const PairsCsv csv = read_pairs_csv(o.from_pairs);
+  scenarios::SelfCalibrationOptions pairs_opt = opt;
+  pairs_opt.calibration.camera_above_plane = false;  // a target in its own frame: either side
   scenarios::Collection c;
   c.marker_height = csv.plane_height;
   std::size_t total = 0;
@@ -299,7 +306,7 @@ cameras::CalibrationFile from_pairs(const CalibrateCommandOptions& o, const scen
   }
   std::printf("dsmcl calibrate: %s (%zu pairs, %zu cameras, %dx%d, plane z = %.4g m)\n", o.from_pairs.c_str(), total,
               c.cameras.size(), size->first, size->second, csv.plane_height);
-  return calibrate_all(c, {}, nullptr, opt, o.from_pairs, o.method == "both");
+  return calibrate_all(c, {}, nullptr, pairs_opt, o.from_pairs, o.method == "both");
 }
 
 }  // namespace
@@ -357,6 +364,7 @@ Command calibrate_command() {
   c.option("--spacing", o->spacing, "Metres between kept pairs").show_default();
   c.option("--marker-height", o->marker_height, "Log: height of the marker plane, metres (a scenario knows its robot's)")
       .show_default();
+  c.flag("--separate-fy", o->separate_fy, "Estimate fy apart from fx (non-square pixels; the principal point then held)");
   c.flag("--overwrite", o->overwrite, "Replace an existing calibration file");
   c.flag("--quiet", o->quiet, "No progress line");
   return c;

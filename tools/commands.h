@@ -105,6 +105,7 @@ struct CalibrateCommandOptions {
   std::string log;                        // a CARMEN log's CAMDET lines, or
   std::string from_pairs;                 // a CSV of pairs (camera,x,y,z,u,v)
   std::string image_size;                 // --from-pairs: WIDTHxHEIGHT of every camera
+  bool separate_fy = false;               // fx and fy estimated apart (the principal point then held)
   std::string out;                        // the calibration file to write
   std::string pose_source = "truth";      // truth | estimate
   std::string method = "tsai";            // whose camera is written: tsai | opencv | homography | both

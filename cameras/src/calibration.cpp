@@ -203,14 +203,15 @@ CameraPose pose_from_plane(const Eigen::Matrix3d& camera_from_plane, const Eigen
 }
 
 CalibrationResult finish(CalibrationMethod method, const CameraIntrinsics& intrinsics, const CameraPose& pose,
-                         const std::vector<CalibrationPair>& pairs, std::vector<CalibrationStage> stages) {
+                         const std::vector<CalibrationPair>& pairs, std::vector<CalibrationStage> stages,
+                         const CalibrationOptions& options) {
   const std::string name = method_name(method);
   const bool finite = std::isfinite(intrinsics.fx) && std::isfinite(intrinsics.fy) && std::isfinite(intrinsics.k1) &&
                       std::isfinite(intrinsics.k2) && pose.position.allFinite() && pose.world_from_camera.allFinite();
   if (!finite || intrinsics.fx <= 0.0 || intrinsics.fy <= 0.0)
     throw CalibrationError(format("%s calibration failed: focal length %g px", name.c_str(), intrinsics.fx));
   const double plane = mean_height(pairs);
-  if (pose.position.z() <= plane)
+  if (options.camera_above_plane && pose.position.z() <= plane)
     throw CalibrationError(format("%s calibration put the camera below the marker plane (z %.3f m, plane %.3f m)",
                                   name.c_str(), pose.position.z(), plane));
   const PinholeCamera camera(intrinsics, pose);

@@ -36,9 +36,10 @@ CameraPose pose_from_plane(const Eigen::Matrix3d& camera_from_plane, const Eigen
                            const Eigen::Vector3d& origin);
 
 // The result of a method, or CalibrationError when the camera is invalid,
-// not above the plane or does not see every pair in front of it.
+// not above the plane (where options ask it) or does not see every pair in front of it.
 CalibrationResult finish(CalibrationMethod method, const CameraIntrinsics& intrinsics, const CameraPose& pose,
-                         const std::vector<CalibrationPair>& pairs, std::vector<CalibrationStage> stages);
+                         const std::vector<CalibrationPair>& pairs, std::vector<CalibrationStage> stages,
+                         const CalibrationOptions& options);
 
 // Tsai's closed-form stages and the f, Tz, k1 refinement after them (the
 // principal point at the image centre), in world terms: where the joint

@@ -120,7 +120,7 @@ CalibrationResult calibrate_homography(const std::vector<CalibrationPair>& pairs
   const CameraIntrinsics k = centred_intrinsics(width, height, h.pose.f);
   const CameraPose pose = pose_from_plane(h.pose.rotation, h.pose.translation, h.plane.origin);
   const double rms = reprojection_rms_px(PinholeCamera(k, pose), pairs);
-  return finish(CalibrationMethod::kHomography, k, pose, pairs, {{"homography", rms}});
+  return finish(CalibrationMethod::kHomography, k, pose, pairs, {{"homography", rms}}, options);
 }
 
 namespace {
@@ -209,7 +209,7 @@ CalibrationResult calibrate_opencv(const std::vector<CalibrationPair>& pairs, in
   const auto fit = opencv_fit(pairs, start.intrinsics, chosen.model, options);
   if (!fit) throw CalibrationError("calibrateCamera failed on the pairs");
   check_tilt(plane_tilt_rad(fit->pose.world_from_camera.transpose()), options);
-  CalibrationResult result = finish(CalibrationMethod::kOpenCv, fit->intrinsics, fit->pose, pairs, std::move(stages));
+  CalibrationResult result = finish(CalibrationMethod::kOpenCv, fit->intrinsics, fit->pose, pairs, std::move(stages), options);
   result.stages.push_back({"calibrateCamera", result.reprojection_rms_px});
   result.model = chosen.model;
   result.sigmas = fit->sigmas;

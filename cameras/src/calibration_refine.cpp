@@ -258,10 +258,12 @@ double rms_of(const std::vector<double>& squared_errors) {
   return squared_errors.empty() ? 0.0 : std::sqrt(sum / squared_errors.size());
 }
 
-ModelSelection select_model(const std::vector<CalibrationPair>& pairs, std::size_t folds, const ModelFitter& fit) {
+ModelSelection select_model(const std::vector<CalibrationPair>& pairs, std::size_t folds, const ModelFitter& fit,
+                            bool principal_point) {
   ModelSelection sel;
   sel.folds = folds;
-  const LensModel models[] = {{false, false}, {true, false}, {false, true}, {true, true}};
+  std::vector<LensModel> models{{false, false}, {true, false}};
+  if (principal_point) models.insert(models.end(), {{false, true}, {true, true}});
   std::vector<std::vector<double>> errors;
   std::size_t best = 0;
   for (const LensModel& m : models) {
@@ -300,7 +302,9 @@ ModelSelection select_model(const std::vector<CalibrationPair>& pairs, std::size
                   chosen.name().c_str(), sel.candidates[best].model.name().c_str(), excess, excess_se);
     reason += line;
   }
-  if (!chosen.principal_point)
+  if (!principal_point)
+    reason += "; principal point held at the image centre: with fy apart from fx one plane cannot tell both";
+  else if (!chosen.principal_point)
     reason += "; principal point held at the image centre: freeing it does not lower the held-out error (the "
               "view cannot tell it from the pose)";
   sel.reason = reason;

@@ -56,10 +56,12 @@ std::vector<double> heldout_squared_errors(const std::vector<CalibrationPair>& p
                                            const ModelFitter& fit, const LensModel& model);
 double rms_of(const std::vector<double>& squared_errors);
 
-// Tries k1, k1 k2, and each with the principal point free (fewest parameters
-// first) and keeps the one with the fewest parameters whose held-out squared
-// error is within two paired standard errors of the lowest: a richer model
-// must earn its parameters on pairs it was not fitted to.
-ModelSelection select_model(const std::vector<CalibrationPair>& pairs, std::size_t folds, const ModelFitter& fit);
+// Tries k1, k1 k2, and each with the principal point free when
+// `principal_point` (fewest parameters first) and keeps the one with the
+// fewest parameters whose held-out squared error is within two paired
+// standard errors of the lowest: a richer model must earn its parameters on
+// pairs it was not fitted to.
+ModelSelection select_model(const std::vector<CalibrationPair>& pairs, std::size_t folds, const ModelFitter& fit,
+                            bool principal_point = true);
 
 }  // namespace cameras::calibration_detail

@@ -205,7 +205,9 @@ TsaiModel tsai_model(const std::vector<CalibrationPair>& pairs, const TsaiStart&
   };
   out.model = {options.estimate_k2, options.free_principal_point};
   if (options.select_model) {
-    out.selection = select_model(pairs, options.folds, fit);
+    // One plane gives two constraints on the intrinsics (Zhang 2000, 3.1): a
+    // free aspect and a free principal point trade against the tilt and each other.
+    out.selection = select_model(pairs, options.folds, fit, !options.separate_fy);
     out.model = out.selection->candidates[out.selection->chosen].model;
     out.heldout_rms_px = out.selection->candidates[out.selection->chosen].heldout_rms_px;
   } else {
@@ -233,13 +235,14 @@ CalibrationResult calibrate_tsai(const std::vector<CalibrationPair>& pairs, int 
   // The standard deviations of the full model (k2 and the principal point
   // free) where it has them: a term the choice held (the data could not show
   // it) still leaves its uncertainty in f and the pose.
-  if (options.select_model && options.covariance && !(chosen.model.k2 && chosen.model.principal_point)) {
+  if (options.select_model && options.covariance && !options.separate_fy &&
+      !(chosen.model.k2 && chosen.model.principal_point)) {
     RefineSettings full = s;
     full.model = {true, true};
     const Refined f = refine(pairs, r.intrinsics, r.pose, full);
     if (f.sigmas) r.sigmas = f.sigmas;
   }
-  CalibrationResult result = finish(CalibrationMethod::kTsai, r.intrinsics, r.pose, pairs, std::move(start.stages));
+  CalibrationResult result = finish(CalibrationMethod::kTsai, r.intrinsics, r.pose, pairs, std::move(start.stages), options);
   result.model = chosen.model;
   result.selection = std::move(chosen.selection);
   result.sigmas = r.sigmas;

@@ -166,6 +166,38 @@ TEST(CalibrationAccuracy, ModelChoiceFreesThePrincipalPointWhereItShowsAndSaysWh
   std::printf("[ figures  ] 3 deg: %s\n", n.selection->reason.c_str());
 }
 
+// Non-square pixels when asked (separate_fy). One plane gives two
+// constraints on the intrinsics (Zhang 2000, 3.1): with the principal point
+// also free the aspect trades against the tilt, so with it the centre is
+// held; then fy 3% above fx is found within 3 sigma (a wide one:
+// the tilt still takes much of it, and square pixels fit nearly as well).
+TEST(CalibrationAccuracy, SeparateFyWhenAsked) {
+  CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0 * kDeg);
+  k.fy = 1.03 * k.fx;
+  k.k1 = -0.1;
+  const PinholeCamera truth(k, CameraPose::look_at({0.0, -2.0, 2.5}, {0.3, 1.0, kPlane}));
+  std::mt19937_64 rng(42);
+  std::vector<CalibrationPair> pairs;
+  while (pairs.size() < 200) {
+    const Eigen::Vector2d px(between(rng, -0.5, 639.5), between(rng, -0.5, 479.5));
+    const auto p = truth.back_project_to_plane(px, kPlane);
+    const double du = world::standard_normal(rng), dv = world::standard_normal(rng);
+    if (p) pairs.push_back({*p, px + 0.2 * Eigen::Vector2d(du, dv)});
+  }
+  CalibrationOptions apart;
+  apart.separate_fy = true;
+  const CalibrationResult r = cameras::calibrate_tsai(pairs, 640, 480, apart);
+  ASSERT_TRUE(r.sigmas && r.selection);
+  EXPECT_EQ(r.selection->candidates.size(), 2u);  // k1, k1 k2: the centre held
+  EXPECT_FALSE(r.model.principal_point);
+  const auto& e = r.camera.intrinsics();
+  std::printf("[ figures  ] fy / fx %.5f (true 1.03), fx error %.3f px (sigma %.3f), fy error %.3f px (sigma %.3f), rms %.3f px\n",
+              e.fy / e.fx, e.fx - k.fx, r.sigmas->fx, e.fy - k.fy, r.sigmas->fy, r.reprojection_rms_px);
+  EXPECT_LT(std::abs(e.fx - k.fx), 3.0 * r.sigmas->fx);
+  EXPECT_LT(std::abs(e.fy - k.fy), 3.0 * r.sigmas->fy);
+  EXPECT_LT(r.reprojection_rms_px, 0.2 * std::sqrt(2.0) * 1.2);
+}
+
 // Pairs whose world point is a few centimetres off (the robot's estimate
 // gone astray for a while, below the 20 px gross-error cut): Huber's loss
 // keeps them from dragging the camera; least squares (OpenCV, the same

@@ -325,10 +325,19 @@ TEST(CalibrationChecks, SmallTargetFromCloseByIsNotALine) {
 }
 
 // A camera below the marker plane looking up sees a consistent image, but not
-// of a marker on top of the robot: the calibration refuses that solution.
+// of a marker on top of the robot: the calibration refuses that solution
+// unless told the camera may be on either side.
 TEST(CalibrationChecks, CameraBelowThePlaneIsRefused) {
   const PinholeCamera below(lens(0.0), CameraPose::look_at({4.0, 4.3, -1.6}, {4.0, 5.8, kMarkerHeight}));
   expect_error(sample_pairs(below, 0.0, 8), "below the marker plane");
+  // Anyone's pairs (a target in its own frame) may have it on either side.
+  CalibrationOptions either_side;
+  either_side.camera_above_plane = false;
+  for (CalibrationMethod method : {CalibrationMethod::kTsai, CalibrationMethod::kOpenCv}) {
+    const CalibrationResult r = calibrate(method, sample_pairs(below, 0.0, 8), below, either_side);
+    EXPECT_NEAR(r.camera.pose().position.z(), -1.6, 1e-5) << cameras::method_name(method);
+    EXPECT_NEAR(r.camera.intrinsics().fx, below.intrinsics().fx, 1e-5 * below.intrinsics().fx);
+  }
 }
 
 // Gross errors in the world points (the robot's estimate 12 m off for a

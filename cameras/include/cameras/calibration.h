@@ -121,9 +121,16 @@ struct CalibrationOptions {
   bool select_model = true;
   bool estimate_k2 = false;
   bool free_principal_point = false;
-  bool separate_fy = false;  // fx and fy estimated apart (non-square pixels); else fx = fy
+  // fx and fy estimated apart (non-square pixels); else fx = fy. One plane
+  // cannot tell the aspect and the principal point apart: with it, the
+  // principal point stays at the centre.
+  bool separate_fy = false;
   std::size_t folds = 5;     // cross-validation folds for the selection and the held-out figure
   bool covariance = true;    // standard deviations (CalibrationResult::sigmas)
+  // The robot's marker is below every camera, so a camera under the plane is
+  // a wrong solution; anyone's pairs (a target in its own frame) may have the
+  // camera on either side.
+  bool camera_above_plane = true;
   // Angle between the marker plane and the image plane below which one plane
   // cannot tell the focal length from the distance (zero when looking
   // straight down at it). Radians.
