@@ -21,6 +21,7 @@ int fuzz_map(const std::uint8_t* data, std::size_t size);
 int fuzz_carmen(const std::uint8_t* data, std::size_t size);
 int fuzz_bag(const std::uint8_t* data, std::size_t size);
 int fuzz_run_folder(const std::uint8_t* data, std::size_t size);
+int fuzz_pairs(const std::uint8_t* data, std::size_t size);
 
 namespace {
 
@@ -59,5 +60,6 @@ TEST(FuzzCorpus, Map) { run_all("map", fuzz_map, 3); }
 TEST(FuzzCorpus, Carmen) { run_all("carmen", fuzz_carmen, 3); }
 TEST(FuzzCorpus, Bag) { run_all("bag", fuzz_bag, 3); }
 TEST(FuzzCorpus, RunFolder) { run_all("run_folder", fuzz_run_folder, 4); }
+TEST(FuzzCorpus, Pairs) { run_all("pairs", fuzz_pairs, 3); }
 
 }  // namespace

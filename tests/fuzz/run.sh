@@ -14,7 +14,7 @@ cd "$(dirname "$0")/../.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario map carmen bag run_folder)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario map carmen bag run_folder pairs)
 command -v clang++ > /dev/null || { echo "fuzz: clang++ not found (apt-get install clang libclang-rt-dev)"; exit 2; }
 build=build-fuzz
 export CCACHE_BASEDIR="$PWD"
