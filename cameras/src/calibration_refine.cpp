@@ -3,6 +3,7 @@
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
+#include <glog/logging.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -121,6 +122,14 @@ Refined refine(const std::vector<CalibrationPair>& pairs, const CameraIntrinsics
   out.pose.position = position_of(r0, origin, b.rotation, b.txy, b.tz);
   if (!s.covariance) return out;
 
+  // Ceres reports a near-singular covariance (a long lens, a term the data
+  // cannot show) through glog on stderr; here that is an answer (no
+  // sigmas), so glog keeps quiet but for fatal errors (nothing else logs).
+  static const bool quiet = [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    return true;
+  }();
+  (void)quiet;
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;  // small and may be nearly singular (a long lens)
   co.num_threads = 1;

@@ -158,7 +158,9 @@ TEST(CalibrationAccuracy, ModelChoiceFreesThePrincipalPointWhereItShowsAndSaysWh
   EXPECT_NE(w.selection->reason.find("held-out RMS over 5 folds"), std::string::npos);
 
   const Draw narrow = draw(22, 3.0, 40.0, 200, 0.3);
+  testing::internal::CaptureStderr();  // the full model's covariance is singular here: an answer, not a message
   const CalibrationResult n = cameras::calibrate_tsai(narrow.pairs, 640, 480);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
   ASSERT_TRUE(n.selection);
   EXPECT_FALSE(n.model.principal_point);
   EXPECT_EQ(n.camera.intrinsics().cx, 319.5);
