@@ -7,6 +7,7 @@ packages=(build-essential cmake pkg-config ccache
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
           libbz2-dev liblz4-dev libzstd-dev libsqlite3-dev  # bag readers (ROS 1, ROS 2 MCAP and SQLite3)
           python3                                    # the oracle tests' db3 writer (tests/oracles)
+          libceres-dev                               # calibration's joint refinement and covariance (issue 32)
           libpng-dev                                 # PNG written without OpenCV's imgcodecs (start-up)
           libplplot-dev plplot-driver-cairo          # dsmcl plot
           slurmctld slurmd slurm-client munge)       # the Slurm test (a cluster on localhost)

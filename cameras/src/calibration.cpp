@@ -37,6 +37,10 @@ std::optional<CalibrationMethod> parse_method(const std::string& name) {
   return std::nullopt;
 }
 
+std::string LensModel::name() const {
+  return std::string(k2 ? "k1 k2" : "k1") + (principal_point ? ", principal point" : "");
+}
+
 void check_pairs(const std::vector<CalibrationPair>& pairs, const CalibrationOptions& options) {
   // Fewer than 6 pairs (12 values) leave Tsai's up to 9 unknowns barely
   // determined and radial alignment's 5 without a check.
@@ -44,6 +48,8 @@ void check_pairs(const std::vector<CalibrationPair>& pairs, const CalibrationOpt
     throw CalibrationError(format("min_pairs %zu is below 6, the fewest that determine a camera", options.min_pairs));
   if (options.fixed_focal_px && !(*options.fixed_focal_px > 0.0))
     throw CalibrationError(format("fixed_focal_px %g is not a positive focal length", *options.fixed_focal_px));
+  if (options.folds < 2 || options.folds > options.min_pairs)
+    throw CalibrationError(format("folds %zu: expected 2 to min_pairs (%zu)", options.folds, options.min_pairs));
   if (pairs.empty()) throw CalibrationError("no pairs: the camera never saw the robot");
   if (pairs.size() < options.min_pairs)
     throw CalibrationError(format("%zu pairs; at least %zu needed", pairs.size(), options.min_pairs));
@@ -57,22 +63,32 @@ void check_pairs(const std::vector<CalibrationPair>& pairs, const CalibrationOpt
   if (z_hi - z_lo > options.max_height_spread_m)
     throw CalibrationError(
         format("pairs are not coplanar (z spans %.3f m; at most %.3f m)", z_hi - z_lo, options.max_height_spread_m));
-  // Extent along the minor principal axis of the pairs' xy.
+  // Extents along the major and minor principal axes of the pairs' xy.
   const Eigen::Vector2d mean = calibration_detail::centroid_xy(pairs);
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
   for (const auto& p : pairs) {
     const Eigen::Vector2d d = p.world.head<2>() - mean;
     scatter += d * d.transpose();
   }
-  const Eigen::Vector2d minor = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(0);
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const auto& p : pairs) {
-    const double s = minor.dot(p.world.head<2>() - mean);
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
+  const Eigen::Matrix2d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors();
+  double extent[2];
+  for (int a = 0; a < 2; ++a) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : pairs) {
+      const double s = axes.col(a).dot(p.world.head<2>() - mean);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    extent[a] = hi - lo;
   }
-  if (hi - lo < options.min_spread_m)
-    throw CalibrationError(format("the pairs lie on a line (%.2f m across it)", hi - lo));
+  // extent[1] is along the main axis, extent[0] across it.
+  if (!(extent[1] > 0.0))
+    throw CalibrationError(format("the %zu pairs are all at one point on the plane", pairs.size()));
+  if (extent[0] < options.min_spread_ratio * extent[1])
+    throw CalibrationError(format("the pairs lie on a line: %.3g m along it, %.3g m across it; at least %.3g m "
+                                  "across (%.0f%% of the length) is needed to tell the rotation about it",
+                                  extent[1], extent[0], options.min_spread_ratio * extent[1],
+                                  100.0 * options.min_spread_ratio));
 }
 
 CalibrationResult calibrate(CalibrationMethod method, const std::vector<CalibrationPair>& pairs, int width, int height,
@@ -187,14 +203,15 @@ CameraPose pose_from_plane(const Eigen::Matrix3d& camera_from_plane, const Eigen
 }
 
 CalibrationResult finish(CalibrationMethod method, const CameraIntrinsics& intrinsics, const CameraPose& pose,
-                         const std::vector<CalibrationPair>& pairs, std::vector<CalibrationStage> stages) {
+                         const std::vector<CalibrationPair>& pairs, std::vector<CalibrationStage> stages,
+                         const CalibrationOptions& options) {
   const std::string name = method_name(method);
   const bool finite = std::isfinite(intrinsics.fx) && std::isfinite(intrinsics.fy) && std::isfinite(intrinsics.k1) &&
                       std::isfinite(intrinsics.k2) && pose.position.allFinite() && pose.world_from_camera.allFinite();
   if (!finite || intrinsics.fx <= 0.0 || intrinsics.fy <= 0.0)
     throw CalibrationError(format("%s calibration failed: focal length %g px", name.c_str(), intrinsics.fx));
   const double plane = mean_height(pairs);
-  if (pose.position.z() <= plane)
+  if (options.camera_above_plane && pose.position.z() <= plane)
     throw CalibrationError(format("%s calibration put the camera below the marker plane (z %.3f m, plane %.3f m)",
                                   name.c_str(), pose.position.z(), plane));
   const PinholeCamera camera(intrinsics, pose);
@@ -205,7 +222,8 @@ CalibrationResult finish(CalibrationMethod method, const CameraIntrinsics& intri
         format("%s calibration gave a camera that cannot project %zu of %zu pairs (behind it or "
                "past the lens's fold-back)",
                name.c_str(), unseen, pairs.size()));
-  return {method, camera, pairs.size(), reprojection_rms_px(camera, pairs), std::move(stages)};
+  return {method,   camera,       pairs.size(), reprojection_rms_px(camera, pairs), std::move(stages),
+          LensModel{}, std::nullopt, std::nullopt, std::numeric_limits<double>::quiet_NaN()};
 }
 
 }  // namespace calibration_detail

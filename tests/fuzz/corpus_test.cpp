@@ -23,6 +23,7 @@ int fuzz_bag(const std::uint8_t* data, std::size_t size);
 int fuzz_mcap(const std::uint8_t* data, std::size_t size);
 int fuzz_cdr(const std::uint8_t* data, std::size_t size);
 int fuzz_run_folder(const std::uint8_t* data, std::size_t size);
+int fuzz_pairs(const std::uint8_t* data, std::size_t size);
 
 namespace {
 
@@ -63,5 +64,6 @@ TEST(FuzzCorpus, Bag) { run_all("bag", fuzz_bag, 3); }
 TEST(FuzzCorpus, Mcap) { run_all("mcap", fuzz_mcap, 3); }
 TEST(FuzzCorpus, Cdr) { run_all("cdr", fuzz_cdr, 5); }
 TEST(FuzzCorpus, RunFolder) { run_all("run_folder", fuzz_run_folder, 4); }
+TEST(FuzzCorpus, Pairs) { run_all("pairs", fuzz_pairs, 3); }
 
 }  // namespace
