@@ -1,5 +1,5 @@
 # A real log in the simulator's place: can the laser localizer find itself
-# from nothing in a recorded ROS 1 bag (University of Bristol, lower ground
+# from nothing in a recorded ROS 1 bag (University of Birmingham, lower ground
 # floor, 1,640 scans) against the building's map_server map? The same run as
 # `dsmcl replay --log ../shared/data/real/uob_lgfloor/lgfloor2.bag --map
 # ../shared/data/real/uob_lgfloor/lgfloor.yaml --init global`: a run over a
