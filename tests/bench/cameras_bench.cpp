@@ -4,8 +4,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <random>
+
 #include <opencv2/imgproc.hpp>
 
+#include "cameras/calibration.h"
 #include "cameras/marker_detector.h"
 #include "cameras/scene_renderer.h"
 #include "cameras/training.h"
@@ -113,5 +116,24 @@ void BM_VisibleFloorRegionOffice(benchmark::State& state) {
 BENCHMARK(BM_VisibleFloorRegionOffice)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// Calibration from 200 pairs (issue 32: Tsai's closed form, the joint Ceres
+// refinement with the lens model chosen by held-out error, and the
+// covariance): the corridor camera's floor seen on a 0.2 m grid, 0.5 px noise.
+void BM_CalibrateTsai200(benchmark::State& state) {
+  const cameras::PinholeCamera cam = rig::office_cameras()[0];
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.5);
+  std::vector<cameras::CalibrationPair> pairs;
+  for (double x = 1.0; x < 12.0 && pairs.size() < 200; x += 0.2)
+    for (double y = 4.3; y < 6.2 && pairs.size() < 200; y += 0.2) {
+      const Eigen::Vector3d p(x, y, 0.405);
+      if (!cam.in_view(p)) continue;
+      pairs.push_back({p, *cam.project(p) + Eigen::Vector2d(noise(rng), noise(rng))});
+    }
+  for (auto _ : state) benchmark::DoNotOptimize(cameras::calibrate_tsai(pairs, 640, 480));
+  state.counters["pairs"] = static_cast<double>(pairs.size());
+}
+BENCHMARK(BM_CalibrateTsai200)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
