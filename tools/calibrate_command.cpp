@@ -147,37 +147,6 @@ cameras::CalibrationMethod lower_heldout(const std::vector<cameras::CalibrationP
   return out;
 }
 
-// The joint refinement's report (lens model, its choice, standard
-// deviations, held-out RMS) for each camera and method: calibrate_collection
-// (scenarios/) does not carry it yet, so the same deterministic calls run
-// again here. When it does (cameras::record_refinement and
-// cameras::method_report where it keeps the result), this goes.
-void add_refinement_report(cameras::CalibrationFile& file, const cameras::Collection& c,
-                           const scenarios::SelfCalibrationOptions& opt) {
-  for (auto& cal : file.cameras) {
-    const cameras::CameraObservations* obs = nullptr;
-    for (const auto& o : c.cameras)
-      if (o.camera == cal.name) obs = &o;
-    if (!obs) continue;
-    const auto size = c.image_sizes.at(cal.name);
-    for (auto& m : cal.comparison) {
-      const auto method = cameras::parse_method(m.method);
-      if (!m.error.empty() || !method) continue;
-      try {
-        const auto r = cameras::calibrate_robust(*method, obs->collector.pairs(), size.first, size.second,
-                                                 opt.calibration, opt.outlier_threshold_px, nullptr);
-        const cameras::MethodReport fresh = cameras::method_report(r);
-        m.cx = fresh.cx;
-        m.cy = fresh.cy;
-        m.k2 = fresh.k2;
-        m.heldout_rms_px = fresh.heldout_rms_px;
-        if (m.method == cal.method) cameras::record_refinement(cal, r);
-      } catch (const cameras::CalibrationError&) {
-      }
-    }
-  }
-}
-
 // calibrate_collection, each camera with the method asked for, or with
 // `both` the one of Tsai and OpenCV with the lower held-out error.
 cameras::CalibrationFile calibrate_all(const cameras::Collection& c,
@@ -198,7 +167,6 @@ cameras::CalibrationFile calibrate_all(const cameras::Collection& c,
       else file.cameras.push_back(f.cameras.front());
     }
   }
-  add_refinement_report(file, c, opt);
   return file;
 }
 

@@ -48,12 +48,8 @@ MethodOutcome run_method(CalibrationMethod method, const std::vector<Calibration
     out.report.error = e.what();
     return out;
   }
-  const PinholeCamera& cam = out.result->camera;
-  out.report.reprojection_rms_px = out.result->reprojection_rms_px;
-  out.report.fx = cam.intrinsics().fx;
-  out.report.k1 = cam.intrinsics().k1;
-  out.report.position = cam.pose().position;
-  if (truth) out.report.floor_rms_m = floor_rms_m(cam, *truth, region, plane);
+  out.report = method_report(*out.result);  // its figures, lens and held-out error
+  if (truth) out.report.floor_rms_m = floor_rms_m(out.result->camera, *truth, region, plane);
   return out;
 }
 
@@ -142,6 +138,7 @@ CalibrationFile calibrate_collection(const Collection& collection,
       throw world::InputError(source, 0, key, std::string("too few detections for the detection model: ") + e.what());
     }
     cal.detection_samples = samples.size();
+    record_refinement(cal, *chosen);  // lens model, its choice, standard deviations
     file.cameras.push_back(std::move(cal));
   }
   return file;

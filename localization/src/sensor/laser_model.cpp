@@ -10,6 +10,18 @@
 #include "localization/thread_pool.h"
 
 namespace localization {
+namespace {
+
+// A model's read scan with its beam count, as the filter keeps it.
+template <class Scan>
+LaserReading reading_of(Scan scan) {
+  LaserReading r;
+  r.beams = scan.beam_count();
+  r.scan = std::move(scan);
+  return r;
+}
+
+}  // namespace
 
 void LaserModel::log_likelihood_pairs(const LaserReading&, const ParticleSet&, std::vector<double>&,
                                       std::vector<double>&, ParticleSummary*) {
@@ -22,13 +34,7 @@ std::unique_ptr<LaserModel> make_laser_model(const MclConfig& config, std::share
   return std::make_unique<LikelihoodFieldLaser>(config.likelihood_field, *map, pool);
 }
 
-LaserReading LikelihoodFieldLaser::read(const world::LaserScan& scan) {
-  LaserReading r;
-  FieldScan f = field_.read(scan);
-  r.beams = f.beam_count();
-  r.scan = std::move(f);
-  return r;
-}
+LaserReading LikelihoodFieldLaser::read(const world::LaserScan& scan) { return reading_of(field_.read(scan)); }
 
 void LikelihoodFieldLaser::log_likelihoods(const LaserReading& reading, Field field, const ParticleSet& set,
                                            std::vector<double>& out_values, ParticleSummary* summary) {
@@ -62,13 +68,7 @@ void LikelihoodFieldLaser::log_likelihood_pairs(const LaserReading& reading, con
     chunk(0, n);
 }
 
-LaserReading BeamLaser::read(const world::LaserScan& scan) {
-  LaserReading r;
-  BeamScan b = beam_.read(scan);
-  r.beams = b.beam_count();
-  r.scan = std::move(b);
-  return r;
-}
+LaserReading BeamLaser::read(const world::LaserScan& scan) { return reading_of(beam_.read(scan)); }
 
 void BeamLaser::log_likelihoods(const LaserReading& reading, Field, const ParticleSet& set, std::vector<double>& out,
                                 ParticleSummary*) {
