@@ -11,6 +11,7 @@ add_library(cameras
   src/osmesa_api.cpp
   src/marker_detector.cpp
   src/training.cpp
+  src/relative_model.cpp
   src/analytic_detector.cpp
   src/floor_detection.cpp
   src/calibration.cpp

@@ -10,6 +10,7 @@ add_library(scenarios
   src/run_outputs.cpp
   src/camera_input.cpp
   src/localizer_run.cpp
+  src/team_input.cpp
   src/camera_wiring.cpp
   src/calibration_collector.cpp
   src/estimate_at.cpp

@@ -23,6 +23,7 @@ add_library(sim
   src/static_ray_index.cpp
   src/physics.cpp
   src/simulator.cpp
+  src/simulated_robot.cpp
   src/example_scenes.cpp
   src/camera_sensors.cpp
   src/calibration_drive.cpp

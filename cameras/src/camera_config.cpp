@@ -70,11 +70,8 @@ cameras::CameraIntrinsics parse_intrinsics(const YamlNode& n) {
   return k;
 }
 
-CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, double physics_hz) {
-  n.expect_map();
-  n.allow_only({"id", "position", "look_at", "yaw_deg", "pitch_deg", "roll_deg", "width", "height", "hfov_deg", "fx",
-                "fy", "cx", "cy", "k1", "k2", "rate", "latency", "detector", "pixel_noise", "image_noise", "enabled",
-                "calibration", "miss_rate"});
+// The keys a fixed and a mounted camera share, read the same way.
+CameraConfig parse_camera_keys(const YamlNode& n, double physics_hz) {
   CameraConfig c;
   const YamlNode id = n["id"];
   c.id = id.as_string();
@@ -83,23 +80,30 @@ CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, 
   c.intrinsics = parse_intrinsics(n);
   if (auto v = n.child("rate")) c.rate_hz = world::in_range(*v, 1e-3, physics_hz);
   if (auto v = n.child("latency")) c.latency_s = world::in_range(*v, 0.0, 10.0);
+  if (auto v = n.child("pixel_noise")) c.pixel_noise_px = world::in_range(*v, 0.0, 50.0);
+  if (auto v = n.child("image_noise")) c.image_noise = world::in_range(*v, 0.0, 50.0);
+  c.enabled = n.get_bool("enabled", true);
+  return c;
+}
+
+CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, double physics_hz) {
+  n.expect_map();
+  n.allow_only({"id", "position", "look_at", "yaw_deg", "pitch_deg", "roll_deg", "width", "height", "hfov_deg", "fx",
+                "fy", "cx", "cy", "k1", "k2", "rate", "latency", "detector", "pixel_noise", "image_noise", "enabled",
+                "calibration", "miss_rate"});
+  CameraConfig c = parse_camera_keys(n, physics_hz);
   const std::string detector = n.get_string("detector", "rendered");
   if (detector == "rendered") c.detector = CameraConfig::Detector::kRendered;
   else if (detector == "analytic") c.detector = CameraConfig::Detector::kAnalytic;
   else n["detector"].fail("expected rendered or analytic");
-  if (auto v = n.child("pixel_noise")) c.pixel_noise_px = world::in_range(*v, 0.0, 50.0);
-  if (auto v = n.child("image_noise")) {
-    c.image_noise = world::in_range(*v, 0.0, 50.0);
-    // 0 is accepted, so a sweep can switch a camera to analytic with two --set overrides.
-    if (c.image_noise > 0.0 && c.detector != CameraConfig::Detector::kRendered)
-      v->fail("image_noise goes with detector: rendered (analytic cameras have no pixels; set it to 0)");
-  }
+  // 0 is accepted, so a sweep can switch a camera to analytic with two --set overrides.
+  if (c.image_noise > 0.0 && c.detector != CameraConfig::Detector::kRendered)
+    n["image_noise"].fail("image_noise goes with detector: rendered (analytic cameras have no pixels; set it to 0)");
   if (auto v = n.child("miss_rate")) {
     c.miss_rate = world::in_range(*v, 0.0, 0.99);
     if (c.miss_rate > 0.0 && c.detector != CameraConfig::Detector::kAnalytic)
       v->fail("miss_rate goes with detector: analytic (a rendered camera misses what its detector misses)");
   }
-  c.enabled = n.get_bool("enabled", true);
   if (auto v = n.child("calibration")) {
     const std::string value = v->as_string();
     if (value.empty()) v->fail("expected truth, online or a calibration file from dsmcl calibrate");
@@ -115,6 +119,40 @@ CameraConfig parse_camera(const YamlNode& n, const world::WorldGeometry& world, 
 }
 
 }  // namespace
+
+CameraPose mounted_pose(const CameraPose& p, const world::Pose2& robot) {
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(robot.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  CameraPose out;
+  out.position = Eigen::Vector3d(robot.x, robot.y, 0.0) + turn * p.position;
+  out.world_from_camera = turn * p.world_from_camera;
+  return out;
+}
+
+std::vector<CameraConfig> parse_mounted_camera_configs(const YamlNode& list, std::size_t robot, double physics_hz) {
+  list.expect_sequence();
+  std::vector<CameraConfig> out;
+  for (const auto& n : list.elements()) {
+    n.expect_map();
+    n.allow_only({"id", "position", "look_at", "yaw_deg", "pitch_deg", "roll_deg", "width", "height", "hfov_deg",
+                  "fx", "fy", "cx", "cy", "k1", "k2", "rate", "latency", "pixel_noise", "image_noise", "enabled"});
+    CameraConfig c = parse_camera_keys(n, physics_hz);
+    c.mounted_on = robot;
+    // Some pixel must meet the floor in front of the robot, within 20 m.
+    const PinholeCamera cam = c.camera();
+    bool floor = false;
+    for (int u = 0; u < 5 && !floor; ++u)
+      for (int v = 0; v < 5 && !floor; ++v) {
+        const Eigen::Vector2d px((u + 0.5) / 5.0 * c.intrinsics.width - 0.5, (v + 0.5) / 5.0 * c.intrinsics.height - 0.5);
+        const auto p = cam.back_project_to_plane(px, 0.0);
+        floor = p && p->head<2>().norm() < 20.0;
+      }
+    if (!floor) n.fail("camera '" + c.id + "' sees no floor within 20 m of its robot (check position, look_at or angles)");
+    for (const auto& other : out)
+      if (other.id == c.id) n["id"].fail("duplicate camera id '" + c.id + "'");
+    out.push_back(std::move(c));
+  }
+  return out;
+}
 
 std::vector<CameraConfig> parse_camera_configs(const YamlNode& list, const world::WorldGeometry& world,
                                                double physics_hz) {

@@ -10,6 +10,7 @@
 #include "cameras/floor_detection.h"
 #include "cameras/training.h"
 #include "cameras/visibility.h"
+#include "world/input_error.h"
 #include "world/random.h"
 
 namespace cameras {
@@ -36,7 +37,8 @@ void CameraPipeline::add_camera(const cameras::CameraConfig& config, const camer
   Camera cam{config, true_camera, std::move(calibration), {}, nullptr};
   // Online: unknown until the run calibrates it (set_calibration).
   cam.pending = config.calibration_online && !cam.calibration;
-  if (!cam.pending) build_views(cam);
+  // A mounted camera moves: no fixed view of the floor, no raster.
+  if (!cam.pending && !config.mounted_on) build_views(cam);
   index_[config.id] = cameras_.size();
   if (!config.enabled) off_.insert(config.id);
   cameras_.push_back(std::move(cam));
@@ -109,19 +111,52 @@ CameraPipeline::CameraPipeline(const CameraSetup& sc, const CameraPipelineParams
 
   cameras::RendererParams rp;
   rp.robot = robot_;
+  rp.teammates = sc.teammates;
   renderer_ = std::make_shared<cameras::SceneRenderer>(sc.geometry, rp);
-  const std::uint64_t seed = world::derive_seed(sc.seed, "detector");
-  cv::RNG noise(seed);
-  std::vector<cameras::LabelledFrame> training;
-  for (const Camera& c : cameras_) {
-    if (!rendered(c.config)) continue;
-    std::vector<cameras::LabelledFrame> frames = cameras::render_training_frames(
-        *renderer_, sc.geometry, {c.camera}, params.training_frames_per_camera,
-        world::derive_seed(seed, "training:" + c.config.id));
-    add_image_noise(frames, c.config.image_noise, noise);
-    training.insert(training.end(), frames.begin(), frames.end());
+  // Where each camera stands for its training frames: a fixed one where it
+  // is, a mounted one on its robot at the robot's start.
+  auto training_camera = [&](const Camera& c) {
+    if (!c.config.mounted_on) return c.camera;
+    const world::Pose2 start = *c.config.mounted_on < sc.starts.size() ? sc.starts[*c.config.mounted_on] : world::Pose2();
+    return cameras::PinholeCamera(c.config.intrinsics, cameras::mounted_pose(c.config.pose, start));
+  };
+  for (std::size_t robot = 0; robot <= sc.teammates.size(); ++robot) {
+    // The first robot's detector from the seed's "detector" stream, as a lone robot's always was.
+    const std::uint64_t seed =
+        world::derive_seed(sc.seed, robot == 0 ? std::string("detector") : "detector:" + std::to_string(robot));
+    cv::RNG noise(seed);
+    std::vector<cameras::LabelledFrame> training;
+    for (const Camera& c : cameras_) {
+      if (!rendered(c.config) || (c.config.mounted_on && *c.config.mounted_on == robot)) continue;
+      std::vector<cameras::LabelledFrame> frames = cameras::render_training_frames(
+          *renderer_, sc.geometry, {training_camera(c)}, params.training_frames_per_camera,
+          world::derive_seed(seed, "training:" + c.config.id), robot);
+      add_image_noise(frames, c.config.image_noise, noise);
+      training.insert(training.end(), frames.begin(), frames.end());
+    }
+    detectors_.push_back(cameras::MarkerDetector::train(training, {}, seed));
   }
-  detector_ = cameras::MarkerDetector::train(training, {}, seed);
+  // Each mounted camera's relative model, from pairs of every other robot.
+  for (Camera& c : cameras_) {
+    if (!c.config.mounted_on || !rendered(c.config)) continue;
+    const std::size_t host = *c.config.mounted_on;
+    std::vector<cameras::RelativePair> pairs;
+    for (std::size_t robot = 0; robot < detectors_.size(); ++robot) {
+      if (robot == host) continue;
+      const std::vector<world::Pose2> hosts{host < sc.starts.size() ? sc.starts[host] : world::Pose2()};
+      const auto some = cameras::render_relative_pairs(
+          *renderer_, detectors_[robot], sc.geometry, c.camera, hosts, robot, params.relative_pairs_per_camera,
+          world::derive_seed(sc.seed, "relative:" + c.config.id + ":" + std::to_string(robot)));
+      pairs.insert(pairs.end(), some.begin(), some.end());
+    }
+    if (pairs.size() < 10)
+      throw world::InputError(sc.file, 0, "", "camera '" + c.config.id + "' on robot " + std::to_string(host) +
+                                                  ": its detector found another robot's marker in " +
+                                                  std::to_string(pairs.size()) +
+                                                  " training frames, at least 10 are needed (does it see the floor "
+                                                  "a few metres ahead? check its pitch and height)");
+    c.relative = cameras::fit_relative_model(pairs);
+  }
 }
 
 std::vector<CameraConfig> CameraPipeline::configs() const {
@@ -130,10 +165,11 @@ std::vector<CameraConfig> CameraPipeline::configs() const {
   return configs;
 }
 
-std::optional<cameras::MarkerDetection> CameraPipeline::find_marker(const world::CameraFrame& frame) const {
-  if (index_.count(frame.camera_id) == 0 || !detector_) return std::nullopt;
+std::optional<cameras::MarkerDetection> CameraPipeline::find_marker(const world::CameraFrame& frame,
+                                                                    std::size_t robot) const {
+  if (index_.count(frame.camera_id) == 0 || robot >= detectors_.size()) return std::nullopt;
   const auto start = std::chrono::steady_clock::now();
-  std::optional<cameras::MarkerDetection> marker = detector_->detect(frame.image);
+  std::optional<cameras::MarkerDetection> marker = detectors_[robot].detect(frame.image);
   detection_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return marker;
 }
@@ -165,6 +201,34 @@ std::optional<world::Detection> CameraPipeline::to_detection(const std::string& 
   d.covariance = error.covariance;
   d.pixel = marker.centre;
   return d;
+}
+
+std::optional<std::size_t> CameraPipeline::mounted_on(const std::string& camera_id) const {
+  const auto it = index_.find(camera_id);
+  return it == index_.end() ? std::nullopt : cameras_[it->second].config.mounted_on;
+}
+
+const RelativeDetectionModel* CameraPipeline::relative_model(const std::string& camera_id) const {
+  const auto it = index_.find(camera_id);
+  return it == index_.end() || !cameras_[it->second].relative ? nullptr : &*cameras_[it->second].relative;
+}
+
+std::optional<RobotSighting> CameraPipeline::to_sighting(const world::MarkerObservation& o) const {
+  const auto it = index_.find(o.camera_id);
+  if (it == index_.end() || !o.marker) return std::nullopt;
+  const Camera& c = cameras_[it->second];
+  if (!c.config.mounted_on || !c.relative) return std::nullopt;
+  const auto position = relative_position(c.camera, o.marker->centre, marker_height_);
+  if (!position) return std::nullopt;
+  RobotSighting s;
+  s.stamp = o.stamp;
+  s.camera_id = o.camera_id;
+  s.detector = *c.config.mounted_on;
+  s.detected = o.robot;
+  s.position = *position;
+  s.covariance = c.relative->covariance(*position);
+  s.pixel = o.marker->centre;
+  return s;
 }
 
 bool CameraPipeline::learned_model(const std::string& camera_id) const {

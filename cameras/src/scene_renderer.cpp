@@ -136,7 +136,12 @@ void push_pose(const world::Pose2& pose) {
 struct SceneRenderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<std::uint8_t> bootstrap_buffer = std::vector<std::uint8_t>(16 * 16 * 4);
-  GpuMesh world, robot_body, marker_front, marker_back, cylinder, box;
+  GpuMesh world, cylinder, box;
+  // Per appearance (RendererParams::robot, then its teammates).
+  struct RobotMeshes {
+    GpuMesh body, front, back;
+  };
+  std::vector<RobotMeshes> robots;
   std::vector<Target> targets;
   // One OSMesa colour buffer, as large as the largest target, for all of
   // them: each draws into its bottom-left corner (glViewport), seen through
@@ -171,7 +176,10 @@ struct SceneRenderer::Impl {
     // Delete our buffers in our own context, then unbind before destroying it
     // (destroying the current context crashes at exit: DEPENDENCIES.md).
     GL.OSMesaMakeCurrent(context, bootstrap_buffer.data(), GL_UNSIGNED_BYTE, 16, 16);
-    for (GpuMesh* m : {&world, &robot_body, &marker_front, &marker_back, &cylinder, &box})
+    std::vector<GpuMesh*> meshes{&world, &cylinder, &box};
+    for (RobotMeshes& r : robots)
+      for (GpuMesh* m : {&r.body, &r.front, &r.back}) meshes.push_back(m);
+    for (GpuMesh* m : meshes)
       if (m->buffer) GL.glDeleteBuffers(1, &m->buffer);
     GL.glFinish();
     GL.OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
@@ -220,9 +228,14 @@ SceneRenderer::SceneRenderer(const world::WorldGeometry& world, const RendererPa
   if (!name) throw std::runtime_error("glGetString(GL_RENDERER) returned NULL: OSMesa made no context current");
   impl_->gl_renderer = name;
   impl_->world.upload(mesh::world_mesh(world));
-  impl_->robot_body.upload(mesh::robot_body_mesh(params.robot));
-  impl_->marker_front.upload(mesh::marker_half_mesh(params.robot, true));
-  impl_->marker_back.upload(mesh::marker_half_mesh(params.robot, false));
+  std::vector<const RobotAppearance*> looks{&params.robot};
+  for (const RobotAppearance& a : params.teammates) looks.push_back(&a);
+  impl_->robots.resize(looks.size());
+  for (std::size_t k = 0; k < looks.size(); ++k) {
+    impl_->robots[k].body.upload(mesh::robot_body_mesh(*looks[k]));
+    impl_->robots[k].front.upload(mesh::marker_half_mesh(*looks[k], true));
+    impl_->robots[k].back.upload(mesh::marker_half_mesh(*looks[k], false));
+  }
   impl_->cylinder.upload(mesh::unit_cylinder_mesh({255, 255, 255}));
   impl_->box.upload(mesh::unit_box_mesh({255, 255, 255}));
 
@@ -252,9 +265,9 @@ namespace {
 
 enum class Pass { color, mask_occluded, mask_only };
 
+template <class RobotMeshes>
 void draw_scene(const RendererParams& params, const DynamicScene& scene, Pass pass, const GpuMesh& world,
-                const GpuMesh& body, const GpuMesh& front, const GpuMesh& back, const GpuMesh& cylinder,
-                const GpuMesh& box) {
+                const std::vector<RobotMeshes>& robots, const GpuMesh& cylinder, const GpuMesh& box) {
   const bool color = pass == Pass::color;
   if (color) {
     GL.glEnable(GL_LIGHTING);
@@ -279,14 +292,22 @@ void draw_scene(const RendererParams& params, const DynamicScene& scene, Pass pa
       if (!color) GL.glColor4ub(0, 0, 0, 255);
       GL.glPopMatrix();
     }
+    // The team's other robots, whole; occluders in a mask.
+    for (const DynamicScene::OtherRobot& r : scene.others) {
+      const RobotMeshes& m = robots.at(r.appearance);
+      push_pose(r.pose);
+      for (const GpuMesh* part : {&m.body, &m.front, &m.back}) part->draw(color);
+      GL.glPopMatrix();
+    }
   }
   if (scene.robot) {
+    const RobotMeshes& m = robots.at(scene.robot_appearance);
     push_pose(*scene.robot);
-    if (pass != Pass::mask_only) body.draw(color);
+    if (pass != Pass::mask_only) m.body.draw(color);
     if (!color) GL.glColor4ub(1, 0, 0, 255);
-    front.draw(color);
+    m.front.draw(color);
     if (!color) GL.glColor4ub(2, 0, 0, 255);
-    back.draw(color);
+    m.back.draw(color);
     GL.glPopMatrix();
   }
 }
@@ -303,8 +324,7 @@ cv::Mat SceneRenderer::render(const PinholeCamera& camera, const DynamicScene& s
   GL.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   load_projection(k.fx, k.fy, t.cx, t.cy, t.width, t.height, params_.near_clip, params_.far_clip);
   load_view(camera.pose());
-  draw_scene(params_, scene, Pass::color, impl_->world, impl_->robot_body, impl_->marker_front, impl_->marker_back,
-             impl_->cylinder, impl_->box);
+  draw_scene(params_, scene, Pass::color, impl_->world, impl_->robots, impl_->cylinder, impl_->box);
   GL.glFinish();  // the buffer is complete only after this (otherwise black frames)
   cv::Mat bgr;
   if (t.remap) {
@@ -334,8 +354,8 @@ cv::Mat SceneRenderer::render_marker_mask(const PinholeCamera& camera, const Dyn
   GL.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   load_projection(k.fx, k.fy, t.cx, t.cy, t.width, t.height, params_.near_clip, params_.far_clip);
   load_view(camera.pose());
-  draw_scene(params_, scene, occlusion ? Pass::mask_occluded : Pass::mask_only, impl_->world, impl_->robot_body,
-             impl_->marker_front, impl_->marker_back, impl_->cylinder, impl_->box);
+  draw_scene(params_, scene, occlusion ? Pass::mask_occluded : Pass::mask_only, impl_->world, impl_->robots,
+             impl_->cylinder, impl_->box);
   GL.glFinish();
   cv::Mat red;
   cv::extractChannel(t.rgba, red, 0);

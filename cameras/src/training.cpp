@@ -44,7 +44,7 @@ std::optional<world::Pose2> random_pose_in_view(const PinholeCamera& camera, con
 
 std::vector<LabelledFrame> render_training_frames(SceneRenderer& renderer, const world::WorldGeometry& world,
                                                   const std::vector<PinholeCamera>& cameras, int frames_per_camera,
-                                                  std::uint64_t seed) {
+                                                  std::uint64_t seed, std::size_t appearance) {
   std::mt19937_64 rng(seed);
   std::vector<LabelledFrame> frames;
   for (const PinholeCamera& camera : cameras) {
@@ -52,6 +52,7 @@ std::vector<LabelledFrame> render_training_frames(SceneRenderer& renderer, const
       DynamicScene scene;
       scene.robot = random_pose_in_view(camera, world, renderer.params().robot, rng);
       if (!scene.robot) break;  // this camera sees no free floor
+      scene.robot_appearance = appearance;
       frames.push_back({renderer.render(camera, scene), renderer.render_marker_mask(camera, scene)});
     }
   }

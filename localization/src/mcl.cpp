@@ -236,6 +236,17 @@ bool Mcl::apply_detection(const DetectionModel& model, const DetectionObservatio
   return true;
 }
 
+bool Mcl::apply_robot_detection(const RobotDetection& detection, const DetectionObservation& reset_from,
+                                const DetectionResetting& resetting) {
+  if (!(resetting.below > 0.0 && resetting.below <= 1.0) || !(resetting.share > 0.0 && resetting.share < 1.0))
+    throw std::invalid_argument("Mcl: detection resetting needs below in (0, 1] and share in (0, 1)");
+  const std::optional<double> inlier = weigh(detection);
+  if (!inlier) return false;
+  if (*inlier < resetting.below)
+    resetting_.reset(belief_, rng_, free_space_.map(), reset_from, resetting.share, *motion_to(detection.stamp));
+  return true;
+}
+
 Estimate Mcl::estimate() const {
   const ParticleSet& p = belief_.particles();
   Estimate e = belief_.summary().estimate(p, config_.cluster_bin_size_xy, config_.cluster_bin_size_theta);

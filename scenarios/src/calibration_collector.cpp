@@ -16,13 +16,14 @@ CalibrationCollector::CalibrationCollector(const std::vector<std::string>& camer
 
 void CalibrationCollector::on_measurement(const world::Measurement& m) {
   if (const auto* gt = std::get_if<world::GroundTruth>(&m)) {
-    truth_.add(gt->stamp, gt->pose.translation());
+    if (gt->robot == 0) truth_.add(gt->stamp, gt->pose.translation());
     pairs_.retry(*this);  // the pixels before this reference pose
     return;
   }
   if (params_.pose_source != cameras::PoseSource::kEstimate) return;
-  if (const auto* od = std::get_if<world::OdometryReading>(&m)) localizer_->on_odometry(*od);
-  else if (const auto* scan = std::get_if<world::LaserScan>(&m)) localizer_->on_laser(*scan);
+  // The first robot's: the one whose marker calibrates the cameras.
+  if (const auto* od = std::get_if<world::OdometryReading>(&m); od && od->robot == 0) localizer_->on_odometry(*od);
+  else if (const auto* scan = std::get_if<world::LaserScan>(&m); scan && scan->robot == 0) localizer_->on_laser(*scan);
 }
 
 cameras::RobotPositions::At CalibrationCollector::at(double stamp) const {

@@ -24,8 +24,8 @@ void RecentDetections::drop_before(double t) {
 
 CameraInput::CameraInput(cameras::CameraPipeline* cameras, std::vector<LocalizerRun>& locs, RunRecorder& rec,
                          cameras::OnlineCalibration* online, const RunWindow& window, sim::StageClock& clock,
-                         double& localizers_s)
-    : cameras_(cameras), locs_(locs), rec_(rec), online_(online), window_(window), clock_(clock),
+                         double& localizers_s, TeamInput* team)
+    : cameras_(cameras), locs_(locs), rec_(rec), online_(online), team_(team), window_(window), clock_(clock),
       localizers_s_(localizers_s) {
   // Online calibration pairs come from the first localizer that weighs
   // camera detections (the one the cameras are for), else the first.
@@ -43,6 +43,7 @@ void CameraInput::consume(const world::Measurement& m) {
     return;
   }
   if (std::holds_alternative<world::CameraFrame>(m)) return;  // what its detector found follows it
+  if (const auto* od = std::get_if<world::OdometryReading>(&m); od && team_) team_->on_odometry(*od);
   // Laps only after work (a clock read is 20 ns, and a simulation sends
   // some 200 measurements a second).
   if (flush()) clock_.lap(localizers_s_);
@@ -54,26 +55,40 @@ void CameraInput::on_observation(const world::MarkerObservation& o) {
   const std::string& camera = o.camera_id;
   const double capture = o.stamp, stamp = o.stamp;
   const std::optional<cameras::MarkerDetection>& marker = o.marker;
+  if (cameras_->mounted_on(camera)) {  // a robot saw (or did not see) another
+    if (!marker || !team_) return;
+    flush();
+    if (const auto s = cameras_->to_sighting(o)) team_->on_sighting(*s, stamp);
+    return;
+  }
+  // Online calibration pairs the first robot's marker with its estimate.
   if (marker && online_ && online_->collecting(camera)) {
-    calibrate_online(camera, capture, marker->centre, stamp);
+    if (o.robot == 0) calibrate_online(camera, capture, marker->centre, stamp);
     return;  // an unknown camera: its frames are no evidence yet
   }
-  if (marker) empty_.erase(camera);
-  else empty_.insert(camera);
+  if (o.robot == 0) {
+    if (marker) empty_.erase(camera);
+    else empty_.insert(camera);
+  }
   if (marker) {
     flush();
-    if (auto d = cameras_->to_detection(camera, *marker, capture)) on_detection(*d, stamp, window_.rel(stamp));
+    if (auto d = cameras_->to_detection(camera, *marker, capture)) {
+      d->robot = o.robot;
+      on_detection(*d, stamp, window_.rel(stamp));
+    }
   } else if (const auto* raster = cameras_->raster(camera)) {
-    // Frames of several cameras captured at one stamp: one pass (flush).
-    if (!empty_rasters_.empty() && empty_stamp_ != capture) flush();
+    // Frames of several cameras captured at one stamp, for one robot: one pass (flush).
+    if (!empty_rasters_.empty() && (empty_stamp_ != capture || empty_robot_ != o.robot)) flush();
     empty_rasters_.push_back(raster);
     empty_stamp_ = capture;
+    empty_robot_ = o.robot;
   }
 }
 
 bool CameraInput::flush() {
   if (empty_rasters_.empty()) return false;
-  for (auto& l : locs_) l.on_empty_frames(empty_rasters_, empty_stamp_);
+  for (auto& l : locs_)
+    if (l.robot() == empty_robot_) l.on_empty_frames(empty_rasters_, empty_stamp_);
   empty_rasters_.clear();
   return true;
 }
@@ -82,7 +97,8 @@ void CameraInput::on_detection(const world::Detection& d, double stamp, double r
   rec_.add_detection(d, stamp);
   recent_.add(d, stamp);
   const bool learned = cameras_ && cameras_->learned_model(d.camera_id);
-  for (auto& l : locs_) l.on_detection(d, learned, rel);
+  for (auto& l : locs_)
+    if (l.robot() == d.robot) l.on_detection(d, learned, rel);
 }
 
 void CameraInput::calibrate_online(const std::string& camera, double capture, const Eigen::Vector2d& pixel,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "localizer_run.h"
+#include "team_input.h"
 #include "run_window.h"
 #include "cameras/camera_pipeline.h"
 #include "cameras/online_calibration.h"
@@ -41,9 +42,10 @@ class RecentDetections {
 // may be null.
 class CameraInput : public sim::StreamConsumer {
  public:
+  // `team` (may be null) takes the robot-mounted cameras' sightings.
   CameraInput(cameras::CameraPipeline* cameras, std::vector<LocalizerRun>& localizers, RunRecorder& recorder,
               cameras::OnlineCalibration* online, const RunWindow& window, sim::StageClock& clock,
-              double& localizers_s);
+              double& localizers_s, TeamInput* team = nullptr);
 
   void consume(const world::Measurement& m) override;
   // The empty frames held back to be weighed together (consume does it
@@ -61,14 +63,16 @@ class CameraInput : public sim::StreamConsumer {
   std::vector<LocalizerRun>& locs_;
   RunRecorder& rec_;
   cameras::OnlineCalibration* online_;
+  TeamInput* team_;
   const RunWindow& window_;
   sim::StageClock& clock_;
   double& localizers_s_;
   std::size_t calibrating_localizer_ = 0;
   std::vector<const world::VisibilityRaster*> empty_rasters_;
   double empty_stamp_ = 0.0;
+  std::size_t empty_robot_ = 0;  // whose marker the held-back frames did not show
   RecentDetections recent_;
-  std::set<std::string> empty_;  // cameras whose latest frame showed no robot
+  std::set<std::string> empty_;  // cameras whose latest frame did not show the first robot
 };
 
 }  // namespace scenarios

@@ -15,15 +15,21 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-LocalizerRun::LocalizerRun(const LocalizerSpec& spec, const Scenario& sc) : name_(spec.name), cameras_(spec.cameras) {
+LocalizerRun::LocalizerRun(const LocalizerSpec& spec, const Scenario& sc, std::size_t robot)
+    : name_(spec.name),
+      key_(sc.team() ? sc.robots.at(robot).id + "_" + spec.name : spec.name),
+      robot_(robot),
+      cameras_(spec.cameras) {
   const auto t0 = std::chrono::steady_clock::now();
-  mcl_ = std::make_unique<localization::Mcl>(spec.config, sc.map, sim::derive_seed(sc.seed, "localizer:" + spec.name));
+  const std::string seed_name = "localizer:" + spec.name + (robot == 0 ? "" : ":" + sc.robots.at(robot).id);
+  mcl_ = std::make_unique<localization::Mcl>(spec.config, sc.map, sim::derive_seed(sc.seed, seed_name));
   if (cameras_.positive) detection_model_.emplace(cameras_.model, *sc.map);
-  if (spec.init.mode == InitSpec::Mode::kGlobal) {
+  const InitSpec& init = sc.robots.at(robot).init ? *sc.robots.at(robot).init : spec.init;
+  if (init.mode == InitSpec::Mode::kGlobal) {
     mcl_->initialize_global();
   } else {
-    const Eigen::Vector3d var = spec.init.sigma.cwiseProduct(spec.init.sigma);
-    mcl_->initialize_gaussian(spec.init.pose, var.asDiagonal());
+    const Eigen::Vector3d var = init.sigma.cwiseProduct(init.sigma);
+    mcl_->initialize_gaussian(init.pose, var.asDiagonal());
   }
   construction_seconds_ = seconds_since(t0);
 }
@@ -91,14 +97,24 @@ void LocalizerRun::on_empty_frames(const std::vector<const world::VisibilityRast
   camera_seconds_ += seconds_since(t0);
 }
 
+void LocalizerRun::on_robot_detection(const localization::RobotDetection& detection,
+                                      const localization::DetectionObservation* reset_from,
+                                      const std::optional<localization::DetectionResetting>& resetting) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool applied = reset_from && resetting ? mcl_->apply_robot_detection(detection, *reset_from, *resetting)
+                                               : mcl_->weigh(detection).has_value();
+  if (applied) ++robot_detections_applied_;
+  camera_seconds_ += seconds_since(t0);
+}
+
 LocalizerProfile LocalizerRun::profile() const {
-  return {name_, construction_seconds_ + mcl_->setup_seconds(), update_seconds_ + camera_seconds_};
+  return {key_, construction_seconds_ + mcl_->setup_seconds(), update_seconds_ + camera_seconds_};
 }
 
 SnapshotInput LocalizerRun::snapshot(const SnapshotScene& scene) const {
   SnapshotInput in;
   in.t = scene.t;
-  in.title = scene.scenario->name + " / " + name_;
+  in.title = scene.scenario->name + " / " + key_;
   in.map = scene.scenario->map.get();
   in.geometry = &scene.scenario->geometry;
   const auto& xs = mcl_->xs();

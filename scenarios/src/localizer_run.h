@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "localization/mcl.h"
+#include "localization/sensor/robot_detection.h"
 #include "scenarios/metrics.h"
 #include "scenarios/run_profile.h"
 #include "scenarios/scenario.h"
@@ -35,10 +36,16 @@ struct SnapshotScene {
 
 class LocalizerRun {
  public:
-  // Seeded derive_seed(scenario seed, "localizer:" + name), initialized as its spec says.
-  LocalizerRun(const LocalizerSpec& spec, const Scenario& scenario);
+  // Robot `robot`'s localizer of `spec`: seeded derive_seed(scenario seed,
+  // "localizer:" + name) (for a robot other than the team's first, with ":" +
+  // its id appended), initialized as the robot's init says, else as the spec's.
+  LocalizerRun(const LocalizerSpec& spec, const Scenario& scenario, std::size_t robot = 0);
 
   const std::string& name() const { return name_; }
+  // What names its files and summary entry: the name, and in a team
+  // "<robot>_<name>" (trajectory_<robot>_<localizer>.tum).
+  const std::string& key() const { return key_; }
+  std::size_t robot() const { return robot_; }
   const localization::Mcl& filter() const { return *mcl_; }
   // Whether it weighs positive camera detections.
   bool weighs_detections() const { return cameras_.positive; }
@@ -57,6 +64,13 @@ class LocalizerRun {
   // the robot: weighed by their rasters when this localizer uses negative
   // ones, in one pass over the particles (Mcl::apply_negative_detections).
   void on_empty_frames(const std::vector<const world::VisibilityRaster*>& rasters, double stamp);
+  // Another robot's belief through a sighting between the two (TeamInput
+  // decides when), with sensor resetting from `reset_from` when given and
+  // `resetting` is on; counted when the filter took it.
+  void on_robot_detection(const localization::RobotDetection& detection,
+                          const localization::DetectionObservation* reset_from,
+                          const std::optional<localization::DetectionResetting>& resetting);
+  std::size_t robot_detections_applied() const { return robot_detections_applied_; }
 
   SnapshotInput snapshot(const SnapshotScene& scene) const;
   // Cost per update and the reference-free fit figures (LocalizerSummary's runner fields).
@@ -67,11 +81,12 @@ class LocalizerRun {
   double setup_seconds_in_updates() const { return mcl_->setup_seconds(); }
 
  private:
-  std::string name_;
+  std::string name_, key_;
+  std::size_t robot_ = 0;
   CameraDetectionSpec cameras_;
   std::unique_ptr<localization::Mcl> mcl_;
   std::optional<localization::DetectionModel> detection_model_;  // when it uses positive detections
-  std::size_t detections_applied_ = 0, negative_frames_applied_ = 0;
+  std::size_t detections_applied_ = 0, negative_frames_applied_ = 0, robot_detections_applied_ = 0;
   std::optional<double> first_detection_s_;
   localization::Estimate last_estimate_;
   std::vector<Eigen::Vector2d> path_;

@@ -1,5 +1,6 @@
 #include "scenarios/recorder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -56,7 +57,7 @@ std::string RunRecorder::frame_path(const std::string& camera, double t) const {
 }
 
 void RunRecorder::add_row(std::size_t i, const MetricsRow& r) {
-  metrics_->write(info_.localizers.at(i), r);
+  metrics_->write(i < info_.localizer_names.size() ? info_.localizer_names[i] : info_.localizers.at(i), r);
   *trajectories_.at(i) << run_folder::tum_line(r.t, r.estimate);
   rows_[i].push_back(r);
 }
@@ -146,6 +147,14 @@ void RunRecorder::write_summary(bool complete, double sim_s, const std::vector<L
   for (const auto& [k, v] : extra)
     if (k != run_folder::kRealtimeFactor) j.extra_numbers[k] = v;
   for (std::size_t i = 0; i < s.size(); ++i) j.localizers.push_back({info_.localizers[i], s[i], {}});
+  // A team's: each robot's localizers under their own names.
+  if (info_.team)
+    for (std::size_t i = 0; i < s.size() && i < info_.robots.size(); ++i) {
+      auto it = std::find_if(j.robots.begin(), j.robots.end(),
+                             [&](const run_folder::SummaryRobot& r) { return r.id == info_.robots[i]; });
+      if (it == j.robots.end()) it = j.robots.insert(j.robots.end(), {info_.robots[i], {}});
+      it->localizers.push_back({info_.localizer_names[i], s[i], {}});
+    }
   // Asked for (dsmcl run --profile): wall-clock figures, so this summary.json differs from run to run.
   if (profile_ && profile_in_summary_) j.profile = named(*profile_, info_.localizers);
   run_folder::write_summary_json(out_dir_ + "/" + run_folder::kSummaryJson, j);

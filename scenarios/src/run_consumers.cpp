@@ -41,13 +41,16 @@ LocalizerFeed::LocalizerFeed(const Parts& parts, double end_s)
       end_s_(end_s),
       fit_field_(*parts.scenario.map, 1.0),
       snapshots_(parts.scenario, parts.options, end_s),
-      painter_(parts.scenario.outputs.pixels_per_metre) {}
+      painter_(parts.scenario.outputs.pixels_per_metre),
+      truths_(parts.scenario.robots.size()),
+      true_paths_(parts.scenario.robots.size()) {}
 
 void LocalizerFeed::consume(const world::Measurement& m) {
   if (auto* gt = std::get_if<world::GroundTruth>(&m)) {
-    truth_ = gt->pose;
+    truths_.at(gt->robot) = gt->pose;
   } else if (auto* od = std::get_if<world::OdometryReading>(&m)) {
-    for (auto& l : p_.localizers) l.on_odometry(*od);
+    for (auto& l : p_.localizers)
+      if (l.robot() == od->robot) l.on_odometry(*od);
     p_.clock.lap(p_.localizers_s);
   } else if (auto* ev = std::get_if<world::Event>(&m)) {
     p_.recorder.add_event(*ev);
@@ -58,14 +61,18 @@ void LocalizerFeed::consume(const world::Measurement& m) {
 
 void LocalizerFeed::on_scan(const world::LaserScan& scan) {
   const double stamp = scan.stamp, rel = p_.window.rel(stamp);
+  const std::optional<world::Pose2>& truth = truths_.at(scan.robot);
   ++laser_scans_;
-  if (truth_) true_path_.push_back(truth_->translation());
+  if (truth) true_paths_.at(scan.robot).push_back(truth->translation());
   for (std::size_t i = 0; i < p_.localizers.size(); ++i) {
-    const MetricsRow row = p_.localizers[i].on_scan(scan, stamp, rel, truth_, fit_field_);
+    if (p_.localizers[i].robot() != scan.robot) continue;
+    const MetricsRow row = p_.localizers[i].on_scan(scan, stamp, rel, truth, fit_field_);
     p_.clock.lap(p_.localizers_s);
     p_.recorder.add_row(i, row);
     p_.clock.lap(p_.profile.writing_s);
   }
+  // Snapshots and progress after the team's last robot has scanned.
+  if (scan.robot + 1 < truths_.size()) return;
   if (snapshots_.due(rel)) {
     write_snapshots(scan, stamp, rel);
     p_.clock.lap(p_.profile.writing_s);
@@ -78,26 +85,82 @@ void LocalizerFeed::on_scan(const world::LaserScan& scan) {
 }
 
 void LocalizerFeed::write_snapshots(const world::LaserScan& scan, double stamp, double rel) {
-  SnapshotScene scene{rel, &p_.scenario, &scan, truth_, &true_path_, p_.camera_input.recent(stamp), {}, {},
-                      p_.camera_input.empty_cameras()};
+  SnapshotScene scene{rel, &p_.scenario, &scan, truths_.front(), &true_paths_.front(), p_.camera_input.recent(stamp),
+                      {}, {}, p_.camera_input.empty_cameras()};
   if (p_.cameras)
     for (const cameras::CameraView& v : p_.cameras->views()) scene.cameras.push_back({v.id, v.floor_polygon, v.on});
   for (const auto& v : scene.cameras)
     if (p_.cameras->learned_model(v.id)) scene.learned_cameras.insert(v.id);
-  for (const auto& l : p_.localizers)
-    world::write_image_atomically(p_.recorder.snapshot_path(l.name(), rel), painter_.draw(l.snapshot(scene)));
+  for (const auto& l : p_.localizers) {
+    // Each robot's picture with its own truth and path (a lone robot's: the one).
+    scene.truth = truths_.at(l.robot());
+    scene.true_path = &true_paths_.at(l.robot());
+    SnapshotInput in = l.snapshot(scene);
+    if (p_.scenario.team()) add_team_layers(in, l, stamp);
+    world::write_image_atomically(p_.recorder.snapshot_path(l.key(), rel), painter_.draw(in));
+  }
+}
+
+namespace {
+
+cv::Scalar bgr(const world::Color& c) { return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)}; }
+
+// A mounted camera's horizontal field of view from its robot at `robot`, 6 m deep.
+std::vector<Eigen::Vector2d> camera_wedge(const cameras::CameraConfig& c, const world::Pose2& robot) {
+  const cameras::PinholeCamera camera(c.intrinsics, cameras::mounted_pose(c.pose, robot));
+  const double mid = 0.5 * (c.intrinsics.height - 1);
+  const Eigen::Vector2d apex = camera.pose().position.head<2>();
+  std::vector<Eigen::Vector2d> wedge{apex};
+  for (const double u : {-0.5, c.intrinsics.width - 0.5}) {
+    const Eigen::Vector3d ray = camera.pixel_ray({u, mid});
+    const Eigen::Vector2d flat = ray.head<2>().norm() > 1e-9 ? Eigen::Vector2d(ray.head<2>().normalized()) : Eigen::Vector2d::Zero();
+    wedge.push_back(apex + 6.0 * flat);
+  }
+  return wedge;
+}
+
+}  // namespace
+
+void LocalizerFeed::add_team_layers(SnapshotInput& in, const LocalizerRun& l, double stamp) const {
+  const Scenario& sc = p_.scenario;
+  const auto wedges_of = [&](std::size_t robot) {
+    std::vector<std::vector<Eigen::Vector2d>> out;
+    if (truths_.at(robot))
+      for (const auto& c : sc.robots.at(robot).cameras) out.push_back(camera_wedge(c, *truths_.at(robot)));
+    return out;
+  };
+  in.particle_color = bgr(sc.sim.robots.at(l.robot()).robot.description.marker.front_color);
+  in.camera_wedges = wedges_of(l.robot());
+  for (const LocalizerRun& other : p_.localizers) {
+    if (other.robot() == l.robot() || other.name() != l.name()) continue;
+    TeammateLayer t;
+    t.id = sc.robots.at(other.robot()).id;
+    t.color = bgr(sc.sim.robots.at(other.robot()).robot.description.marker.front_color);
+    const auto& xs = other.filter().xs();
+    const auto& ys = other.filter().ys();
+    const std::size_t step = std::max<std::size_t>(1, xs.size() / 2000);  // enough to show its shape
+    for (std::size_t k = 0; k < xs.size(); k += step) t.particles.emplace_back(xs[k], ys[k]);
+    t.truth = truths_.at(other.robot());
+    t.camera_wedges = wedges_of(other.robot());
+    in.teammates.push_back(std::move(t));
+  }
+  if (p_.team)
+    for (const cameras::RobotSighting& s : p_.team->recent(stamp))
+      if (truths_.at(s.detector) && truths_.at(s.detected))
+        in.sightings.emplace_back(truths_.at(s.detector)->translation(), truths_.at(s.detected)->translation());
 }
 
 void LocalizerFeed::print_progress(double rel) const {
   std::fprintf(stderr, "\r  t = %6.1f / %.1f s", rel, end_s_);
   for (std::size_t i = 0; i < p_.localizers.size(); ++i) {
+    if (p_.recorder.rows(i).empty()) continue;
     const MetricsRow& last = p_.recorder.rows(i).back();
     // Without a reference pose (a bag), the scan's fit to the map instead of the error.
-    if (truth_)
-      std::fprintf(stderr, "   %s: %.2f m, %zu particles", p_.localizers[i].name().c_str(), last.error_m,
+    if (truths_.at(p_.localizers[i].robot()))
+      std::fprintf(stderr, "   %s: %.2f m, %zu particles", p_.localizers[i].key().c_str(), last.error_m,
                    p_.localizers[i].filter().size());
     else
-      std::fprintf(stderr, "   %s: %.0f%% of beams fit, %zu particles", p_.localizers[i].name().c_str(),
+      std::fprintf(stderr, "   %s: %.0f%% of beams fit, %zu particles", p_.localizers[i].key().c_str(),
                    100.0 * last.beams_within_10cm, p_.localizers[i].filter().size());
   }
   std::fflush(stderr);

@@ -5,7 +5,7 @@
 //   CameraInput    camera observations to the localizers (camera_input.h)
 //   LogRecording   the stream as a CARMEN log (RunOptions::record_log)
 //   FrameRecording camera frames to frames/
-//   LocalizerFeed  odometry and scans to every localizer, metrics rows,
+//   LocalizerFeed  each robot's odometry and scans to its localizers, metrics rows,
 //                  snapshots, progress, events to events.csv
 // Each charges its wall time to its stage of the run's profile.
 
@@ -68,6 +68,7 @@ class LocalizerFeed : public sim::StreamConsumer {
     RunRecorder& recorder;
     CameraInput& camera_input;
     cameras::CameraPipeline* cameras;  // may be null (a log without cameras)
+    const TeamInput* team;             // a team's (its sightings for the snapshots), else null
     sim::StageClock& clock;
     RunProfile& profile;
     double& localizers_s;  // every call into the localizers
@@ -79,6 +80,8 @@ class LocalizerFeed : public sim::StreamConsumer {
  private:
   void on_scan(const world::LaserScan& scan);
   void write_snapshots(const world::LaserScan& scan, double stamp, double rel);
+  // A team's layers of robot k's picture (snapshot.h: TeammateLayer and the rest).
+  void add_team_layers(SnapshotInput& in, const LocalizerRun& l, double stamp) const;
   void print_progress(double rel) const;
 
   Parts p_;
@@ -86,8 +89,8 @@ class LocalizerFeed : public sim::StreamConsumer {
   const world::DistanceField fit_field_;
   SnapshotSchedule snapshots_;
   SnapshotPainter painter_;
-  std::optional<world::Pose2> truth_;
-  std::vector<Eigen::Vector2d> true_path_;
+  std::vector<std::optional<world::Pose2>> truths_;     // each robot's latest reference pose
+  std::vector<std::vector<Eigen::Vector2d>> true_paths_;  // each robot's, at its scans
   std::size_t laser_scans_ = 0;
   double next_progress_ = 0.0;
 };

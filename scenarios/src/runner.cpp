@@ -48,15 +48,23 @@ void prepare_out_dir(const RunOptions& o) {
   if (fs::exists(o.out_dir, ec) && !fs::is_empty(o.out_dir, ec)) fs::remove_all(o.out_dir, ec);
 }
 
+// Every robot runs every localizer: the first robot's, then the next's.
 std::vector<LocalizerRun> make_localizers(const Scenario& sc) {
   std::vector<LocalizerRun> locs;
-  for (const auto& spec : sc.localizers) locs.emplace_back(spec, sc);
+  for (std::size_t k = 0; k < sc.robots.size(); ++k)
+    for (const auto& spec : sc.localizers) locs.emplace_back(spec, sc, k);
   return locs;
 }
 
-RunInfo make_run_info(const Scenario& sc, const sim::MeasurementSource& source) {
+RunInfo make_run_info(const Scenario& sc, const sim::MeasurementSource& source,
+                      const std::vector<LocalizerRun>& locs) {
   RunInfo info{sc.name, sc.file, sc.seed, source.description(), {}, 0.0};
-  for (const auto& spec : sc.localizers) info.localizers.push_back(spec.name);
+  for (const auto& l : locs) {
+    info.localizers.push_back(l.key());
+    info.localizer_names.push_back(l.name());
+    info.robots.push_back(sc.robots.at(l.robot()).id);
+  }
+  info.team = sc.team();
   return info;
 }
 
@@ -65,7 +73,7 @@ RunInfo make_run_info(const Scenario& sc, const sim::MeasurementSource& source) 
 cameras::OnlineCalibration online_calibration(const Scenario& sc) {
   std::set<std::string> calibrated;
   for (const auto& [id, calibration] : sc.calibrations) calibrated.insert(id);
-  return cameras::OnlineCalibration(sc.cameras, calibrated, sc.geometry, sc.sim.robot.description.marker_height(),
+  return cameras::OnlineCalibration(sc.cameras, calibrated, sc.geometry, sc.sim.robots[0].robot.description.marker_height(),
                                     sc.file);
 }
 
@@ -84,14 +92,18 @@ class Run {
         wall_start_(std::chrono::steady_clock::now()),
         clock_(wall_start_),
         locs_(make_localizers(sc)),
-        info_(make_run_info(sc, source)),
+        info_(make_run_info(sc, source, locs_)),
         rec_(opt.out_dir, info_),
         end_s_(opt.stop_at_s >= 0 ? opt.stop_at_s : sc.duration_s),
         window_(rec_, info_, opt.stop_at_s),
         online_(cameras ? std::make_optional(online_calibration(sc)) : std::nullopt),
-        camera_input_(cameras, locs_, rec_, online_ ? &*online_ : nullptr, window_, clock_, localizers_s_),
+        team_(sc.team() ? std::make_optional<TeamInput>(sc, locs_, rec_, cameras) : std::nullopt),
+        camera_input_(cameras, locs_, rec_, online_ ? &*online_ : nullptr, window_, clock_, localizers_s_,
+                      team_ ? &*team_ : nullptr),
         frames_(sc, opt, window_, rec_, clock_, profile_),
-        feed_({sc, opt, window_, locs_, rec_, camera_input_, cameras, clock_, profile_, localizers_s_}, end_s_),
+        feed_({sc, opt, window_, locs_, rec_, camera_input_, cameras, team_ ? &*team_ : nullptr, clock_, profile_,
+               localizers_s_},
+              end_s_),
         rendered_before_(cameras ? cameras->render_seconds() : 0.0),
         detected_before_(cameras ? cameras->detection_seconds() : 0.0) {
     if (!opt.record_log.empty()) log_.emplace(clock_, profile_);
@@ -163,6 +175,7 @@ class Run {
   const double end_s_;
   RunWindow window_;
   std::optional<cameras::OnlineCalibration> online_;  // with cameras
+  std::optional<TeamInput> team_;                     // a team's
   CameraInput camera_input_;
   std::optional<LogRecording> log_;          // with RunOptions::record_log
   FrameRecording frames_;

@@ -19,7 +19,7 @@ namespace {
 using world::YamlNode;
 
 // Top-level keys: ours, and the simulator's (sim::parse_simulator_config reads those).
-const std::vector<std::string> kTopLevelKeys{"name",      "seed",   "duration", "world",   "robot",
+const std::vector<std::string> kTopLevelKeys{"name",      "seed",   "duration", "world",   "robot", "robots",
                                              "laser",     "odometry", "controller", "obstacles", "events",
                                              "physics_hz", "cameras", "localizers", "init",   "outputs",
                                              "camera_layouts", "camera_layout", "camera_calibration", "source"};
@@ -232,6 +232,28 @@ Scenario parse_log_scenario(const YamlNode& root, const std::string& path) {
   return s;
 }
 
+// robot_detections: {use: none | positive, outlier_weight: 0..1, min_travel: m, min_turn: rad,
+//                    reset_share: 0..0.9 (0: off), reset_below: 0..1, informative_below: m}
+RobotDetectionSpec parse_robot_detections(const YamlNode& n) {
+  n.expect_map();
+  n.allow_only({"use", "outlier_weight", "min_travel", "min_turn", "reset_share", "reset_below", "informative_below"});
+  RobotDetectionSpec r;
+  const std::string use = n.get_string("use", "none");
+  if (use == "positive") r.positive = true;
+  else if (use != "none") n["use"].fail("expected none or positive");
+  if (auto v = n.child("outlier_weight")) r.density.outlier_weight = world::in_range(*v, 0.0, 0.999);
+  if (auto v = n.child("min_travel")) r.gate.min_travel_m = world::non_negative(*v);
+  if (auto v = n.child("min_turn")) r.gate.min_turn_rad = world::non_negative(*v);
+  if (auto v = n.child("informative_below")) r.informative_below_m = world::positive(*v);
+  if (auto v = n.child("reset_below")) r.resetting->below = world::in_range(*v, 1e-6, 1.0);
+  if (auto v = n.child("reset_share")) {
+    const double share = world::in_range(*v, 0.0, 0.9);
+    if (share == 0.0) r.resetting.reset();
+    else r.resetting->share = share;
+  }
+  return r;
+}
+
 // Everything after the overrides: the scenario's keys, checked strictly.
 Scenario parse_scenario(const YamlNode& root, const std::string& path, const std::string& calibration_file) {
   if (root.has("source")) {
@@ -253,6 +275,21 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
   s.duration_s = s.sim.duration_s;
 
   s.localizers = parse_localizers(root, *s.map);
+  s.robots.clear();
+  for (std::size_t k = 0; k < s.sim.robots.size(); ++k) {
+    RobotSpec r;
+    r.id = s.sim.robots[k].id;
+    if (root.has("robots"))
+      if (auto init = root["robots"].at(k).child("init")) {
+        r.init = parse_init(*init, *s.map);
+        if (r.init->mode == InitSpec::Mode::kFirstReference)
+          (*init)["mode"].fail("first goes with a log source (source: {log: ...})");
+      }
+    if (root.has("robots"))
+      if (auto cams = root["robots"].at(k).child("cameras"))
+        r.cameras = cameras::parse_mounted_camera_configs(*cams, k, s.sim.physics_hz);
+    s.robots.push_back(std::move(r));
+  }
   for (std::size_t i = 0; i < s.localizers.size(); ++i)
     if (s.localizers[i].init.mode == InitSpec::Mode::kFirstReference) {
       const YamlNode l = root["localizers"].at(i);
@@ -261,7 +298,16 @@ Scenario parse_scenario(const YamlNode& root, const std::string& path, const std
   if (auto c = root.child("cameras")) s.cameras = cameras::parse_camera_configs(*c, s.geometry, s.sim.physics_hz);
   const std::vector<cameras::CameraConfig> all_cameras = s.cameras;
   s.cameras = select_camera_layout(root, s.cameras);
-  cameras::check_camera_events(root, s.cameras);
+  // Camera ids are the team's: fixed and mounted together.
+  std::vector<cameras::CameraConfig> every_camera = s.cameras;
+  for (std::size_t k = 0; k < s.robots.size(); ++k)
+    for (std::size_t c = 0; c < s.robots[k].cameras.size(); ++c) {
+      const std::string& id = s.robots[k].cameras[c].id;
+      for (const auto& other : every_camera)
+        if (other.id == id) root["robots"].at(k)["cameras"].at(c)["id"].fail("duplicate camera id '" + id + "'");
+      every_camera.push_back(s.robots[k].cameras[c]);
+    }
+  cameras::check_camera_events(root, every_camera);
   // `camera_calibration: FILE` is `--calibration FILE` as a key, so a study
   // can vary it (`truth`: the simulator's cameras); the command line wins.
   std::string all_file = calibration_file;
@@ -342,6 +388,7 @@ LocalizerSpec parse_localizer(const YamlNode& entry, const world::OccupancyGrid&
   }
   spec.config = localization::parse_mcl_config(entry);
   if (auto c = entry.child("camera_detections")) spec.cameras = parse_camera_detections(*c);
+  if (auto r = entry.child("robot_detections")) spec.robots = parse_robot_detections(*r);
   spec.init = entry.has("init") ? parse_init(entry["init"], map) : default_init;
   return spec;
 }

@@ -63,7 +63,7 @@ std::unique_ptr<localization::Mcl> tracking_localizer(const Scenario& sc) {
   auto mcl = std::make_unique<localization::Mcl>(calibration_tracking_config(sc.localizers.front().config), sc.map,
                                                  sim::derive_seed(sc.seed, "calibration-localizer"));
   const Eigen::Vector3d sigma(0.05, 0.05, 0.02);
-  mcl->initialize_gaussian(sc.sim.robot.start, sigma.cwiseProduct(sigma).asDiagonal());
+  mcl->initialize_gaussian(sc.sim.robots[0].robot.start, sigma.cwiseProduct(sigma).asDiagonal());
   return mcl;
 }
 
@@ -88,7 +88,7 @@ class Collecting : public sim::StreamConsumer {
     if (!first_) first_ = t;
     last_ = t;
     if (const auto* o = std::get_if<world::MarkerObservation>(&m)) {
-      if (o->marker) collector_.on_pixel(o->camera_id, o->stamp, o->marker->centre);
+      if (o->marker && o->robot == 0) collector_.on_pixel(o->camera_id, o->stamp, o->marker->centre);
       return;
     }
     collector_.on_measurement(m);
@@ -166,8 +166,8 @@ cameras::Collection collect_from_simulation(const Scenario& sc, const std::vecto
   attach_cameras(pipeline, simulator);
 
   CollectorParams params = opt.collector;
-  params.marker_height = sc.sim.robot.description.marker_height();
-  const double clearance = sim::planning_clearance(sc.sim.robot);
+  params.marker_height = sc.sim.robots[0].robot.description.marker_height();
+  const double clearance = sim::planning_clearance(sc.sim.robots[0].robot);
   const world::DistanceField field(*sc.map, std::max(2.0, 2.0 * clearance));
   std::vector<sim::CameraRoute> routes;
   std::vector<std::string> ids;
@@ -185,9 +185,9 @@ cameras::Collection collect_from_simulation(const Scenario& sc, const std::vecto
     out.image_sizes[c->id] = {c->intrinsics.width, c->intrinsics.height};
   }
   out.marker_height = params.marker_height;
-  sim::ControllerConfig driving = sc.sim.controller;
+  sim::ControllerConfig driving = sc.sim.robots[0].controller;
   driving.speed = opt.speed;
-  auto owned = std::make_unique<sim::CalibrationDrive>(*sc.map, sc.sim.robot, driving, routes, clearance);
+  auto owned = std::make_unique<sim::CalibrationDrive>(*sc.map, sc.sim.robots[0].robot, driving, routes, clearance);
   sim::CalibrationDrive& drive = *owned;
   simulator.set_controller(std::move(owned));
 

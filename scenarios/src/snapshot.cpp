@@ -78,10 +78,21 @@ cv::Mat SnapshotPainter::draw(const SnapshotInput& in) {
   for (std::size_t i : order) {
     const double rel = in.weights.size() == in.particles.size() && w_max > 0 ? in.weights[i] / w_max : 1.0;
     const double shade = 0.25 + 0.75 * std::sqrt(std::clamp(rel, 0.0, 1.0));
-    const cv::Scalar c(255 - (255 - kParticle[0]) * shade, 255 - (255 - kParticle[1]) * shade,
-                       255 - (255 - kParticle[2]) * shade);
+    const cv::Scalar& base = in.particle_color ? *in.particle_color : kParticle;
+    const cv::Scalar c(255 - (255 - base[0]) * shade, 255 - (255 - base[1]) * shade, 255 - (255 - base[2]) * shade);
     canvas.draw_dot(in.particles[i], c, rel > 0.5 ? 2 : 1);
   }
+
+  // A team's other robots under this one's marks: their particles and views.
+  for (const TeammateLayer& t : in.teammates) {
+    const cv::Scalar faint(255 - (255 - t.color[0]) * 0.6, 255 - (255 - t.color[1]) * 0.6,
+                           255 - (255 - t.color[2]) * 0.6);
+    for (const auto& p : t.particles) canvas.draw_dot(p, faint, 1);
+    for (const auto& w : t.camera_wedges) canvas.draw_polygon(w, t.color, 1, true, 0.12);
+    if (t.truth) canvas.draw_pose(*t.truth, t.color, 0.6, 2);
+  }
+  for (const auto& w : in.camera_wedges) canvas.draw_polygon(w, in.particle_color.value_or(kCamera), 1, true, 0.12);
+  for (const auto& [from, to] : in.sightings) canvas.draw_line(from, to, kDetection, 2);
 
   if (in.scan) {
     for (std::size_t i = 0; i < in.scan->ranges.size(); ++i) {
@@ -100,7 +111,9 @@ cv::Mat SnapshotPainter::draw(const SnapshotInput& in) {
   canvas.draw_covariance(in.estimate.translation(), in.estimate_covariance, kEstimate, 2.0, 1);
   canvas.draw_pose(in.estimate, kEstimate, 0.6, 2);
 
-  std::vector<std::pair<std::string, cv::Scalar>> legend{{"particles", kParticle}};
+  std::vector<std::pair<std::string, cv::Scalar>> legend{{"particles", in.particle_color.value_or(kParticle)}};
+  for (const TeammateLayer& t : in.teammates) legend.push_back({t.id + "'s particles and pose", t.color});
+  if (!in.sightings.empty()) legend.push_back({"robot sighting", kDetection});
   if (in.has_truth) legend.push_back({"true pose", kTruth});
   legend.push_back({"estimate (2 sigma)", kEstimate});
   legend.push_back({"laser from estimate", kScan});

@@ -11,9 +11,14 @@ namespace sim {
 
 cameras::RobotAppearance robot_appearance(const RobotConfig& robot) { return robot.description; }
 
-cameras::DynamicScene dynamic_scene(const SceneState& scene) {
+cameras::DynamicScene dynamic_scene(const SceneState& scene, std::optional<std::size_t> without) {
   cameras::DynamicScene d;
-  d.robot = scene.robot;
+  // Robot k wears appearance k (RendererParams::robot, then its teammates).
+  for (std::size_t k = 0; k < scene.robots.size(); ++k) {
+    if (without && *without == k) continue;
+    if (k == 0) d.robot = scene.robots[k];
+    else d.others.push_back({scene.robots[k], k});
+  }
   for (const ObstacleState& o : scene.obstacles) {
     cameras::MovingObstacle m;
     m.shape = o.shape == ObstacleConfig::Shape::kBox ? cameras::MovingObstacle::Shape::box
@@ -46,7 +51,14 @@ std::optional<world::CameraFrame> RenderedCamera::capture(const SceneState& scen
   world::CameraFrame frame;
   frame.stamp = scene.stamp;
   frame.camera_id = config_.id;
-  frame.image = renderer_->render(camera_, dynamic_scene(scene));
+  if (config_.mounted_on) {
+    // From where its robot is now, without the robot it sits on.
+    const std::size_t host = *config_.mounted_on;
+    const cameras::PinholeCamera camera(config_.intrinsics, cameras::mounted_pose(config_.pose, scene.robots.at(host)));
+    frame.image = renderer_->render(camera, dynamic_scene(scene, host));
+  } else {
+    frame.image = renderer_->render(camera_, dynamic_scene(scene));
+  }
   if (!noise_table_.empty()) {
     const int n = frame.image.rows * frame.image.cols * 3;
     const int offset = noise_rng_.uniform(0, noise_table_.cols - n);
@@ -68,7 +80,7 @@ AnalyticCamera::AnalyticCamera(const cameras::CameraConfig& config, const world:
 }
 
 std::optional<world::MarkerObservation> AnalyticCamera::detect(const SceneState& scene) {
-  const auto marker = detector_.detect(camera_, scene.robot);
+  const auto marker = detector_.detect(camera_, scene.robots.front());
   if (!marker) return std::nullopt;
   if (config_.miss_rate > 0.0 && world::uniform01(miss_rng_) < config_.miss_rate) return std::nullopt;
   // The pixel alone, as a detector reports it (no size: there are no pixels
@@ -79,7 +91,7 @@ std::optional<world::MarkerObservation> AnalyticCamera::detect(const SceneState&
 
 void add_cameras(Simulator& simulator, const std::vector<cameras::CameraConfig>& cameras,
                  const std::shared_ptr<cameras::SceneRenderer>& renderer) {
-  const cameras::RobotAppearance robot = robot_appearance(simulator.config().robot);
+  const cameras::RobotAppearance robot = robot_appearance(simulator.config().robots.front().robot);
   for (const cameras::CameraConfig& c : cameras) {
     if (c.detector == cameras::CameraConfig::Detector::kRendered)
       simulator.add_frame_sensor(std::make_unique<RenderedCamera>(c, renderer, simulator.config().seed), c.enabled);

@@ -1,6 +1,7 @@
 #include "sim/config.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -51,9 +52,13 @@ void check_waypoints(const ControllerConfig& c, const YamlNode& n, const world::
 
 }  // namespace
 
-RobotConfig parse_robot_config(const YamlNode& n) {
-  n.allow_only({"start", "wheel_base", "wheel_radius", "footprint_radius", "max_wheel_speed",
-                "max_wheel_acceleration", "mass"});
+namespace {
+
+const std::vector<std::string> kRobotKeys{"start", "wheel_base", "wheel_radius", "footprint_radius",
+                                          "max_wheel_speed", "max_wheel_acceleration", "mass"};
+
+// The body's keys of a `robot:` section or a `robots:` entry (the caller checks for others).
+RobotConfig read_robot_keys(const YamlNode& n) {
   RobotConfig c;
   c.start = parse_pose(n["start"]);
   if (auto v = n.child("wheel_base")) c.wheel_base = world::positive(*v);
@@ -63,6 +68,30 @@ RobotConfig parse_robot_config(const YamlNode& n) {
   if (auto v = n.child("max_wheel_acceleration")) c.max_wheel_acceleration = world::positive(*v);
   if (auto v = n.child("mass")) c.mass = world::positive(*v);
   return c;
+}
+
+}  // namespace
+
+RobotConfig parse_robot_config(const YamlNode& n) {
+  n.allow_only(kRobotKeys);
+  return read_robot_keys(n);
+}
+
+world::MarkerStyle team_marker(std::size_t k) {
+  // Hues 60 degrees or more apart within a pair, and no two pairs alike; the
+  // first is world::MarkerStyle's default.
+  static const world::Color kPairs[kTeamPaletteSize][2] = {
+      {{235, 20, 235}, {20, 200, 40}},   // magenta / green
+      {{245, 130, 0}, {20, 60, 235}},    // orange / blue
+      {{230, 220, 0}, {140, 0, 220}},    // yellow / violet
+      {{0, 210, 220}, {220, 20, 20}},    // cyan / red
+      {{150, 230, 0}, {230, 0, 120}},    // lime / crimson-pink
+      {{0, 150, 255}, {255, 90, 0}},     // sky / vermilion
+  };
+  world::MarkerStyle m;
+  m.front_color = kPairs[k % kTeamPaletteSize][0];
+  m.back_color = kPairs[k % kTeamPaletteSize][1];
+  return m;
 }
 
 LaserNoiseConfig parse_laser_noise_config(const YamlNode& n) {
@@ -228,7 +257,7 @@ std::string event_kind_name(EventConfig::Kind kind) {
 }
 
 EventConfig parse_event_config(const YamlNode& n) {
-  n.allow_only({"time", "kind", "pose", "camera", "obstacle"});
+  n.allow_only({"time", "kind", "pose", "camera", "obstacle", "robot"});
   EventConfig c;
   c.time = world::non_negative(n["time"]);
   const YamlNode kind = n["kind"];
@@ -289,27 +318,90 @@ std::string robot_placement_problem(const world::WorldGeometry& world, const Eig
   return "";
 }
 
+namespace {
+
+bool valid_robot_id(const std::string& s) {
+  if (s.empty()) return false;
+  for (char ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') return false;
+  return true;
+}
+
+// A `robots:` entry: its id, body and marker, and its own laser, odometry and
+// controller (the top-level laser and odometry where it has none). `init` and
+// `cameras` belong to the scenario loader.
+RobotSetup parse_team_robot(const YamlNode& n, std::size_t k, const RobotSetup& defaults) {
+  n.expect_map();
+  std::vector<std::string> keys = kRobotKeys;
+  for (const char* key : {"id", "marker", "laser", "odometry", "controller", "init", "cameras"}) keys.push_back(key);
+  n.allow_only(keys);
+  RobotSetup r = defaults;
+  r.id = n["id"].as_string();
+  if (!valid_robot_id(r.id)) n["id"].fail("expected an id of letters, digits, '_' or '-'");
+  r.robot = read_robot_keys(n);
+  r.robot.description.marker = team_marker(k);
+  if (auto m = n.child("marker")) {
+    m->expect_map();
+    m->allow_only({"front_color", "back_color"});
+    if (auto v = m->child("front_color")) r.robot.description.marker.front_color = parse_color(*v);
+    if (auto v = m->child("back_color")) r.robot.description.marker.back_color = parse_color(*v);
+  }
+  if (auto v = n.child("laser")) r.laser = parse_laser_config(*v);
+  if (auto v = n.child("odometry")) r.odometry = parse_odometry_config(*v);
+  r.controller = ControllerConfig{};
+  if (auto v = n.child("controller")) r.controller = parse_controller_config(*v);
+  return r;
+}
+
+}  // namespace
+
 SimulatorConfig parse_simulator_config(const YamlNode& root, const world::WorldGeometry& world) {
   root.expect_map();
   SimulatorConfig c;
   c.world = world;
-  const YamlNode robot = root["robot"];
-  c.robot = parse_robot_config(robot);
-  auto check_pose = [&](const world::Pose2& pose, const YamlNode& where) {
-    const std::string problem = robot_placement_problem(world, pose.translation(), c.robot.description.footprint_radius);
+  auto check_pose = [&](const world::Pose2& pose, const YamlNode& where, double radius) {
+    const std::string problem = robot_placement_problem(world, pose.translation(), radius);
     if (!problem.empty()) {
       std::ostringstream os;
-      os << "expected a pose where the robot (radius " << c.robot.description.footprint_radius << " m) fits, but ("
-         << pose.x << ", " << pose.y << ") is " << problem;
+      os << "expected a pose where the robot (radius " << radius << " m) fits, but (" << pose.x << ", " << pose.y
+         << ") is " << problem;
       where.fail(os.str());
     }
   };
-  check_pose(c.robot.start, robot["start"]);
-  if (auto v = root.child("laser")) c.laser = parse_laser_config(*v);
-  if (auto v = root.child("odometry")) c.odometry = parse_odometry_config(*v);
-  if (auto v = root.child("controller")) {
-    c.controller = parse_controller_config(*v);
-    check_waypoints(c.controller, *v, world, c.robot.description.footprint_radius);
+  RobotSetup defaults;
+  if (auto v = root.child("laser")) defaults.laser = parse_laser_config(*v);
+  if (auto v = root.child("odometry")) defaults.odometry = parse_odometry_config(*v);
+  if (root.has("robots")) {
+    if (root.has("robot")) root["robot"].fail("expected robot (one robot) or robots (a team), not both");
+    if (root.has("controller")) root["controller"].fail("with robots, each entry has its own controller");
+    const YamlNode team = root["robots"];
+    if (!team.is_sequence() || team.size() == 0) team.fail("expected a list of at least one robot {id, start, ...}");
+    c.robots.clear();
+    for (std::size_t k = 0; k < team.size(); ++k) {
+      const YamlNode e = team.at(k);
+      c.robots.push_back(parse_team_robot(e, k, defaults));
+      const RobotSetup& r = c.robots.back();
+      check_pose(r.robot.start, e["start"], r.robot.description.footprint_radius);
+      if (auto v = e.child("controller")) check_waypoints(r.controller, *v, world, r.robot.description.footprint_radius);
+      for (std::size_t j = 0; j < k; ++j) {
+        const RobotSetup& other = c.robots[j];
+        if (other.id == r.id) e["id"].fail("expected a unique robot id, '" + r.id + "' is taken");
+        const double apart = (other.robot.start.translation() - r.robot.start.translation()).norm();
+        if (apart < other.robot.description.footprint_radius + r.robot.description.footprint_radius)
+          e["start"].fail("expected a start clear of robot '" + other.id + "' (they would overlap)");
+      }
+    }
+  } else {
+    RobotSetup& r = c.robots.front();
+    r.laser = defaults.laser;
+    r.odometry = defaults.odometry;
+    const YamlNode robot = root["robot"];
+    r.robot = parse_robot_config(robot);
+    check_pose(r.robot.start, robot["start"], r.robot.description.footprint_radius);
+    if (auto v = root.child("controller")) {
+      r.controller = parse_controller_config(*v);
+      check_waypoints(r.controller, *v, world, r.robot.description.footprint_radius);
+    }
   }
   if (auto v = root.child("obstacles"))
     for (const auto& e : v->elements()) {
@@ -321,7 +413,18 @@ SimulatorConfig parse_simulator_config(const YamlNode& root, const world::WorldG
     for (const auto& e : v->elements()) {
       c.events.push_back(parse_event_config(e));
       const EventConfig& ev = c.events.back();
-      if (ev.kind == EventConfig::Kind::kKidnap) check_pose(ev.pose, e["pose"]);
+      if (ev.kind == EventConfig::Kind::kKidnap) {
+        if (auto who = e.child("robot")) {
+          const std::string id = who->as_string();
+          std::size_t k = 0;
+          while (k < c.robots.size() && c.robots[k].id != id) ++k;
+          if (k == c.robots.size()) who->fail("expected the id of a robot in robots, got '" + id + "'");
+          c.events.back().robot = k;
+        }
+        check_pose(ev.pose, e["pose"], c.robots[c.events.back().robot].robot.description.footprint_radius);
+      } else if (e.has("robot")) {
+        e["robot"].fail("goes with kind: kidnap");
+      }
       if (ev.kind == EventConfig::Kind::kObstacleStart || ev.kind == EventConfig::Kind::kObstacleStop) {
         const bool known = std::any_of(c.obstacles.begin(), c.obstacles.end(),
                                        [&](const ObstacleConfig& o) { return o.name == ev.target; });
@@ -338,8 +441,9 @@ SimulatorConfig parse_simulator_config(const YamlNode& root, const world::WorldG
       v->fail("expected a seed: a whole number in [0, 10^19)");
     c.seed = std::stoull(s);
   }
-  if (c.laser.rate > c.physics_hz || c.odometry.rate > c.physics_hz)
-    (root.has("physics_hz") ? root["physics_hz"] : root).fail("expected physics_hz >= the laser and odometry rates");
+  for (const RobotSetup& r : c.robots)
+    if (r.laser.rate > c.physics_hz || r.odometry.rate > c.physics_hz)
+      (root.has("physics_hz") ? root["physics_hz"] : root).fail("expected physics_hz >= the laser and odometry rates");
   return c;
 }
 

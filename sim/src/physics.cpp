@@ -34,7 +34,7 @@ class ClosestHit : public b2RayCastCallback {
 
 }  // namespace
 
-Physics::Physics(const world::WorldGeometry& world, const RobotConfig& robot,
+Physics::Physics(const world::WorldGeometry& world, const std::vector<RobotConfig>& robots,
                  const std::vector<ObstacleConfig>& obstacles, double step_s)
     : world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))), step_s_(static_cast<float>(step_s)) {
   b2BodyDef static_def;
@@ -60,21 +60,25 @@ Physics::Physics(const world::WorldGeometry& world, const RobotConfig& robot,
     }
   walls_index_ = std::make_unique<StaticRayIndex>(*walls);
 
-  b2BodyDef robot_def;
-  robot_def.type = b2_dynamicBody;
-  robot_def.position = {static_cast<float>(robot.start.x), static_cast<float>(robot.start.y)};
-  robot_def.angle = static_cast<float>(robot.start.theta);
-  robot_def.allowSleep = false;
-  robot_def.bullet = true;  // no tunnelling through a moving obstacle either
-  robot_ = world_->CreateBody(&robot_def);
-  b2CircleShape disc;
-  const double radius = robot.description.footprint_radius;
-  disc.m_radius = static_cast<float>(radius);
-  b2FixtureDef robot_fixture;
-  robot_fixture.shape = &disc;
-  robot_fixture.density = static_cast<float>(robot.mass / (M_PI * radius * radius));
-  robot_fixture.friction = 0.3f;
-  robot_->CreateFixture(&robot_fixture);
+  for (const RobotConfig& robot : robots) {
+    b2BodyDef robot_def;
+    robot_def.type = b2_dynamicBody;
+    robot_def.position = {static_cast<float>(robot.start.x), static_cast<float>(robot.start.y)};
+    robot_def.angle = static_cast<float>(robot.start.theta);
+    robot_def.allowSleep = false;
+    robot_def.bullet = true;  // no tunnelling through a moving obstacle either
+    b2Body* body = world_->CreateBody(&robot_def);
+    b2CircleShape disc;
+    const double radius = robot.description.footprint_radius;
+    disc.m_radius = static_cast<float>(radius);
+    b2FixtureDef robot_fixture;
+    robot_fixture.shape = &disc;
+    robot_fixture.density = static_cast<float>(robot.mass / (M_PI * radius * radius));
+    robot_fixture.friction = 0.3f;
+    body->CreateFixture(&robot_fixture);
+    robots_.push_back(body);
+    robot_reach_.push_back(radius);
+  }
 
   for (const auto& o : obstacles) {
     b2BodyDef def;
@@ -100,10 +104,11 @@ Physics::Physics(const world::WorldGeometry& world, const RobotConfig& robot,
 
 Physics::~Physics() = default;
 
-void Physics::set_robot_velocity(double forward, double angular) {
-  const float heading = robot_->GetAngle();
-  robot_->SetLinearVelocity({static_cast<float>(forward) * std::cos(heading), static_cast<float>(forward) * std::sin(heading)});
-  robot_->SetAngularVelocity(static_cast<float>(angular));
+void Physics::set_robot_velocity(double forward, double angular, std::size_t robot) {
+  b2Body* body = robots_.at(robot);
+  const float heading = body->GetAngle();
+  body->SetLinearVelocity({static_cast<float>(forward) * std::cos(heading), static_cast<float>(forward) * std::sin(heading)});
+  body->SetAngularVelocity(static_cast<float>(angular));
 }
 
 void Physics::set_obstacle_velocity(std::size_t index, const Eigen::Vector2d& velocity) {
@@ -114,20 +119,24 @@ void Physics::step() {
   world_->Step(step_s_, 8, 3);
   // Box2D lets the body angle grow without bound; in float, small turns would
   // be rounded away after many laps (at 1000 rad one ulp is 6e-5 rad), so wrap it.
-  const float angle = robot_->GetAngle();
-  if (std::abs(angle) > b2_pi)
-    robot_->SetTransform(robot_->GetPosition(), static_cast<float>(world::normalize_angle(angle)));
+  for (b2Body* robot : robots_) {
+    const float angle = robot->GetAngle();
+    if (std::abs(angle) > b2_pi)
+      robot->SetTransform(robot->GetPosition(), static_cast<float>(world::normalize_angle(angle)));
+  }
 }
 
-world::Pose2 Physics::robot_pose() const {
-  const b2Vec2 p = robot_->GetPosition();
-  return {p.x, p.y, robot_->GetAngle()};
+world::Pose2 Physics::robot_pose(std::size_t robot) const {
+  const b2Body* body = robots_.at(robot);
+  const b2Vec2 p = body->GetPosition();
+  return {p.x, p.y, body->GetAngle()};
 }
 
-void Physics::teleport_robot(const world::Pose2& pose) {
-  robot_->SetTransform({static_cast<float>(pose.x), static_cast<float>(pose.y)}, static_cast<float>(pose.theta));
-  robot_->SetLinearVelocity({0.0f, 0.0f});
-  robot_->SetAngularVelocity(0.0f);
+void Physics::teleport_robot(const world::Pose2& pose, std::size_t robot) {
+  b2Body* body = robots_.at(robot);
+  body->SetTransform({static_cast<float>(pose.x), static_cast<float>(pose.y)}, static_cast<float>(pose.theta));
+  body->SetLinearVelocity({0.0f, 0.0f});
+  body->SetAngularVelocity(0.0f);
 }
 
 Eigen::Vector2d Physics::obstacle_position(std::size_t index) const {
@@ -136,7 +145,7 @@ Eigen::Vector2d Physics::obstacle_position(std::size_t index) const {
 }
 
 std::optional<double> Physics::cast_ray(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                        double max_range) const {
+                                        double max_range, std::size_t from) const {
   assert(max_range > 0.0);
   ++rays_cast_;
   const Eigen::Vector2d end = origin + max_range * direction;
@@ -144,9 +153,10 @@ std::optional<double> Physics::cast_ray(const Eigen::Vector2d& origin, const Eig
   fold.input = {to_b2(origin), to_b2(end), 1.0f};
   // The few moving obstacles first (a near one ends the walls' grid walk
   // sooner), each unless the ray misses a grown box around it, so that it
-  // could not have hit. The robot's disc is never tested: the tree query's
-  // callback filters it out without clipping the ray, so it cannot change
-  // the answer. Why this is the tree query's answer: static_ray_index.cpp.
+  // could not have hit; then the team's other robots, likewise. Robot
+  // `from`'s disc is never tested: the tree query's callback filters it out
+  // without clipping the ray, so it cannot change the answer. Why this is
+  // the tree query's answer: static_ray_index.cpp.
   const RaySegment ray(fold.input);
   for (std::size_t i = 0; i < obstacles_.size() && !fold.done(); ++i) {
     const b2Body* o = obstacles_[i];
@@ -155,15 +165,23 @@ std::optional<double> Physics::cast_ray(const Eigen::Vector2d& origin, const Eig
     if (ray.meets({c.x - reach, c.y - reach, c.x + reach, c.y + reach}, fold.input.maxFraction))
       fold.test(*o->GetFixtureList()->GetShape(), o->GetTransform());
   }
+  for (std::size_t k = 0; k < robots_.size() && !fold.done(); ++k) {
+    if (k == from) continue;
+    const b2Body* r = robots_[k];
+    const double reach = robot_reach_[k] + kRayBoxMargin;
+    const b2Vec2 c = r->GetPosition();
+    if (ray.meets({c.x - reach, c.y - reach, c.x + reach, c.y + reach}, fold.input.maxFraction))
+      fold.test(*r->GetFixtureList()->GetShape(), r->GetTransform());
+  }
   if (!fold.done()) walls_index_->cast(ray, fold);
   if (!fold.hit) return std::nullopt;
   return static_cast<double>(fold.input.maxFraction) * max_range;
 }
 
 std::optional<double> Physics::cast_ray_reference(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                                  double max_range) const {
+                                                  double max_range, std::size_t from) const {
   assert(max_range > 0.0);
-  ClosestHit hit(robot_);
+  ClosestHit hit(robots_.at(from));
   const Eigen::Vector2d end = origin + max_range * direction;
   world_->RayCast(&hit, to_b2(origin), to_b2(end));
   if (!hit.hit) return std::nullopt;

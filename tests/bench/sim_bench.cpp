@@ -47,7 +47,7 @@ void BM_OfficePatrolPhysicsOnly(benchmark::State& state) {
   const double duration = 60.0;
   double simulated = 0.0;
   sim::SimulatorConfig c = sim::office_patrol_config(1, duration);
-  c.laser.enabled = false;
+  c.robots[0].laser.enabled = false;
   for (auto _ : state) {
     sim::Simulator s(c);
     sim::for_each_measurement(s, [](const world::Measurement& m) { benchmark::DoNotOptimize(m); });
@@ -84,7 +84,7 @@ BENCHMARK_TEMPLATE(BM_Box2dRayCast, false)->Name("BM_Box2dRayCast/grid");
 // the floor's free space (rooms, corridor, near walls). Tree beside grid.
 template <bool kTree>
 void scan_ray_casts(benchmark::State& state, const sim::SimulatorConfig& c) {
-  sim::Physics physics(c.world, c.robot, c.obstacles, 0.01);
+  sim::Physics physics(c.world, c.robots[0].robot, c.obstacles, 0.01);
   const world::OccupancyGrid grid = world::rasterize(c.world, {0.05, 0.5, false});
   const world::Bounds bounds = c.world.bounds();
   std::mt19937_64 rng(3);
@@ -119,7 +119,7 @@ template <bool kTree>
 void BM_PaperOfficeScanRayCast(benchmark::State& state) {
   sim::SimulatorConfig c;
   c.world = world::load_world(DSMCL_SOURCE_DIR "/scenarios/worlds/paper_office.yaml");
-  c.robot.start = world::Pose2(-10.0, -10.0, 0.0);  // out of the rays' way
+  c.robots[0].robot.start = world::Pose2(-10.0, -10.0, 0.0);  // out of the rays' way
   scan_ray_casts<kTree>(state, c);
 }
 BENCHMARK_TEMPLATE(BM_PaperOfficeScanRayCast, true)

@@ -251,5 +251,51 @@ TEST(DetectionResetting, InvalidParametersAreRefusedBeforeAnythingChanges) {
   EXPECT_NEAR(c.near({3.0, 2.5}).first, 1.0, 1e-9);
 }
 
+// A teammate's sighting (eq. 8 with its belief, Mcl::apply_robot_detection):
+// a detector sure it is at (5, 2.5) facing +x sees this robot 2 m ahead,
+// at (7, 2.5), while this filter is sure it is at (3, 2.5).
+RobotDetection sighting_from_detector_at(const world::Pose2& detector, const world::OccupancyGrid& map) {
+  Mcl other(ResetCase::fixed_count_config(500), std::make_shared<const world::OccupancyGrid>(map), 9);
+  other.initialize_gaussian(detector, Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal());
+  RelativeObservation o;
+  o.position = {2.0, 0.0};
+  o.covariance = Eigen::Matrix2d::Identity() * 0.0025;
+  DetectionModel floor_of({}, map);
+  return {0.0, std::make_shared<const TeamDensity>(TeamDensity::of_detected(other.particles(), world::Pose2(), o,
+                                                                            floor_of.outlier_density()))};
+}
+
+// A wrong sighting (the robot seen where it is not): the outlier floor keeps
+// the belief from collapsing onto it, and resetting hands the sighting only
+// its share.
+TEST(RobotDetectionResetting, AWrongSightingKeepsTheBeliefAndGivesItsShareOnly) {
+  ResetCase c(5);
+  const RobotDetection seen = sighting_from_detector_at({5.0, 2.5, 0.0}, *c.grid);
+  const DetectionObservation where{0.0, "cam", {7.0, 2.5}, Eigen::Matrix2d::Identity() * 0.01};
+  ASSERT_TRUE(c.mcl.apply_robot_detection(seen, where, DetectionResetting{0.5, 0.1}));
+  EXPECT_EQ(c.mcl.detection_reset_count(), 1u);
+  EXPECT_NEAR(c.near({3.0, 2.5}).first, 0.9, 1e-9);  // the old belief, its shape kept
+  EXPECT_NEAR(c.near({7.0, 2.5}).first, 0.1, 1e-9);
+  EXPECT_NEAR(c.mcl.estimate().pose.x, 3.0, 0.05);   // still where it was
+}
+
+// Without resetting the same sighting changes nothing but the floor's factor.
+TEST(RobotDetectionResetting, WithoutResettingAWrongSightingLeavesTheWeights) {
+  ResetCase c(6);
+  const std::vector<double> before = c.mcl.weights();
+  ASSERT_TRUE(c.mcl.weigh(sighting_from_detector_at({5.0, 2.5, 0.0}, *c.grid)).has_value());
+  const std::vector<double> after = c.mcl.weights();
+  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_NEAR(after[i], before[i], 1e-12);
+}
+
+// A right one (the detector sees it where it is) is explained: no reset.
+TEST(RobotDetectionResetting, ARightSightingIsExplained) {
+  ResetCase c(7);
+  const RobotDetection seen = sighting_from_detector_at({1.0, 2.5, 0.0}, *c.grid);
+  ASSERT_TRUE(c.mcl.apply_robot_detection(seen, {0.0, "cam", {3.0, 2.5}, Eigen::Matrix2d::Identity() * 0.01},
+                                          DetectionResetting{}));
+  EXPECT_EQ(c.mcl.detection_reset_count(), 0u);
+}
+
 }  // namespace
 }  // namespace localization

@@ -22,6 +22,6 @@ gtest_discover_tests(run_folder_tests DISCOVERY_TIMEOUT 60)
 # Whole runs of the shipped scenarios (tens of seconds): a separate executable.
 add_executable(scenario_runs_tests scenario_runs_test.cpp camera_runs_test.cpp self_calibration_test.cpp camera_fusion_test.cpp
                paper_office_test.cpp record_replay_test.cpp study_cameras_test.cpp
-               shipped_smoke_test.cpp)
+               shipped_smoke_test.cpp team_runs_test.cpp)
 target_link_libraries(scenario_runs_tests PRIVATE scenarios test_common GTest::gtest_main)
 gtest_discover_tests(scenario_runs_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT ${DSMCL_RUN_TEST_TIMEOUT})

@@ -135,7 +135,7 @@ TEST(OfficeCameras, AnalyticAndRenderedDetectionsAgree) {
   cameras::CameraPipeline pipeline(scenarios::camera_setup(s));
   sim::Simulator simulator(s.sim);
   scenarios::attach_cameras(pipeline, simulator);
-  const cameras::RobotAppearance robot = sim::robot_appearance(s.sim.robot);
+  const cameras::RobotAppearance robot = sim::robot_appearance(s.sim.robots[0].robot);
   std::map<std::string, std::unique_ptr<sim::AnalyticCamera>> analytic;
   for (cameras::CameraConfig c : s.cameras) {
     c.detector = cameras::CameraConfig::Detector::kAnalytic;

@@ -62,7 +62,7 @@ TEST(RecordReplay, PaperOfficeFromItsLogGivesTheRunsFigures) {
   // the scenario's map and localizers (the sim's range_min: CARMEN lines do
   // not carry it).
   sim::CarmenLogOptions options;
-  options.range_min = s.sim.laser.range_min;
+  options.range_min = s.sim.robots[0].laser.range_min;
   sim::CarmenLogPlayer player(ro.record_log, options);
   cameras::CameraPipeline pipeline(cameras::load_calibration_file(calibration), s.map);
   RunOptions replay_options = ro;

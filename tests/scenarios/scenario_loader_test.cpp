@@ -243,3 +243,51 @@ TEST(ScenarioLoader, Ros2BagSource) {
   EXPECT_EQ(error_of(source((dir / "r.mcap").string(), ", calibration: c.yaml")).key(), "source.calibration");
   EXPECT_EQ(error_of(source((dir / "none.mcap").string(), "")).key(), "source.log");
 }
+
+// A team: robots with their own init and mounted cameras, and the loader's
+// checks on what only a team has.
+const char* kTeam =
+    "name: t\nworld: {generator: corridor, params: {length: 10, width: 2}}\n"
+    "robots:\n"
+    "  - {id: a, start: [-2, 0, 0], init: {mode: pose, pose: [-2, 0, 0]},\n"
+    "     cameras: [{id: a_cam, position: [0.1, 0, 1.2], yaw_deg: 0, pitch_deg: 20}]}\n"
+    "  - {id: b, start: [2, 0, 0]}\n"
+    "localizers:\n  - {name: laser}\n  - {name: laser+team, robot_detections: {use: positive, min_travel: 1}}\n";
+
+TEST(ScenarioLoader, TeamWithInitsCamerasAndRobotDetections) {
+  const scenarios::Scenario s = load_scenario(write_scenario("team.yaml", kTeam).string());
+  ASSERT_TRUE(s.team());
+  ASSERT_EQ(s.robots.size(), 2u);
+  EXPECT_EQ(s.robots[1].id, "b");
+  ASSERT_TRUE(s.robots[0].init.has_value());
+  EXPECT_EQ(s.robots[0].init->mode, scenarios::InitSpec::Mode::kPose);
+  EXPECT_FALSE(s.robots[1].init.has_value());
+  ASSERT_EQ(s.robots[0].cameras.size(), 1u);
+  EXPECT_EQ(s.robots[0].cameras[0].mounted_on, std::optional<std::size_t>(0));
+  EXPECT_TRUE(s.cameras.empty());  // mounted cameras are the robot's, not the fixed list
+  EXPECT_FALSE(s.localizers[0].robots.positive);
+  EXPECT_TRUE(s.localizers[1].robots.positive);
+  EXPECT_EQ(s.localizers[1].robots.gate.min_travel_m, 1.0);
+  // A lone robot is a team of one, id "robot".
+  const scenarios::Scenario lone = load_scenario(write_scenario("lone.yaml", kMinimal).string());
+  EXPECT_FALSE(lone.team());
+  EXPECT_EQ(lone.robots.at(0).id, "robot");
+}
+
+TEST(ScenarioLoader, TeamErrorsNameTheKey) {
+  const std::string team = kTeam;
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = team;
+    t.replace(t.find(from), from.size(), to);
+    return error_of(t);
+  };
+  EXPECT_EQ(with("robot_detections: {use: positive", "robot_detections: {use: always").key(),
+            "localizers[1].robot_detections.use");
+  EXPECT_EQ(with("{id: b, start: [2, 0, 0]}", "{id: b, start: [2, 0, 0], cameras: [{id: a_cam, position: [0, 0, 1], "
+                                              "yaw_deg: 0, pitch_deg: 20}]}")
+                .key(),
+            "robots[1].cameras[0].id");  // camera ids are the team's
+  EXPECT_EQ(with("pitch_deg: 20}", "pitch_deg: -30}").key(), "robots[0].cameras[0]");  // looks at the sky
+  EXPECT_EQ(with("pitch_deg: 20}", "pitch_deg: 20, calibration: online}").key(), "robots[0].cameras[0].calibration");
+  EXPECT_EQ(with("init: {mode: pose, pose: [-2, 0, 0]}", "init: {mode: first}").key(), "robots[0].init.mode");
+}

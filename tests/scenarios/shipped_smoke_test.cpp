@@ -1,7 +1,7 @@
 // Every scenario file in scenarios/ (found when the test starts, so a new
 // one is covered without a line here) loads and runs its first 8 seconds
-// into a run folder: summary.json with every localizer of the file, and
-// metrics.csv rows of each, none 8 s past the first. One ctest case a
+// into a run folder: summary.json with every localizer of the file (of every
+// robot, in a team), and metrics.csv rows of each, none 8 s past the first. One ctest case a
 // scenario, so `ctest -j` spreads them. What a scenario's run must achieve is the
 // business of its own test (scenario_runs_test.cpp and the others).
 
@@ -50,11 +50,13 @@ TEST_P(ShippedScenario, RunsItsFirstSecondsIntoACompleteRunFolder) {
   scenarios::run_scenario(s, ro);
 
   const run_folder::Summary summary = run_folder::read_summary_json(ro.out_dir + "/summary.json");
-  ASSERT_EQ(summary.localizers.size(), s.localizers.size());
+  // Every robot runs every localizer; a team's entries are "<robot>_<localizer>".
+  ASSERT_EQ(summary.localizers.size(), s.localizers.size() * s.robots.size());
   const auto rows = run_folder::read_metrics_csv(ro.out_dir + "/metrics.csv");
   for (const scenarios::LocalizerSpec& l : s.localizers) {
     SCOPED_TRACE(l.name);
-    EXPECT_NE(summary.localizer(l.name), nullptr);
+    for (const scenarios::RobotSpec& r : s.robots)
+      EXPECT_NE(summary.localizer(s.team() ? r.id + "_" + l.name : l.name), nullptr) << r.id;
     const std::vector<run_folder::MetricsRow> mine = run_folder::rows_of(rows, l.name);
     ASSERT_FALSE(mine.empty());
     // From the first row: a replay's t is the log's own stamp.

@@ -15,6 +15,7 @@ add_executable(sim_tests
   coverage_route_test.cpp
   calibration_drive_test.cpp
   physics_ray_cast_test.cpp
+  simulator_team_test.cpp
 )
 # physics.h (sim's private Box2D wrapper, no Box2D types in it) for the ray-cast oracle test.
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

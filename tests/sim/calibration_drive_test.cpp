@@ -82,20 +82,20 @@ DriveLog drive(bool collect_pairs) {
   const Office& o = office();
   sim::SimulatorConfig config;
   config.world = o.world;
-  config.robot = o.robot;
-  config.robot.start = {1.5, 5.4, 0.0};
-  config.laser.enabled = false;
-  config.odometry.model = sim::OdometryNoiseConfig::Model::kNone;
+  config.robots[0].robot = o.robot;
+  config.robots[0].robot.start = {1.5, 5.4, 0.0};
+  config.robots[0].laser.enabled = false;
+  config.robots[0].odometry.model = sim::OdometryNoiseConfig::Model::kNone;
   config.duration_s = 1500.0;
   sim::Simulator simulator(config);
   sim::ControllerConfig driving;
   driving.speed = 0.3;
-  auto owned = std::make_unique<sim::CalibrationDrive>(o.map, config.robot, driving, o.routes, o.clearance);
+  auto owned = std::make_unique<sim::CalibrationDrive>(o.map, config.robots[0].robot, driving, o.routes, o.clearance);
   sim::CalibrationDrive* calibration = owned.get();
   simulator.set_controller(std::move(owned));
 
   DriveLog log;
-  Eigen::Vector2d last = config.robot.start.translation(), last_pair(NAN, NAN);
+  Eigen::Vector2d last = config.robots[0].robot.start.translation(), last_pair(NAN, NAN);
   double driven = 0.0, window_start_s = 0.0, window_start_m = 0.0;
   std::optional<std::string> leg;
   sim::for_each_measurement(simulator, [&](const world::Measurement& m) {

@@ -29,7 +29,7 @@ cameras::CameraConfig hall_camera(cameras::CameraConfig::Detector detector) {
 
 std::shared_ptr<cameras::SceneRenderer> renderer_for(const sim::SimulatorConfig& c) {
   cameras::RendererParams p;
-  p.robot = sim::robot_appearance(c.robot);
+  p.robot = sim::robot_appearance(c.robots[0].robot);
   return std::make_shared<cameras::SceneRenderer>(c.world, p);
 }
 
@@ -112,7 +112,7 @@ TEST(AnalyticCamera, MarkerPixelsOfTheTruePositionWhileInView) {
   cameras::CameraConfig cam = hall_camera(cameras::CameraConfig::Detector::kAnalytic);
   cam.pixel_noise_px = 0.3;
   sim::add_cameras(s, {cam}, nullptr);
-  const double marker_height = sim::robot_appearance(c.robot).marker_height();
+  const double marker_height = sim::robot_appearance(c.robots[0].robot).marker_height();
   world::Pose2 truth;
   int detections = 0, frames = 0;
   double worst = 0.0;

@@ -56,17 +56,17 @@ events:
   EXPECT_EQ(c.seed, 18446744073709551ULL);
   EXPECT_DOUBLE_EQ(c.duration_s, 12.5);
   EXPECT_DOUBLE_EQ(c.physics_hz, 200.0);
-  EXPECT_DOUBLE_EQ(c.robot.start.theta, 0.5);
-  EXPECT_DOUBLE_EQ(c.robot.max_wheel_speed, 0.5);
-  EXPECT_DOUBLE_EQ(c.robot.wheel_base, 0.33);  // default kept
-  EXPECT_EQ(c.laser.beam_count, 361);
-  EXPECT_NEAR(c.laser.field_of_view, 1.5 * M_PI, 1e-12);
-  EXPECT_DOUBLE_EQ(c.laser.noise.short_probability, 0.2);
-  EXPECT_DOUBLE_EQ(c.laser.noise.max_probability, 0.005);
-  EXPECT_EQ(c.odometry.model, sim::OdometryNoiseConfig::Model::kThrun);
-  EXPECT_DOUBLE_EQ(c.odometry.thrun.translation_noise_from_rotation, 0.4);
-  EXPECT_EQ(c.controller.type, sim::ControllerConfig::Type::kZigzag);
-  EXPECT_NEAR(c.controller.zigzag_direction, M_PI / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(c.robots[0].robot.start.theta, 0.5);
+  EXPECT_DOUBLE_EQ(c.robots[0].robot.max_wheel_speed, 0.5);
+  EXPECT_DOUBLE_EQ(c.robots[0].robot.wheel_base, 0.33);  // default kept
+  EXPECT_EQ(c.robots[0].laser.beam_count, 361);
+  EXPECT_NEAR(c.robots[0].laser.field_of_view, 1.5 * M_PI, 1e-12);
+  EXPECT_DOUBLE_EQ(c.robots[0].laser.noise.short_probability, 0.2);
+  EXPECT_DOUBLE_EQ(c.robots[0].laser.noise.max_probability, 0.005);
+  EXPECT_EQ(c.robots[0].odometry.model, sim::OdometryNoiseConfig::Model::kThrun);
+  EXPECT_DOUBLE_EQ(c.robots[0].odometry.thrun.translation_noise_from_rotation, 0.4);
+  EXPECT_EQ(c.robots[0].controller.type, sim::ControllerConfig::Type::kZigzag);
+  EXPECT_NEAR(c.robots[0].controller.zigzag_direction, M_PI / 2, 1e-12);
   ASSERT_EQ(c.obstacles.size(), 1u);
   EXPECT_EQ(c.obstacles[0].shape, sim::ObstacleConfig::Shape::kBox);
   EXPECT_FALSE(c.obstacles[0].moving_at_start);
@@ -77,15 +77,15 @@ events:
 
 TEST(SimulatorConfig, DefaultsArePioneerAndPaperValues) {
   const sim::SimulatorConfig c = parse("robot: {start: [1.0, 5.2, 0.0]}");
-  EXPECT_DOUBLE_EQ(c.robot.wheel_radius, 0.0975);
-  EXPECT_DOUBLE_EQ(c.robot.description.footprint_radius, 0.25);
-  EXPECT_DOUBLE_EQ(c.robot.max_wheel_speed, 0.6);
-  EXPECT_EQ(c.laser.beam_count, 181);
-  EXPECT_DOUBLE_EQ(c.laser.range_max, 8.0);
-  EXPECT_DOUBLE_EQ(c.laser.rate, 10.0);
-  EXPECT_DOUBLE_EQ(c.odometry.rate, 20.0);
+  EXPECT_DOUBLE_EQ(c.robots[0].robot.wheel_radius, 0.0975);
+  EXPECT_DOUBLE_EQ(c.robots[0].robot.description.footprint_radius, 0.25);
+  EXPECT_DOUBLE_EQ(c.robots[0].robot.max_wheel_speed, 0.6);
+  EXPECT_EQ(c.robots[0].laser.beam_count, 181);
+  EXPECT_DOUBLE_EQ(c.robots[0].laser.range_max, 8.0);
+  EXPECT_DOUBLE_EQ(c.robots[0].laser.rate, 10.0);
+  EXPECT_DOUBLE_EQ(c.robots[0].odometry.rate, 20.0);
   EXPECT_DOUBLE_EQ(c.physics_hz, 100.0);
-  EXPECT_EQ(c.controller.type, sim::ControllerConfig::Type::kNone);
+  EXPECT_EQ(c.robots[0].controller.type, sim::ControllerConfig::Type::kNone);
 }
 
 TEST(SimulatorConfig, StartInsideAWallIsRefusedNamingTheKey) {
@@ -109,9 +109,9 @@ controller:
     - {type: zigzag, polygon: [[5, 4.5], [9, 4.5], [9, 6], [5, 6]], speed: 0.2}
     - {type: waypoints, waypoints: [[18, 5.2]]}
 )");
-  ASSERT_EQ(c.controller.steps.size(), 2u);
-  EXPECT_EQ(c.controller.steps[0].type, sim::ControllerConfig::Type::kZigzag);
-  EXPECT_DOUBLE_EQ(c.controller.steps[0].speed, 0.2);
+  ASSERT_EQ(c.robots[0].controller.steps.size(), 2u);
+  EXPECT_EQ(c.robots[0].controller.steps[0].type, sim::ControllerConfig::Type::kZigzag);
+  EXPECT_DOUBLE_EQ(c.robots[0].controller.steps[0].speed, 0.2);
   // A bad waypoint inside a step is named by its full path.
   EXPECT_EQ(error_key("robot: {start: [1, 5.2, 0]}\ncontroller: {type: sequence, steps: [{type: none}, "
                       "{type: waypoints, waypoints: [[6, 0.0]]}]}"),
@@ -131,7 +131,7 @@ TEST(SimulatorConfig, ReadmeExampleParses) {
   ASSERT_NE(begin, std::string::npos);
   const std::size_t end = all.find("```", begin + 8);
   const sim::SimulatorConfig c = parse(all.substr(begin + 8, end - begin - 8));
-  EXPECT_EQ(c.controller.steps.size(), 2u);
+  EXPECT_EQ(c.robots[0].controller.steps.size(), 2u);
   EXPECT_EQ(c.events.size(), 3u);
   // And it runs: three events, the last stamp at the duration.
   sim::Simulator s(c);

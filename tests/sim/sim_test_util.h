@@ -25,12 +25,12 @@ inline world::WorldGeometry empty_room() {
 inline sim::SimulatorConfig exact_config(world::WorldGeometry w, world::Pose2 start, double duration_s) {
   sim::SimulatorConfig c;
   c.world = std::move(w);
-  c.robot.start = start;
-  c.robot.max_wheel_acceleration = 1000.0;
-  c.laser.noise = {0.0, 0.0, 0.5, 0.0, 0.0};
-  c.odometry.model = sim::OdometryNoiseConfig::Model::kEncoders;
-  c.odometry.encoders.slip_sigma = 0.0;
-  c.odometry.encoders.ticks_per_revolution = 0;
+  c.robots[0].robot.start = start;
+  c.robots[0].robot.max_wheel_acceleration = 1000.0;
+  c.robots[0].laser.noise = {0.0, 0.0, 0.5, 0.0, 0.0};
+  c.robots[0].odometry.model = sim::OdometryNoiseConfig::Model::kEncoders;
+  c.robots[0].odometry.encoders.slip_sigma = 0.0;
+  c.robots[0].odometry.encoders.ticks_per_revolution = 0;
   c.duration_s = duration_s;
   return c;
 }
@@ -57,7 +57,7 @@ class FakeCamera : public sim::FrameSensor {
     f.stamp = -1.0;  // the simulator stamps it
     f.camera_id = id_;
     f.image = cv::Mat(2, 2, CV_8UC3, cv::Scalar(0, 0, 0));
-    f.image.at<cv::Vec3b>(0, 0)[0] = static_cast<unsigned char>(std::lround(scene.robot.x * 10.0) % 256);
+    f.image.at<cv::Vec3b>(0, 0)[0] = static_cast<unsigned char>(std::lround(scene.robots.front().x * 10.0) % 256);
     return f;
   }
 

@@ -16,7 +16,7 @@ using testing_util::PoseNear;
 
 TEST(SimulatorMotion, StraightAtHalfAMetrePerSecondForTwoSecondsMovesOneMetre) {
   sim::SimulatorConfig c = exact_config(empty_room(), {0.0, 0.0, 0.0}, 3.0);
-  c.controller = scripted({{2.0, 0.5, 0.5}});
+  c.robots[0].controller = scripted({{2.0, 0.5, 0.5}});
   sim::Simulator s(c);
   run(s);
   EXPECT_THAT(s.true_pose(), PoseNear(world::Pose2(1.0, 0.0, 0.0), 1e-4));
@@ -26,8 +26,8 @@ TEST(SimulatorMotion, StraightAtHalfAMetrePerSecondForTwoSecondsMovesOneMetre) {
 
 TEST(SimulatorMotion, AccelerationLimitRampsTheSpeed) {
   sim::SimulatorConfig c = exact_config(empty_room(), {0.0, 0.0, 0.0}, 2.0);
-  c.robot.max_wheel_acceleration = 0.5;
-  c.controller = scripted({{2.0, 0.5, 0.5}});
+  c.robots[0].robot.max_wheel_acceleration = 0.5;
+  c.robots[0].controller = scripted({{2.0, 0.5, 0.5}});
   sim::Simulator s(c);
   run(s);
   // 1 s ramp to 0.5 m/s (0.25 m), then 1 s at 0.5 m/s (0.5 m); half a step's error from the ramp.
@@ -38,7 +38,7 @@ TEST(SimulatorMotion, TurningOnTheSpotKeepsThePosition) {
   sim::SimulatorConfig c = exact_config(empty_room(), {1.0, 2.0, 0.0}, 2.0);
   // Wheels at -/+ 0.33 * pi / 4 m/s for 1 s: (0.33 pi / 2) / 0.33 = pi / 2 rad.
   const double v = 0.33 * M_PI / 4.0;
-  c.controller = scripted({{1.0, -v, v}});
+  c.robots[0].controller = scripted({{1.0, -v, v}});
   sim::Simulator s(c);
   run(s);
   EXPECT_THAT(s.true_pose(), PoseNear(world::Pose2(1.0, 2.0, M_PI / 2), 1e-4));
@@ -48,7 +48,7 @@ TEST(SimulatorMotion, RobotCannotDriveThroughAWall) {
   world::WorldGeometry w = empty_room();
   w.walls.push_back({{2.0, -3.0}, {2.0, 3.0}});  // face at x = 1.95
   sim::SimulatorConfig c = exact_config(w, {0.0, 0.0, 0.0}, 10.0);
-  c.controller = scripted({{10.0, 0.5, 0.5}});
+  c.robots[0].controller = scripted({{10.0, 0.5, 0.5}});
   sim::Simulator s(c);
   run(s);
   // Stopped at the wall: face 1.95 less the 0.25 m radius (Box2D keeps a skin of about 1 cm).
@@ -78,15 +78,15 @@ TEST(SimulatorMotion, KidnapMovesTheTruePoseAndNotTheOdometry) {
 
 TEST(SimulatorMotion, WaypointControllerVisitsEveryWaypoint) {
   sim::SimulatorConfig c = exact_config(empty_room(), {0.0, 0.0, 0.0}, 40.0);
-  c.robot.max_wheel_acceleration = 1.0;
-  c.controller.type = sim::ControllerConfig::Type::kWaypoints;
-  c.controller.speed = 0.4;
-  c.controller.waypoints = {{2.0, 0.0}, {2.0, 2.0}, {-1.0, 2.0}};
+  c.robots[0].robot.max_wheel_acceleration = 1.0;
+  c.robots[0].controller.type = sim::ControllerConfig::Type::kWaypoints;
+  c.robots[0].controller.speed = 0.4;
+  c.robots[0].controller.waypoints = {{2.0, 0.0}, {2.0, 2.0}, {-1.0, 2.0}};
   sim::Simulator s(c);
   std::vector<double> closest(3, 1e9);
   run(s, [&](const world::Measurement& m) {
     if (auto g = std::get_if<world::GroundTruth>(&m))
-      for (std::size_t i = 0; i < 3; ++i) closest[i] = std::min(closest[i], (g->pose.translation() - c.controller.waypoints[i]).norm());
+      for (std::size_t i = 0; i < 3; ++i) closest[i] = std::min(closest[i], (g->pose.translation() - c.robots[0].controller.waypoints[i]).norm());
   });
   EXPECT_TRUE(s.controller().done());
   for (std::size_t i = 0; i < 3; ++i) EXPECT_LT(closest[i], 0.1) << "waypoint " << i;
@@ -96,12 +96,12 @@ TEST(SimulatorMotion, WaypointControllerVisitsEveryWaypoint) {
 
 TEST(SimulatorMotion, ZigzagCoversItsPolygon) {
   sim::SimulatorConfig c = exact_config(empty_room(), {0.0, 0.0, 0.0}, 120.0);
-  c.robot.max_wheel_acceleration = 1.0;
-  c.controller.type = sim::ControllerConfig::Type::kZigzag;
-  c.controller.speed = 0.4;
-  c.controller.polygon = {{1.0, 1.0}, {4.0, 1.0}, {4.0, 3.0}, {1.0, 3.0}};
-  c.controller.zigzag_spacing = 0.4;
-  c.controller.zigzag_margin = 0.3;
+  c.robots[0].robot.max_wheel_acceleration = 1.0;
+  c.robots[0].controller.type = sim::ControllerConfig::Type::kZigzag;
+  c.robots[0].controller.speed = 0.4;
+  c.robots[0].controller.polygon = {{1.0, 1.0}, {4.0, 1.0}, {4.0, 3.0}, {1.0, 3.0}};
+  c.robots[0].controller.zigzag_spacing = 0.4;
+  c.robots[0].controller.zigzag_margin = 0.3;
   sim::Simulator s(c);
   std::vector<Eigen::Vector2d> path;
   run(s, [&](const world::Measurement& m) {
@@ -123,7 +123,7 @@ TEST(SimulatorMotion, ZigzagCoversItsPolygon) {
 TEST(SimulatorMotion, LongSpinKeepsAnAccurateHeading) {
   sim::SimulatorConfig c = exact_config(empty_room(), {0.0, 0.0, 0.0}, 61.0);
   // -/+ 0.165 m/s on a 0.33 m wheel base: 1 rad/s for 60 s.
-  c.controller = scripted({{60.0, -0.165, 0.165}});
+  c.robots[0].controller = scripted({{60.0, -0.165, 0.165}});
   sim::Simulator s(c);
   run(s);
   EXPECT_NEAR(world::angle_difference(s.true_pose().theta, 60.0), 0.0, 2e-3);
@@ -132,8 +132,8 @@ TEST(SimulatorMotion, LongSpinKeepsAnAccurateHeading) {
 
 TEST(SimulatorMotion, UnequalWheelScalesMakeOdometryCurveWhileTheRobotGoesStraight) {
   sim::SimulatorConfig c = exact_config(empty_room(), {0.0, 0.0, 0.0}, 3.0);
-  c.odometry.encoders.right_scale_error = 0.01;
-  c.controller = scripted({{2.0, 0.5, 0.5}});
+  c.robots[0].odometry.encoders.right_scale_error = 0.01;
+  c.robots[0].controller = scripted({{2.0, 0.5, 0.5}});
   sim::Simulator s(c);
   run(s);
   EXPECT_NEAR(s.true_pose().theta, 0.0, 1e-6);
@@ -143,12 +143,12 @@ TEST(SimulatorMotion, UnequalWheelScalesMakeOdometryCurveWhileTheRobotGoesStraig
 TEST(SimulatorMotion, PerfectOdometryModelsFollowTheBody) {
   for (auto model : {sim::OdometryNoiseConfig::Model::kNone, sim::OdometryNoiseConfig::Model::kThrun}) {
     sim::SimulatorConfig c = exact_config(empty_room(), {1.0, 1.0, 0.5}, 4.0);
-    c.odometry.model = model;
-    c.odometry.thrun = {0.0, 0.0, 0.0, 0.0};
-    c.controller = scripted({{3.0, 0.2, 0.4}});
+    c.robots[0].odometry.model = model;
+    c.robots[0].odometry.thrun = {0.0, 0.0, 0.0, 0.0};
+    c.robots[0].controller = scripted({{3.0, 0.2, 0.4}});
     sim::Simulator s(c);
     run(s);
     // Odometry frame = the start pose: start * odometry is the true pose.
-    EXPECT_THAT(c.robot.start * s.odometry_pose(), PoseNear(s.true_pose(), 1e-4));
+    EXPECT_THAT(c.robots[0].robot.start * s.odometry_pose(), PoseNear(s.true_pose(), 1e-4));
   }
 }

@@ -99,12 +99,12 @@ TEST(SimulatorObstacles, StopAndStartEventsPauseTheWalk) {
 
 TEST(SimulatorNoise, EachComponentHasItsOwnStream) {
   sim::SimulatorConfig c = exact_config(empty_room(), {0.0, 0.0, 0.0}, 3.0);
-  c.laser.noise = sim::LaserNoiseConfig{};  // default noise on
-  c.controller = sim_test::scripted({{3.0, 0.3, 0.35}});
+  c.robots[0].laser.noise = sim::LaserNoiseConfig{};  // default noise on
+  c.robots[0].controller = sim_test::scripted({{3.0, 0.3, 0.35}});
   sim::Simulator a(c);
   const auto scans_a = scans_of(a);
   // Another odometry model draws differently from its own engine: the laser must not notice.
-  c.odometry.model = sim::OdometryNoiseConfig::Model::kThrun;
+  c.robots[0].odometry.model = sim::OdometryNoiseConfig::Model::kThrun;
   sim::Simulator b(c);
   const auto scans_b = scans_of(b);
   ASSERT_EQ(scans_a.size(), scans_b.size());

@@ -80,7 +80,7 @@ TEST(SimulatorStream, StateQueriesDescribeTheLatestStamp) {
   sim::for_each_measurement(s, [&](const world::Measurement& m) {
     if (auto g = std::get_if<world::GroundTruth>(&m)) {
       ++checked;
-      if (s.time() != g->stamp || s.true_pose().x != g->pose.x || s.scene().robot.theta != g->pose.theta) ++mismatched;
+      if (s.time() != g->stamp || s.true_pose().x != g->pose.x || s.scene().robots.front().theta != g->pose.theta) ++mismatched;
     }
   });
   EXPECT_EQ(checked, 41);
@@ -126,7 +126,7 @@ TEST(SimulatorStream, LateCameraFramesArriveLaterWithTheirCaptureStamps) {
 // same increments everywhere else (the faults draw from their own engine).
 TEST(SimulatorStream, OdometrySignFlipReversesTheIncrementsOnlyInsideItsStretch) {
   sim::SimulatorConfig c = sim::office_patrol_config(7, 10.0);
-  c.odometry.model = sim::OdometryNoiseConfig::Model::kThrun;  // noisy: a shifted stream would show
+  c.robots[0].odometry.model = sim::OdometryNoiseConfig::Model::kThrun;  // noisy: a shifted stream would show
   auto odometry_of = [](const sim::SimulatorConfig& config) {
     sim::Simulator s(config);
     std::vector<world::OdometryReading> out;
@@ -136,10 +136,10 @@ TEST(SimulatorStream, OdometrySignFlipReversesTheIncrementsOnlyInsideItsStretch)
     return out;
   };
   const auto clean = odometry_of(c);
-  c.odometry.faults.sign_flips.timing.count = 1;
-  c.odometry.faults.sign_flips.min_duration = c.odometry.faults.sign_flips.max_duration = 3.0;
+  c.robots[0].odometry.faults.sign_flips.timing.count = 1;
+  c.robots[0].odometry.faults.sign_flips.min_duration = c.robots[0].odometry.faults.sign_flips.max_duration = 3.0;
   const auto faulty = odometry_of(c);
-  const auto schedule = sim::schedule_odometry_faults(c.odometry.faults, 0.0, 10.0, sim::derive_seed(7, "odometry_faults"));
+  const auto schedule = sim::schedule_odometry_faults(c.robots[0].odometry.faults, 0.0, 10.0, sim::derive_seed(7, "odometry_faults"));
   ASSERT_EQ(schedule.size(), 1u);
   ASSERT_EQ(faulty.size(), clean.size());
   int flipped = 0;

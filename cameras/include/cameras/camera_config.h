@@ -4,11 +4,14 @@
 // camera in cameras/ (DESIGN.md); the simulator renders through it. Every
 // key, unit and default: docs/scenario-keys.md ("cameras").
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cameras/camera_model.h"
 #include "world/geometry.h"
+#include "world/pose2.h"
 #include "world/yaml_reader.h"
 
 namespace cameras {
@@ -38,14 +41,30 @@ struct CameraConfig {
   std::string calibration_file;
   bool calibration_online = false;  // `calibration: online`: the run calibrates it from a localizer's estimate
 
+  // A camera on a robot of the team (its `robots:` entry's `cameras:`): the
+  // robot's index, and `pose` is then in the robot's frame (x forward, y
+  // left, z up from the floor under its centre). It moves with the robot,
+  // looks for the other robots' markers, and back-projects through its
+  // known mount and intrinsics (no calibration).
+  std::optional<std::size_t> mounted_on;
   cameras::PinholeCamera camera() const { return {intrinsics, pose}; }
 };
+
+// Where a mounted camera is when its robot is at `robot` (world frame).
+CameraPose mounted_pose(const CameraPose& in_robot_frame, const world::Pose2& robot);
 
 // The `cameras:` list (an empty list is allowed). Checks every key strictly,
 // ids unique, rates no faster than `physics_hz`, and that each camera sees
 // some floor of `world` (a camera that sees none is an error naming it).
 std::vector<CameraConfig> parse_camera_configs(const world::YamlNode& list, const world::WorldGeometry& world,
                                                double physics_hz);
+
+// A robot's `cameras:` list (robot `robot` of the team): the fixed cameras'
+// keys but calibration (a mounted camera's mount and intrinsics are known),
+// analytic detection and miss_rate; position and orientation in the robot's
+// frame. Each must see the floor ahead of the robot within 20 m.
+std::vector<CameraConfig> parse_mounted_camera_configs(const world::YamlNode& list, std::size_t robot,
+                                                       double physics_hz);
 
 // camera_off / camera_on events in the scenario's `events:` list must name a
 // camera of `cameras` (the simulator cannot check this: it only knows the

@@ -19,6 +19,7 @@
 // parameters only render the frames and the detector's training frames;
 // nothing that turns a pixel into a floor point reads them.
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -30,6 +31,7 @@
 #include "cameras/calibration_file.h"
 #include "cameras/camera_config.h"
 #include "cameras/marker_detector.h"
+#include "cameras/relative_model.h"
 #include "cameras/scene_renderer.h"
 #include "world/geometry.h"
 #include "world/measurements.h"
@@ -47,6 +49,23 @@ struct CameraSetup {
   world::WorldGeometry geometry;                           // what hides the floor (and what renders)
   world::RobotDescription robot;                           // the marker the detector looks for
   std::uint64_t seed = 0;                                  // the run's; the detector's stream derives from it
+  // A team's other robots (robot k is teammates[k - 1]): each its own
+  // marker, so each its own detector; and where each robot starts (the
+  // first's too), where its mounted cameras' training frames are taken.
+  std::vector<world::RobotDescription> teammates;
+  std::vector<world::Pose2> starts;
+  std::string file;  // the scenario's, for errors
+};
+
+// A robot-mounted camera saw another robot of the team: where, in the
+// detector's frame (what the team's localizers weigh, eq. 8).
+struct RobotSighting {
+  double stamp = 0.0;  // capture
+  std::string camera_id;
+  std::size_t detector = 0, detected = 0;                    // robots of the team
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();        // metres, detector's frame (x forward, y left)
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // m^2, the camera's learned relative model
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
 };
 
 // One camera's visible floor (one ring of it), for pictures.
@@ -64,6 +83,7 @@ struct CameraPipelineParams {
   // ... for markers of at least this equivalent diameter (the same figures):
   // smaller ones are no evidence either way.
   double min_marker_diameter_px = 8.0;
+  int relative_pairs_per_camera = 60;  // a mounted camera's training frames per other robot (its relative model)
 };
 
 class CameraPipeline {
@@ -85,8 +105,19 @@ class CameraPipeline {
   // What renders the rendered cameras' frames (null when none renders).
   std::shared_ptr<SceneRenderer> renderer() const { return renderer_; }
 
-  // The marker in a rendered camera's frame (pixels only); nothing when not found.
-  std::optional<MarkerDetection> find_marker(const world::CameraFrame& frame) const;
+  // Robot `robot`'s marker in a rendered camera's frame (pixels only);
+  // nothing when not found.
+  std::optional<MarkerDetection> find_marker(const world::CameraFrame& frame, std::size_t robot = 0) const;
+  // How many robots' markers it looks for (the team's size).
+  std::size_t robots() const { return std::max<std::size_t>(1, detectors_.size()); }
+  // The robot a camera is mounted on, if it is.
+  std::optional<std::size_t> mounted_on(const std::string& camera_id) const;
+  // A mounted camera's marker pixel as a sighting in its robot's frame,
+  // through its mount and learned relative model; nothing for a camera that
+  // is not mounted or a ray that misses the marker's plane.
+  std::optional<RobotSighting> to_sighting(const world::MarkerObservation& observation) const;
+  // A mounted camera's relative model (null for any other camera).
+  const RelativeDetectionModel* relative_model(const std::string& camera_id) const;
   // Wall seconds its renderer spent rendering so far (training frames included).
   double render_seconds() const { return renderer_ ? renderer_->render_seconds() : 0.0; }
   // Wall seconds find_marker spent so far.
@@ -123,6 +154,7 @@ class CameraPipeline {
     std::vector<std::vector<Eigen::Vector2d>> floor;  // outer boundaries of the visible floor, world frame
     std::shared_ptr<const world::VisibilityRaster> raster;  // the marker plane in view
     bool pending = false;  // online and not calibrated yet
+    std::optional<RelativeDetectionModel> relative;  // a mounted camera's
   };
   void add_camera(const CameraConfig& config, const PinholeCamera& true_camera,
                   std::optional<CameraCalibration> calibration);
@@ -137,7 +169,7 @@ class CameraPipeline {
   std::set<std::string> off_;
   double marker_height_ = 0.0;  // metres
   std::shared_ptr<SceneRenderer> renderer_;
-  std::optional<MarkerDetector> detector_;
+  std::vector<MarkerDetector> detectors_;  // one per robot of the team, by index
   mutable double detection_s_ = 0.0;
 };
 

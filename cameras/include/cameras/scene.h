@@ -4,6 +4,7 @@
 // given to the renderer once; a DynamicScene is all that changes per frame.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -28,7 +29,17 @@ struct MovingObstacle {
 };
 
 struct DynamicScene {
-  std::optional<world::Pose2> robot;  // nothing: no robot in the frame
+  // The robot whose marker the masks label (nothing: none in the frame), and
+  // its appearance: 0 RendererParams::robot, k >= 1 RendererParams::teammates[k - 1].
+  std::optional<world::Pose2> robot;
+  std::size_t robot_appearance = 0;
+  // A team's other robots: drawn in colour frames and hiding what is behind
+  // them in masks, never labelled.
+  struct OtherRobot {
+    world::Pose2 pose;
+    std::size_t appearance = 0;
+  };
+  std::vector<OtherRobot> others;
   std::vector<MovingObstacle> obstacles;
 };
 

@@ -14,6 +14,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "cameras/camera_model.h"
 #include "cameras/scene.h"
@@ -23,6 +24,8 @@ namespace cameras {
 
 struct RendererParams {
   RobotAppearance robot;
+  // A team's other robots' looks (each its own marker colours): appearance k >= 1.
+  std::vector<RobotAppearance> teammates;
   world::Color background{150, 160, 175};  // what is seen above the walls (no ceiling)
   // Simple shading: a directional light plus ambient, so walls facing
   // different ways differ in brightness.

@@ -29,9 +29,10 @@ std::optional<world::Pose2> random_pose_in_view(const PinholeCamera& camera, con
                                                 int attempts = 200);
 
 // frames_per_camera rendered frames per camera with their marker labels
-// (render_marker_mask with occlusion). Deterministic in `seed`.
+// (render_marker_mask with occlusion), the labelled robot in `appearance`
+// (RendererParams: 0 the robot, k its k-th teammate). Deterministic in `seed`.
 std::vector<LabelledFrame> render_training_frames(SceneRenderer& renderer, const world::WorldGeometry& world,
                                                   const std::vector<PinholeCamera>& cameras, int frames_per_camera,
-                                                  std::uint64_t seed);
+                                                  std::uint64_t seed, std::size_t appearance = 0);
 
 }  // namespace cameras

@@ -109,6 +109,13 @@ class Mcl {
   // Throws std::invalid_argument for `below` outside (0, 1] or `share` outside (0, 1).
   bool apply_detection(const DetectionModel& model, const DetectionObservation& detection,
                        const DetectionResetting& resetting);
+  // Another robot of the team saw this one, or this one it: weights times
+  // its belief through the sighting (RobotDetectionModel, eq. 8), then
+  // sensor resetting from `reset_from` (where the other robot's estimate and
+  // the sighting put this one) when the belief cannot explain the sighting,
+  // as for a camera's detection. Throws as apply_detection does.
+  bool apply_robot_detection(const RobotDetection& detection, const DetectionObservation& reset_from,
+                             const DetectionResetting& resetting);
   // A camera that is on processed a frame captured at `stamp` and did not
   // find the robot: weights times the raster's factor, one lookup per particle.
   bool apply_negative_detection(const world::VisibilityRaster& raster, double stamp) {

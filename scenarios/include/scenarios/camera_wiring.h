@@ -25,7 +25,8 @@ cameras::CameraSetup camera_setup(const Scenario& scenario);
 void attach_cameras(const cameras::CameraPipeline& pipeline, sim::Simulator& simulator);
 
 // A source's stream with, after each rendered camera frame, what the
-// pipeline's detector found in it (a world::MarkerObservation), so that every
+// pipeline's detector found in it (a world::MarkerObservation; in a team one
+// per robot, a mounted camera's own left out), so that every
 // consumer takes a camera observation the same way whether it came from
 // pixels, an analytic camera or a log's line. (A wrapped source rather than
 // a consumer: docs/decisions/0034.)
@@ -40,6 +41,7 @@ class MarkerFinding : public sim::MeasurementSource {
   sim::MeasurementSource& frames_;
   const cameras::CameraPipeline& pipeline_;
   std::optional<world::CameraFrame> unexamined_;  // the frame just handed on (its pixels shared), examined next
+  std::size_t next_robot_ = 0;                    // whose marker is looked for in it next
 };
 
 }  // namespace scenarios

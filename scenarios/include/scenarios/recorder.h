@@ -30,8 +30,14 @@ struct RunInfo {
   std::string scenario_file;
   std::uint64_t seed = 0;
   std::string source;       // MeasurementSource::description()
+  // One entry per (robot, localizer) the run keeps: its key (what names its
+  // files and summary entry: the localizer's name, in a team
+  // "<robot>_<localizer>"), the localizer's name and the robot's id.
   std::vector<std::string> localizers;
   double start_stamp = 0.0;  // summary times are counted from here (0 in simulation; a log's first stamp)
+  std::vector<std::string> localizer_names;  // metrics.csv `localizer` (empty: the keys)
+  std::vector<std::string> robots;           // metrics.csv `robot` (empty: "robot" for every one)
+  bool team = false;                         // more than one robot: summary.json has a robots section
 };
 
 class RunRecorder {

@@ -14,6 +14,8 @@
 
 #include "cameras/calibration_file.h"
 #include "localization/mcl.h"
+#include "localization/policies/team_exchange.h"
+#include "localization/sensor/team_density.h"
 #include "scenarios/log_source.h"
 #include "cameras/camera_config.h"
 #include "sim/config.h"
@@ -47,6 +49,26 @@ struct CameraDetectionSpec {
   // Sensor resetting from a detection the belief cannot explain (global
   // localization, kidnapping); nothing: never (`reset_share: 0`).
   std::optional<localization::DetectionResetting> resetting = localization::DetectionResetting{};
+  // Metres: a belief whose position spread is wider tells the other robot
+  // too little to pay for its density (a globally lost one), and is not
+  // used (`informative_below`).
+  double informative_below_m = 1.0;
+};
+
+// Whether a localizer weighs what the team's robot-mounted cameras saw of
+// other robots (its `robot_detections` key; eq. 8 with the other robot's
+// belief, localization/sensor/team_density.h).
+struct RobotDetectionSpec {
+  bool positive = false;  // use: positive
+  localization::TeamDensityParams density;  // outlier_weight (eps)
+  localization::TeamExchangeParams gate;    // min_travel, min_turn: information is not counted twice
+  // The detected robot's sensor resetting from a sighting its belief cannot
+  // explain (reset_share, reset_below; reset_share: 0 turns it off).
+  std::optional<localization::DetectionResetting> resetting = localization::DetectionResetting{};
+  // Metres: a belief whose position spread is wider tells the other robot
+  // too little to pay for its density (a globally lost one), and is not
+  // used (`informative_below`).
+  double informative_below_m = 1.0;
 };
 
 struct LocalizerSpec {
@@ -54,6 +76,17 @@ struct LocalizerSpec {
   localization::MclConfig config;
   InitSpec init;
   CameraDetectionSpec cameras;
+  RobotDetectionSpec robots;
+};
+
+// A robot of the team as the localizers see it (one per sim.robots entry, in
+// its order; a log's and a lone robot's: one, id "robot").
+struct RobotSpec {
+  std::string id = "robot";
+  // Its `robots:` entry's `init`: replaces every localizer's own for this
+  // robot (one robot of a team knows where it starts, another does not).
+  std::optional<InitSpec> init;
+  std::vector<cameras::CameraConfig> cameras;  // mounted on it (CameraConfig::mounted_on), its entry's `cameras:`
 };
 
 struct OutputSpec {
@@ -79,8 +112,11 @@ struct Scenario {
   // Cameras whose `calibration` names a file: id -> what the file says.
   // Cameras not listed back-project through the simulator's true camera.
   std::map<std::string, cameras::CameraCalibration> calibrations;
-  std::vector<LocalizerSpec> localizers;
+  std::vector<LocalizerSpec> localizers;  // each robot runs every one of them
+  std::vector<RobotSpec> robots{RobotSpec{}};
   OutputSpec outputs;
+
+  bool team() const { return robots.size() > 1; }
 };
 
 struct LoadOptions {

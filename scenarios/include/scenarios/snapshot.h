@@ -26,6 +26,17 @@ struct CameraView {
   bool negative = false;
 };
 
+// Another robot of the team in this localizer's picture: its localizer of
+// the same name's particles, in its own colour (its marker's front colour),
+// its true pose and its mounted cameras' fields of view.
+struct TeammateLayer {
+  std::string id;
+  cv::Scalar color;  // BGR
+  std::vector<Eigen::Vector2d> particles;
+  std::optional<world::Pose2> truth;
+  std::vector<std::vector<Eigen::Vector2d>> camera_wedges;  // world frame
+};
+
 struct SnapshotInput {
   double t = 0.0;
   std::string title;  // e.g. "office_global / lf_5000"
@@ -40,6 +51,13 @@ struct SnapshotInput {
   std::vector<Eigen::Vector2d> true_path, estimated_path;
   std::vector<CameraView> cameras;
   std::vector<world::Detection> detections;  // recent ones, drawn as 2-sigma ellipses (the covariance the filter used)
+  // A team's: the particles' colour (this robot's marker), its own mounted
+  // cameras' fields of view, its teammates, and a line from detector to
+  // detected (true positions) for each recent sighting between two robots.
+  std::optional<cv::Scalar> particle_color;
+  std::vector<std::vector<Eigen::Vector2d>> camera_wedges;
+  std::vector<TeammateLayer> teammates;
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> sightings;
 };
 
 cv::Mat draw_snapshot(const SnapshotInput& input, double pixels_per_metre);

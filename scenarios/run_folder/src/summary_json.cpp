@@ -15,20 +15,15 @@ const SummaryLocalizer* Summary::localizer(const std::string& name) const {
   return nullptr;
 }
 
-std::string summary_json(const Summary& s) {
-  std::ostringstream j;
-  j << "{\n  \"scenario\": \"" << json_escape(s.scenario) << "\",\n  \"scenario_file\": \""
-    << json_escape(s.scenario_file) << "\",\n  \"seed\": " << s.seed << ",\n  \"source\": \""
-    << json_escape(s.source) << "\",\n  \"version\": \"" << json_escape(s.version) << "\",\n  \"sim_seconds\": "
-    << json_number(s.sim_seconds) << ",\n  \"complete\": " << (s.complete ? "true" : "false") << ",\n  \"events\": {";
-  bool first = true;
-  for (const auto& [k, v] : s.events) j << (first ? "" : ", ") << "\"" << json_escape(k) << "\": " << v, first = false;
-  j << "},\n";
-  for (const auto& [k, v] : s.extra_numbers) j << "  \"" << json_escape(k) << "\": " << json_number(v) << ",\n";
-  j << "  \"localizers\": {";
-  for (std::size_t i = 0; i < s.localizers.size(); ++i) {
-    const LocalizerSummary& x = s.localizers[i].figures;
-    j << (i ? "," : "") << "\n    \"" << json_escape(s.localizers[i].name) << "\": {\"converged_at_s\": "
+namespace {
+
+// {"<name>": {figures}, ...}, one localizer a line indented by `indent` plus two spaces.
+void write_localizers(std::ostringstream& j, const std::vector<SummaryLocalizer>& localizers,
+                      const std::string& indent) {
+  j << "{";
+  for (std::size_t i = 0; i < localizers.size(); ++i) {
+    const LocalizerSummary& x = localizers[i].figures;
+    j << (i ? "," : "") << "\n" << indent << "  \"" << json_escape(localizers[i].name) << "\": {\"converged_at_s\": "
       << json_number(x.converged_at_s) << ", \"final_error_m\": " << json_number(x.final_error_m)
       << ", \"rmse_after_convergence_m\": " << json_number(x.rmse_after_convergence_m)
       << ", \"heading_rmse_after_convergence_deg\": " << json_number(x.heading_rmse_after_convergence_deg)
@@ -49,7 +44,32 @@ std::string summary_json(const Summary& s) {
     }
     j << "]}";
   }
-  j << (s.localizers.empty() ? "}" : "\n  }");
+  j << (localizers.empty() ? "}" : "\n" + indent + "}");
+}
+
+}  // namespace
+
+std::string summary_json(const Summary& s) {
+  std::ostringstream j;
+  j << "{\n  \"scenario\": \"" << json_escape(s.scenario) << "\",\n  \"scenario_file\": \""
+    << json_escape(s.scenario_file) << "\",\n  \"seed\": " << s.seed << ",\n  \"source\": \""
+    << json_escape(s.source) << "\",\n  \"version\": \"" << json_escape(s.version) << "\",\n  \"sim_seconds\": "
+    << json_number(s.sim_seconds) << ",\n  \"complete\": " << (s.complete ? "true" : "false") << ",\n  \"events\": {";
+  bool first = true;
+  for (const auto& [k, v] : s.events) j << (first ? "" : ", ") << "\"" << json_escape(k) << "\": " << v, first = false;
+  j << "},\n";
+  for (const auto& [k, v] : s.extra_numbers) j << "  \"" << json_escape(k) << "\": " << json_number(v) << ",\n";
+  j << "  \"localizers\": ";
+  write_localizers(j, s.localizers, "  ");
+  if (!s.robots.empty()) {
+    j << ",\n  \"robots\": {";
+    for (std::size_t r = 0; r < s.robots.size(); ++r) {
+      j << (r ? "," : "") << "\n    \"" << json_escape(s.robots[r].id) << "\": {\"localizers\": ";
+      write_localizers(j, s.robots[r].localizers, "      ");
+      j << "}";
+    }
+    j << "\n  }";
+  }
   if (s.profile) j << ",\n  \"profile\": " << detail::profile_json(*s.profile, "  ");
   j << "\n}\n";
   return j.str();
@@ -90,6 +110,17 @@ LocalizerSummary read_figures(const JsonField& f, std::vector<std::optional<doub
   return x;
 }
 
+std::vector<SummaryLocalizer> read_localizers(const JsonField& locs) {
+  std::vector<SummaryLocalizer> out;
+  for (const auto& [name, l] : locs.object().members) {
+    SummaryLocalizer sl;
+    sl.name = name;
+    sl.figures = read_figures(locs[name], sl.recovery_times_s);
+    out.push_back(std::move(sl));
+  }
+  return out;
+}
+
 }  // namespace
 
 Summary read_summary_json(const std::string& path) {
@@ -116,11 +147,12 @@ Summary read_summary_json(const std::string& path) {
     else if (key == "events")
       for (const auto& [kind, n] : f.object().members) s.events[kind] = static_cast<int>(f[kind].whole_number());
     else if (key == "localizers")
-      for (const auto& [name, l] : locs.object().members) {
-        SummaryLocalizer sl;
-        sl.name = name;
-        sl.figures = read_figures(locs[name], sl.recovery_times_s);
-        s.localizers.push_back(std::move(sl));
+      s.localizers = read_localizers(locs);
+    else if (key == "robots")
+      for (const auto& [id, r] : f.object().members) {
+        const JsonField robot = f[id];
+        robot.object();
+        s.robots.push_back({id, read_localizers(robot["localizers"])});
       }
     else if (key == "profile") s.profile = detail::read_profile(f);
     else if (v.kind == detail::JsonValue::Kind::number || v.kind == detail::JsonValue::Kind::null)

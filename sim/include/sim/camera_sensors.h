@@ -1,6 +1,7 @@
 #pragma once
 // The simulator's virtual cameras, built from a scenario's CameraConfig:
-//   RenderedCamera (FrameSensor): the camera's view of the scene rendered
+//   RenderedCamera (FrameSensor): the camera's view of the scene (a mounted
+//     camera's: from its robot's pose, the robot itself left out) rendered
 //     with cameras::SceneRenderer (one renderer shared by all cameras of a
 //     run), plus optional per-camera image noise. Frames carry pixels only;
 //     finding the marker in them is the scenario's camera pipeline's job.
@@ -29,8 +30,9 @@ class Simulator;
 
 // How cameras draw the robot: its description (RobotConfig::description).
 cameras::RobotAppearance robot_appearance(const RobotConfig& robot);
-// The moving part of a scene as the renderer takes it.
-cameras::DynamicScene dynamic_scene(const SceneState& scene);
+// The moving part of a scene as the renderer takes it (robot k in
+// appearance k), `without` the robot a mounted camera sits on.
+cameras::DynamicScene dynamic_scene(const SceneState& scene, std::optional<std::size_t> without = std::nullopt);
 
 class RenderedCamera : public FrameSensor {
  public:

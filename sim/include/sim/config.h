@@ -135,16 +135,32 @@ struct EventConfig {
   Kind kind = Kind::kKidnap;
   world::Pose2 pose;  // kidnap: where the robot is put
   std::string target; // camera id (camera_off/on) or obstacle name (obstacle_start/stop)
+  std::size_t robot = 0;  // kidnap: which robot of the team (YAML `robot: <id>`; default the first)
 };
 EventConfig parse_event_config(const world::YamlNode& node);
 std::string event_kind_name(EventConfig::Kind kind);  // "kidnap", "camera_off", ...
 
-struct SimulatorConfig {
-  world::WorldGeometry world;
+// One robot of the team: its body and marker, its sensors and what drives it.
+struct RobotSetup {
+  std::string id = "robot";  // [A-Za-z0-9_-]+, unique in the team (the `robot` column, file names)
   RobotConfig robot;
   LaserConfig laser;
   OdometryNoiseConfig odometry;
   ControllerConfig controller;
+};
+
+// The marker colours of the team's k-th robot when its entry names none: the
+// first wears the default (magenta ahead, green behind), the others pairs of
+// saturated colours far from it and from each other (kTeamPaletteSize of
+// them, then they repeat; the loader refuses repeats in a team with cameras).
+world::MarkerStyle team_marker(std::size_t k);
+constexpr std::size_t kTeamPaletteSize = 6;
+
+struct SimulatorConfig {
+  world::WorldGeometry world;
+  // The team, at least one: a scenario's `robot:` section is a team of one
+  // (id "robot"), its `robots:` list a team.
+  std::vector<RobotSetup> robots{RobotSetup{}};
   std::vector<ObstacleConfig> obstacles;
   std::vector<EventConfig> events;  // sorted by time (stable)
   std::uint64_t seed = 1;
@@ -152,10 +168,12 @@ struct SimulatorConfig {
   double physics_hz = 100.0;
 };
 
-// Reads robot, laser, odometry, controller, obstacles, events, duration, seed
-// and physics_hz from a scenario mapping; other top-level keys belong to the
-// scenario loader and are ignored. Checks poses against `world`: a start or
-// kidnap pose whose footprint overlaps a wall, or outside the map, throws.
+// Reads robot (or robots), laser, odometry, controller, obstacles, events,
+// duration, seed and physics_hz from a scenario mapping; other top-level keys
+// belong to the scenario loader and are ignored, and so are a robots entry's
+// `init` and `cameras`. Checks poses against `world`: a start or kidnap pose
+// whose footprint overlaps a wall, or outside the map, throws; so do two
+// robots that start overlapping.
 SimulatorConfig parse_simulator_config(const world::YamlNode& scenario_root, const world::WorldGeometry& world);
 
 // Why `position` cannot hold a robot of `radius` (empty when it can):

@@ -28,7 +28,7 @@ struct ObstacleState {
 // Everything that moves, at one instant (the static world is in SimulatorConfig::world).
 struct SceneState {
   double stamp = 0.0;   // seconds, simulated time
-  world::Pose2 robot;   // true pose, world frame
+  std::vector<world::Pose2> robots;  // the team's true poses (world frame), in the team's order
   std::vector<ObstacleState> obstacles;
 };
 

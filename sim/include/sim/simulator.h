@@ -1,16 +1,19 @@
 #pragma once
-// The Box2D simulator as a MeasurementSource: a differential-drive robot in
-// the world geometry with moving obstacles, driven by a controller, sensed by
-// wheel odometry, a laser and any frame sensors (virtual cameras), with
-// scheduled events. Fixed physics step; simulated time runs as fast as the
-// machine allows.
+// The Box2D simulator as a MeasurementSource: a team of differential-drive
+// robots (one, or a scenario's `robots:`) in the world geometry with moving
+// obstacles, each driven by its controller and sensed by its wheel odometry
+// and laser (which the other robots' bodies block), plus any frame sensors
+// (virtual cameras), with scheduled events. Fixed physics step; simulated
+// time runs as fast as the machine allows.
 //
 // Stream (stamps never decrease, except a late camera's; all stamps are whole physics steps
 // k / physics_hz, from 0 to duration): at each stamp, in this order,
 //   Event         (kidnap, camera_off/on, obstacle_start/stop, due at this step)
+// then for each robot of the team in turn (its readings carry its index):
 //   OdometryReading  every round(physics_hz / odometry.rate) steps
 //   GroundTruth   once, when anything below or above is emitted at this stamp
 //   LaserScan     every round(physics_hz / laser.rate) steps (if enabled)
+// then the cameras:
 //   CameraFrame   from each frame sensor that is on, every round(period * physics_hz) steps
 //   MarkerObservation  from each analytic (detection) sensor that is on and sees the robot, likewise
 //   (a camera with latency: its frames and detections captured at earlier
@@ -29,14 +32,13 @@
 #include "sim/config.h"
 #include "sim/controllers.h"
 #include "sim/frame_sensor.h"
-#include "sim/laser_noise.h"
 #include "sim/obstacle_path.h"
-#include "sim/odometry_noise.h"
 #include "sim/source.h"
 
 namespace sim {
 
 class Physics;
+class SimulatedRobot;
 
 class Simulator : public MeasurementSource {
  public:
@@ -52,10 +54,10 @@ class Simulator : public MeasurementSource {
   void add_frame_sensor(std::unique_ptr<FrameSensor> sensor, bool on = true);
   // The same for a sensor that emits detections instead of frames.
   void add_detection_sensor(std::unique_ptr<DetectionSensor> sensor, bool on = true);
-  // Drives the robot with `controller` instead of the one config().controller
+  // Drives robot `robot` with `controller` instead of the one its config
   // describes (e.g. a CalibrationDrive). Only before the first next(); the
   // caller may keep a raw pointer to it for as long as the simulator lives.
-  void set_controller(std::unique_ptr<Controller> controller);
+  void set_controller(std::unique_ptr<Controller> controller, std::size_t robot = 0);
   // Switches a frame or detection sensor from outside the scenario's events
   // (a calibration drive stops rendering a camera it has finished with);
   // takes effect from the next step. No event is emitted.
@@ -67,14 +69,15 @@ class Simulator : public MeasurementSource {
   // The state at the current step: the stamp of the last measurement handed
   // out (the simulator steps on only when next() needs the next stamp).
   // World frame.
-  const world::Pose2& true_pose() const { return true_pose_; }
+  const world::Pose2& true_pose(std::size_t robot = 0) const;
   // What odometry would report now (odometry frame; see odometry_noise.h).
-  const world::Pose2& odometry_pose() const { return odometry_pose_; }
+  const world::Pose2& odometry_pose(std::size_t robot = 0) const;
+  std::size_t robot_count() const { return robots_.size(); }
   SceneState scene() const;
   double time() const { return static_cast<double>(step_) / config_.physics_hz; }  // seconds, simulated
   const SimulatorConfig& config() const { return config_; }
   std::uint64_t rays_cast() const;
-  const Controller& controller() const { return *controller_; }
+  const Controller& controller(std::size_t robot = 0) const;
 
  private:
   struct FrameSource {
@@ -98,8 +101,6 @@ class Simulator : public MeasurementSource {
   void deliver(world::Measurement m, long latency_steps);
   void advance_step();  // one physics step forward
   void apply_event(const EventConfig& event);
-  void update_odometry_reading();
-  world::LaserScan scan();
   long steps_for_period(double period_s) const;
 
   SimulatorConfig config_;
@@ -107,10 +108,8 @@ class Simulator : public MeasurementSource {
   long step_ = 0;
   long last_step_;
   bool step_emitted_ = false;  // the current step's measurements are queued
-  long odometry_period_steps_;
-  long laser_period_steps_;
   std::unique_ptr<Physics> physics_;
-  std::unique_ptr<Controller> controller_;
+  std::vector<std::unique_ptr<SimulatedRobot>> robots_;
   std::vector<ObstaclePath> obstacle_paths_;
   std::vector<double> obstacle_walked_;  // metres along each path
   std::vector<bool> obstacle_moving_;
@@ -120,18 +119,6 @@ class Simulator : public MeasurementSource {
   std::size_t next_event_ = 0;
   std::deque<world::Measurement> pending_;
   std::deque<Delayed> delayed_;  // by due step, then capture order
-  std::vector<Eigen::Vector2d> beam_directions_;  // unit vectors in the laser frame
-
-  WheelSpeeds wheels_;  // actual rim speeds, m/s (after the acceleration limit)
-  world::Pose2 true_pose_;
-  world::Pose2 motion_since_reading_;  // true body motion since the last odometry reading (no kidnaps)
-  world::Pose2 odometry_pose_;
-  EncoderOdometry encoders_;
-  ThrunOdometryNoise thrun_;
-  LaserNoiseModel laser_noise_;
-  std::mt19937_64 odometry_rng_;
-  OdometryFaultInjector odometry_faults_;
-  world::Mt19937_64 laser_rng_;
 };
 
 }  // namespace sim

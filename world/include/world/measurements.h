@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <variant>
@@ -19,6 +20,7 @@ namespace world {
 struct OdometryReading {
   double stamp = 0.0;
   Pose2 pose;
+  std::size_t robot = 0;  // whose wheels
 };
 
 struct LaserScan {
@@ -29,6 +31,7 @@ struct LaserScan {
   double range_min = 0.0;        // metres
   double range_max = 0.0;        // metres
   Pose2 sensor_pose;             // laser in the robot (base) frame
+  std::size_t robot = 0;         // whose laser
 
   double beam_angle(std::size_t i) const { return angle_min + angle_increment * static_cast<double>(i); }
 };
@@ -52,10 +55,14 @@ struct MarkerPixel {
 // detections). The same whether it came from rendered pixels through the
 // detector, an analytic camera or a log's CAMDET / CAMNODET line: nothing
 // downstream knows which. It follows its frame (if any) in the stream.
+// In a team a camera looks for every robot's marker (each its own colours):
+// one observation per robot per frame, `robot` the one it looked for. A
+// camera may be fixed or mounted on a robot (the camera pipeline knows which).
 struct MarkerObservation {
   double stamp = 0.0;  // capture
   std::string camera_id;
   std::optional<MarkerPixel> marker;
+  std::size_t robot = 0;  // whose marker
 };
 
 // A camera's belief that the robot is at `position` on the floor: what the
@@ -67,12 +74,14 @@ struct Detection {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();      // metres, world frame
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // m^2
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();          // marker centre (u, v)
+  std::size_t robot = 0;                                    // whose marker
 };
 
 // The reference pose (simulator truth, or a log's corrected pose).
 struct GroundTruth {
   double stamp = 0.0;
   Pose2 pose;
+  std::size_t robot = 0;  // whose pose
 };
 
 // Something that happened in the run (kidnap, camera_off, camera_on, calibrated,

@@ -65,6 +65,12 @@ struct SummaryLocalizer {
   std::vector<std::optional<double>> recovery_times_s;
 };
 
+// A team's robot and its localizers' figures (under the localizers' own names).
+struct SummaryRobot {
+  std::string id;
+  std::vector<SummaryLocalizer> localizers;
+};
+
 struct Summary {
   std::string scenario;       // its name
   std::string scenario_file;
@@ -75,7 +81,8 @@ struct Summary {
   bool complete = false;      // false while running and for a run stopped early
   std::map<std::string, int> events;                // events.csv rows by kind
   std::map<std::string, double> extra_numbers;      // other figures (a log player's counters), top-level keys
-  std::vector<SummaryLocalizer> localizers;         // in the scenario's order
+  std::vector<SummaryLocalizer> localizers;         // in the scenario's order (a team's: "<robot>_<localizer>")
+  std::vector<SummaryRobot> robots;                 // a team's, in its order; empty for one robot (no section)
   std::optional<RunProfile> profile;                // only when asked for: then the bytes differ from run to run
 
   // The localizer of that name, or nullptr.
