@@ -57,7 +57,8 @@ std::string RunRecorder::frame_path(const std::string& camera, double t) const {
 }
 
 void RunRecorder::add_row(std::size_t i, const MetricsRow& r) {
-  metrics_->write(i < info_.localizer_names.size() ? info_.localizer_names[i] : info_.localizers.at(i), r);
+  metrics_->write(i < info_.localizer_names.size() ? info_.localizer_names[i] : info_.localizers.at(i), r,
+                  i < info_.robots.size() ? info_.robots[i] : run_folder::kLoneRobotId);
   *trajectories_.at(i) << run_folder::tum_line(r.t, r.estimate);
   rows_[i].push_back(r);
 }

@@ -45,7 +45,7 @@ TEST(Recorder, WritesTheRunFolderContract) {
   rec.add_row(1, r);
   // Rows are on disk as they are added (a run killed outright keeps them), under the temporary name.
   EXPECT_NE(slurp(dir / "metrics.csv.partial").find("0.100000,a,1.000000,2.000000,0.500000,1.100000"), std::string::npos);
-  EXPECT_NE(slurp(dir / "metrics.csv.partial").find(",10,9.50,0.250000,0.8125\n"), std::string::npos);
+  EXPECT_NE(slurp(dir / "metrics.csv.partial").find(",10,9.50,0.250000,0.8125,robot\n"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "metrics.csv"));
   rec.add_event({0.2, "kidnap", "robot", 3.0, 4.0, "to (3, 4)"});
   rec.add_detection(world::Detection{0.3, "cam1", {5, 6}, Eigen::Matrix2d::Identity() * 0.01, {320, 240}}, 0.3);
@@ -55,7 +55,7 @@ TEST(Recorder, WritesTheRunFolderContract) {
   const std::string metrics = slurp(dir / "metrics.csv");
   EXPECT_EQ(metrics.substr(0, metrics.find('\n')),
             "t,localizer,true_x,true_y,true_theta,est_x,est_y,est_theta,error_m,error_theta_deg,sample_error_m,particles,neff,"
-            "position_sd_m,beams_within_10cm");
+            "position_sd_m,beams_within_10cm,robot");
   const std::string events = slurp(dir / "events.csv");
   EXPECT_EQ(events.substr(0, events.find('\n')), "t,kind,source,x,y,detail");
   EXPECT_NE(events.find("0.200000,kidnap,robot,3.000000,4.000000,\"to (3, 4)\""), std::string::npos);

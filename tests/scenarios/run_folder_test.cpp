@@ -47,7 +47,7 @@ class RunFolderFiles : public ::testing::Test {
 
 const char* kMetricsHeader =
     "t,localizer,true_x,true_y,true_theta,est_x,est_y,est_theta,error_m,error_theta_deg,sample_error_m,particles,neff,"
-    "position_sd_m,beams_within_10cm\n";
+    "position_sd_m,beams_within_10cm,robot\n";
 
 }  // namespace
 
@@ -74,7 +74,10 @@ TEST(MetricsCsv, RowDigitsPerColumn) {
   std::string line;
   rf::append_metrics_csv_row(line, "a,b", r);
   EXPECT_EQ(line, "0.100000,\"a,b\",1.000000,2.000000,0.500000,1.100000,2.000000,-0.250000,0.100000,42.9718,,10,9.50,"
-                  "0.250000,0.8125\n");
+                  "0.250000,0.8125,robot\n");
+  line.clear();
+  rf::append_metrics_csv_row(line, "laser", r, "lead");
+  EXPECT_EQ(line.substr(line.size() - 12), "0.8125,lead\n");
 }
 
 TEST_F(RunFolderFiles, MetricsWrittenThenRead) {
@@ -99,7 +102,7 @@ TEST_F(RunFolderFiles, MetricsWrittenThenRead) {
   rf::MetricsRow b = a;
   b.t = 1.6;
   b.particles = 7;
-  w.write("with \"quotes\", and a comma", b);
+  w.write("with \"quotes\", and a comma", b, "r,2");
   w.close();
 
   const std::vector<rf::MetricsCsvRow> rows = rf::read_metrics_csv(file);
@@ -122,11 +125,15 @@ TEST_F(RunFolderFiles, MetricsWrittenThenRead) {
   EXPECT_TRUE(std::isnan(r.beams_within_10cm));
   EXPECT_EQ(rows[1].localizer, "with \"quotes\", and a comma");
   EXPECT_EQ(rows[1].values.particles, 7u);
+  EXPECT_EQ(rows[0].robot, "robot");
+  EXPECT_EQ(rows[1].robot, "r,2");
   EXPECT_EQ(rf::rows_of(rows, "kld").size(), 1u);
+  EXPECT_EQ(rf::rows_of(rows, "with \"quotes\", and a comma", "r,2").size(), 1u);
+  EXPECT_TRUE(rf::rows_of(rows, "kld", "r,2").empty());
 
   // Rewritten from what was read: the same bytes.
   rf::MetricsCsvWriter again(path("again.csv"));
-  for (const auto& row : rows) again.write(row.localizer, row.values);
+  for (const auto& row : rows) again.write(row.localizer, row.values, row.robot);
   again.close();
   EXPECT_EQ(slurp(path("again.csv")), slurp(file));
 }
@@ -150,6 +157,7 @@ TEST_F(RunFolderFiles, MetricsWrittenByHand) {
   EXPECT_EQ(rows[0].values.neff, 250.5);
   EXPECT_EQ(rows[1].values.position_sd_m, 0.0625);
   EXPECT_EQ(rows[1].values.beams_within_10cm, 0.5);
+  EXPECT_EQ(rows[1].robot, "robot");  // a file from before teams: the lone robot's
   // A few columns only: the others need not be in the file.
   const std::string few = write("few.csv", "t,error_m\n2,0.5\n");
   const auto read = rf::read_metrics_csv(few, {rf::MetricsColumn::t, rf::MetricsColumn::error_m});
@@ -159,16 +167,16 @@ TEST_F(RunFolderFiles, MetricsWrittenByHand) {
 }
 
 TEST_F(RunFolderFiles, BadMetricsNameFileLineAndColumn) {
-  const std::string row = "0.1,mcl,1,2,0,1,2,0,0.5,0,0.7,300,250,0.1,0.5\n";
+  const std::string row = "0.1,mcl,1,2,0,1,2,0,0.5,0,0.7,300,250,0.1,0.5,robot\n";
   write("metrics.csv", kMetricsHeader + row + "0.2,mcl,1,2\n");
   std::string e = input_error_of([&] { rf::read_metrics_csv(path("metrics.csv")); });
-  EXPECT_NE(e.find("metrics.csv:3: expected 15 fields, got 4"), std::string::npos) << e;
+  EXPECT_NE(e.find("metrics.csv:3: expected 16 fields, got 4"), std::string::npos) << e;
 
-  write("metrics.csv", kMetricsHeader + row + "0.2,mcl,1,2,0,x,2,0,0.5,0,0.7,300,250,0.1,0.5\n");
+  write("metrics.csv", kMetricsHeader + row + "0.2,mcl,1,2,0,x,2,0,0.5,0,0.7,300,250,0.1,0.5,robot\n");
   e = input_error_of([&] { rf::read_metrics_csv(path("metrics.csv")); });
   EXPECT_NE(e.find("metrics.csv:3: 'est_x': expected a number, got 'x'"), std::string::npos) << e;
 
-  write("metrics.csv", kMetricsHeader + std::string("0.1,mcl,1,2,0,1,2,0,0.5,0,0.7,30.5,250,0.1,0.5\n"));
+  write("metrics.csv", kMetricsHeader + std::string("0.1,mcl,1,2,0,1,2,0,0.5,0,0.7,30.5,250,0.1,0.5,robot\n"));
   e = input_error_of([&] { rf::read_metrics_csv(path("metrics.csv")); });
   EXPECT_NE(e.find("metrics.csv:2: 'particles': expected a whole number, got '30.5'"), std::string::npos) << e;
 
@@ -176,7 +184,7 @@ TEST_F(RunFolderFiles, BadMetricsNameFileLineAndColumn) {
   e = input_error_of([&] { rf::read_metrics_csv(path("metrics.csv")); });
   EXPECT_NE(e.find("metrics.csv:1: 'true_y': expected this column in the header"), std::string::npos) << e;
 
-  write("metrics.csv", kMetricsHeader + std::string("0.1,\"mcl,1,2,0,1,2,0,0.5,0,0.7,300,250,0.1,0.5\n"));
+  write("metrics.csv", kMetricsHeader + std::string("0.1,\"mcl,1,2,0,1,2,0,0.5,0,0.7,300,250,0.1,0.5,robot\n"));
   e = input_error_of([&] { rf::read_metrics_csv(path("metrics.csv")); });
   EXPECT_NE(e.find("metrics.csv:2: expected a closing quote"), std::string::npos) << e;
 

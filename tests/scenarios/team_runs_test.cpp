@@ -77,7 +77,7 @@ outputs: {snapshot_times: []}
 )";
 }
 
-// Each robot's position spread at the end, by localizer key.
+// Each robot's position spread at the end, by "<localizer>@<robot>".
 std::map<std::string, double> final_spreads(const std::string& yaml, const std::filesystem::path& dir,
                                             int* sightings) {
   const std::string file = (dir / "standing_pair.yaml").string();
@@ -88,9 +88,8 @@ std::map<std::string, double> final_spreads(const std::string& yaml, const std::
   ro.progress = false;
   run_scenario(load_scenario(file), ro);
   std::map<std::string, double> spread;
-  std::vector<std::string> robots;
   for (const auto& row : run_folder::read_metrics_csv(ro.out_dir + "/metrics.csv"))
-    spread[row.localizer + "@" + std::to_string(row.values.truth.x < -5.0 ? 0 : 1)] = row.values.position_sd_m;
+    spread[row.localizer + "@" + row.robot] = row.values.position_sd_m;
   *sightings = 0;
   for (const auto& e : run_folder::read_events_csv(ro.out_dir + "/events.csv")) *sightings += e.event.kind == "robot_detection";
   return spread;
@@ -104,14 +103,14 @@ TEST(TeamRuns, StandingStillSeeingEachOtherDoesNotShrinkTheBeliefs) {
   int sightings = 0;
   const auto gated = final_spreads(standing_pair(""), dir, &sightings);
   EXPECT_GT(sightings, 500);  // both cameras saw the other nearly every frame
-  for (const char* robot : {"@0", "@1"}) {
+  for (const char* robot : {"@a", "@b"}) {
     const double laser = gated.at(std::string("laser") + robot), team = gated.at(std::string("laser+team") + robot);
     std::printf("robot %s: position spread laser %.3f m, laser+team %.3f m\n", robot, laser, team);
     EXPECT_GT(team, 0.25 * laser) << robot;
   }
   // The same without the gate: every sighting counted, the spread collapses.
   const auto ungated = final_spreads(standing_pair(", min_travel: 0, min_turn: 0"), dir, &sightings);
-  for (const char* robot : {"@0", "@1"})
+  for (const char* robot : {"@a", "@b"})
     EXPECT_LT(ungated.at(std::string("laser+team") + robot), 0.25 * gated.at(std::string("laser") + robot)) << robot;
 }
 

@@ -24,6 +24,10 @@ std::size_t CsvReader::column(const std::string& name) const {
   return static_cast<std::size_t>(it - header_.begin());
 }
 
+bool CsvReader::has_column(const std::string& name) const {
+  return std::find(header_.begin(), header_.end(), name) != header_.end();
+}
+
 // One record, split as the writers quote (csv_field): a quote opens and
 // closes a quoted part, two quotes inside one are a quote, and a newline
 // inside one belongs to the field.

@@ -21,6 +21,7 @@ class CsvReader {
   // The index of column `name`; throws world::InputError (line 1, the
   // column) when the header lacks it.
   std::size_t column(const std::string& name) const;
+  bool has_column(const std::string& name) const;
 
   // The next record's fields (a quoted field may span lines) and the line it
   // starts on; empty lines are skipped. False at the end of the file. Throws

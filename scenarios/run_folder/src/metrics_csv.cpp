@@ -14,7 +14,8 @@ std::string metrics_csv_header() {
   return h + "\n";
 }
 
-void append_metrics_csv_row(std::string& row, const std::string& localizer, const MetricsRow& r) {
+void append_metrics_csv_row(std::string& row, const std::string& localizer, const MetricsRow& r,
+                            const std::string& robot) {
   // In MetricsColumn order.
   const auto field = [&row](double v, int decimals) {
     world::append_fixed(row, v, decimals);
@@ -32,6 +33,8 @@ void append_metrics_csv_row(std::string& row, const std::string& localizer, cons
   field(r.neff, 2);
   field(r.position_sd_m, 6);
   world::append_fixed(row, r.beams_within_10cm, 4);
+  row += ',';
+  row += csv_field(robot);
   row += '\n';
 }
 
@@ -41,9 +44,9 @@ MetricsCsvWriter::MetricsCsvWriter(const std::string& path) : out_(path, std::io
   out_.flush();
 }
 
-void MetricsCsvWriter::write(const std::string& localizer, const MetricsRow& r) {
+void MetricsCsvWriter::write(const std::string& localizer, const MetricsRow& r, const std::string& robot) {
   row_.clear();
-  append_metrics_csv_row(row_, localizer, r);
+  append_metrics_csv_row(row_, localizer, r, robot);
   out_.write(row_.data(), static_cast<std::streamsize>(row_.size()));
   out_.flush();
 }
@@ -57,7 +60,10 @@ std::vector<MetricsColumn> all_metrics_columns() {
 std::vector<MetricsCsvRow> read_metrics_csv(const std::string& path, const std::vector<MetricsColumn>& columns) {
   detail::CsvReader in(path);
   std::vector<std::pair<MetricsColumn, std::size_t>> at;  // column, its index in the file
-  for (MetricsColumn c : columns) at.emplace_back(c, in.column(metrics_column_name(c)));
+  for (MetricsColumn c : columns) {
+    const bool before_teams = c == MetricsColumn::robot && !in.has_column(metrics_column_name(c));
+    if (!before_teams) at.emplace_back(c, in.column(metrics_column_name(c)));
+  }
   std::vector<MetricsCsvRow> rows;
   std::vector<std::string> f;
   int line = 0;
@@ -83,6 +89,7 @@ std::vector<MetricsCsvRow> read_metrics_csv(const std::string& path, const std::
         case MetricsColumn::neff: v.neff = number(); break;
         case MetricsColumn::position_sd_m: v.position_sd_m = number(); break;
         case MetricsColumn::beams_within_10cm: v.beams_within_10cm = number(); break;
+        case MetricsColumn::robot: row.robot = f[i]; break;
       }
     }
     rows.push_back(std::move(row));
@@ -94,6 +101,14 @@ std::vector<MetricsRow> rows_of(const std::vector<MetricsCsvRow>& rows, const st
   std::vector<MetricsRow> out;
   for (const MetricsCsvRow& r : rows)
     if (r.localizer == localizer) out.push_back(r.values);
+  return out;
+}
+
+std::vector<MetricsRow> rows_of(const std::vector<MetricsCsvRow>& rows, const std::string& localizer,
+                                const std::string& robot) {
+  std::vector<MetricsRow> out;
+  for (const MetricsCsvRow& r : rows)
+    if (r.localizer == localizer && r.robot == robot) out.push_back(r.values);
   return out;
 }
 

@@ -21,12 +21,15 @@ void read_metrics(RunData& run) {
   // The columns the figures draw, and no other (a plot reads many runs).
   const std::vector<run_folder::MetricsCsvRow> rows = run_folder::read_metrics_csv(
       file, {MetricsColumn::t, MetricsColumn::localizer, MetricsColumn::error_m, MetricsColumn::sample_error_m,
-             MetricsColumn::particles});
+             MetricsColumn::particles, MetricsColumn::robot});
   for (const std::string& name : run.localizers) run.series[name];
   for (const run_folder::MetricsCsvRow& r : rows) {
-    const auto it = run.series.find(r.localizer);
+    // A team's summary names its localizers "<robot>_<localizer>", a lone robot's by name.
+    std::string key = r.robot + "_" + r.localizer;
+    if (run.series.count(key) == 0) key = r.localizer;
+    const auto it = run.series.find(key);
     if (it == run.series.end())
-      throw world::InputError(file, r.line, "localizer", "'" + r.localizer + "' is not a localizer of summary.json");
+      throw world::InputError(file, r.line, "localizer", "'" + key + "' is not a localizer of summary.json");
     Series& s = it->second;
     s.t.push_back(r.values.t);
     s.error_m.push_back(r.values.error_m);

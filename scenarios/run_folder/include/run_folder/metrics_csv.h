@@ -2,10 +2,12 @@
 // metrics.csv: one row per localizer per laser scan (DESIGN.md "Run
 // folder"). Its columns, in file order:
 //   t,localizer,true_x,true_y,true_theta,est_x,est_y,est_theta,error_m,
-//   error_theta_deg,sample_error_m,particles,neff,position_sd_m,beams_within_10cm
+//   error_theta_deg,sample_error_m,particles,neff,position_sd_m,beams_within_10cm,robot
+// (`robot`, the robot's id, appended for teams: "robot" for a lone robot and
+// a log; a file written before it lacks the column and reads as "robot").
 // Numbers are fixed-point (world/decimal_text.h: 6 decimals, error_theta_deg
 // and beams_within_10cm 4, neff 2); a NaN or infinity is an empty field;
-// the localizer's name is quoted when it holds a comma or a quote.
+// the localizer's name and the robot's id are quoted when they hold a comma or a quote.
 
 #include <array>
 #include <cstddef>
@@ -47,18 +49,21 @@ enum class MetricsColumn {
   neff,
   position_sd_m,
   beams_within_10cm,
+  robot,
 };
-inline constexpr std::size_t kMetricsColumns = 15;
+inline constexpr std::size_t kMetricsColumns = 16;
 inline constexpr std::array<const char*, kMetricsColumns> kMetricsColumnNames = {
     "t",     "localizer",       "true_x",         "true_y",    "true_theta", "est_x",         "est_y",
     "est_theta", "error_m",     "error_theta_deg", "sample_error_m", "particles", "neff", "position_sd_m",
-    "beams_within_10cm"};
+    "beams_within_10cm", "robot"};
+inline constexpr const char* kLoneRobotId = "robot";
 inline const char* metrics_column_name(MetricsColumn c) { return kMetricsColumnNames[static_cast<std::size_t>(c)]; }
 
-// The header line, "t,localizer,...,beams_within_10cm\n".
+// The header line, "t,localizer,...,beams_within_10cm,robot\n".
 std::string metrics_csv_header();
 // Appends one row, its newline included.
-void append_metrics_csv_row(std::string& out, const std::string& localizer, const MetricsRow& row);
+void append_metrics_csv_row(std::string& out, const std::string& localizer, const MetricsRow& row,
+                            const std::string& robot = kLoneRobotId);
 
 // Writes metrics.csv (or a .partial of it) as a run goes: the header at
 // once, then each row whole in one write, flushed, so that a run killed
@@ -67,7 +72,7 @@ class MetricsCsvWriter {
  public:
   // Creates or truncates `path`; throws std::runtime_error naming it on failure.
   explicit MetricsCsvWriter(const std::string& path);
-  void write(const std::string& localizer, const MetricsRow& row);
+  void write(const std::string& localizer, const MetricsRow& row, const std::string& robot = kLoneRobotId);
   void close() { out_.close(); }
 
  private:
@@ -79,6 +84,7 @@ class MetricsCsvWriter {
 struct MetricsCsvRow {
   int line = 0;
   std::string localizer;
+  std::string robot = kLoneRobotId;
   MetricsRow values;
 };
 
@@ -87,7 +93,8 @@ std::vector<MetricsColumn> all_metrics_columns();
 
 // Reads `path`'s rows in file order. Only `columns` are required in the
 // header and parsed (the others stay at MetricsRow's defaults): a reader of
-// many runs (dsmcl plot) reads the few it draws. Columns are found by their
+// many runs (dsmcl plot) reads the few it draws; `robot` alone may be
+// missing (a file from before teams: every row the lone robot's). Columns are found by their
 // header name, in any order. Throws world::InputError naming the file and,
 // where there is one, the line and column: no file, no header line, a
 // column missing from the header, a row with another field count than the
@@ -95,7 +102,10 @@ std::vector<MetricsColumn> all_metrics_columns();
 std::vector<MetricsCsvRow> read_metrics_csv(const std::string& path,
                                             const std::vector<MetricsColumn>& columns = all_metrics_columns());
 
-// The rows of one localizer, in file order.
+// The rows of one localizer (of every robot), in file order.
 std::vector<MetricsRow> rows_of(const std::vector<MetricsCsvRow>& rows, const std::string& localizer);
+// The rows of one robot's localizer, in file order.
+std::vector<MetricsRow> rows_of(const std::vector<MetricsCsvRow>& rows, const std::string& localizer,
+                                const std::string& robot);
 
 }  // namespace run_folder
