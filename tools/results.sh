@@ -198,6 +198,17 @@ plot "$work/miss" --by cameras.0.miss_rate --localizers laser+cameras --out "$fi
   --title "one camera: error against time by share of detections missed, 2 starts x 3 seeds" >/dev/null
 figure miss_rate "Detections missed at random"
 
+section "8. Robot teams: robots that see each other" \
+  "scenarios/team_symmetric.yaml: two robots in the symmetric corridor, lead (pose known) behind lost (global), lead's forward camera seeing lost. scenarios/team_office.yaml: three robots in line along the office corridor, guide (pose known), second and third (global), each camera seeing the robot ahead. Rendered cameras on the robots; laser+team weighs each sighting by the other robot's belief (eq. 8, decisions/0041). Asserted by TeamRuns.SymmetricCorridorTheLeadSettlesTheLostRobot."
+sweep scenarios/team_symmetric.yaml --seeds 1-10 --out "$work/team_symmetric"
+plot "$work/team_symmetric" --localizers lost_laser,lost_laser+team --out "$figures/team_symmetric.png" \
+  --title "team_symmetric: the lost robot, laser against laser+team, 10 seeds" >/dev/null
+figure team_symmetric "The lost robot of team_symmetric"
+sweep scenarios/team_office.yaml --seeds 1-10 --out "$work/team_office"
+plot "$work/team_office" --localizers second_laser,second_laser+team,third_laser,third_laser+team \
+  --out "$figures/team_office.png" --title "team_office: the two lost robots, laser against laser+team, 10 seeds" >/dev/null
+figure team_office "The lost robots of team_office"
+
 resumed=""
 [ "$resume" = 1 ] && resumed=" (with --resume: runs finished before were kept, so the sections' script times are short; their run times are the runs' own)"
 say "" "---" "" "Whole script: $(( ($(date +%s) - started) / 60 )) min wall$resumed."

@@ -109,6 +109,19 @@ else
   refused "scenario: unreadable file" "unreadable.yaml: cannot open: Permission denied" run "$w/unreadable.yaml"
 fi
 
+# A team (robots:): what only a team can get wrong.
+team="$src/scenarios/team_symmetric.yaml"
+refused "team: two robots of one id" "expected a unique robot id, 'lead' is taken" \
+  run "$team" --set robots.1.id=lead
+refused "team: robots that start overlapping" "expected a start clear of robot 'lead'" \
+  run "$team" --set 'robots.1.start=[-8.3, 0, 0]'
+refused "team: a mounted camera that sees no floor" "camera 'lead_front' sees no floor within 20 m of its robot" \
+  run "$team" --set robots.0.cameras.0.pitch_deg=-30
+refused "team: a camera id taken twice" "duplicate camera id 'lead_front'" \
+  run "$team" --set robots.1.cameras.0.id=lead_front
+refused "team: robot_detections' use" "expected none or positive" \
+  run "$team" --set localizers.1.robot_detections.use=always
+
 # --- World YAML --------------------------------------------------------------
 printf 'walls:\n  - {from: [0, 0], to: [1000000, 0]}\n  - {from: [0, 0], to: [0, 1000000]}\n' > "$w/huge_world.yaml"
 refused "world: 10^6 m x 10^6 m" "huge_world.yaml: expected a world of at most 5e+07 cells" \
