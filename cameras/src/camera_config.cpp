@@ -142,11 +142,13 @@ std::vector<CameraConfig> parse_mounted_camera_configs(const YamlNode& list, std
     bool floor = false;
     for (int u = 0; u < 5 && !floor; ++u)
       for (int v = 0; v < 5 && !floor; ++v) {
-        const Eigen::Vector2d px((u + 0.5) / 5.0 * c.intrinsics.width - 0.5, (v + 0.5) / 5.0 * c.intrinsics.height - 0.5);
+        const Eigen::Vector2d px((u + 0.5) / 5.0 * c.intrinsics.width - 0.5,
+                                 (v + 0.5) / 5.0 * c.intrinsics.height - 0.5);
         const auto p = cam.back_project_to_plane(px, 0.0);
         floor = p && p->head<2>().norm() < 20.0;
       }
-    if (!floor) n.fail("camera '" + c.id + "' sees no floor within 20 m of its robot (check position, look_at or angles)");
+    if (!floor)
+      n.fail("camera '" + c.id + "' sees no floor within 20 m of its robot (check position, look_at or angles)");
     for (const auto& other : out)
       if (other.id == c.id) n["id"].fail("duplicate camera id '" + c.id + "'");
     out.push_back(std::move(c));

@@ -117,7 +117,8 @@ CameraPipeline::CameraPipeline(const CameraSetup& sc, const CameraPipelineParams
   // is, a mounted one on its robot at the robot's start.
   auto training_camera = [&](const Camera& c) {
     if (!c.config.mounted_on) return c.camera;
-    const world::Pose2 start = *c.config.mounted_on < sc.starts.size() ? sc.starts[*c.config.mounted_on] : world::Pose2();
+    const std::size_t host = *c.config.mounted_on;
+    const world::Pose2 start = host < sc.starts.size() ? sc.starts[host] : world::Pose2();
     return cameras::PinholeCamera(c.config.intrinsics, cameras::mounted_pose(c.config.pose, start));
   };
   for (std::size_t robot = 0; robot <= sc.teammates.size(); ++robot) {

@@ -72,8 +72,8 @@ std::vector<RelativePair> render_relative_pairs(SceneRenderer& renderer, const M
       std::optional<world::Pose2> target;
       for (int tries = 0; tries < 20 && !target; ++tries) {
         target = random_pose_in_view(camera, world, look, rng);
-        if (target && (target->translation() - host.translation()).norm() < std::max(min_range, 2.0 * look.footprint_radius))
-          target.reset();
+        const double apart = target ? (target->translation() - host.translation()).norm() : 0.0;
+        if (target && apart < std::max(min_range, 2.0 * look.footprint_radius)) target.reset();
       }
       if (!target) continue;
       DynamicScene scene;

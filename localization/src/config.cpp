@@ -98,7 +98,8 @@ ConfigError::ConfigError(std::string key, std::string expected)
 
 MclConfig parse_mcl_config(const world::YamlNode& node) {
   // name, init, camera_detections and robot_detections belong to the scenario's localizer entry (scenarios/).
-  node.allow_only({"name", "init", "camera_detections", "robot_detections", "min_particles", "max_particles", "update_min_d", "update_min_a", "laser_model",
+  node.allow_only({"name", "init", "camera_detections", "robot_detections", "min_particles", "max_particles",
+                   "update_min_d", "update_min_a", "laser_model",
                    "tempering_min_ess_fraction", "tempering_min_spread", "laser_likelihood_exponent", "threads",
                    "motion", "likelihood_field", "beam", "resampling", "recovery", "odometry_check", "kld", "cluster"});
   MclConfig c;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <opencv2/core/utility.hpp>
 
 #include "world/atomic_file.h"
 
@@ -42,6 +43,8 @@ LocalizerFeed::LocalizerFeed(const Parts& parts, double end_s)
       fit_field_(*parts.scenario.map, 1.0),
       snapshots_(parts.scenario, parts.options, end_s),
       painter_(parts.scenario.outputs.pixels_per_metre),
+      batch_(parts.scenario.team()),
+      last_scans_(parts.scenario.robots.size()),
       truths_(parts.scenario.robots.size()),
       true_paths_(parts.scenario.robots.size()) {}
 
@@ -55,23 +58,55 @@ void LocalizerFeed::consume(const world::Measurement& m) {
   } else if (auto* ev = std::get_if<world::Event>(&m)) {
     p_.recorder.add_event(*ev);
   } else if (auto* scan = std::get_if<world::LaserScan>(&m)) {
-    on_scan(*scan);
+    if (batch_) held_.push_back({*scan, truths_.at(scan->robot)});
+    else on_scan(*scan);
   }
 }
 
-void LocalizerFeed::on_scan(const world::LaserScan& scan) {
-  const double stamp = scan.stamp, rel = p_.window.rel(stamp);
-  const std::optional<world::Pose2>& truth = truths_.at(scan.robot);
-  ++laser_scans_;
-  if (truth) true_paths_.at(scan.robot).push_back(truth->translation());
-  for (std::size_t i = 0; i < p_.localizers.size(); ++i) {
-    if (p_.localizers[i].robot() != scan.robot) continue;
-    const MetricsRow row = p_.localizers[i].on_scan(scan, stamp, rel, truth, fit_field_);
-    p_.clock.lap(p_.localizers_s);
-    p_.recorder.add_row(i, row);
-    p_.clock.lap(p_.profile.writing_s);
+void LocalizerFeed::update_held_scans(const world::Measurement* m) {
+  if (held_.empty()) return;
+  if (m && world::stamp_of(*m) == held_.front().scan.stamp &&
+      (std::holds_alternative<world::OdometryReading>(*m) || std::holds_alternative<world::GroundTruth>(*m) ||
+       std::holds_alternative<world::LaserScan>(*m)))
+    return;  // the same stamp's next robot: held on
+  std::vector<HeldScan> scans;
+  scans.swap(held_);
+  update_scans(scans);
+}
+
+void LocalizerFeed::on_scan(const world::LaserScan& scan) { update_scans({{scan, truths_.at(scan.robot)}}); }
+
+void LocalizerFeed::update_scans(const std::vector<HeldScan>& scans) {
+  // Each scan's localizers, in the localizers' order (rows as a serial run writes them).
+  std::vector<std::pair<std::size_t, const HeldScan*>> jobs;
+  for (const HeldScan& h : scans) {
+    ++laser_scans_;
+    if (h.truth) true_paths_.at(h.scan.robot).push_back(h.truth->translation());
+    last_scans_.at(h.scan.robot) = h.scan;
+    for (std::size_t i = 0; i < p_.localizers.size(); ++i)
+      if (p_.localizers[i].robot() == h.scan.robot) jobs.emplace_back(i, &h);
   }
+  const double stamp = scans.back().scan.stamp, rel = p_.window.rel(stamp);
+  std::vector<MetricsRow> rows(jobs.size());
+  const auto update = [&](std::size_t j) {
+    const HeldScan& h = *jobs[j].second;
+    rows[j] = p_.localizers[jobs[j].first].on_scan(h.scan, h.scan.stamp, p_.window.rel(h.scan.stamp), h.truth,
+                                                   fit_field_);
+  };
+  if (batch_ && jobs.size() > 1) {
+    // cv::parallel_for_ (OpenCV, linked already; decisions/0041): each
+    // localizer is its own filter with its own engine, so any order gives the same bits.
+    cv::parallel_for_(cv::Range(0, static_cast<int>(jobs.size())), [&](const cv::Range& r) {
+      for (int j = r.start; j < r.end; ++j) update(static_cast<std::size_t>(j));
+    });
+  } else {
+    for (std::size_t j = 0; j < jobs.size(); ++j) update(j);
+  }
+  p_.clock.lap(p_.localizers_s);
+  for (std::size_t j = 0; j < jobs.size(); ++j) p_.recorder.add_row(jobs[j].first, rows[j]);
+  p_.clock.lap(p_.profile.writing_s);
   // Snapshots and progress after the team's last robot has scanned.
+  const world::LaserScan& scan = scans.back().scan;
   if (scan.robot + 1 < truths_.size()) return;
   if (snapshots_.due(rel)) {
     write_snapshots(scan, stamp, rel);
@@ -92,9 +127,10 @@ void LocalizerFeed::write_snapshots(const world::LaserScan& scan, double stamp, 
   for (const auto& v : scene.cameras)
     if (p_.cameras->learned_model(v.id)) scene.learned_cameras.insert(v.id);
   for (const auto& l : p_.localizers) {
-    // Each robot's picture with its own truth and path (a lone robot's: the one).
+    // Each robot's picture with its own truth, path and scan (a lone robot's: the one).
     scene.truth = truths_.at(l.robot());
     scene.true_path = &true_paths_.at(l.robot());
+    if (p_.scenario.team()) scene.scan = &last_scans_.at(l.robot());
     SnapshotInput in = l.snapshot(scene);
     if (p_.scenario.team()) add_team_layers(in, l, stamp);
     world::write_image_atomically(p_.recorder.snapshot_path(l.key(), rel), painter_.draw(in));
@@ -103,7 +139,9 @@ void LocalizerFeed::write_snapshots(const world::LaserScan& scan, double stamp, 
 
 namespace {
 
-cv::Scalar bgr(const world::Color& c) { return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)}; }
+cv::Scalar bgr(const world::Color& c) {
+  return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)};
+}
 
 // A mounted camera's horizontal field of view from its robot at `robot`, 6 m deep.
 std::vector<Eigen::Vector2d> camera_wedge(const cameras::CameraConfig& c, const world::Pose2& robot) {
@@ -113,7 +151,8 @@ std::vector<Eigen::Vector2d> camera_wedge(const cameras::CameraConfig& c, const 
   std::vector<Eigen::Vector2d> wedge{apex};
   for (const double u : {-0.5, c.intrinsics.width - 0.5}) {
     const Eigen::Vector3d ray = camera.pixel_ray({u, mid});
-    const Eigen::Vector2d flat = ray.head<2>().norm() > 1e-9 ? Eigen::Vector2d(ray.head<2>().normalized()) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d flat =
+        ray.head<2>().norm() > 1e-9 ? Eigen::Vector2d(ray.head<2>().normalized()) : Eigen::Vector2d::Zero();
     wedge.push_back(apex + 6.0 * flat);
   }
   return wedge;

@@ -76,9 +76,21 @@ class LocalizerFeed : public sim::StreamConsumer {
   LocalizerFeed(const Parts& parts, double end_s);
   void consume(const world::Measurement& m) override;
   std::size_t laser_scans() const { return laser_scans_; }
+  // A team's scans of one stamp are held and updated together, in parallel
+  // (each robot's filters are independent between sightings; the bits are
+  // the serial order's): the held ones are updated before `m` when `m` is
+  // not another robot's odometry, reference pose or scan of that stamp.
+  // TeamScanBatch calls it ahead of the other consumers; the run, at the end
+  // (with no measurement).
+  void update_held_scans(const world::Measurement* m);
 
  private:
+  struct HeldScan {
+    world::LaserScan scan;
+    std::optional<world::Pose2> truth;
+  };
   void on_scan(const world::LaserScan& scan);
+  void update_scans(const std::vector<HeldScan>& scans);
   void write_snapshots(const world::LaserScan& scan, double stamp, double rel);
   // A team's layers of robot k's picture (snapshot.h: TeammateLayer and the rest).
   void add_team_layers(SnapshotInput& in, const LocalizerRun& l, double stamp) const;
@@ -89,10 +101,29 @@ class LocalizerFeed : public sim::StreamConsumer {
   const world::DistanceField fit_field_;
   SnapshotSchedule snapshots_;
   SnapshotPainter painter_;
+  const bool batch_;                                     // a team's: scans of one stamp updated together
+  std::vector<HeldScan> held_;
+  std::vector<world::LaserScan> last_scans_;             // each robot's, for its snapshot
   std::vector<std::optional<world::Pose2>> truths_;     // each robot's latest reference pose
   std::vector<std::vector<Eigen::Vector2d>> true_paths_;  // each robot's, at its scans
   std::size_t laser_scans_ = 0;
   double next_progress_ = 0.0;
+};
+
+}  // namespace scenarios
+
+namespace scenarios {
+
+// Ahead of the other consumers in a team's run: the feed's held scans are
+// updated before anything that must come after them (a camera's
+// observation of that stamp, the next stamp).
+class TeamScanBatch : public sim::StreamConsumer {
+ public:
+  explicit TeamScanBatch(LocalizerFeed& feed) : feed_(feed) {}
+  void consume(const world::Measurement& m) override { feed_.update_held_scans(&m); }
+
+ private:
+  LocalizerFeed& feed_;
 };
 
 }  // namespace scenarios

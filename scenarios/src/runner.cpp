@@ -73,8 +73,8 @@ RunInfo make_run_info(const Scenario& sc, const sim::MeasurementSource& source,
 cameras::OnlineCalibration online_calibration(const Scenario& sc) {
   std::set<std::string> calibrated;
   for (const auto& [id, calibration] : sc.calibrations) calibrated.insert(id);
-  return cameras::OnlineCalibration(sc.cameras, calibrated, sc.geometry, sc.sim.robots[0].robot.description.marker_height(),
-                                    sc.file);
+  return cameras::OnlineCalibration(sc.cameras, calibrated, sc.geometry,
+                                    sc.sim.robots[0].robot.description.marker_height(), sc.file);
 }
 
 // A run: the run loop with the run's consumers (run_consumers.h), then the
@@ -114,12 +114,16 @@ class Run {
   }
 
   RunResult run() {
-    std::vector<sim::StreamConsumer*> consumers{&window_, &camera_input_};
+    std::vector<sim::StreamConsumer*> consumers{&window_};
+    TeamScanBatch batch(feed_);
+    if (team_) consumers.push_back(&batch);
+    consumers.push_back(&camera_input_);
     if (log_) consumers.push_back(&*log_);
     consumers.push_back(&frames_);
     consumers.push_back(&feed_);
     const sim::StreamEnd end = sim::run_loop(source_, consumers, {opt_.stop, &clock_, &profile_.simulation_s});
     result_.interrupted = end == sim::StreamEnd::kInterrupted;
+    feed_.update_held_scans(nullptr);
     camera_input_.flush();
     clock_.lap(localizers_s_);
     if (opt_.progress) std::fprintf(stderr, "\n");

@@ -19,8 +19,9 @@ TeamInput::TeamInput(const Scenario& sc, std::vector<LocalizerRun>& locs, RunRec
     for (const cameras::CameraConfig& c : cameras->configs())
       if (const cameras::RelativeDetectionModel* m = cameras->relative_model(c.id)) {
         char detail[160];
-        std::snprintf(detail, sizeof detail, "range_sigma_m=%.4f range_sigma_per_m=%.4f bearing_sigma_rad=%.5f pairs=%zu",
-                      m->range_sigma_m, m->range_sigma_per_m, m->bearing_sigma_rad, m->pairs);
+        std::snprintf(detail, sizeof detail,
+                      "range_sigma_m=%.4f range_sigma_per_m=%.4f bearing_sigma_rad=%.5f pairs=%zu", m->range_sigma_m,
+                      m->range_sigma_per_m, m->bearing_sigma_rad, m->pairs);
         rec_.add_event({0.0, "relative_model", c.id, NAN, NAN, detail});
       }
   const world::OccupancyGrid& map = *sc.map;
@@ -82,8 +83,9 @@ void TeamInput::on_sighting(const cameras::RobotSighting& s, double stamp) {
       // its belief cannot explain the sighting (it lost the true place).
       const localization::Estimate then = estimate_at(i->filter(), s.stamp).value_or(i->filter().estimate());
       const Eigen::Matrix2d turn = Eigen::Rotation2Dd(then.pose.theta).toRotationMatrix();
-      localization::DetectionObservation from{s.stamp, s.camera_id, (then.pose * world::Pose2(s.position.x(), s.position.y(), 0.0)).translation(),
-                                              turn * s.covariance * turn.transpose() + then.covariance.topLeftCorner<2, 2>()};
+      const Eigen::Vector2d at = (then.pose * world::Pose2(s.position.x(), s.position.y(), 0.0)).translation();
+      const Eigen::Matrix2d spread = turn * s.covariance * turn.transpose() + then.covariance.topLeftCorner<2, 2>();
+      const localization::DetectionObservation from{s.stamp, s.camera_id, at, spread};
       j->on_robot_detection({s.stamp, of_j}, &from, spec.robots.resetting);
     }
     if (of_i) i->on_robot_detection({s.stamp, of_i}, nullptr, spec.robots.resetting);

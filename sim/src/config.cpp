@@ -382,7 +382,8 @@ SimulatorConfig parse_simulator_config(const YamlNode& root, const world::WorldG
       c.robots.push_back(parse_team_robot(e, k, defaults));
       const RobotSetup& r = c.robots.back();
       check_pose(r.robot.start, e["start"], r.robot.description.footprint_radius);
-      if (auto v = e.child("controller")) check_waypoints(r.controller, *v, world, r.robot.description.footprint_radius);
+      if (auto v = e.child("controller"))
+        check_waypoints(r.controller, *v, world, r.robot.description.footprint_radius);
       for (std::size_t j = 0; j < k; ++j) {
         const RobotSetup& other = c.robots[j];
         if (other.id == r.id) e["id"].fail("expected a unique robot id, '" + r.id + "' is taken");

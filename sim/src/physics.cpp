@@ -107,7 +107,8 @@ Physics::~Physics() = default;
 void Physics::set_robot_velocity(double forward, double angular, std::size_t robot) {
   b2Body* body = robots_.at(robot);
   const float heading = body->GetAngle();
-  body->SetLinearVelocity({static_cast<float>(forward) * std::cos(heading), static_cast<float>(forward) * std::sin(heading)});
+  body->SetLinearVelocity(
+      {static_cast<float>(forward) * std::cos(heading), static_cast<float>(forward) * std::sin(heading)});
   body->SetAngularVelocity(static_cast<float>(angular));
 }
 

@@ -71,7 +71,8 @@ std::optional<world::OdometryReading> SimulatedRobot::odometry_reading(double st
   }
   motion_since_reading_ = world::Pose2();
   // odometry_pose_ stays the model's; the faults change what is reported.
-  std::optional<world::OdometryReading> reported = odometry_faults_.apply(world::OdometryReading{stamp, odometry_pose_});
+  std::optional<world::OdometryReading> reported =
+      odometry_faults_.apply(world::OdometryReading{stamp, odometry_pose_});
   if (reported) reported->robot = index_;
   return reported;
 }
