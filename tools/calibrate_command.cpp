@@ -16,12 +16,14 @@
 #include "cameras/visibility.h"
 #include "commands.h"
 #include "pairs_csv.h"
+#include "scenarios/log_source.h"
 #include "scenarios/scenario.h"
 #include "scenarios/self_calibration.h"
 #include "sim/logs/carmen_log.h"
 #include "world/atomic_file.h"
 #include "world/input_error.h"
 #include "world/map_server.h"
+#include "world/yaml_reader.h"
 
 namespace fs = std::filesystem;
 
@@ -224,10 +226,14 @@ cameras::CalibrationFile from_scenario(const CalibrateCommandOptions& o, scenari
 }
 
 cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenarios::SelfCalibrationOptions& opt) {
-  const auto sizes = parse_sizes(o.camera_sizes);
+  // A CARMEN log's CAMDET lines, or a bag's images through the marker file's detector.
+  const scenarios::LogSourceSpec spec =
+      scenarios::make_log_source(o.log, o.map, world::YamlNode::load_string("{}", "--log"), "", o.marker);
+  scenarios::PlayedLog played = scenarios::play_log(spec, 1, true);
+  auto sizes = parse_sizes(o.camera_sizes);
+  if (sizes.empty()) sizes = played.image_sizes;  // a bag's cameras know theirs
   if (sizes.empty())
     throw world::InputError("--camera-size", 0, "", "expected id=WIDTHxHEIGHT for each camera of the log");
-  sim::CarmenLogPlayer player(o.log);
   std::unique_ptr<localization::Mcl> localizer;
   if (opt.collector.pose_source == cameras::PoseSource::kEstimate) {
     if (o.map.empty()) throw world::InputError("--map", 0, "", "the estimate pose source on a log needs --map");
@@ -235,15 +241,17 @@ cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenar
     localizer = std::make_unique<localization::Mcl>(scenarios::calibration_tracking_config({}), map, 1);
     // Tracking from a known start: the log's first reference pose.
     const world::GroundTruth* first = nullptr;
-    for (const auto& m : player.measurements())
+    for (const auto& m : *played.stream)
       if ((first = std::get_if<world::GroundTruth>(&m))) break;
-    if (!first) throw world::InputError(o.log, 0, "", "the log has no reference pose (TRUEPOS) to start the estimate from");
+    if (!first)
+      throw world::InputError(o.log, 0, "", "the log has no reference pose (TRUEPOS, a pose topic) to start the estimate from");
     const Eigen::Vector3d sigma(0.05, 0.05, 0.02);
     localizer->initialize_gaussian(first->pose, sigma.cwiseProduct(sigma).asDiagonal());
   }
-  std::printf("dsmcl calibrate: %s (%zu camera lines), pose source %s\n", o.log.c_str(), player.stats().camera_lines,
-              o.pose_source.c_str());
-  const cameras::Collection c = scenarios::collect_from_log(player, sizes, opt, std::move(localizer));
+  const bool lines = std::holds_alternative<sim::CarmenLogOptions>(spec.player);
+  std::printf("dsmcl calibrate: %s (%zu %s), pose source %s\n", o.log.c_str(), played.camera_messages,
+              lines ? "camera lines" : "camera images", o.pose_source.c_str());
+  const cameras::Collection c = scenarios::collect_from_log(*played.source, sizes, opt, std::move(localizer));
   return calibrate_all(c, {}, nullptr, opt, o.log, o.method == "both");
 }
 
@@ -292,8 +300,8 @@ int run_calibrate_command(const CalibrateCommandOptions& o) {
                             "--from-pairs takes --image-size, --method and --out (its world points are the truth)");
   if (!o.log.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed))
     throw world::InputError("dsmcl calibrate", 0, "", "--camera, --set and --seed go with a scenario, not with --log");
-  if (o.log.empty() && o.from_pairs.empty() && (!o.camera_sizes.empty() || !o.map.empty()))
-    throw world::InputError("dsmcl calibrate", 0, "", "--camera-size and --map go with --log, not with a scenario");
+  if (o.log.empty() && o.from_pairs.empty() && (!o.camera_sizes.empty() || !o.map.empty() || !o.marker.empty()))
+    throw world::InputError("dsmcl calibrate", 0, "", "--camera-size, --map and --marker go with --log, not with a scenario");
   scenarios::SelfCalibrationOptions opt = options_from(o);
   check_out_file(o.out, o.overwrite);
   if (!o.record_log.empty()) {
@@ -316,7 +324,9 @@ Command calibrate_command() {
             [o] { return run_calibrate_command(*o); });
   c.example("dsmcl calibrate scenarios/office_cameras.yaml --out calibration.yaml");
   c.option("scenario", o->scenario, "Scenario YAML (or use --log)");
-  c.option("--log", o->log, "CARMEN log with CAMDET lines and reference poses (TRUEPOS)");
+  c.option("--log", o->log,
+           "CARMEN log with CAMDET lines, or a bag with camera images (with --marker), and reference poses (or --map)");
+  c.option("--marker", o->marker, "Log: marker detector file (dsmcl run --write-marker) for a bag's camera images");
   c.option("--from-pairs", o->from_pairs, "CSV of pairs, header camera,x,y,z,u,v (world metres, pixels)");
   c.option("--image-size", o->image_size, "--from-pairs: WIDTHxHEIGHT of the cameras' images");
   c.option("--out", o->out, "Calibration YAML to write").required();
@@ -325,7 +335,8 @@ Command calibrate_command() {
            "Method whose camera is written: tsai, opencv, homography, or both (the lower held-out error of the two)")
       .show_default();
   c.option("--camera", o->cameras, "Scenario: a camera to calibrate (repeatable; default all)");
-  c.option("--camera-size", o->camera_sizes, "Log: id=WIDTHxHEIGHT for each camera (repeatable)");
+  c.option("--camera-size", o->camera_sizes,
+           "Log: id=WIDTHxHEIGHT for each camera (repeatable; a bag's cameras: default their images' size)");
   c.option("--map", o->map, "Log with --pose-source estimate: map_server map YAML");
   c.option("--record-log", o->record_log, "Scenario: also write the drive as a CARMEN log (CAMDET lines)");
   c.option("--seed", o->seed, "Replace the scenario's seed");

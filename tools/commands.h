@@ -35,6 +35,7 @@ struct RunCommandOptions {
   std::vector<std::string> sets;       // --set key.path=value
   std::string calibration;             // a calibration file for every camera (dsmcl calibrate)
   std::string record_log;              // also write the run's stream as a CARMEN log
+  std::string write_marker;            // also write the cameras' marker detector (cameras::MarkerDetector::save)
   bool overwrite = false;
   bool frames = false;
   bool quiet = false;
@@ -96,7 +97,8 @@ struct ReplayCommandOptions {
   std::vector<std::string> sets;         // overrides of the localizer's keys
   std::vector<std::string> log_options;  // the player's options, key=value
   double snapshot_interval = 0.0;        // seconds of log time; 0: none
-  std::string calibration;               // calibration file for the log's CAMDET / CAMNODET lines
+  std::string calibration;               // calibration file for the log's CAMDET / CAMNODET lines or images
+  std::string marker;                    // marker detector file for a bag's camera images
   bool overwrite = false;
   bool quiet = false;
 };
@@ -105,7 +107,8 @@ Command replay_command();
 
 struct CalibrateCommandOptions {
   std::string scenario;                   // calibrate a scenario's cameras (the simulator), or
-  std::string log;                        // a CARMEN log's CAMDET lines, or
+  std::string log;                        // a CARMEN log's CAMDET lines or a bag's images (with marker), or
+  std::string marker;                     // --log of a bag: the marker detector file
   std::string from_pairs;                 // a CSV of pairs (camera,x,y,z,u,v)
   std::string image_size;                 // --from-pairs: WIDTHxHEIGHT of every camera
   bool separate_fy = false;               // fx and fy estimated apart (the principal point then held)

@@ -39,18 +39,23 @@ world::YamlNode options_node(const std::vector<std::string>& kvs) {
   return world::YamlNode::load_string(text.empty() ? "{}" : text, "--log-option");
 }
 
-// --topic role=name as the bag players' option of that role.
+// --topic role=name as the bag players' option of that role (camera=NAME
+// repeatable: the camera_topics list).
 std::vector<std::string> topic_options(const std::vector<std::string>& topics) {
   static const std::map<std::string, std::string> kRoles = {
-      {"scan", "scan_topic"}, {"odom", "odometry_topic"}, {"reference", "reference_topic"}};
+      {"scan", "scan_topic"}, {"odom", "odometry_topic"}, {"reference", "reference_topic"}, {"camera", "camera_topics"}};
   std::vector<std::string> out;
+  std::string cameras;
   for (const auto& kv : topics) {
     const auto eq = kv.find('=');
     const auto role = eq == std::string::npos ? kRoles.end() : kRoles.find(kv.substr(0, eq));
     if (role == kRoles.end() || eq + 1 == kv.size())
-      throw world::InputError("--topic", 0, kv, "expected scan=NAME, odom=NAME or reference=NAME");
-    out.push_back(role->second + "=\"" + kv.substr(eq + 1) + "\"");
+      throw world::InputError("--topic", 0, kv, "expected scan=NAME, odom=NAME, reference=NAME or camera=NAME");
+    const std::string quoted = "\"" + kv.substr(eq + 1) + "\"";
+    if (role->first == "camera") cameras += (cameras.empty() ? "" : ", ") + quoted;
+    else out.push_back(role->second + "=" + quoted);
   }
+  if (!cameras.empty()) out.push_back("camera_topics=[" + cameras + "]");
   return out;
 }
 
@@ -124,7 +129,7 @@ int run_replay_command(const ReplayCommandOptions& given) {
   if (log_path.filename().empty()) log_path = log_path.parent_path();  // a bag folder given as "run/"
   request.name = log_path.stem().string();
   request.seed = o.seed.value_or(1);
-  request.source = scenarios::make_log_source(o.log, o.map, options_node(o.log_options), o.calibration);
+  request.source = scenarios::make_log_source(o.log, o.map, options_node(o.log_options), o.calibration, o.marker);
   request.localizer = &localizer;
   // --init replaces the localizer file's init block (a command-line choice
   // wins, as --set does); without either the filter starts global.
@@ -182,8 +187,8 @@ Command replay_command() {
   c.option("--log", o->log, "CARMEN log, ROS 1 bag (.bag), or ROS 2 bag (.mcap, .db3, a folder with metadata.yaml)");
   c.flag("--list", o->list, "Print the bag's topics, types, counts and rates (as ros2 bag info) and stop");
   c.option("--topic", o->topics,
-           "A bag's topic of a role, role=NAME: scan, odom, reference (needed when a ROS 2 bag has several of a type; "
-           "repeatable)");
+           "A bag's topic of a role, role=NAME: scan, odom, reference (needed when a ROS 2 bag has several of a type), "
+           "camera (an image topic; repeatable; default: every one) (repeatable)");
   c.option("--map", o->map, "map_server map YAML (required but with --list)");
   c.option("--localizer", o->localizer, "YAML with the keys of one scenario localizer");
   c.option("--init", o->init,
@@ -199,8 +204,10 @@ Command replay_command() {
            "every player: odometry_faults={sign_flips: {count: 20, duration: [1, 7]}}, drawn from --seed)");
   c.option("--snapshot-interval", o->snapshot_interval, "Seconds of log time between snapshots");
   c.option("--calibration", o->calibration,
-           "Calibration file (dsmcl calibrate) of the cameras of the log's CAMDET / CAMNODET lines, for a localizer "
-           "with camera_detections");
+           "Calibration file (dsmcl calibrate) of the cameras of the log's CAMDET / CAMNODET lines or a bag's image "
+           "topics, for a localizer with camera_detections");
+  c.option("--marker", o->marker,
+           "Marker detector file (dsmcl run --write-marker) that finds the robot in a bag's camera images");
   c.flag("--overwrite", o->overwrite, "Replace an existing run folder");
   c.flag("--quiet", o->quiet, "No progress line");
   return c;

@@ -11,8 +11,10 @@
 #include <sstream>
 #include <sys/resource.h>
 
+#include "cameras/camera_pipeline.h"
 #include "commands.h"
 #include "interrupt.h"
+#include "scenarios/camera_wiring.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "world/input_error.h"
@@ -88,6 +90,19 @@ std::size_t count_frames(const std::string& frames_dir) {
   return n;
 }
 
+// The run's marker detector, trained as the run trains it (the same
+// rendered frames and seed, so the same table), for dsmcl replay --marker.
+void write_marker(const scenarios::Scenario& s, const std::string& path, bool overwrite) {
+  if (s.log) throw world::InputError("--write-marker", 0, path, "goes with a simulated scenario, not a log source");
+  if (std::filesystem::is_directory(path)) throw world::InputError(path, 0, "", "expected a file to write, found a folder");
+  if (std::filesystem::exists(path) && !overwrite)
+    throw world::InputError(path, 0, "", "file exists (use --overwrite or another name)");
+  const cameras::CameraPipeline pipeline(scenarios::camera_setup(s));
+  if (!pipeline.detector())
+    throw world::InputError("--write-marker", 0, path, "a scenario with a rendered camera (detector: rendered)");
+  pipeline.detector()->save(path);
+}
+
 }  // namespace
 
 int run_run_command(const RunCommandOptions& o) {
@@ -99,6 +114,7 @@ int run_run_command(const RunCommandOptions& o) {
   ro.progress = !o.quiet;
   ro.record_log = o.record_log;
   ro.profile_in_summary = o.profile;
+  if (!o.write_marker.empty()) write_marker(s, o.write_marker, o.overwrite);
   if (s.log)
     std::printf("dsmcl run: %s (seed %llu, the log %s, %zu localizers) -> %s\n", s.name.c_str(),
                 static_cast<unsigned long long>(s.seed), s.log->log.c_str(), s.localizers.size(), ro.out_dir.c_str());
@@ -159,6 +175,8 @@ Command run_command() {
   c.option("--seed", o->seed, "Replace the scenario's seed");
   c.option("--set", o->sets, "Override a scenario key: key.path=value (repeatable)");
   c.option("--calibration", o->calibration, "Calibration file (dsmcl calibrate) for every camera");
+  c.option("--write-marker", o->write_marker,
+           "Also write the cameras' marker detector (for dsmcl replay --marker on the run's images)");
   c.option("--record-log", o->record_log, "Also write the run as a CARMEN log (odometry, scans, reference poses, CAMDET/CAMNODET)");
   c.flag("--overwrite", o->overwrite, "Replace an existing run folder");
   c.flag("--frames", o->frames, "Write camera frames to frames/");

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "cameras/marker_detector.h"
 #include "scenarios/scenario.h"
 #include "world/input_error.h"
 #include "world/input_file.h"
@@ -14,7 +15,7 @@ namespace {
 
 bool is_bag(const std::string& path) { return fs::path(path).extension() == ".bag"; }
 
-// ROS 1 or ROS 2: neither has camera lines.
+// ROS 1 or ROS 2: cameras come as images, not CAMDET lines.
 bool is_any_bag(const std::string& path) { return is_bag(path) || sim::Ros2Bag::is_ros2_bag(path); }
 
 // The filter starts at the first measurement and applies all odometry from
@@ -36,29 +37,14 @@ std::optional<world::Pose2> first_reference_pose(const std::vector<world::Measur
   return std::nullopt;
 }
 
-// The player of either kind, its faults drawn from the run's seed, with
-// the counters both kinds keep.
-template <class Player, class Options>
-OpenedLog open_with(const std::string& log, Options options, std::uint64_t seed,
-                    std::map<std::string, double> (*counters_of)(const Player&)) {
-  options.odometry_faults_seed = seed;  // injected faults are drawn from the run's seed
-  auto player = std::make_unique<Player>(log, options);
-  OpenedLog out;
-  out.stream = &player->measurements();
-  out.counters = counters_of(*player);
-  if (options.odometry_faults.any()) {
-    out.counters["log_odometry_faulty"] = static_cast<double>(player->stats().odometry_faulty);
-    out.counters["log_odometry_dropped"] = static_cast<double>(player->stats().odometry_dropped);
-  }
-  out.source = std::move(player);
-  return out;
-}
-
 template <class Player>
 std::map<std::string, double> bag_counters(const Player& p) {
-  return {{"log_reordered_measurements", static_cast<double>(p.stats().reordered)},
-          {"log_record_time_steps_back", static_cast<double>(p.stats().record_time_steps_back)},
-          {"log_odometry_interpolated", static_cast<double>(p.stats().odometry_interpolated)}};
+  std::map<std::string, double> out = {
+      {"log_reordered_measurements", static_cast<double>(p.stats().reordered)},
+      {"log_record_time_steps_back", static_cast<double>(p.stats().record_time_steps_back)},
+      {"log_odometry_interpolated", static_cast<double>(p.stats().odometry_interpolated)}};
+  if (p.stats().images > 0) out["log_camera_frames"] = static_cast<double>(p.stats().images);
+  return out;
 }
 
 std::map<std::string, double> carmen_counters(const sim::CarmenLogPlayer& p) {
@@ -68,25 +54,95 @@ std::map<std::string, double> carmen_counters(const sim::CarmenLogPlayer& p) {
           {"log_camera_lines", static_cast<double>(p.stats().camera_lines)}};
 }
 
-OpenedLog open_player(const LogSourceSpec& spec, std::uint64_t seed) {
-  if (const auto* bag = std::get_if<sim::RosBagOptions>(&spec.player))
-    return open_with<sim::RosBagPlayer>(spec.log, *bag, seed, bag_counters<sim::RosBagPlayer>);
-  if (const auto* bag = std::get_if<sim::Ros2BagOptions>(&spec.player))
-    return open_with<sim::Ros2BagPlayer>(spec.log, *bag, seed, bag_counters<sim::Ros2BagPlayer>);
-  return open_with<sim::CarmenLogPlayer>(spec.log, std::get<sim::CarmenLogOptions>(spec.player), seed,
-                                         carmen_counters);
+// A bag player's stream with, after each camera frame, what the marker
+// detector found in it: the log's MarkerFinding (camera_wiring.h), with a
+// detector of its own (a bag's cameras render nothing to train one on).
+class DetectedFrames : public sim::MeasurementSource {
+ public:
+  DetectedFrames(std::unique_ptr<sim::MeasurementSource> player, cameras::MarkerDetector detector)
+      : player_(std::move(player)), detector_(std::move(detector)) {}
+  std::optional<world::Measurement> next() override {
+    if (unexamined_) {
+      const world::CameraFrame frame = std::move(*unexamined_);
+      unexamined_.reset();
+      return world::MarkerObservation{frame.stamp, frame.camera_id, detector_.detect(frame.image)};
+    }
+    std::optional<world::Measurement> m = player_->next();
+    if (m)
+      if (const auto* frame = std::get_if<world::CameraFrame>(&*m)) unexamined_ = *frame;
+    return m;
+  }
+  std::string description() const override { return player_->description(); }
+
+ private:
+  std::unique_ptr<sim::MeasurementSource> player_;
+  cameras::MarkerDetector detector_;
+  std::optional<world::CameraFrame> unexamined_;  // the frame just handed on (its pixels shared), examined next
+};
+
+// Either bag player, its faults drawn from the run's seed, its frames
+// through the marker file's detector.
+template <class Player, class Options>
+PlayedLog play_bag(const LogSourceSpec& spec, Options options, std::uint64_t seed, bool need_marker) {
+  options.odometry_faults_seed = seed;  // injected faults are drawn from the run's seed
+  auto player = std::make_unique<Player>(spec.log, options);
+  PlayedLog out;
+  out.stream = &player->measurements();
+  out.counters = bag_counters(*player);
+  if (options.odometry_faults.any()) {
+    out.counters["log_odometry_faulty"] = static_cast<double>(player->stats().odometry_faulty);
+    out.counters["log_odometry_dropped"] = static_cast<double>(player->stats().odometry_dropped);
+  }
+  for (const sim::BagCamera& c : player->cameras()) out.image_sizes[c.id] = {c.width, c.height};
+  out.camera_messages = player->stats().images;
+  if (player->cameras().empty()) {
+    out.source = std::move(player);
+  } else if (spec.marker.empty()) {
+    if (need_marker)
+      throw world::InputError(spec.log, 0, player->cameras().front().topic,
+                              "camera images to find the robot in need --marker FILE (a marker detector: dsmcl run "
+                              "--write-marker)");
+    player->set_decode_images(false);
+    out.source = std::move(player);
+  } else {
+    out.source = std::make_unique<DetectedFrames>(std::move(player), cameras::MarkerDetector::load(spec.marker));
+  }
+  return out;
 }
 
 }  // namespace
 
+PlayedLog play_log(const LogSourceSpec& spec, std::uint64_t seed, bool need_marker) {
+  if (const auto* bag = std::get_if<sim::RosBagOptions>(&spec.player))
+    return play_bag<sim::RosBagPlayer>(spec, *bag, seed, need_marker);
+  if (const auto* bag = std::get_if<sim::Ros2BagOptions>(&spec.player))
+    return play_bag<sim::Ros2BagPlayer>(spec, *bag, seed, need_marker);
+  sim::CarmenLogOptions options = std::get<sim::CarmenLogOptions>(spec.player);
+  options.odometry_faults_seed = seed;
+  auto player = std::make_unique<sim::CarmenLogPlayer>(spec.log, options);
+  PlayedLog out;
+  out.stream = &player->measurements();
+  out.counters = carmen_counters(*player);
+  if (options.odometry_faults.any()) {
+    out.counters["log_odometry_faulty"] = static_cast<double>(player->stats().odometry_faulty);
+    out.counters["log_odometry_dropped"] = static_cast<double>(player->stats().odometry_dropped);
+  }
+  out.camera_messages = player->stats().camera_lines;
+  out.source = std::move(player);
+  return out;
+}
+
+
 LogSourceSpec make_log_source(const std::string& log, const std::string& map, const world::YamlNode& options,
-                              const std::string& calibration) {
+                              const std::string& calibration, const std::string& marker) {
   LogSourceSpec spec;
   spec.log = log;
   spec.map = map;
   spec.calibration = calibration;
-  if (is_any_bag(log) && !calibration.empty())
-    throw world::InputError(calibration, 0, "", "camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
+  spec.marker = marker;
+  if (!marker.empty() && !is_any_bag(log))
+    throw world::InputError(marker, 0, "", "a marker detector finds the robot in a bag's camera images; a CARMEN log has "
+                                           "none (its CAMDET lines are detections already)");
   if (is_bag(log)) {
     spec.player = sim::load_ros_bag_options(options);
   } else if (sim::Ros2Bag::is_ros2_bag(log)) {
@@ -99,7 +155,7 @@ LogSourceSpec make_log_source(const std::string& log, const std::string& map, co
 
 LogSourceSpec parse_log_source(const world::YamlNode& node) {
   node.expect_map();
-  node.allow_only({"log", "map", "options", "calibration"});
+  node.allow_only({"log", "map", "options", "calibration", "marker"});
   const world::YamlNode log = node["log"], map = node["map"];
   // Checked here, so the error names this file's line and key.
   const std::string log_path = log.resolve_path(log.as_string());
@@ -112,11 +168,12 @@ LogSourceSpec parse_log_source(const world::YamlNode& node) {
   }
   const std::string calibration =
       node.has("calibration") ? node["calibration"].resolve_path(node["calibration"].as_string()) : "";
-  if (!calibration.empty() && is_any_bag(log_path))
-    node["calibration"].fail("camera lines come from CARMEN logs (CAMDET / CAMNODET); a bag has none");
+  const std::string marker = node.has("marker") ? node["marker"].resolve_path(node["marker"].as_string()) : "";
+  if (!marker.empty() && !is_any_bag(log_path))
+    node["marker"].fail("a marker detector finds the robot in a bag's camera images; a CARMEN log has none");
   const world::YamlNode options =
       node.has("options") ? node["options"] : world::YamlNode::load_string("{}", node.file());
-  return make_log_source(log_path, map.resolve_path(map.as_string()), options, calibration);
+  return make_log_source(log_path, map.resolve_path(map.as_string()), options, calibration, marker);
 }
 
 OpenedLog open_log(Scenario& s) {
@@ -130,17 +187,26 @@ OpenedLog open_log(Scenario& s) {
                               "the cameras of the log's CAMDET lines");
   OpenedLog out;
   if (!spec.calibration.empty()) out.calibration = cameras::load_calibration_file(spec.calibration);
-  OpenedLog played = open_player(spec, s.seed);
+  PlayedLog played = play_log(spec, s.seed, out.calibration.has_value());
   out.source = std::move(played.source);
   out.stream = played.stream;
   out.counters = std::move(played.counters);
   const std::vector<world::Measurement>& stream = *out.stream;
   if (stream.empty()) throw world::InputError(spec.log, 0, "", "the log holds no measurements");
-  if (out.calibration)
+  if (out.calibration && is_any_bag(spec.log) && played.image_sizes.empty())
+    throw world::InputError(spec.calibration, 0, "",
+                            "a calibration file is for the cameras of a log: the bag has no image topics "
+                            "(sensor_msgs/Image, CompressedImage)");
+  if (out.calibration) {
     for (const auto& m : stream)
       if (const auto* seen = std::get_if<world::MarkerObservation>(&m); seen && !out.calibration->find(seen->camera_id))
         throw world::InputError(spec.calibration, 0, seen->camera_id,
                                 "the log has camera lines of this camera, which the calibration file does not name");
+    for (const auto& [id, size] : played.image_sizes)
+      if (!out.calibration->find(id))
+        throw world::InputError(spec.calibration, 0, id,
+                                "the bag has camera images of this camera, which the calibration file does not name");
+  }
   for (auto& l : s.localizers) {
     if (l.init.mode != InitSpec::Mode::kFirstReference) continue;
     const std::optional<world::Pose2> first = first_reference_pose(stream);

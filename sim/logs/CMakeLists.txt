@@ -1,7 +1,8 @@
 # sim_logs: the real-log players (CARMEN text logs, ROS 1 and ROS 2 bags), a library of
 # their own beside the simulator: they implement the same MeasurementSource
 # (sim_source) and link world and the decompressors only, no Box2D, no
-# OSMesa, no cameras/ (check: the link line of sim_logs_tests).
+# OSMesa, no cameras/ (check: the link line of sim_logs_tests); the bags'
+# compressed camera images decode through world's image codecs module.
 # Headers: sim/logs/include/sim/logs/*.h, used as "sim/logs/carmen_log.h".
 find_package(BZip2 REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
@@ -18,6 +19,7 @@ add_library(sim_logs
   decompress.cpp
   ros_bag.cpp
   ros_messages.cpp
+  image_messages.cpp
   bag_stream.cpp
   ros_bag_player.cpp
   mcap_reader.cpp

@@ -34,9 +34,18 @@ world::LaserScan to_world_scan(const RosLaserScan& s) {
   return out;
 }
 
+bool is_image_type(const std::string& type) {
+  return is_ros_type(type, "sensor_msgs", "Image") || is_ros_type(type, "sensor_msgs", "CompressedImage");
+}
+
+bool is_camera_info_type(const std::string& type) { return is_ros_type(type, "sensor_msgs", "CameraInfo"); }
+
 // Odometry sorts before a scan with the same stamp (the filter moves, then
-// weighs: the paper's Table 1).
-int rank(const world::Measurement& m) { return std::holds_alternative<world::LaserScan>(m) ? 1 : 0; }
+// weighs: the paper's Table 1), camera frames after it (as the simulator
+// sends them).
+int rank(const world::Measurement& m) {
+  return std::holds_alternative<world::LaserScan>(m) ? 1 : std::holds_alternative<world::CameraFrame>(m) ? 2 : 0;
+}
 
 // The stamp-ordered stream with, before each scan that falls strictly
 // between two odometry readings, a reading interpolated at its stamp: the
@@ -86,14 +95,66 @@ std::string pick_topic(const std::vector<BagMessageRef>& messages, const std::st
                               " (" + list + "): choose one with --topic " + role + "=NAME");
 }
 
+// The camera topics: those the option names (each must hold images), or
+// every Image and CompressedImage topic; each with its camera id (two topics
+// of one camera: an error) and its camera's first CameraInfo, if any.
+std::vector<BagCamera> pick_cameras(const std::vector<BagMessageRef>& messages, const std::vector<std::string>& named,
+                                    MessageEncoding e, const std::string& path) {
+  std::vector<BagCamera> out;
+  const auto add = [&](const std::string& topic, const std::string& type) {
+    for (const BagCamera& c : out)
+      if (c.topic == topic) return;
+    BagCamera c;
+    c.id = camera_id_of_topic(topic);
+    c.topic = topic;
+    c.type = type;
+    for (const BagCamera& other : out)
+      if (other.id == c.id)
+        throw world::InputError(path, 0, topic,
+                                "expected one image topic per camera, " + other.topic + " and " + topic +
+                                    " are both camera " + c.id + ": choose one with --topic camera=NAME");
+    out.push_back(c);
+  };
+  if (!named.empty()) {
+    for (const std::string& topic : named) {
+      const auto m = std::find_if(messages.begin(), messages.end(), [&](const BagMessageRef& r) { return *r.topic == topic; });
+      if (m == messages.end())
+        throw world::InputError(path, 0, topic, "a camera topic with messages (camera_topics), the bag has none on it");
+      if (!is_image_type(*m->type))
+        throw world::InputError(path, 0, topic, "a sensor_msgs/Image or CompressedImage topic (camera_topics), got " + *m->type);
+      add(topic, *m->type);
+    }
+  } else {
+    for (const BagMessageRef& m : messages)
+      if (is_image_type(*m.type)) add(*m.topic, *m.type);
+  }
+  std::size_t index = 0;
+  for (const BagMessageRef& m : messages) {
+    const std::size_t this_index = index++;
+    if (!is_camera_info_type(*m.type)) continue;
+    const std::string id = camera_id_of_topic(*m.topic);
+    for (BagCamera& c : out)
+      if (c.id == id && !c.info) {
+        c.info = decode_camera_info(*m.data, path, "message " + std::to_string(this_index) + " on " + *m.topic, e);
+        if (c.info->width == 0 || c.info->height == 0)
+          throw world::InputError(path, 0, "message " + std::to_string(this_index) + " on " + *m.topic,
+                                  "expected a CameraInfo with the image's width and height, got " +
+                                      std::to_string(c.info->width) + "x" + std::to_string(c.info->height));
+      }
+  }
+  return out;
+}
+
 // Scans, odometry (a topic's or tf's), reference poses, in the bag's order;
 // `scan_frame` gets the scans' frame.
 class Decoder {
  public:
   Decoder(const std::string& path, MessageEncoding encoding, BagStream& out) : path_(path), e_(encoding), out_(out) {}
 
+  // frames: in_order's camera frames, in that order.
   std::vector<world::Measurement> decode(const std::vector<BagMessageRef>& messages, const std::string& odom_frame,
-                                         const std::string& base_frame, std::string& scan_frame) {
+                                         const std::string& base_frame, std::string& scan_frame,
+                                         std::vector<BagFrame>& frames) {
     std::vector<world::Measurement> in_order;
     double last_record_time = -1.0;
     std::size_t index = 0;
@@ -127,12 +188,55 @@ class Decoder {
         const RosPoseStamped p = decode_pose_stamped(*m.data, path_, where, covariance, e_);
         in_order.push_back(world::GroundTruth{p.header.stamp, planar_pose(p.position, p.orientation)});
         ++st.reference_poses;
+      } else if (BagCamera* camera = camera_of(topic)) {
+        in_order.push_back(frame(m, *camera, where, frames));
+        ++st.images;
       }
     }
     return in_order;
   }
 
  private:
+  BagCamera* camera_of(const std::string& topic) {
+    for (BagCamera& c : out_.cameras)
+      if (c.topic == topic) return &c;
+    return nullptr;
+  }
+
+  // The frame, its pixels checked now (they are decoded again when the
+  // player hands the frame on, so a bad image stops the replay before it
+  // starts), its size against the camera's CameraInfo and earlier frames.
+  world::CameraFrame frame(const BagMessageRef& m, BagCamera& camera, const std::string& where,
+                           std::vector<BagFrame>& frames) const {
+    const bool compressed = is_ros_type(*m.type, "sensor_msgs", "CompressedImage");
+    BagFrame f{m.data, compressed, where};
+    double stamp = 0.0;
+    int width = 0, height = 0;
+    if (compressed) {
+      const RosCompressedImage c = decode_compressed_image(*m.data, path_, where, e_);
+      const cv::Mat pixels = compressed_to_bgr(c, path_, where);
+      stamp = c.header.stamp, width = pixels.cols, height = pixels.rows;
+    } else {
+      const RosImage image = decode_image(*m.data, path_, where, e_);
+      check_image(image, path_, where);
+      stamp = image.header.stamp, width = static_cast<int>(image.width), height = static_cast<int>(image.height);
+    }
+    const auto size = [](int w, int h) { return std::to_string(w) + "x" + std::to_string(h); };
+    if (camera.info && (static_cast<int>(camera.info->width) != width || static_cast<int>(camera.info->height) != height))
+      throw world::InputError(path_, 0, where,
+                              "expected the image size its CameraInfo gives, " +
+                                  size(static_cast<int>(camera.info->width), static_cast<int>(camera.info->height)) +
+                                  ", got " + size(width, height));
+    if (camera.frames > 0 && (camera.width != width || camera.height != height))
+      throw world::InputError(path_, 0, where,
+                              "expected every frame of camera " + camera.id + " the size of its first, " +
+                                  size(camera.width, camera.height) + ", got " + size(width, height));
+    camera.width = width, camera.height = height;
+    ++camera.frames;
+    frames.push_back(std::move(f));
+    return world::CameraFrame{stamp, camera.id, cv::Mat()};
+  }
+
   void expect_type(const BagMessageRef& m, const char* package, const char* name) const {
     if (!is_ros_type(*m.type, package, name))
       throw world::InputError(path_, 0, *m.topic, std::string("a ") + package + "/" + name + " topic, got " + *m.type);
@@ -165,21 +269,24 @@ void check_stamps(const std::vector<world::Measurement>& in_order, const std::st
   constexpr double kMaxStepBackS = 10.0;
   constexpr std::size_t kMaxScansAtOneStamp = 10;
   double newest = -1.0;
-  std::size_t scans_so_far = 0, poses_so_far = 0;
+  std::size_t scans_so_far = 0, poses_so_far = 0, frames_so_far = 0;
   double stalled_stamp = -1.0;
   std::size_t stalled_first = 0;  // the first scan (counted from 1) at stalled_stamp
   for (const world::Measurement& m : in_order) {
     const bool is_scan = std::holds_alternative<world::LaserScan>(m);
     const bool is_pose = std::holds_alternative<world::GroundTruth>(m);
+    const bool is_frame = std::holds_alternative<world::CameraFrame>(m);
     // The message named below is the n-th of its kind, counted from 1.
-    const std::size_t nth = is_scan ? ++scans_so_far : is_pose ? ++poses_so_far : ++st.odometry;
+    const std::size_t nth =
+        is_scan ? ++scans_so_far : is_pose ? ++poses_so_far : is_frame ? ++frames_so_far : ++st.odometry;
     const double t = world::stamp_of(m);
     if (t < newest - kMaxStepBackS) {
       char what[240];
       std::snprintf(what, sizeof what,
                     "expected header stamps in time order: %s %zu (in file order) is stamped %.1f s before one "
                     "earlier in the file (at most %.0f s is sorted out)",
-                    is_scan ? "scan" : is_pose ? "reference pose" : "odometry reading", nth, newest - t, kMaxStepBackS);
+                    is_scan ? "scan" : is_pose ? "reference pose" : is_frame ? "camera frame" : "odometry reading", nth,
+                    newest - t, kMaxStepBackS);
       throw world::InputError(path, 0, "", what);
     }
     if (is_scan && t != stalled_stamp) {
@@ -199,6 +306,11 @@ void check_stamps(const std::vector<world::Measurement>& in_order, const std::st
 }
 
 }  // namespace
+
+cv::Mat frame_pixels(const BagFrame& f, MessageEncoding encoding, const std::string& path) {
+  if (f.compressed) return compressed_to_bgr(decode_compressed_image(*f.data, path, f.where, encoding), path, f.where);
+  return image_to_bgr(decode_image(*f.data, path, f.where, encoding), path, f.where);
+}
 
 bool is_ros_type(const std::string& type, const std::string& package, const std::string& name) {
   return type == package + "/" + name || type == package + "/msg/" + name;
@@ -238,8 +350,11 @@ BagStream build_bag_stream(const std::vector<BagMessageRef>& messages, MessageEn
                                    "reference_topic", path);
   const std::string odom = strip_frame_slash(o.odom_frame), base = strip_frame_slash(o.base_frame);
   // 1. Messages to measurements, in the bag's order.
+  out.cameras = pick_cameras(messages, o.camera_topics, encoding, path);
   std::string scan_frame;
-  std::vector<world::Measurement> in_order = Decoder(path, encoding, out).decode(messages, odom, base, scan_frame);
+  std::vector<BagFrame> frames;
+  std::vector<world::Measurement> in_order =
+      Decoder(path, encoding, out).decode(messages, odom, base, scan_frame, frames);
   if (out.stats.scans == 0)
     throw world::InputError(path, 0, out.scan_topic, "sensor_msgs/LaserScan messages on this topic, found none");
   // 2. The laser offset.
@@ -255,10 +370,29 @@ BagStream build_bag_stream(const std::vector<BagMessageRef>& messages, MessageEn
                             odometry_from_topic ? "nav_msgs/Odometry messages, found none"
                                                 : "transforms " + odom + " -> " + base + ", found none");
   // Time order by header stamps; the bag's order breaks ties (README "Time").
-  std::stable_sort(in_order.begin(), in_order.end(), [](const auto& a, const auto& b) {
-    const double ta = world::stamp_of(a), tb = world::stamp_of(b);
-    return ta < tb || (ta == tb && rank(a) < rank(b));
-  });
+  // The frames' pixels follow their frames: the k-th frame of the sorted
+  // stream is the one at frame_of[k].
+  std::vector<std::size_t> frame_of;
+  {
+    std::vector<std::pair<world::Measurement, std::size_t>> keyed;
+    keyed.reserve(in_order.size());
+    std::size_t k = 0;
+    for (world::Measurement& m : in_order) {
+      const bool is_frame = std::holds_alternative<world::CameraFrame>(m);
+      keyed.emplace_back(std::move(m), is_frame ? k++ : 0);
+    }
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+      const double ta = world::stamp_of(a.first), tb = world::stamp_of(b.first);
+      return ta < tb || (ta == tb && rank(a.first) < rank(b.first));
+    });
+    in_order.clear();
+    for (auto& [m, index] : keyed) {
+      if (std::holds_alternative<world::CameraFrame>(m)) frame_of.push_back(index);
+      in_order.push_back(std::move(m));
+    }
+  }
+  out.frames.reserve(frames.size());
+  for (std::size_t index : frame_of) out.frames.push_back(frames[index]);
   out.stream = o.interpolate_odometry ? with_odometry_at_scans(in_order, out.stats.odometry_interpolated)
                                       : std::move(in_order);
   const OdometryFaultInjector faults = apply_odometry_faults(out.stream, o.odometry_faults, o.odometry_faults_seed);

@@ -6,10 +6,12 @@
 // mounting from tf, reference poses, header stamps sorted, odometry at the
 // scan stamps, injected faults.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/logs/ros_bag_player.h"
+#include "sim/logs/bag_cameras.h"
 #include "sim/logs/ros_messages.h"
 
 namespace sim {
@@ -22,7 +24,10 @@ struct BagMessageRef {
 };
 
 struct BagStream {
+  // Camera frames without pixels (an empty image): frames[k] holds the k-th one's.
   std::vector<world::Measurement> stream;
+  std::vector<BagFrame> frames;
+  std::vector<BagCamera> cameras;
   RosBagStats stats;
   world::Pose2 laser_offset;
   std::string scan_topic, odometry_topic, reference_topic;  // as used; empty: none

@@ -81,6 +81,14 @@ class Ros1Cursor : public CursorBase {
     need(8 * n, "fixed-size fields");
     pos_ += 8 * n;
   }
+  // uint8[]: a length, then the bytes.
+  std::string bytes() { return text(); }
+  std::vector<double> doubles() {
+    const std::uint32_t n = length(8);
+    std::vector<double> v(n);
+    for (double& d : v) d = scalar<double>();
+    return v;
+  }
   RosHeader header() {
     RosHeader h;
     h.seq = scalar<std::uint32_t>();
@@ -141,6 +149,19 @@ class CdrCursor : public CursorBase {
     for (float& f : v) f = scalar<float>();
     return v;
   }
+  std::vector<double> doubles() {
+    const std::uint32_t n = length(8);
+    std::vector<double> v(n);
+    for (double& d : v) d = scalar<double>();
+    return v;
+  }
+  // uint8[] (sequence<uint8>): a length, then the bytes, no NUL, no alignment.
+  std::string bytes() {
+    const std::uint32_t n = length();
+    std::string s(data_.data() + pos_, n);
+    pos_ += n;
+    return s;
+  }
   void skip_doubles(std::size_t n) {
     align(8);
     need(8 * n, "fixed-size fields");
@@ -172,5 +193,17 @@ class CdrCursor : public CursorBase {
   }
   bool big_endian_ = false;
 };
+
+// One layout, read with the cursor of the encoding.
+template <class Layout>
+auto read_as(MessageEncoding encoding, const std::string& data, const std::string& file, const std::string& where,
+             Layout layout) {
+  if (encoding == MessageEncoding::kCdr) {
+    CdrCursor c(data, file, where);
+    return layout(c);
+  }
+  Ros1Cursor c(data, file, where);
+  return layout(c);
+}
 
 }  // namespace sim

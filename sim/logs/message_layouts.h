@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "sim/logs/image_messages.h"
 #include "sim/logs/ros_messages.h"
 
 namespace sim {
@@ -81,6 +82,50 @@ RosPoseStamped read_pose_stamped(C& c, bool with_covariance) {
   if (with_covariance) c.skip_doubles(36);
   c.expect_end();
   return p;
+}
+
+// sensor_msgs/Image
+template <class C>
+RosImage read_image(C& c) {
+  RosImage m;
+  m.header = c.header();
+  m.height = c.template scalar<std::uint32_t>();
+  m.width = c.template scalar<std::uint32_t>();
+  m.encoding = c.text();
+  m.is_bigendian = c.template scalar<std::uint8_t>();
+  m.step = c.template scalar<std::uint32_t>();
+  m.data = c.bytes();
+  c.expect_end();
+  return m;
+}
+
+// sensor_msgs/CompressedImage
+template <class C>
+RosCompressedImage read_compressed_image(C& c) {
+  RosCompressedImage m;
+  m.header = c.header();
+  m.format = c.text();
+  m.data = c.bytes();
+  c.expect_end();
+  return m;
+}
+
+// sensor_msgs/CameraInfo (R, P, binning and the region of interest read past)
+template <class C>
+RosCameraInfo read_camera_info(C& c) {
+  RosCameraInfo m;
+  m.header = c.header();
+  m.height = c.template scalar<std::uint32_t>();
+  m.width = c.template scalar<std::uint32_t>();
+  m.distortion_model = c.text();
+  m.d = c.doubles();
+  for (double& v : m.k) v = c.template scalar<double>();
+  c.skip_doubles(9);   // r
+  c.skip_doubles(12);  // p
+  for (int i = 0; i < 6; ++i) c.template scalar<std::uint32_t>();  // binning x, y; roi x, y, height, width
+  c.template scalar<std::uint8_t>();                                // roi do_rectify
+  c.expect_end();
+  return m;
 }
 
 }  // namespace sim

@@ -12,13 +12,15 @@ namespace {
 bool decoded_type(const std::string& type) {
   return is_ros_type(type, "sensor_msgs", "LaserScan") || is_ros_type(type, "nav_msgs", "Odometry") ||
          is_ros_type(type, "tf2_msgs", "TFMessage") || is_ros_type(type, "geometry_msgs", "PoseStamped") ||
-         is_ros_type(type, "geometry_msgs", "PoseWithCovarianceStamped");
+         is_ros_type(type, "geometry_msgs", "PoseWithCovarianceStamped") || is_ros_type(type, "sensor_msgs", "Image") ||
+         is_ros_type(type, "sensor_msgs", "CompressedImage") || is_ros_type(type, "sensor_msgs", "CameraInfo");
 }
 
 }  // namespace
 
 Ros2BagPlayer::Ros2BagPlayer(const std::string& path, const Ros2BagOptions& o) : path_(path) {
-  const Ros2Bag bag = Ros2Bag::open(path);
+  bag_ = std::make_unique<Ros2Bag>(Ros2Bag::open(path));
+  const Ros2Bag& bag = *bag_;
   for (const Ros2Topic& t : bag.topics())
     if (decoded_type(t.type) && t.serialization_format != "cdr")
       throw world::InputError(path, 0, t.name, "expected CDR messages (serialization format cdr), got '" +
@@ -37,11 +39,13 @@ Ros2BagPlayer::Ros2BagPlayer(const std::string& path, const Ros2BagOptions& o) :
   odometry_topic_ = s.odometry_topic;
   reference_topic_ = s.reference_topic;
   stream_ = std::move(s.stream);
+  frames_ = BagFrames(std::move(s.frames), std::move(s.cameras), MessageEncoding::kCdr, path);
 }
 
 std::optional<world::Measurement> Ros2BagPlayer::next() {
-  if (cursor_ >= stream_.size()) return std::nullopt;
-  return stream_[cursor_++];
+  while (cursor_ < stream_.size())
+    if (auto m = frames_.hand_on(stream_[cursor_++])) return m;
+  return std::nullopt;
 }
 
 std::string Ros2BagPlayer::description() const {

@@ -8,7 +8,8 @@
 namespace sim {
 
 RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : path_(path), scan_topic_(o.scan_topic) {
-  const RosBag bag = RosBag::read_file(path);
+  bag_ = std::make_unique<RosBag>(RosBag::read_file(path));
+  const RosBag& bag = *bag_;
   std::vector<BagMessageRef> refs;
   refs.reserve(bag.messages().size());
   for (const RosBagMessage& m : bag.messages()) {
@@ -20,11 +21,13 @@ RosBagPlayer::RosBagPlayer(const std::string& path, const RosBagOptions& o) : pa
   stats_.chunks = bag.chunks();
   laser_offset_ = s.laser_offset;
   stream_ = std::move(s.stream);
+  frames_ = BagFrames(std::move(s.frames), std::move(s.cameras), MessageEncoding::kRos1, path);
 }
 
 std::optional<world::Measurement> RosBagPlayer::next() {
-  if (cursor_ >= stream_.size()) return std::nullopt;
-  return stream_[cursor_++];
+  while (cursor_ < stream_.size())
+    if (auto m = frames_.hand_on(stream_[cursor_++])) return m;
+  return std::nullopt;
 }
 
 std::string RosBagPlayer::description() const {
@@ -34,7 +37,7 @@ std::string RosBagPlayer::description() const {
 RosBagOptions load_ros_bag_options(const world::YamlNode& node, const RosBagOptions& defaults) {
   node.expect_map();
   node.allow_only({"scan_topic", "odometry", "odometry_topic", "reference_topic", "odom_frame", "base_frame",
-                   "interpolate_odometry", "odometry_faults"});
+                   "interpolate_odometry", "odometry_faults", "camera_topics"});
   RosBagOptions o = defaults;
   o.scan_topic = node.get_string("scan_topic", o.scan_topic);
   if (auto n = node.child("odometry")) {
@@ -50,6 +53,11 @@ RosBagOptions load_ros_bag_options(const world::YamlNode& node, const RosBagOpti
   o.base_frame = node.get_string("base_frame", o.base_frame);
   o.interpolate_odometry = node.get_bool("interpolate_odometry", o.interpolate_odometry);
   if (auto n = node.child("odometry_faults")) o.odometry_faults = parse_odometry_faults(*n);
+  if (auto n = node.child("camera_topics")) {
+    n->expect_sequence();
+    o.camera_topics.clear();
+    for (const world::YamlNode& t : n->elements()) o.camera_topics.push_back(t.as_string());
+  }
   return o;
 }
 

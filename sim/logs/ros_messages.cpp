@@ -6,21 +6,6 @@
 #include "message_layouts.h"
 
 namespace sim {
-namespace {
-
-// One layout, read with the cursor of the encoding.
-template <class Layout>
-auto read_as(MessageEncoding encoding, const std::string& data, const std::string& file, const std::string& where,
-             Layout layout) {
-  if (encoding == MessageEncoding::kCdr) {
-    CdrCursor c(data, file, where);
-    return layout(c);
-  }
-  Ros1Cursor c(data, file, where);
-  return layout(c);
-}
-
-}  // namespace
 
 RosLaserScan decode_laser_scan(const std::string& data, const std::string& file, const std::string& where,
                                MessageEncoding e) {

@@ -2,17 +2,22 @@
 
 #include <dlfcn.h>
 
+#include <cstdint>
 #include <stdexcept>
+
+#include "world/image_decoding.h"
 
 namespace world::image_codecs {
 namespace {
 
 using EncodeFn = bool (*)(const std::string&, const cv::Mat&, std::vector<unsigned char>&);
 using ReadFn = void (*)(const std::string&, cv::Mat&);
+using DecodeFn = void (*)(const unsigned char*, std::size_t, cv::Mat&);
 
 struct Module {
   EncodeFn encode = nullptr;
   ReadFn read_grayscale = nullptr;
+  DecodeFn decode_color = nullptr;
 };
 
 void* open_module() {
@@ -31,7 +36,8 @@ const Module& module() {
     Module loaded;
     loaded.encode = reinterpret_cast<EncodeFn>(dlsym(h, "dsmcl_image_encode"));
     loaded.read_grayscale = reinterpret_cast<ReadFn>(dlsym(h, "dsmcl_image_read_grayscale"));
-    if (!loaded.encode || !loaded.read_grayscale)
+    loaded.decode_color = reinterpret_cast<DecodeFn>(dlsym(h, "dsmcl_image_decode_color"));
+    if (!loaded.encode || !loaded.read_grayscale || !loaded.decode_color)
       throw std::runtime_error(std::string("the image codecs module lacks a function: ") + DSMCL_IMAGE_CODECS_MODULE);
     return loaded;
   }();
@@ -52,4 +58,17 @@ cv::Mat read_grayscale(const std::string& path) {
   return img;
 }
 
+cv::Mat decode_color(const std::string& bytes) {
+  cv::Mat img;
+  if (bytes.empty() || bytes.size() > static_cast<std::size_t>(INT32_MAX)) return img;
+  module().decode_color(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), img);
+  return img;
+}
+
 }  // namespace world::image_codecs
+
+namespace world {
+
+cv::Mat decode_color_image(const std::string& bytes) { return image_codecs::decode_color(bytes); }
+
+}  // namespace world

@@ -19,5 +19,7 @@ void load();
 bool encode(const std::string& ext, const cv::Mat& image, std::vector<unsigned char>& out);
 // cv::imread(path, cv::IMREAD_GRAYSCALE); empty when it cannot.
 cv::Mat read_grayscale(const std::string& path);
+// cv::imdecode(bytes, cv::IMREAD_COLOR); empty when they do not decode.
+cv::Mat decode_color(const std::string& bytes);
 
 }  // namespace world::image_codecs

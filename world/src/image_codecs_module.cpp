@@ -19,4 +19,14 @@ __attribute__((visibility("default"))) void dsmcl_image_read_grayscale(const std
   out = cv::imread(path, cv::IMREAD_GRAYSCALE);
 }
 
+// cv::imdecode(bytes, cv::IMREAD_COLOR); empty when the bytes do not decode.
+__attribute__((visibility("default"))) void dsmcl_image_decode_color(const unsigned char* data, std::size_t size,
+                                                                      cv::Mat& out) {
+  try {
+    out = cv::imdecode(cv::Mat(1, static_cast<int>(size), CV_8U, const_cast<unsigned char*>(data)), cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    out.release();
+  }
+}
+
 }  // extern "C"

@@ -85,6 +85,9 @@ class CameraPipeline {
   // What renders the rendered cameras' frames (null when none renders).
   std::shared_ptr<SceneRenderer> renderer() const { return renderer_; }
 
+  // The detector trained for the rendered cameras (null when none renders):
+  // what dsmcl run --write-marker saves for a replay of the run's images.
+  const MarkerDetector* detector() const { return detector_ ? &*detector_ : nullptr; }
   // The marker in a rendered camera's frame (pixels only); nothing when not found.
   std::optional<MarkerDetection> find_marker(const world::CameraFrame& frame) const;
   // Wall seconds its renderer spent rendering so far (training frames included).

@@ -35,17 +35,37 @@ struct LogSourceSpec {
   // The player's options (sim::load_carmen_log_options, load_ros_bag_options,
   // load_ros2_bag_options), the odometry faults' seed still to be set from the run's.
   std::variant<sim::CarmenLogOptions, sim::RosBagOptions, sim::Ros2BagOptions> player;
-  // The cameras of the log's CAMDET / CAMNODET lines (dsmcl calibrate); empty: none.
+  // The cameras of the log's CAMDET / CAMNODET lines or of a bag's image
+  // topics (dsmcl calibrate); empty: none.
   std::string calibration;
+  // The marker detector (cameras::MarkerDetector::save; dsmcl run
+  // --write-marker) that finds the robot in a bag's camera images; empty: none.
+  std::string marker;
 };
 
 // `source:` {log: FILE, map: FILE, options: {the player's keys}, calibration:
-// FILE}, paths relative to the file that holds them; strict (unknown keys,
+// FILE, marker: FILE}, paths relative to the file that holds them; strict (unknown keys,
 // a missing file, options of the other player are world::InputError).
 LogSourceSpec parse_log_source(const world::YamlNode& node);
 // The same from its parts (`dsmcl replay`): `options` the player's keys.
 LogSourceSpec make_log_source(const std::string& log, const std::string& map, const world::YamlNode& options,
-                              const std::string& calibration);
+                              const std::string& calibration, const std::string& marker = "");
+
+// A log's player as a source of camera observations: a CARMEN log's
+// CAMDET / CAMNODET lines as they are; a bag's camera frames each followed
+// by what `marker`'s detector found in it (a world::MarkerObservation, as
+// scenarios::MarkerFinding does for rendered frames). Without a marker
+// file a bag's frames are left out of the stream.
+struct PlayedLog {
+  std::unique_ptr<sim::MeasurementSource> source;
+  const std::vector<world::Measurement>* stream = nullptr;  // the player's (frames without pixels, no observations)
+  std::map<std::string, std::pair<int, int>> image_sizes;   // a bag's cameras: width, height (pixels)
+  std::size_t camera_messages = 0;                          // CAMDET / CAMNODET lines, or a bag's images
+  std::map<std::string, double> counters;                   // summary.json's log_* numbers
+};
+// Throws world::InputError for a bad log or marker file, and for a bag
+// with images but no marker file when `need_marker`.
+PlayedLog play_log(const LogSourceSpec& spec, std::uint64_t seed, bool need_marker);
 
 // The log opened for a run: its player (the whole log read and checked),
 // what the player had to mend, for summary.json, and the calibration file.

@@ -4,14 +4,17 @@
 // from CDR messages: sensor_msgs/msg/LaserScan, odometry from
 // nav_msgs/msg/Odometry or /tf (tf2_msgs/msg/TFMessage, odom -> base_link),
 // the laser's mounting from /tf or /tf_static, reference poses from
-// geometry_msgs/msg/PoseStamped or PoseWithCovarianceStamped. Topics are
+// geometry_msgs/msg/PoseStamped or PoseWithCovarianceStamped, camera frames
+// from sensor_msgs/msg/Image and CompressedImage (bag_cameras.h). Topics are
 // picked by type when the bag has one of each; the options name them
 // otherwise (dsmcl replay --topic scan=NAME).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/logs/bag_cameras.h"
 #include "sim/logs/ros2_bag.h"
 #include "sim/logs/ros_bag_player.h"
 
@@ -45,15 +48,25 @@ class Ros2BagPlayer : public MeasurementSource {
   const std::string& scan_topic() const { return scan_topic_; }
   const std::string& odometry_topic() const { return odometry_topic_; }
   const std::string& reference_topic() const { return reference_topic_; }
+  // Camera frames here without their pixels, which next() decodes.
   const std::vector<world::Measurement>& measurements() const { return stream_; }
-  void rewind() { cursor_ = 0; }
+  void rewind() {
+    cursor_ = 0;
+    frames_.rewind();
+  }
+  // The bag's cameras (its image topics).
+  const std::vector<BagCamera>& cameras() const { return frames_.cameras(); }
+  // Off: next() leaves the camera frames out (nothing would look at them).
+  void set_decode_images(bool on) { frames_.set_decode(on); }
 
  private:
   std::string path_, scan_topic_, odometry_topic_, reference_topic_;
+  std::unique_ptr<Ros2Bag> bag_;  // the frames' messages
   RosBagStats stats_;
   McapChunkCounts chunks_;
   world::Pose2 laser_offset_;
   std::vector<world::Measurement> stream_;
+  BagFrames frames_;
   std::size_t cursor_ = 0;
 };
 

@@ -8,10 +8,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/logs/bag_cameras.h"
 #include "sim/logs/ros_bag.h"
 #include "sim/odometry_faults.h"
 #include "sim/source.h"
@@ -43,10 +45,15 @@ struct RosBagOptions {
   // odometry_faults_seed (dsmcl replay sets it from --seed; not a YAML key).
   OdometryFaultsConfig odometry_faults;
   std::uint64_t odometry_faults_seed = 1;
+  // sensor_msgs/Image or CompressedImage topics whose frames join the
+  // stream as cameras (world::CameraFrame; the camera id from the topic:
+  // camera_id_of_topic); empty: every topic of those types.
+  std::vector<std::string> camera_topics;
 };
 
 // Strict YAML: keys scan_topic, odometry (auto | topic | tf), odometry_topic,
 // reference_topic, odom_frame, base_frame, interpolate_odometry (bool),
+// camera_topics (a list of topic names),
 // odometry_faults (parse_odometry_faults); keys not given keep `defaults`'.
 RosBagOptions load_ros_bag_options(const world::YamlNode& node, const RosBagOptions& defaults = {});
 
@@ -61,6 +68,7 @@ struct RosBagStats {
   std::size_t reordered = 0;               // measurements whose header stamp is older than one before it in the file
   std::size_t odometry_faulty = 0;         // readings odometry_faults changed
   std::size_t odometry_dropped = 0;        // readings odometry_faults' gaps removed
+  std::size_t images = 0;                  // camera frames (Image and CompressedImage messages on camera topics)
   RosBagChunkCounts chunks;
 };
 
@@ -82,15 +90,25 @@ class RosBagPlayer : public MeasurementSource {
   const RosBagStats& stats() const { return stats_; }
   // The laser in the robot (base) frame, also in every LaserScan's sensor_pose.
   const world::Pose2& laser_offset() const { return laser_offset_; }
-  // Every measurement in stream order (what next() returns one by one).
+  // Every measurement in stream order (what next() returns one by one;
+  // camera frames here without their pixels, which next() decodes).
   const std::vector<world::Measurement>& measurements() const { return stream_; }
-  void rewind() { cursor_ = 0; }
+  void rewind() {
+    cursor_ = 0;
+    frames_.rewind();
+  }
+  // The bag's cameras (its image topics).
+  const std::vector<BagCamera>& cameras() const { return frames_.cameras(); }
+  // Off: next() leaves the camera frames out (nothing would look at them).
+  void set_decode_images(bool on) { frames_.set_decode(on); }
 
  private:
   std::string path_, scan_topic_;
+  std::unique_ptr<RosBag> bag_;  // the frames' messages
   RosBagStats stats_;
   world::Pose2 laser_offset_;
   std::vector<world::Measurement> stream_;
+  BagFrames frames_;
   std::size_t cursor_ = 0;
 };
 
