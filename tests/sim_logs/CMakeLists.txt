@@ -11,6 +11,7 @@ add_executable(sim_logs_tests
   log_map_test.cpp
   robustness_test.cpp
   odometry_faults_test.cpp
+  image_messages_test.cpp
 )
 find_package(BZip2 REQUIRED)
 find_package(PkgConfig REQUIRED)

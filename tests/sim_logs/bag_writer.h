@@ -90,6 +90,18 @@ inline std::string pose_stamped(double stamp, double x, double y, double yaw) {
   return b.str();
 }
 
+// sensor_msgs/Image and CompressedImage, ROS 1.
+inline std::string image(double stamp, const std::string& frame, std::uint32_t width, std::uint32_t height,
+                         const std::string& encoding, std::uint32_t step, const std::string& pixels) {
+  return Bytes().header(0, stamp, frame).put(height).put(width).text(encoding).put<std::uint8_t>(0).put(step)
+      .text(pixels).str();
+}
+
+inline std::string compressed_image(double stamp, const std::string& frame, const std::string& format,
+                                    const std::string& bytes) {
+  return Bytes().header(0, stamp, frame).text(format).text(bytes).str();
+}
+
 // One record: header fields (name=value) and data, each length-prefixed.
 inline std::string record(const std::vector<std::pair<std::string, std::string>>& fields, const std::string& data) {
   Bytes h;

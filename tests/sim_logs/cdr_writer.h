@@ -93,4 +93,36 @@ inline std::string pose_stamped(double stamp, double x, double y, double yaw, bo
   return c.str();
 }
 
+// sensor_msgs/msg/Image: `pixels` holds height * step bytes (or, for a
+// test, any other number).
+inline std::string image(double stamp, const std::string& frame, std::uint32_t width, std::uint32_t height,
+                         const std::string& encoding, std::uint32_t step, const std::string& pixels,
+                         bool big_endian = false) {
+  Cdr c(big_endian);
+  c.header(stamp, frame).put(height).put(width).text(encoding).put<std::uint8_t>(0).put(step);
+  c.put<std::uint32_t>(static_cast<std::uint32_t>(pixels.size())).raw(pixels);
+  return c.str();
+}
+
+// sensor_msgs/msg/CompressedImage
+inline std::string compressed_image(double stamp, const std::string& frame, const std::string& format,
+                                    const std::string& bytes, bool big_endian = false) {
+  Cdr c(big_endian);
+  c.header(stamp, frame).text(format).put<std::uint32_t>(static_cast<std::uint32_t>(bytes.size())).raw(bytes);
+  return c.str();
+}
+
+// sensor_msgs/msg/CameraInfo with plumb_bob and 5 distortion coefficients.
+inline std::string camera_info(double stamp, const std::string& frame, std::uint32_t width, std::uint32_t height,
+                               double fx, double cx, double cy, double k1, bool big_endian = false) {
+  Cdr c(big_endian);
+  c.header(stamp, frame).put(height).put(width).text("plumb_bob");
+  c.put<std::uint32_t>(5).put(k1).put(0.0).put(0.0).put(0.0).put(0.0);
+  for (double v : {fx, 0.0, cx, 0.0, fx, cy, 0.0, 0.0, 1.0}) c.put(v);
+  for (int i = 0; i < 9 + 12; ++i) c.put(0.0);
+  for (int i = 0; i < 6; ++i) c.put<std::uint32_t>(0);
+  c.put<std::uint8_t>(0);
+  return c.str();
+}
+
 }  // namespace cdr_test
