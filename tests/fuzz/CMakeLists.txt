@@ -1,18 +1,19 @@
 # Fuzz targets for every parser (README "Fuzzing"): scenario + world loader,
 # map_server reader, CARMEN log player, ROS bag player, ROS 2 MCAP player,
-# CDR decoders, the run folder's readers, the calibration pairs CSV
+# CDR decoders, the bags' camera messages and pixels, the run folder's readers, the calibration pairs CSV
 # (tools/pairs_csv.cpp, compiled in). Each target is one fuzz_<name> function (fuzz_input.h).
 #  - Normal build: fuzz_corpus_tests runs every target on its committed
 #    corpus and regressions, so a crash once found stays fixed.
 #  - -DDSMCL_FUZZ=ON with clang (tests/fuzz/run.sh configures build-fuzz/):
 #    one libFuzzer executable per target, fuzz_<name>.
-set(fuzz_targets scenario map carmen bag mcap cdr run_folder pairs)
+set(fuzz_targets scenario map carmen bag mcap cdr image run_folder pairs)
 set(fuzz_libs_scenario scenarios)
 set(fuzz_libs_map world)
 set(fuzz_libs_carmen sim_logs)
 set(fuzz_libs_bag sim_logs)
 set(fuzz_libs_mcap sim_logs)
 set(fuzz_libs_cdr sim_logs)
+set(fuzz_libs_image sim_logs)
 set(fuzz_libs_run_folder run_folder)
 set(fuzz_libs_pairs cameras)
 

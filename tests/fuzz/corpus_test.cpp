@@ -22,6 +22,7 @@ int fuzz_carmen(const std::uint8_t* data, std::size_t size);
 int fuzz_bag(const std::uint8_t* data, std::size_t size);
 int fuzz_mcap(const std::uint8_t* data, std::size_t size);
 int fuzz_cdr(const std::uint8_t* data, std::size_t size);
+int fuzz_image(const std::uint8_t* data, std::size_t size);
 int fuzz_run_folder(const std::uint8_t* data, std::size_t size);
 int fuzz_pairs(const std::uint8_t* data, std::size_t size);
 
@@ -63,6 +64,7 @@ TEST(FuzzCorpus, Carmen) { run_all("carmen", fuzz_carmen, 3); }
 TEST(FuzzCorpus, Bag) { run_all("bag", fuzz_bag, 3); }
 TEST(FuzzCorpus, Mcap) { run_all("mcap", fuzz_mcap, 3); }
 TEST(FuzzCorpus, Cdr) { run_all("cdr", fuzz_cdr, 5); }
+TEST(FuzzCorpus, Image) { run_all("image", fuzz_image, 5); }
 TEST(FuzzCorpus, RunFolder) { run_all("run_folder", fuzz_run_folder, 4); }
 TEST(FuzzCorpus, Pairs) { run_all("pairs", fuzz_pairs, 3); }
 

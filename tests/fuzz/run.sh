@@ -2,8 +2,8 @@
 # Usage: tests/fuzz/run.sh [SECONDS] [TARGET...]
 # Builds the libFuzzer targets with Debian's clang in build-fuzz/ (coverage,
 # ASan, UBSan; clang and libclang-rt-dev are the opt-in packages, see
-# tests/README.md "Fuzzing") and runs each TARGET (default: all seven:
-# scenario map carmen bag mcap cdr run_folder) for SECONDS (default 60) on a copy of its
+# tests/README.md "Fuzzing") and runs each TARGET (default: all nine:
+# scenario map carmen bag mcap cdr image run_folder pairs) for SECONDS (default 60) on a copy of its
 # committed seed corpus. A crash, sanitizer report, leak, timeout (10 s per
 # input) or allocation over 2 GB stops that target; the input is written to
 # build-fuzz/artifacts/<target>/ and the script exits non-zero. Turn such an
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/../.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario map carmen bag mcap cdr run_folder pairs)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario map carmen bag mcap cdr image run_folder pairs)
 command -v clang++ > /dev/null || { echo "fuzz: clang++ not found (apt-get install clang libclang-rt-dev)"; exit 2; }
 build=build-fuzz
 export CCACHE_BASEDIR="$PWD"

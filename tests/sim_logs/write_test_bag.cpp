@@ -12,6 +12,10 @@
 //   mcap-chunk-length   the first chunk's records longer than the record
 //   mcap-long-string    a scan whose frame name runs past the message
 //   mcap-compression    chunks compressed with "brotli"
+// and the same drive with a camera (a 4 x 2 frame every 10th step), damaged once:
+//   mcap-image-corrupt   /cam/image_raw/compressed: the 5th frame's PNG cut in half
+//   mcap-image-encoding  /cam/image_raw: Image frames in yuv422
+//   mcap-image-size      /cam/image_raw: mono8 4 x 2 frames, its CameraInfo 640 x 480
 
 #include <cstdio>
 #include <fstream>
@@ -21,14 +25,26 @@
 #include "bag_writer.h"
 #include "cdr_writer.h"
 #include "mcap_writer.h"
+#include "world/png_encoder.h"
 
 namespace {
 
 // 400 steps of odom -> base_link on /tf and a scan, 0.1 s apart, in chunks of 200 messages.
 std::string drive_mcap(const std::string& kind) {
-  const std::vector<mcap_test::Channel> channels = {{1, "/tf", "tf2_msgs/msg/TFMessage"},
-                                                    {2, "/scan", "sensor_msgs/msg/LaserScan"}};
+  std::vector<mcap_test::Channel> channels = {{1, "/tf", "tf2_msgs/msg/TFMessage"},
+                                              {2, "/scan", "sensor_msgs/msg/LaserScan"}};
+  const bool images = kind.rfind("mcap-image-", 0) == 0;
+  const bool compressed = kind == "mcap-image-corrupt";
+  if (images) {
+    channels.push_back({3, compressed ? "/cam/image_raw/compressed" : "/cam/image_raw",
+                        compressed ? "sensor_msgs/msg/CompressedImage" : "sensor_msgs/msg/Image"});
+    channels.push_back({4, "/cam/camera_info", "sensor_msgs/msg/CameraInfo"});
+  }
+  const std::string frame_png = *world::encode_png(cv::Mat(2, 4, CV_8UC3, cv::Scalar(64, 64, 64)));
   std::vector<std::vector<mcap_test::Message>> chunks(1);
+  if (images)
+    chunks.back().push_back({4, 1000000000000ull, cdr_test::camera_info(1000.0, "cam", kind == "mcap-image-size" ? 640 : 4,
+                                                                         kind == "mcap-image-size" ? 480 : 2, 4, 2, 1, 0)});
   for (int i = 0; i < 400; ++i) {
     if (chunks.back().size() >= 200) chunks.emplace_back();
     const double t = 1000.0 + 0.1 * i;
@@ -37,6 +53,15 @@ std::string drive_mcap(const std::string& kind) {
     std::string scan = cdr_test::laser_scan(t, "base_link", {1.0f, 1.0f, 1.0f, 1.0f, 1.0f});
     if (kind == "mcap-long-string" && i == 123) scan[4 + 8] = '\x70';  // the frame name: 112 bytes
     chunks.back().push_back({2, ns, scan});
+    if (images && i % 10 == 0) {
+      const std::string pixels(8, '\x40');
+      if (compressed)
+        chunks.back().push_back({3, ns, cdr_test::compressed_image(
+                                            t, "cam", "png", i == 40 ? frame_png.substr(0, frame_png.size() / 2) : frame_png)});
+      else
+        chunks.back().push_back({3, ns, cdr_test::image(t, "cam", 4, 2, kind == "mcap-image-encoding" ? "yuv422" : "mono8",
+                                                        4, pixels)});
+    }
   }
   mcap_test::Options o;
   if (kind == "mcap-crc") o.corrupt_chunk_crc = 0x10;

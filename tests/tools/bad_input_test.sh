@@ -296,6 +296,16 @@ refused "mcap: a CDR string longer than its message" \
   replay "$l/long-string.mcap" --init global
 refused "mcap: unknown compression" "compression.mcap: 'opcode 0x06 at offset 291': expected chunk compression '' (none), 'zstd' or 'lz4', got 'brotli'" \
   replay "$l/compression.mcap" --init global
+for kind in corrupt encoding size; do "$write_bag" "mcap-image-$kind" "$l/image-$kind.mcap"; done
+refused "mcap: a corrupt compressed image" \
+  "image-corrupt.mcap: 'message 87 on /cam/image_raw/compressed': expected compressed image bytes that decode (format 'png'" \
+  replay "$l/image-corrupt.mcap" --init global
+refused "mcap: an image encoding we do not read" \
+  "image-encoding.mcap: 'message 3 on /cam/image_raw': expected an image encoding of bgr8, 8UC3, rgb8" \
+  replay "$l/image-encoding.mcap" --init global
+refused "mcap: an image size its CameraInfo does not give" \
+  "image-size.mcap: 'message 3 on /cam/image_raw': expected the image size its CameraInfo gives, 640x480, got 4x2" \
+  replay "$l/image-size.mcap" --init global
 head -c 100 "$l/crc.mcap" > "$l/head.mcap"
 refused "mcap: only its first 100 bytes" "head.mcap: 'opcode 0x03 at offset 40': expected 55 bytes of record content, only 51 left" replay "$l/head.mcap"
 random_bytes 3000 13 > "$l/random.mcap"
@@ -309,7 +319,7 @@ refused "bag folder: unknown storage" "metadata.yaml:2: 'rosbag2_bagfile_informa
   replay "$l/bag_folder"
 printf 'rosbag2_bagfile_information:\n  storage_identifier: mcap\n  relative_file_paths: [gone.mcap]\n' > "$l/bag_folder/metadata.yaml"
 refused "bag folder: a file it names is missing" "gone.mcap" replay "$l/bag_folder"
-refused "replay --topic: unknown role" "--topic: 'laser=/scan': expected scan=NAME, odom=NAME or reference=NAME" \
+refused "replay --topic: unknown role" "--topic: 'laser=/scan': expected scan=NAME, odom=NAME, reference=NAME or camera=NAME" \
   replay "$l/crc.mcap" --topic laser=/scan
 
 echo "dsmcl_bad_input: $passed passed, $failed failed"
