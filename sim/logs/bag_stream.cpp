@@ -209,15 +209,16 @@ class Decoder {
   world::CameraFrame frame(const BagMessageRef& m, BagCamera& camera, const std::string& where,
                            std::vector<BagFrame>& frames) const {
     const bool compressed = is_ros_type(*m.type, "sensor_msgs", "CompressedImage");
-    BagFrame f{m.data, compressed, where};
+    BagFrame f{m.data, m.load, compressed, where};
+    const std::string bytes = f.bytes();
     double stamp = 0.0;
     int width = 0, height = 0;
     if (compressed) {
-      const RosCompressedImage c = decode_compressed_image(*m.data, path_, where, e_);
+      const RosCompressedImage c = decode_compressed_image(bytes, path_, where, e_);
       const cv::Mat pixels = compressed_to_bgr(c, path_, where);
       stamp = c.header.stamp, width = pixels.cols, height = pixels.rows;
     } else {
-      const RosImage image = decode_image(*m.data, path_, where, e_);
+      const RosImage image = decode_image(bytes, path_, where, e_);
       check_image(image, path_, where);
       stamp = image.header.stamp, width = static_cast<int>(image.width), height = static_cast<int>(image.height);
     }
@@ -308,8 +309,9 @@ void check_stamps(const std::vector<world::Measurement>& in_order, const std::st
 }  // namespace
 
 cv::Mat frame_pixels(const BagFrame& f, MessageEncoding encoding, const std::string& path) {
-  if (f.compressed) return compressed_to_bgr(decode_compressed_image(*f.data, path, f.where, encoding), path, f.where);
-  return image_to_bgr(decode_image(*f.data, path, f.where, encoding), path, f.where);
+  const std::string bytes = f.bytes();
+  if (f.compressed) return compressed_to_bgr(decode_compressed_image(bytes, path, f.where, encoding), path, f.where);
+  return image_to_bgr(decode_image(bytes, path, f.where, encoding), path, f.where);
 }
 
 bool is_ros_type(const std::string& type, const std::string& package, const std::string& name) {

@@ -6,6 +6,7 @@
 // mounting from tf, reference poses, header stamps sorted, odometry at the
 // scan stamps, injected faults.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,8 @@ struct BagMessageRef {
   const std::string* type;  // ROS 1 "sensor_msgs/LaserScan" or ROS 2 "sensor_msgs/msg/LaserScan"
   const std::string* data;
   double record_time;       // seconds: when the recorder received it
+  // For a message left in its file (camera images): what reads its bytes; data is then empty.
+  std::function<std::string()> load = {};
 };
 
 struct BagStream {

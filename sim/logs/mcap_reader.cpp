@@ -1,6 +1,12 @@
 #include "sim/logs/mcap_reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <string_view>
 #include <cstdio>
 #include <cstring>
 
@@ -76,6 +82,7 @@ class Fields {
     return f;
   }
   std::string rest() { return bytes(n_ - pos_, "the rest"); }
+  std::size_t remaining() const { return n_ - pos_; }
   bool done() const { return pos_ == n_; }
   std::size_t pos() const { return pos_; }
   [[noreturn]] void fail(const std::string& expected) const {
@@ -97,9 +104,25 @@ class Fields {
 
 }  // namespace
 
+// The file's bytes: mapped read-only (the kernel pages them in and out),
+// or, for what cannot be mapped (a pipe) and read_bytes, a copy.
+struct McapFile::Bytes {
+  std::string copy;
+  void* map = nullptr;
+  std::size_t map_size = 0;
+  std::string_view view;
+  Bytes() = default;
+  Bytes(const Bytes&) = delete;
+  Bytes& operator=(const Bytes&) = delete;
+  ~Bytes() {
+    if (map) munmap(map, map_size);
+  }
+};
+
 class McapParser {
  public:
-  McapParser(McapFile& f, const std::string& bytes) : f_(f), b_(bytes) {}
+  McapParser(McapFile& f, std::string_view bytes, const McapReadOptions& options)
+      : f_(f), b_(bytes), options_(options) {}
 
   void parse() {
     if (b_.compare(0, kMagicSize, kMagic, kMagicSize) != 0) {
@@ -221,9 +244,16 @@ class McapParser {
     m.sequence = r.scalar<std::uint32_t>();
     m.log_time = r.scalar<std::uint64_t>();
     m.publish_time = r.scalar<std::uint64_t>();
-    m.data = r.rest();
-    if (!f_.channels_.count(m.channel))
+    const auto channel = f_.channels_.find(m.channel);
+    if (channel == f_.channels_.end())
       r.fail("a Channel record for channel id " + std::to_string(m.channel) + " before its messages");
+    if (left_in_file(channel->second)) {
+      // Where the data starts: after the record's opcode, length and 22 bytes of fields.
+      m.in_file = true;
+      m.place = {at.in_chunk ? at.chunk : 0, at.offset + 9 + r.pos(), r.remaining()};
+    } else {
+      m.data = r.rest();
+    }
     if (at.in_chunk) chunk_messages_.push_back({at.offset, m.channel, m.log_time});
     f_.messages_.push_back(std::move(m));
   }
@@ -360,26 +390,84 @@ class McapParser {
     }
   }
 
+  bool left_in_file(const McapChannel& c) {
+    if (!options_.leave_in_file) return false;
+    const auto it = left_.find(c.id);
+    if (it != left_.end()) return it->second;
+    return left_[c.id] = options_.leave_in_file(c, f_.schema_of(c));
+  }
+
   struct ChunkMessage {
     std::size_t offset;
     std::uint16_t channel;
     std::uint64_t log_time;
   };
   McapFile& f_;
-  const std::string& b_;
+  std::string_view b_;
+  const McapReadOptions& options_;
+  std::map<std::uint16_t, bool> left_;
   std::vector<std::size_t> chunk_offsets_;       // in file order, so sorted
   std::vector<ChunkMessage> chunk_messages_;     // of the last chunk, by offset
 };
 
-McapFile McapFile::read_bytes(const std::string& bytes, const std::string& name) {
+McapFile McapFile::read_bytes(const std::string& bytes, const std::string& name, const McapReadOptions& options) {
+  auto b = std::make_shared<Bytes>();
+  b->copy = bytes;
+  b->view = b->copy;
   McapFile f;
   f.name_ = name;
-  McapParser(f, bytes).parse();
+  f.bytes_ = b;
+  McapParser(f, b->view, options).parse();
   return f;
 }
 
-McapFile McapFile::read_file(const std::string& path) {
-  return read_bytes(world::read_input_file(path, "an MCAP file"), path);
+McapFile McapFile::read_file(const std::string& path, const McapReadOptions& options) {
+  world::check_input_file(path, "an MCAP file");
+  auto b = std::make_shared<Bytes>();
+  const int fd = open(path.c_str(), O_RDONLY);
+  struct stat st {};
+  if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    void* m = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    if (m != MAP_FAILED) {
+      b->map = m;
+      b->map_size = static_cast<std::size_t>(st.st_size);
+      b->view = std::string_view(static_cast<const char*>(m), b->map_size);
+    }
+  }
+  if (fd >= 0) close(fd);
+  if (!b->map) {  // a pipe, an empty file: read (and fail) as before
+    b->copy = world::read_input_file(path, "an MCAP file");
+    b->view = b->copy;
+  }
+  McapFile f;
+  f.name_ = path;
+  f.bytes_ = b;
+  McapParser(f, b->view, options).parse();
+  return f;
+}
+
+std::string McapFile::payload(const McapMessage& m) const {
+  if (!m.in_file) return m.data;
+  const std::string_view file = bytes_->view;
+  if (m.place.chunk == 0) return std::string(file.substr(m.place.offset, m.place.size));
+  if (cached_chunk_ != m.place.chunk) {
+    // The chunk record as the first read found it (its CRC checked then).
+    const Place at{kChunk, static_cast<std::size_t>(m.place.chunk)};
+    std::uint64_t len = 0;
+    std::memcpy(&len, file.data() + m.place.chunk + 1, 8);
+    Fields r(file.data() + m.place.chunk + 9, static_cast<std::size_t>(len), name_, at);
+    r.scalar<std::uint64_t>();
+    r.scalar<std::uint64_t>();
+    const auto size = r.scalar<std::uint64_t>();
+    r.scalar<std::uint32_t>();
+    const std::string compression = r.text();
+    const std::string records = r.bytes(r.scalar<std::uint64_t>(), "the chunk's records within its record");
+    if (compression == "zstd") cached_records_ = decompress_zstd(records, static_cast<std::size_t>(size), name_, at.str());
+    else if (compression == "lz4") cached_records_ = decompress_lz4(records, static_cast<std::size_t>(size), name_, at.str());
+    else cached_records_ = records;
+    cached_chunk_ = m.place.chunk;
+  }
+  return cached_records_.substr(static_cast<std::size_t>(m.place.offset), static_cast<std::size_t>(m.place.size));
 }
 
 const McapSchema* McapFile::schema_of(const McapChannel& channel) const {

@@ -35,7 +35,7 @@ bool Ros2Bag::is_ros2_bag(const std::string& path) {
   return ext == ".mcap" || ext == ".db3" || (fs::is_directory(path) && fs::is_regular_file(fs::path(path) / "metadata.yaml"));
 }
 
-Ros2Bag Ros2Bag::open(const std::string& path) {
+Ros2Bag Ros2Bag::open(const std::string& path, std::function<bool(const std::string& type)> leave_in_file) {
   Ros2Bag bag;
   if (fs::is_directory(path)) {
     const std::string meta = (fs::path(path) / "metadata.yaml").string();
@@ -55,7 +55,7 @@ Ros2Bag Ros2Bag::open(const std::string& path) {
       } catch (const world::InputError& e) {
         f.fail(e.what());
       }
-      bag.storage_ == "mcap" ? bag.add_mcap(file) : bag.add_sqlite(file);
+      bag.storage_ == "mcap" ? bag.add_mcap(file, leave_in_file) : bag.add_sqlite(file);
     }
   } else if (extension(path) == ".db3") {
     world::check_input_file(path, "an SQLite3 bag file (.db3)");
@@ -63,7 +63,7 @@ Ros2Bag Ros2Bag::open(const std::string& path) {
     bag.add_sqlite(path);
   } else {
     bag.storage_ = "mcap";
-    bag.add_mcap(path);
+    bag.add_mcap(path, leave_in_file);
   }
   // Files are in order and each file's messages are; a split bag's files
   // may still overlap in time.
@@ -84,8 +84,14 @@ std::size_t Ros2Bag::topic_index(const Ros2Topic& t, const std::string& file) {
   return topics_.size() - 1;
 }
 
-void Ros2Bag::add_mcap(const std::string& file) {
-  McapFile mcap = McapFile::read_file(file);
+void Ros2Bag::add_mcap(const std::string& file, const std::function<bool(const std::string&)>& leave_in_file) {
+  McapReadOptions options;
+  if (leave_in_file)
+    options.leave_in_file = [&leave_in_file](const McapChannel&, const McapSchema* schema) {
+      return schema && leave_in_file(schema->name);
+    };
+  auto shared = std::make_shared<McapFile>(McapFile::read_file(file, options));
+  McapFile& mcap = *shared;
   files_.push_back(file);
   chunks_.uncompressed += mcap.chunks().uncompressed;
   chunks_.zstd += mcap.chunks().zstd;
@@ -97,7 +103,20 @@ void Ros2Bag::add_mcap(const std::string& file) {
   }
   std::vector<McapMessage> messages = mcap.release_messages();
   messages_.reserve(messages_.size() + messages.size());
-  for (McapMessage& m : messages) messages_.push_back({index.at(m.channel), m.log_time, std::move(m.data)});
+  bool kept = false;
+  for (McapMessage& m : messages) {
+    Ros2Message r{index.at(m.channel), m.log_time, std::move(m.data), mcaps_.size(), std::nullopt};
+    if (m.in_file) {
+      r.in_file = std::move(m);
+      kept = true;
+    }
+    messages_.push_back(std::move(r));
+  }
+  if (kept) mcaps_.push_back(std::move(shared));
+}
+
+std::string Ros2Bag::payload(const Ros2Message& m) const {
+  return m.in_file ? mcaps_.at(m.mcap)->payload(*m.in_file) : m.data;
 }
 
 void Ros2Bag::add_sqlite(const std::string& file) {

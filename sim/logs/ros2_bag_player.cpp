@@ -19,7 +19,10 @@ bool decoded_type(const std::string& type) {
 }  // namespace
 
 Ros2BagPlayer::Ros2BagPlayer(const std::string& path, const Ros2BagOptions& o) : path_(path) {
-  bag_ = std::make_unique<Ros2Bag>(Ros2Bag::open(path));
+  // Images stay in the file until a frame is handed on (bag_cameras.h).
+  bag_ = std::make_unique<Ros2Bag>(Ros2Bag::open(path, [](const std::string& type) {
+    return is_ros_type(type, "sensor_msgs", "Image") || is_ros_type(type, "sensor_msgs", "CompressedImage");
+  }));
   const Ros2Bag& bag = *bag_;
   for (const Ros2Topic& t : bag.topics())
     if (decoded_type(t.type) && t.serialization_format != "cdr")
@@ -29,7 +32,9 @@ Ros2BagPlayer::Ros2BagPlayer(const std::string& path, const Ros2BagOptions& o) :
   refs.reserve(bag.messages().size());
   for (const Ros2Message& m : bag.messages()) {
     const Ros2Topic& t = bag.topics()[m.topic];
-    refs.push_back({&t.name, &t.type, &m.data, 1e-9 * static_cast<double>(m.log_time)});
+    BagMessageRef r{&t.name, &t.type, &m.data, 1e-9 * static_cast<double>(m.log_time)};
+    if (m.in_file) r.load = [&bag, &m] { return bag.payload(m); };
+    refs.push_back(std::move(r));
   }
   BagStream s = build_bag_stream(refs, MessageEncoding::kCdr, o, path, true);
   stats_ = s.stats;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "input_error_of.h"
+#include "log_test_files.h"
 #include "mcap_writer.h"
 #include "sim/logs/crc32.h"
 #include "sim/logs/mcap_reader.h"
@@ -149,3 +150,51 @@ TEST(McapReader, SkipsPrivateRecords) {
 }
 
 }  // namespace
+
+// Messages left in the file (McapReadOptions::leave_in_file) read back by
+// payload() as the whole read has them: chunks of every compression, read
+// out of order (each chunk decompressed again), and the data section.
+TEST(McapReader, MessagesLeftInTheFileReadBackTheSame) {
+  sim::McapReadOptions leave;
+  leave.leave_in_file = [](const sim::McapChannel& c, const sim::McapSchema* s) {
+    return c.topic == "/tf" && s && s->name == "tf2_msgs/msg/TFMessage";
+  };
+  for (const std::string compression : {"", "zstd", "lz4"}) {
+    Options o;
+    o.compression = compression;
+    const std::string bytes = make_mcap(kChannels, two_chunks(), o);
+    const sim::McapFile whole = sim::McapFile::read_bytes(bytes, "t.mcap");
+    const sim::McapFile left = sim::McapFile::read_bytes(bytes, "t.mcap", leave);
+    ASSERT_EQ(left.messages().size(), whole.messages().size());
+    std::size_t in_file = 0;
+    for (std::size_t i = left.messages().size(); i-- > 0;) {  // backwards: chunks in turn
+      const sim::McapMessage& m = left.messages()[i];
+      EXPECT_EQ(m.in_file, m.channel == 2) << compression;
+      if (m.in_file) EXPECT_TRUE(m.data.empty());
+      EXPECT_EQ(left.payload(m), whole.messages()[i].data) << compression << " message " << i;
+      in_file += m.in_file;
+    }
+    EXPECT_GT(in_file, 0u);
+  }
+  std::string f = "\x89MCAP0\r\n" + record(0x01, str("ros2") + str("t"));
+  f += schema_record(kChannels[1]) + channel_record(kChannels[1]);
+  f += message_record({2, 20, "late"}, 0) + message_record({2, 10, "early"}, 1);
+  f += record(0x0F, Bytes().put(sim::crc32(f.data(), f.size())).str());
+  f += record(0x02, Bytes().put<std::uint64_t>(0).put<std::uint64_t>(0).put<std::uint32_t>(0).str()) + "\x89MCAP0\r\n";
+  const sim::McapFile outside = sim::McapFile::read_bytes(f, "t.mcap", leave);
+  ASSERT_EQ(outside.messages().size(), 2u);
+  EXPECT_TRUE(outside.messages()[0].in_file);
+  EXPECT_EQ(outside.payload(outside.messages()[0]), "early");
+  EXPECT_EQ(outside.payload(outside.messages()[1]), "late");
+}
+
+// A file on disk is mapped, not read: the same messages as from its bytes.
+TEST(McapReader, AMappedFileReadsAsItsBytes) {
+  logs_test::TempDir dir;
+  Options o;
+  const std::string bytes = make_mcap(kChannels, two_chunks(), o);
+  const sim::McapFile mapped = sim::McapFile::read_file(dir.write("t.mcap", bytes));
+  const sim::McapFile copied = sim::McapFile::read_bytes(bytes, "t.mcap");
+  ASSERT_EQ(mapped.messages().size(), copied.messages().size());
+  for (std::size_t i = 0; i < mapped.messages().size(); ++i) EXPECT_EQ(mapped.messages()[i].data, copied.messages()[i].data);
+}

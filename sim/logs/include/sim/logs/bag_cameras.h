@@ -5,6 +5,7 @@
 // until the player hands the frame on (BagFrames::hand_on), so a bag's
 // images are never all decoded at once.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,9 +17,11 @@ namespace sim {
 
 // A camera frame's message (Image or CompressedImage), in the bag.
 struct BagFrame {
-  const std::string* data = nullptr;  // the serialized message (the player keeps the bag)
+  const std::string* data = nullptr;  // the serialized message (the player keeps the bag), or
+  std::function<std::string()> load;  // what reads it from the bag's file (an MCAP's images)
   bool compressed = false;            // CompressedImage; else Image
   std::string where;                  // "message N on TOPIC", for errors
+  std::string bytes() const { return load ? load() : *data; }
 };
 
 // A camera of the bag: one image topic, and its CameraInfo if recorded.
