@@ -191,4 +191,19 @@ std::vector<CameraView> CameraPipeline::views() const {
   return out;
 }
 
+MarkerDetector train_detector_for_log(const CalibrationFile& file, const world::OccupancyGrid& map, std::uint64_t seed,
+                                      const CameraPipelineParams& params) {
+  RendererParams rp;
+  rp.robot.body_height = file.marker_height - world::RobotDescription::kMarkerLift;  // marker_height(): the file's plane
+  const world::WorldGeometry geometry = world::geometry_from_grid(map);
+  SceneRenderer renderer(geometry, rp);
+  std::vector<LabelledFrame> training;
+  for (const CameraCalibration& c : file.cameras) {
+    const std::vector<LabelledFrame> frames = render_training_frames(
+        renderer, geometry, {c.camera}, params.training_frames_per_camera, world::derive_seed(seed, "training:" + c.name));
+    training.insert(training.end(), frames.begin(), frames.end());
+  }
+  return MarkerDetector::train(training, {}, seed);
+}
+
 }  // namespace cameras

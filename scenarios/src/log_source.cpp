@@ -2,10 +2,12 @@
 
 #include <filesystem>
 
+#include "cameras/camera_pipeline.h"
 #include "cameras/marker_detector.h"
 #include "scenarios/scenario.h"
 #include "world/input_error.h"
 #include "world/input_file.h"
+#include "world/random.h"
 #include "world/yaml_reader.h"
 
 namespace fs = std::filesystem;
@@ -83,7 +85,8 @@ class DetectedFrames : public sim::MeasurementSource {
 // Either bag player, its faults drawn from the run's seed, its frames
 // through the marker file's detector.
 template <class Player, class Options>
-PlayedLog play_bag(const LogSourceSpec& spec, Options options, std::uint64_t seed, bool need_marker) {
+PlayedLog play_bag(const LogSourceSpec& spec, Options options, std::uint64_t seed, bool need_marker,
+                   const std::function<cameras::MarkerDetector()>& train) {
   options.odometry_faults_seed = seed;  // injected faults are drawn from the run's seed
   auto player = std::make_unique<Player>(spec.log, options);
   PlayedLog out;
@@ -97,6 +100,8 @@ PlayedLog play_bag(const LogSourceSpec& spec, Options options, std::uint64_t see
   out.camera_messages = player->stats().images;
   if (player->cameras().empty()) {
     out.source = std::move(player);
+  } else if (spec.marker.empty() && train) {
+    out.source = std::make_unique<DetectedFrames>(std::move(player), train());
   } else if (spec.marker.empty()) {
     if (need_marker)
       throw world::InputError(spec.log, 0, player->cameras().front().topic,
@@ -112,11 +117,12 @@ PlayedLog play_bag(const LogSourceSpec& spec, Options options, std::uint64_t see
 
 }  // namespace
 
-PlayedLog play_log(const LogSourceSpec& spec, std::uint64_t seed, bool need_marker) {
+PlayedLog play_log(const LogSourceSpec& spec, std::uint64_t seed, bool need_marker,
+                   const std::function<cameras::MarkerDetector()>& train) {
   if (const auto* bag = std::get_if<sim::RosBagOptions>(&spec.player))
-    return play_bag<sim::RosBagPlayer>(spec, *bag, seed, need_marker);
+    return play_bag<sim::RosBagPlayer>(spec, *bag, seed, need_marker, train);
   if (const auto* bag = std::get_if<sim::Ros2BagOptions>(&spec.player))
-    return play_bag<sim::Ros2BagPlayer>(spec, *bag, seed, need_marker);
+    return play_bag<sim::Ros2BagPlayer>(spec, *bag, seed, need_marker, train);
   sim::CarmenLogOptions options = std::get<sim::CarmenLogOptions>(spec.player);
   options.odometry_faults_seed = seed;
   auto player = std::make_unique<sim::CarmenLogPlayer>(spec.log, options);
@@ -187,7 +193,12 @@ OpenedLog open_log(Scenario& s) {
                               "the cameras of the log's CAMDET lines");
   OpenedLog out;
   if (!spec.calibration.empty()) out.calibration = cameras::load_calibration_file(spec.calibration);
-  PlayedLog played = play_log(spec, s.seed, out.calibration.has_value());
+  // Without a marker file, a detector trained on the calibration file's
+  // cameras looking at the map (cameras::train_detector_for_log).
+  std::function<cameras::MarkerDetector()> train;
+  if (out.calibration)
+    train = [&] { return cameras::train_detector_for_log(*out.calibration, *s.map, world::derive_seed(s.seed, "detector")); };
+  PlayedLog played = play_log(spec, s.seed, out.calibration.has_value(), train);
   out.source = std::move(played.source);
   out.stream = played.stream;
   out.counters = std::move(played.counters);

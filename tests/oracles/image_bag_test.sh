@@ -17,7 +17,9 @@
 #     1e-4 m and 1e-4 rad (0040: the headings' quaternions, nanosecond
 #     stamps and float32 scan angles of the ROS messages move the last bits,
 #     which a sharp camera update can lift to the 5th decimal);
-#  4. --list names the image topics.
+#  4. --list names the image topics;
+#  5. without --marker, a detector trained on the map finds the marker in
+#     the same frames, its centres within 1 px.
 # Exit 77 (ctest's skip) without node; in CI (CI=true) a failure.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -102,4 +104,17 @@ for kind in raw png; do
   fi
   grep -h "scans in" replay_$kind.stdout
 done
+# 5. Without --marker: a detector trained on the calibrated camera's view of
+# the map (cameras::train_detector_for_log), not the run's: the same frames
+# with a detection, the centres within 1 px.
+"$dsmcl" replay png.mcap "${rp[@]}" --topic camera=/west/image_raw/compressed --out replay_trained > replay_trained.stdout
+if diff <(grep ',detection,' live_cal/events.csv | cut -d, -f1,3) <(grep ',detection,' replay_trained/events.csv | cut -d, -f1,3) > /dev/null &&
+   paste -d, <(grep ',detection,' live_cal/events.csv) <(grep ',detection,' replay_trained/events.csv) |
+     awk -F, '{ split($6, a, /[ =]/); split($12, b, /[ =]/); du = a[2] - b[2]; dv = a[4] - b[4];
+                if (du * du + dv * dv > 1) bad = 1; if (du * du + dv * dv > m) m = du * du + dv * dv }
+              END { printf "largest centre difference %.2f px\n", sqrt(m) > "/dev/stderr"; exit bad }' 2> trained.txt; then
+  echo "ok: a detector trained on the map finds the marker in the same frames ($(cat trained.txt))"
+else
+  fail "replay_trained's detections are not the live run's frames within 1 px: $(cat trained.txt 2>/dev/null)"
+fi
 exit $failed

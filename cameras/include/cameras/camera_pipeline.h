@@ -144,4 +144,14 @@ class CameraPipeline {
   mutable double detection_s_ = 0.0;
 };
 
+// A marker detector trained as a simulated run trains its own (rendered
+// frames with their true marker masks, params.training_frames_per_camera
+// per camera), for a log's cameras, which have no scene of their own: the
+// calibration file's cameras looking at the map's occupied cells as walls
+// (world::geometry_from_grid), the default robot's marker at the file's
+// marker height, no image noise. Deterministic in `seed`. Throws
+// std::runtime_error if OSMesa cannot create a context.
+MarkerDetector train_detector_for_log(const CalibrationFile& file, const world::OccupancyGrid& map, std::uint64_t seed,
+                                      const CameraPipelineParams& params = {});
+
 }  // namespace cameras

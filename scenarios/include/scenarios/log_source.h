@@ -7,6 +7,7 @@
 // knows which one it has (DESIGN.md).
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "cameras/calibration_file.h"
+#include "cameras/marker_detector.h"
 #include "sim/logs/carmen_log.h"
 #include "sim/logs/ros2_bag_player.h"
 #include "sim/logs/ros_bag_player.h"
@@ -54,8 +56,9 @@ LogSourceSpec make_log_source(const std::string& log, const std::string& map, co
 // A log's player as a source of camera observations: a CARMEN log's
 // CAMDET / CAMNODET lines as they are; a bag's camera frames each followed
 // by what `marker`'s detector found in it (a world::MarkerObservation, as
-// scenarios::MarkerFinding does for rendered frames). Without a marker
-// file a bag's frames are left out of the stream.
+// scenarios::MarkerFinding does for rendered frames), or without a marker
+// file `train`'s detector. Without either a bag's frames are left out of
+// the stream.
 struct PlayedLog {
   std::unique_ptr<sim::MeasurementSource> source;
   const std::vector<world::Measurement>* stream = nullptr;  // the player's (frames without pixels, no observations)
@@ -64,8 +67,9 @@ struct PlayedLog {
   std::map<std::string, double> counters;                   // summary.json's log_* numbers
 };
 // Throws world::InputError for a bad log or marker file, and for a bag
-// with images but no marker file when `need_marker`.
-PlayedLog play_log(const LogSourceSpec& spec, std::uint64_t seed, bool need_marker);
+// with images but neither a marker file nor `train` when `need_marker`.
+PlayedLog play_log(const LogSourceSpec& spec, std::uint64_t seed, bool need_marker,
+                   const std::function<cameras::MarkerDetector()>& train = {});
 
 // The log opened for a run: its player (the whole log read and checked),
 // what the player had to mend, for summary.json, and the calibration file.
