@@ -294,7 +294,7 @@ int run_calibrate_command(const CalibrateCommandOptions& o) {
                             "expected a scenario file, --log FILE or --from-pairs FILE.csv (one of them)");
   if (o.from_pairs.empty() != o.image_size.empty())
     throw world::InputError("dsmcl calibrate", 0, "", "--image-size goes with --from-pairs (and it needs one)");
-  if (!o.from_pairs.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed || !o.camera_sizes.empty() ||
+  if (!o.from_pairs.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed || !o.camera_sizes.empty() || !o.marker.empty() ||
                                 !o.map.empty() || !o.record_log.empty() || o.pose_source != "truth"))
     throw world::InputError("dsmcl calibrate", 0, "",
                             "--from-pairs takes --image-size, --method and --out (its world points are the truth)");

@@ -129,7 +129,8 @@ std::string bag_info_read_whole(const std::string& path) {
   std::vector<TopicInfo> topics;
   std::vector<double> times;
   std::vector<std::size_t> topic_of;
-  const Ros2Bag bag = Ros2Bag::open(path);
+  // Only the log times are needed: every message's bytes stay in an MCAP file.
+  const Ros2Bag bag = Ros2Bag::open(path, [](const std::string&) { return true; });
   for (const Ros2Topic& t : bag.topics()) topics.push_back({t.name, t.type, t.serialization_format});
   for (const Ros2Message& m : bag.messages()) {
     times.push_back(1e-9 * static_cast<double>(m.log_time));
