@@ -8,7 +8,8 @@
 # sensor_msgs/Image rgb8 (raw) and as CompressedImage PNG (png). Then:
 #  1. dsmcl calibrate on the bag (images -> our detector -> pairs with the
 #     bag's reference poses) writes the calibration file that the run's log
-#     gives, byte for byte but its source line;
+#     gives, byte for byte but its source line; from the robot's estimate
+#     (--pose-source estimate --map) it calibrates too;
 #  2. a live run with that calibration and a localizer weighing detections,
 #     and replays of both bags with it: every detection line of the
 #     replays' events.csv is the live run's, and their events.csv equal the
@@ -70,6 +71,14 @@ if diff <(grep -v '^source:' cal_log.yaml) <(grep -v '^source:' cal_bag.yaml) > 
 else
   fail "cal_bag.yaml differs from cal_log.yaml:"; diff cal_log.yaml cal_bag.yaml | head -20
 fi
+
+# ... and from the robot's own estimate against the map (its figures are not
+# the log's: 0040, the tracking filter's inputs differ in their last bits).
+"$dsmcl" calibrate --log png.mcap --marker marker.yml --pose-source estimate --map office_map.yaml "${cal[@]}" \
+  --out cal_estimate.yaml > cal_estimate.stdout
+pairs=$(awk '/^    pairs:/ {print $2}' cal_estimate.yaml)
+[ "${pairs:-0}" -ge 20 ] && echo "ok: calibrated from the robot's estimate on the bag ($pairs pairs)" ||
+  fail "calibrating from the estimate on the bag gave ${pairs:-no} pairs"
 
 # 2. Detections: the live run with the bag's calibration, the replays.
 printf 'name: cams\ncamera_detections: {use: positive+negative}\n' > cams.yaml

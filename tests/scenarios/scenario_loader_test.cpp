@@ -202,14 +202,13 @@ TEST(ScenarioLoader, LogSourceScenario) {
             "source.map");
   EXPECT_EQ(error_of("name: t\n" + source.substr(0, source.size() - 2) + ", bogus: 1}\nlocalizers: [{name: a}]\n").key(),
             "source.bogus");
-  // A missing log, and camera lines asked of a bag, are the scenario's keys.
+  // A missing log, and a marker detector for a CARMEN log (its CAMDET lines are
+  // detections already), are the scenario's keys.
   EXPECT_EQ(error_of("name: t\nsource: {log: " + (dir / "none.log").string() + ", map: " + (dir / "m.yaml").string() +
                      "}\nlocalizers: [{name: a}]\n").key(),
             "source.log");
-  std::ofstream(dir / "r.bag") << "#ROSBAG V2.0\n";
-  EXPECT_EQ(error_of("name: t\nsource: {log: " + (dir / "r.bag").string() + ", map: " + (dir / "m.yaml").string() +
-                     ", calibration: c.yaml}\nlocalizers: [{name: a}]\n").key(),
-            "source.calibration");
+  EXPECT_EQ(error_of("name: t\n" + source.substr(0, source.size() - 2) + ", marker: d.yml}\nlocalizers: [{name: a}]\n").key(),
+            "source.marker");
   // `first` needs a log.
   EXPECT_EQ(error_of(std::string(kMinimal) + "init: {mode: first}\n").key(), "init.mode");
 }
@@ -240,6 +239,10 @@ TEST(ScenarioLoader, Ros2BagSource) {
   EXPECT_EQ(std::get<sim::Ros2BagOptions>(named.log->player).scan_topic, "/front");
   EXPECT_EQ(std::get<sim::Ros2BagOptions>(named.log->player).reference_topic, "/gt");
   EXPECT_EQ(error_of(source((dir / "r.mcap").string(), ", options: {scan_topics: /x}")).key(), "source.options.scan_topics");
-  EXPECT_EQ(error_of(source((dir / "r.mcap").string(), ", calibration: c.yaml")).key(), "source.calibration");
+  // A bag's cameras are its image topics: a calibration file and a marker detector for them.
+  const scenarios::Scenario cams = load_scenario(
+      write_scenario("r2.yaml", source((dir / "r.mcap").string(), ", calibration: c.yaml, marker: d.yml")).string());
+  EXPECT_EQ(fs::path(cams.log->calibration).filename(), "c.yaml");
+  EXPECT_EQ(fs::path(cams.log->marker).filename(), "d.yml");
   EXPECT_EQ(error_of(source((dir / "none.mcap").string(), "")).key(), "source.log");
 }
