@@ -10,6 +10,7 @@ add_executable(dsmcl
   run_command.cpp
   map_command.cpp
   replay_command.cpp
+  log_options.cpp
   calibrate_command.cpp
   pairs_csv.cpp
   interrupt.cpp

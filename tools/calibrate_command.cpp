@@ -15,6 +15,7 @@
 
 #include "cameras/visibility.h"
 #include "commands.h"
+#include "log_options.h"
 #include "pairs_csv.h"
 #include "scenarios/log_source.h"
 #include "scenarios/scenario.h"
@@ -228,7 +229,7 @@ cameras::CalibrationFile from_scenario(const CalibrateCommandOptions& o, scenari
 cameras::CalibrationFile from_log(const CalibrateCommandOptions& o, const scenarios::SelfCalibrationOptions& opt) {
   // A CARMEN log's CAMDET lines, or a bag's images through the marker file's detector.
   const scenarios::LogSourceSpec spec =
-      scenarios::make_log_source(o.log, o.map, world::YamlNode::load_string("{}", "--log"), "", o.marker);
+      scenarios::make_log_source(o.log, o.map, options_node(topic_options(o.topics)), "", o.marker);
   scenarios::PlayedLog played = scenarios::play_log(spec, 1, true);
   auto sizes = parse_sizes(o.camera_sizes);
   if (sizes.empty()) sizes = played.image_sizes;  // a bag's cameras know theirs
@@ -294,14 +295,15 @@ int run_calibrate_command(const CalibrateCommandOptions& o) {
                             "expected a scenario file, --log FILE or --from-pairs FILE.csv (one of them)");
   if (o.from_pairs.empty() != o.image_size.empty())
     throw world::InputError("dsmcl calibrate", 0, "", "--image-size goes with --from-pairs (and it needs one)");
-  if (!o.from_pairs.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed || !o.camera_sizes.empty() || !o.marker.empty() ||
+  if (!o.from_pairs.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed || !o.camera_sizes.empty() || !o.marker.empty() || !o.topics.empty() ||
                                 !o.map.empty() || !o.record_log.empty() || o.pose_source != "truth"))
     throw world::InputError("dsmcl calibrate", 0, "",
                             "--from-pairs takes --image-size, --method and --out (its world points are the truth)");
   if (!o.log.empty() && (!o.cameras.empty() || !o.sets.empty() || o.seed))
     throw world::InputError("dsmcl calibrate", 0, "", "--camera, --set and --seed go with a scenario, not with --log");
-  if (o.log.empty() && o.from_pairs.empty() && (!o.camera_sizes.empty() || !o.map.empty() || !o.marker.empty()))
-    throw world::InputError("dsmcl calibrate", 0, "", "--camera-size, --map and --marker go with --log, not with a scenario");
+  if (o.log.empty() && o.from_pairs.empty() &&
+      (!o.camera_sizes.empty() || !o.map.empty() || !o.marker.empty() || !o.topics.empty()))
+    throw world::InputError("dsmcl calibrate", 0, "", "--camera-size, --map, --marker and --topic go with --log, not with a scenario");
   scenarios::SelfCalibrationOptions opt = options_from(o);
   check_out_file(o.out, o.overwrite);
   if (!o.record_log.empty()) {
@@ -327,6 +329,8 @@ Command calibrate_command() {
   c.option("--log", o->log,
            "CARMEN log with CAMDET lines, or a bag with camera images (with --marker), and reference poses (or --map)");
   c.option("--marker", o->marker, "Log: marker detector file (dsmcl run --write-marker) for a bag's camera images");
+  c.option("--topic", o->topics,
+           "Log: a bag's topic of a role, role=NAME, as dsmcl replay takes it (camera=NAME repeatable: only those cameras)");
   c.option("--from-pairs", o->from_pairs, "CSV of pairs, header camera,x,y,z,u,v (world metres, pixels)");
   c.option("--image-size", o->image_size, "--from-pairs: WIDTHxHEIGHT of the cameras' images");
   c.option("--out", o->out, "Calibration YAML to write").required();

@@ -109,6 +109,7 @@ struct CalibrateCommandOptions {
   std::string scenario;                   // calibrate a scenario's cameras (the simulator), or
   std::string log;                        // a CARMEN log's CAMDET lines or a bag's images (with marker), or
   std::string marker;                     // --log of a bag: the marker detector file
+  std::vector<std::string> topics;        // --log of a bag: role=NAME (replay's --topic)
   std::string from_pairs;                 // a CSV of pairs (camera,x,y,z,u,v)
   std::string image_size;                 // --from-pairs: WIDTHxHEIGHT of every camera
   bool separate_fy = false;               // fx and fy estimated apart (the principal point then held)

@@ -8,7 +8,7 @@ foreach(kind mcap mcap-lz4 mcap-plain db3)
   set_tests_properties(oracle_replay_${kind} PROPERTIES LABELS "node" SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
 # Camera images through the whole camera path: a simulated run's frames as a
-# ROS 2 MCAP (run_to_ros2.mjs), calibrated and replayed (about 40 s).
+# ROS 2 MCAP (run_to_ros2.mjs), calibrated and replayed (about 55 s).
 add_test(NAME oracle_image_bag COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/image_bag_test.sh
          $<TARGET_FILE:dsmcl> ${CMAKE_CURRENT_BINARY_DIR}/work_images)
 set_tests_properties(oracle_image_bag PROPERTIES LABELS "node" SKIP_RETURN_CODE 77 TIMEOUT 240)

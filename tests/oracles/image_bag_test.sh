@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Usage: image_bag_test.sh DSMCL WORK_DIR
 # Issue 29, camera images through the whole camera path. A simulated run
-# with cameras (office_cameras.yaml, a 16 s zigzag under the west camera)
+# with cameras (office_cameras.yaml, a 20 s zigzag under the west camera)
 # writes its CARMEN log (CAMDET / CAMNODET lines: the live detector's
 # answers), its frames and its marker detector; run_to_ros2.mjs (@mcap/core,
 # @foxglove/rosmsg2-serialization) makes ROS 2 MCAPs of it: the frames as
@@ -44,7 +44,7 @@ fail() { echo "FAIL: $*"; failed=1; }
 q=(--quiet --overwrite)
 
 # The run: no camera_off event, no visitor, a zigzag through the west camera's view.
-drive=(scenarios_office_cameras --seed 2 --set duration=16 --set 'events=[]' --set 'obstacles=[]'
+drive=(scenarios_office_cameras --seed 2 --set duration=20 --set 'events=[]' --set 'obstacles=[]'
        --set 'controller.waypoints=[[2.6,5.8],[3.3,4.9],[4.0,5.8],[4.7,4.9],[5.4,5.8],[6.0,5.2]]')
 drive[0]="$src/scenarios/office_cameras.yaml"
 "$dsmcl" run "${drive[@]}" --frames --record-log run.log --write-marker marker.yml --out live "${q[@]}" > run.stdout

@@ -198,3 +198,18 @@ TEST(McapReader, AMappedFileReadsAsItsBytes) {
   ASSERT_EQ(mapped.messages().size(), copied.messages().size());
   for (std::size_t i = 0; i < mapped.messages().size(); ++i) EXPECT_EQ(mapped.messages()[i].data, copied.messages()[i].data);
 }
+
+// The CRC-32 of the check string (zlib's, ISO-HDLC: 0xCBF43926), whole, in
+// pieces of every length around the 8-byte step, and continued.
+TEST(McapReader, Crc32OfTheCheckString) {
+  const std::string check = "123456789";
+  EXPECT_EQ(sim::crc32(check.data(), check.size()), 0xCBF43926u);
+  for (std::size_t cut = 0; cut <= check.size(); ++cut)
+    EXPECT_EQ(sim::crc32(check.data() + cut, check.size() - cut, sim::crc32(check.data(), cut)), 0xCBF43926u) << cut;
+  // A long buffer: eight bytes a step equals a byte at a time.
+  std::string long_text;
+  for (int i = 0; i < 1000; ++i) long_text += static_cast<char>((i * 131) % 251);
+  std::uint32_t bytewise = 0;
+  for (char c : long_text) bytewise = sim::crc32(&c, 1, bytewise);
+  EXPECT_EQ(sim::crc32(long_text.data(), long_text.size()), bytewise);
+}
