@@ -313,8 +313,17 @@ int run_calibrate_command(const CalibrateCommandOptions& o) {
   const cameras::CalibrationFile f =
       !o.from_pairs.empty() ? from_pairs(o, opt) : o.log.empty() ? from_scenario(o, opt) : from_log(o, opt);
   print_table(f);
-  cameras::write_calibration_file(o.out, f);
-  cameras::load_calibration_file(o.out);  // what a run will load: the strict loader takes it
+  // What a run will load: the strict loader must take it, or nothing is
+  // left at --out (a camera calibrated off its own image is refused there).
+  const std::string trial = o.out + ".tmp.yaml";
+  cameras::write_calibration_file(trial, f);
+  try {
+    cameras::load_calibration_file(trial);
+  } catch (const world::InputError& e) {
+    fs::remove(trial);
+    throw world::InputError(o.out, e.line(), e.key(), e.expected() + " (the calibration found; not written)");
+  }
+  fs::rename(trial, o.out);
   std::printf("wrote %s\n", o.out.c_str());
   return 0;
 }
