@@ -24,6 +24,7 @@ add_library(sim_logs
   ros_bag_player.cpp
   mcap_reader.cpp
   mcap_summary.cpp
+  mcap_writer.cpp
   ros2_bag.cpp
   ros2_bag_player.cpp
   bag_info.cpp

@@ -12,3 +12,7 @@ endforeach()
 add_test(NAME oracle_image_bag COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/image_bag_test.sh
          $<TARGET_FILE:dsmcl> ${CMAKE_CURRENT_BINARY_DIR}/work_images)
 set_tests_properties(oracle_image_bag PROPERTIES LABELS "node" SKIP_RETURN_CODE 77 TIMEOUT 240)
+# Our MCAP writer's files read by the reference reader (a few seconds).
+add_test(NAME oracle_mcap_writer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mcap_writer_test.sh
+         $<TARGET_FILE:write_test_bag> ${CMAKE_CURRENT_BINARY_DIR}/work_writer)
+set_tests_properties(oracle_mcap_writer PROPERTIES LABELS "node" SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -12,6 +12,7 @@ add_executable(sim_logs_tests
   robustness_test.cpp
   odometry_faults_test.cpp
   image_messages_test.cpp
+  mcap_writer_test.cpp
 )
 find_package(BZip2 REQUIRED)
 find_package(PkgConfig REQUIRED)

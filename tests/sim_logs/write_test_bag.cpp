@@ -16,15 +16,20 @@
 //   mcap-image-corrupt   /cam/image_raw/compressed: the 5th frame's PNG cut in half
 //   mcap-image-encoding  /cam/image_raw: Image frames in yuv422
 //   mcap-image-size      /cam/image_raw: mono8 4 x 2 frames, its CameraInfo 640 x 480
+// and, by our own writer (sim/logs/mcap_writer.h), for the oracle to read:
+//   written-zstd, written-lz4, written-none   400 scans on /scan (ranges 1 + i / 100,
+//                                             2, 3), 400 transforms on /tf, chunks of 16 kB
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "bag_writer.h"
 #include "cdr_writer.h"
 #include "mcap_writer.h"
+#include "sim/logs/mcap_writer.h"
 #include "world/png_encoder.h"
 
 namespace {
@@ -73,12 +78,34 @@ std::string drive_mcap(const std::string& kind) {
 
 }  // namespace
 
+std::string written_mcap(const std::string& compression) {
+  sim::McapWriterOptions o;
+  o.compression = compression == "none" ? "" : compression;
+  o.chunk_size = 16 * 1024;
+  sim::McapWriter w(o);
+  const std::map<std::string, std::string> qos = {{"offered_qos_profiles", ""}};
+  const auto scan = w.add_channel(w.add_schema("sensor_msgs/msg/LaserScan", "ros2msg", ""), "/scan", "cdr", qos);
+  const auto tf = w.add_channel(w.add_schema("tf2_msgs/msg/TFMessage", "ros2msg", ""), "/tf", "cdr", qos);
+  for (int i = 0; i < 400; ++i) {
+    const double t = 1000.0 + 0.1 * i;
+    const auto ns = static_cast<std::uint64_t>(t * 1e9 + 0.5);
+    w.write(tf, ns, ns, cdr_test::tf_message({{t, "odom", "base_link", 0.01 * i, 0.0, 0.0}}));
+    w.write(scan, ns, ns, cdr_test::laser_scan(t, "base_link", {1.0f + i / 100.0f, 2.0f, 3.0f}));
+  }
+  return w.finish();
+}
+
 int main(int argc, char** argv) {
   if (argc != 3) {
     std::fprintf(stderr, "usage: write_test_bag backwards|stalled|jump|mcap-KIND OUT\n");
     return 2;
   }
   const std::string kind = argv[1];
+  if (kind.rfind("written-", 0) == 0) {
+    std::ofstream out(argv[2], std::ios::binary);
+    out << written_mcap(kind.substr(8));
+    return out ? 0 : 1;
+  }
   if (kind.rfind("mcap-", 0) == 0) {
     std::ofstream out(argv[2], std::ios::binary);
     out << drive_mcap(kind);
