@@ -16,6 +16,7 @@
 //   mcap-image-corrupt   /cam/image_raw/compressed: the 5th frame's PNG cut in half
 //   mcap-image-encoding  /cam/image_raw: Image frames in yuv422
 //   mcap-image-size      /cam/image_raw: mono8 4 x 2 frames, its CameraInfo 640 x 480
+//   mcap-image-fine      /cam/image_raw: mono8 4 x 2 frames as its CameraInfo says (no damage)
 // and, by our own writer (sim/logs/mcap_writer.h), for the oracle to read:
 //   written-zstd, written-lz4, written-none   400 scans on /scan (ranges 1 + i / 100,
 //                                             2, 3), 400 transforms on /tf, chunks of 16 kB
