@@ -6,10 +6,13 @@
 // mounting from tf, reference poses, header stamps sorted, odometry at the
 // scan stamps, injected faults.
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/logs/ros_bag_player.h"
+#include "sim/logs/bag_cameras.h"
 #include "sim/logs/ros_messages.h"
 
 namespace sim {
@@ -19,10 +22,15 @@ struct BagMessageRef {
   const std::string* type;  // ROS 1 "sensor_msgs/LaserScan" or ROS 2 "sensor_msgs/msg/LaserScan"
   const std::string* data;
   double record_time;       // seconds: when the recorder received it
+  // For a message left in its file (camera images): what reads its bytes; data is then empty.
+  std::function<std::string()> load = {};
 };
 
 struct BagStream {
+  // Camera frames without pixels (an empty image): frames[k] holds the k-th one's.
   std::vector<world::Measurement> stream;
+  std::vector<BagFrame> frames;
+  std::vector<BagCamera> cameras;
   RosBagStats stats;
   world::Pose2 laser_offset;
   std::string scan_topic, odometry_topic, reference_topic;  // as used; empty: none

@@ -105,6 +105,9 @@ class CameraPipeline {
   // What renders the rendered cameras' frames (null when none renders).
   std::shared_ptr<SceneRenderer> renderer() const { return renderer_; }
 
+  // The first robot's detector (null when no camera renders): what dsmcl
+  // run --write-marker saves for a replay of the run's images.
+  const MarkerDetector* detector() const { return detectors_.empty() ? nullptr : &detectors_.front(); }
   // Robot `robot`'s marker in a rendered camera's frame (pixels only);
   // nothing when not found.
   std::optional<MarkerDetection> find_marker(const world::CameraFrame& frame, std::size_t robot = 0) const;
@@ -172,5 +175,15 @@ class CameraPipeline {
   std::vector<MarkerDetector> detectors_;  // one per robot of the team, by index
   mutable double detection_s_ = 0.0;
 };
+
+// A marker detector trained as a simulated run trains its own (rendered
+// frames with their true marker masks, params.training_frames_per_camera
+// per camera), for a log's cameras, which have no scene of their own: the
+// calibration file's cameras looking at the map's occupied cells as walls
+// (world::geometry_from_grid), the default robot's marker at the file's
+// marker height, no image noise. Deterministic in `seed`. Throws
+// std::runtime_error if OSMesa cannot create a context.
+MarkerDetector train_detector_for_log(const CalibrationFile& file, const world::OccupancyGrid& map, std::uint64_t seed,
+                                      const CameraPipelineParams& params = {});
 
 }  // namespace cameras
