@@ -99,12 +99,19 @@ void LocalizerFeed::update_scans(const std::vector<HeldScan>& scans) {
     cv::parallel_for_(cv::Range(0, static_cast<int>(jobs.size())), [&](const cv::Range& r) {
       for (int j = r.start; j < r.end; ++j) update(static_cast<std::size_t>(j));
     });
+    p_.clock.lap(p_.localizers_s);
+    for (std::size_t j = 0; j < jobs.size(); ++j) p_.recorder.add_row(jobs[j].first, rows[j]);
+    p_.clock.lap(p_.profile.writing_s);
   } else {
-    for (std::size_t j = 0; j < jobs.size(); ++j) update(j);
+    // One at a time, each row on disk as soon as its update is done (a run
+    // killed during a slow update keeps the rows before it).
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      update(j);
+      p_.clock.lap(p_.localizers_s);
+      p_.recorder.add_row(jobs[j].first, rows[j]);
+      p_.clock.lap(p_.profile.writing_s);
+    }
   }
-  p_.clock.lap(p_.localizers_s);
-  for (std::size_t j = 0; j < jobs.size(); ++j) p_.recorder.add_row(jobs[j].first, rows[j]);
-  p_.clock.lap(p_.profile.writing_s);
   // Snapshots and progress after the team's last robot has scanned.
   const world::LaserScan& scan = scans.back().scan;
   if (scan.robot + 1 < truths_.size()) return;
