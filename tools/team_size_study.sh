@@ -11,7 +11,7 @@ dsmcl=${1:-build/tools/dsmcl}
 work=${2:-runs/team_size}
 mkdir -p "$work"
 # scenario N CAMERAS: the team of N in line along the corridor (y = 5.2),
-# 3.5 m apart, each driving 8 m east.
+# 3 m apart, each driving 8 m east.
 scenario() {
   local n=$1 cams=$2 k x
   cat <<YAML
@@ -24,7 +24,7 @@ world:
 robots:
 YAML
   for ((k = 0; k < n; k++)); do
-    x=$(awk -v k="$k" 'BEGIN { printf "%.1f", 2.0 + 3.5 * k }')
+    x=$(awk -v k="$k" 'BEGIN { printf "%.1f", 2.0 + 3.0 * k }')
     echo "  - id: r$k"
     echo "    start: [$x, 5.2, 0.0]"
     echo "    init: {mode: pose, pose: [$x, 5.2, 0.0], sigma: [0.1, 0.1, 0.05]}"
