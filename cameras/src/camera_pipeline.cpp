@@ -34,7 +34,7 @@ void add_image_noise(std::vector<cameras::LabelledFrame>& frames, double stddev,
 
 void CameraPipeline::add_camera(const cameras::CameraConfig& config, const cameras::PinholeCamera& true_camera,
                                 std::optional<cameras::CameraCalibration> calibration) {
-  Camera cam{config, true_camera, std::move(calibration), {}, nullptr};
+  Camera cam{config, true_camera, std::move(calibration), {}, nullptr, false, std::nullopt};
   // Online: unknown until the run calibrates it (set_calibration).
   cam.pending = config.calibration_online && !cam.calibration;
   // A mounted camera moves: no fixed view of the floor, no raster.

@@ -58,7 +58,7 @@ std::vector<LocalizerRun> make_localizers(const Scenario& sc) {
 
 RunInfo make_run_info(const Scenario& sc, const sim::MeasurementSource& source,
                       const std::vector<LocalizerRun>& locs) {
-  RunInfo info{sc.name, sc.file, sc.seed, source.description(), {}, 0.0};
+  RunInfo info{sc.name, sc.file, sc.seed, source.description(), {}, 0.0, {}, {}, false};
   for (const auto& l : locs) {
     info.localizers.push_back(l.key());
     info.localizer_names.push_back(l.name());

@@ -29,7 +29,7 @@ std::string slurp(const fs::path& p) {
 TEST(Recorder, WritesTheRunFolderContract) {
   const fs::path dir = testing_util::scratch_dir("recorder_test") / "run";
   fs::remove_all(dir);
-  scenarios::RunRecorder rec(dir.string(), {"demo", "demo.yaml", 7, "test source", {"a", "b"}, 0.0});
+  scenarios::RunRecorder rec(dir.string(), {"demo", "demo.yaml", 7, "test source", {"a", "b"}, 0.0, {}, {}, false});
   // While running: summary says incomplete, metrics has its header, streams are partial.
   EXPECT_NE(slurp(dir / "summary.json").find("\"complete\": false"), std::string::npos);
   scenarios::MetricsRow r;
@@ -94,7 +94,7 @@ TEST(Recorder, WritesTheRunFolderContract) {
 TEST(Recorder, AStoppedRunIsMarkedIncompleteWithEveryRow) {
   const fs::path dir = testing_util::scratch_dir("recorder_test") / "stopped";
   fs::remove_all(dir);
-  scenarios::RunRecorder rec(dir.string(), {"demo", "demo.yaml", 7, "test source", {"a"}, 0.0});
+  scenarios::RunRecorder rec(dir.string(), {"demo", "demo.yaml", 7, "test source", {"a"}, 0.0, {}, {}, false});
   scenarios::MetricsRow r;
   for (int i = 0; i < 3; ++i) {
     r.t = 0.1 * i;

@@ -118,7 +118,9 @@ TEST(SimulatorTeam, TeamOfOneIsTheLoneRobotsStream) {
   ASSERT_GT(a.size(), 100u);
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].index(), b[i].index()) << i;
-    if (const auto* s = std::get_if<world::LaserScan>(&a[i])) EXPECT_EQ(s->ranges, std::get<world::LaserScan>(b[i]).ranges);
+    if (const auto* s = std::get_if<world::LaserScan>(&a[i])) {
+      EXPECT_EQ(s->ranges, std::get<world::LaserScan>(b[i]).ranges);
+    }
     if (const auto* o = std::get_if<world::OdometryReading>(&a[i])) {
       EXPECT_EQ(o->pose.x, std::get<world::OdometryReading>(b[i]).pose.x);
       EXPECT_EQ(o->pose.theta, std::get<world::OdometryReading>(b[i]).pose.theta);
@@ -139,7 +141,9 @@ TEST(SimulatorTeam, ReadingsAreTaggedAndOrderedByRobot) {
     else if (const auto* g = std::get_if<world::GroundTruth>(&m)) robot = g->robot;
     else continue;
     const double t = world::stamp_of(m);
-    if (t == last_stamp) EXPECT_GE(robot, last_robot) << "at " << t;
+    if (t == last_stamp) {
+      EXPECT_GE(robot, last_robot) << "at " << t;
+    }
     last_stamp = t, last_robot = robot;
   }
   EXPECT_EQ(scans_by_robot[0], scans_by_robot[1]);
@@ -164,7 +168,9 @@ TEST(SimulatorTeam, EachLaserSeesTheOtherRobot) {
   sim::SimulatorConfig lone = facing_pair(gap, 0.0);
   lone.robots.pop_back();
   for (const auto& m : stream_of(lone))
-    if (const auto* s = std::get_if<world::LaserScan>(&m)) EXPECT_GT(s->ranges[s->ranges.size() / 2], 8.0 - 1e-3);
+    if (const auto* s = std::get_if<world::LaserScan>(&m)) {
+      EXPECT_GT(s->ranges[s->ranges.size() / 2], 8.0 - 1e-3);
+    }
 }
 
 // Two robots driving at each other collide and stop short of passing through.
@@ -200,7 +206,9 @@ TEST(SimulatorTeam, RayCastsThroughTeammatesMatchBox2dsTree) {
       const auto fast = physics.cast_ray(origin, d, 8.0, from);
       const auto tree = physics.cast_ray_reference(origin, d, 8.0, from);
       ASSERT_EQ(fast.has_value(), tree.has_value()) << from << " " << k;
-      if (fast) EXPECT_NEAR(*fast, *tree, 1e-5) << from << " " << k;
+      if (fast) {
+        EXPECT_NEAR(*fast, *tree, 1e-5) << from << " " << k;
+      }
       if (fast && *fast < 5.0) ++hits_on_teammates;  // the room's walls are farther
     }
   }
